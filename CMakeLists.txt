@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(discoverage VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(DISCOVERAGE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)
+
+# Asserts are contract checks: keep them on in RelWithDebInfo (CMake adds -DNDEBUG there by default).
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+
+add_library(discoverage_warnings INTERFACE)
+target_compile_options(discoverage_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                      -Wno-sign-conversion)
+if(DISCOVERAGE_WERROR)
+  target_compile_options(discoverage_warnings INTERFACE -Werror)
+endif()
+if(DISCOVERAGE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+
+add_subdirectory(src/core)
+# add_subdirectory(src/io)
+# add_subdirectory(apps)
+
+if(DISCOVERAGE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DISCOVERAGE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

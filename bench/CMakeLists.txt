@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(discoverage_bench
+  bench_main.cpp
+)
+target_link_libraries(discoverage_bench PRIVATE discoverage::core benchmark::benchmark discoverage_warnings)

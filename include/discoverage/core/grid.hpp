@@ -1,0 +1,127 @@
+#pragma once
+// Grid<T>: a small value type holding one T per cell in flat row-major storage, and
+// GridGeometry: how cells map to the world.
+//
+// Coordinate conventions (written down once, here and in docs/conventions.md):
+//  * World frame: metres, x to the right, y up (ROS map frame).
+//  * Cell (x, y): x = column from the left, y = row from the BOTTOM. Cell (0, 0) is the lower-left
+//    cell; its lower-left corner sits at `origin` (the ROS map_server `origin`).
+//  * Cell (x, y) covers [origin.x + x*res, origin.x + (x+1)*res) x [origin.y + y*res, ...).
+//    Its centre is origin + ((x + 0.5)*res, (y + 0.5)*res).
+//  * Flat index = y * width + x. Row y = 0 is stored first (bottom row), so image files, whose
+//    first row is the TOP, are flipped by the io layer on load and save.
+
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "discoverage/core/geometry.hpp"
+
+namespace dc {
+
+/// Dense 2-D array of T, width x height cells, row-major with row 0 at the bottom.
+template <class T>
+class Grid {
+ public:
+  Grid() = default;
+  Grid(int width, int height, T fill = T{})
+      : width_(width), height_(height), data_(static_cast<std::size_t>(width) * height, fill) {
+    assert(width >= 0 && height >= 0);
+  }
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int size() const { return width_ * height_; }
+  bool empty() const { return data_.empty(); }
+
+  bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+  bool contains(Cell c) const { return contains(c.x, c.y); }
+  int index(int x, int y) const {
+    assert(contains(x, y));
+    return y * width_ + x;
+  }
+  int index(Cell c) const { return index(c.x, c.y); }
+  Cell cellOf(int index) const {
+    assert(index >= 0 && index < size());
+    return {index % width_, index / width_};
+  }
+
+  T& operator[](int i) {
+    assert(i >= 0 && i < size());
+    return data_[static_cast<std::size_t>(i)];
+  }
+  const T& operator[](int i) const {
+    assert(i >= 0 && i < size());
+    return data_[static_cast<std::size_t>(i)];
+  }
+  T& at(int x, int y) { return (*this)[index(x, y)]; }
+  const T& at(int x, int y) const { return (*this)[index(x, y)]; }
+  T& at(Cell c) { return at(c.x, c.y); }
+  const T& at(Cell c) const { return at(c.x, c.y); }
+
+  void fill(T value) { data_.assign(data_.size(), value); }
+  /// Resizes to width x height and sets every cell to `value`; keeps capacity (no reallocation
+  /// when the grid shrinks or stays the same size).
+  void reset(int width, int height, T value = T{}) {
+    assert(width >= 0 && height >= 0);
+    width_ = width;
+    height_ = height;
+    data_.assign(static_cast<std::size_t>(width) * height, value);
+  }
+
+  T* data() { return data_.data(); }
+  const T* data() const { return data_.data(); }
+  auto begin() { return data_.begin(); }
+  auto end() { return data_.end(); }
+  auto begin() const { return data_.begin(); }
+  auto end() const { return data_.end(); }
+
+  friend bool operator==(const Grid& a, const Grid& b) = default;
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<T> data_;
+};
+
+/// Placement of a grid in the world: size in cells, cell edge length [m] and the world position
+/// [m] of the lower-left corner of cell (0, 0).
+struct GridGeometry {
+  int width = 0;
+  int height = 0;
+  double resolution = 1.0;  ///< cell edge length [m], > 0
+  Vec2 origin{};            ///< world position of the lower-left corner of cell (0, 0) [m]
+
+  bool contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width && c.y < height; }
+  int cellCount() const { return width * height; }
+  int index(Cell c) const {
+    assert(contains(c));
+    return c.y * width + c.x;
+  }
+  Cell cellOf(int index) const { return {index % width, index / width}; }
+
+  /// World position [m] of the centre of cell c (c need not be inside the grid).
+  Vec2 cellCentre(Cell c) const {
+    return {origin.x + (c.x + 0.5) * resolution, origin.y + (c.y + 0.5) * resolution};
+  }
+  Vec2 cellCentre(int index) const { return cellCentre(cellOf(index)); }
+  /// The cell whose half-open square contains world point p [m] (may lie outside the grid).
+  Cell cellAt(Vec2 p) const {
+    return {static_cast<int>(std::floor((p.x - origin.x) / resolution)),
+            static_cast<int>(std::floor((p.y - origin.y) / resolution))};
+  }
+  /// Continuous cell coordinates of p: (0.5, 0.5) is the centre of cell (0, 0).
+  Vec2 toGridUnits(Vec2 p) const {
+    return {(p.x - origin.x) / resolution, (p.y - origin.y) / resolution};
+  }
+  bool containsPoint(Vec2 p) const { return contains(cellAt(p)); }
+  double widthMetres() const { return width * resolution; }
+  double heightMetres() const { return height * resolution; }
+  double cellArea() const { return resolution * resolution; }
+
+  friend bool operator==(const GridGeometry&, const GridGeometry&) = default;
+};
+
+}  // namespace dc
