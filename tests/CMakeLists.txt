@@ -16,3 +16,18 @@ dc_add_test(core_tests
     core/grid_test.cpp
     core/line_of_sight_test.cpp
   LIBS discoverage::core)
+
+dc_add_test(explore_tests
+  SOURCES
+    explore/heading_objective_test.cpp
+    explore/strategy_test.cpp
+  LIBS discoverage::explore)
+
+dc_add_test(sim_tests
+  SOURCES
+    sim/simulation_test.cpp
+  LIBS discoverage::sim)
+
+add_test(NAME cli_end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:discoverage>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data)

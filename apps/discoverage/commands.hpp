@@ -1,0 +1,18 @@
+#pragma once
+// Subcommands of the discoverage command line: wiring only, no algorithms.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace dc::app {
+
+/// Registers `run`; the returned callable executes it after parsing and returns the exit code.
+std::function<int()> addRunCommand(CLI::App& app);
+/// Registers `strategies` (lists strategies and their tunables).
+std::function<int()> addStrategiesCommand(CLI::App& app);
+
+/// Directory of the bundled maps and scenarios.
+std::filesystem::path dataDirectory();
+
+}  // namespace dc::app

@@ -1,0 +1,29 @@
+#pragma once
+// Geodesic Voronoi coverage, the fallback for robots without frontiers (paper V-B, after
+// Breitenmoser et al., "Voronoi coverage of non-convex environments with a group of networked
+// robots", ICRA 2010, with Dijkstra paths as in the paper): each such robot moves along its
+// geodesic path toward the centroid of its geodesic Voronoi cell (one Lloyd step per iteration).
+// A centroid outside the cell (non-convex cells) is replaced by the owned cell nearest to it.
+
+#include <span>
+#include <vector>
+
+#include "discoverage/explore/strategy.hpp"
+
+namespace dc {
+
+struct CoverageScratch {
+  std::vector<double> sum_x, sum_y, count;
+  std::vector<double> best_d2;
+  std::vector<int> target;
+  std::vector<std::uint8_t> wanted;
+};
+
+/// Writes a Cover (or Idle) decision for every robot i with needs_coverage[i] != 0, leaving the
+/// others untouched. Cost: one pass over the reached cells, shared by all such robots.
+/// `arrive_tolerance` [m]: a robot closer than this to its target cell centre is Idle.
+void coverageDecisions(const TeamView& view, std::span<const std::uint8_t> needs_coverage,
+                       double arrive_tolerance, std::span<Decision> decisions,
+                       CoverageScratch& scratch);
+
+}  // namespace dc

@@ -1,0 +1,74 @@
+#pragma once
+// The one small interface behind which every exploration strategy sits.
+//
+// Each iteration the simulator computes the shared fields (geodesic distances and Voronoi
+// partition from all robot positions, first-segment directions, frontier cells per robot) and asks
+// the strategy for one Decision per robot. Strategies are pure functions of that view plus their
+// own tunables: no I/O, no randomness, no hidden ground truth (they only see the belief map).
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "discoverage/core/belief_map.hpp"
+#include "discoverage/core/direction_field.hpp"
+#include "discoverage/core/frontier_partition.hpp"
+#include "discoverage/core/geodesic.hpp"
+
+namespace dc {
+
+/// What every strategy may look at in one iteration. All references stay valid for the call.
+struct TeamView {
+  const GridGeometry& geometry;
+  const BeliefMap& belief;
+  const GeodesicField& field;          ///< multi-source field from all robot positions
+  const DirectionField& directions;    ///< first path segments of `field`
+  const FrontierPartition& frontiers;  ///< reachable frontier cells of each robot's Voronoi cell
+  std::span<const Vec2> positions;     ///< robot positions [m]
+  std::span<const double> headings;    ///< previous commanded headings [rad]
+  double speed = 0.0;                  ///< nominal travel per iteration v [m/iteration]
+
+  int robotCount() const { return static_cast<int>(positions.size()); }
+};
+
+enum class RobotMode : std::uint8_t {
+  Explore,  ///< heading toward frontiers
+  Cover,    ///< no frontier in its cell: geodesic Voronoi coverage fallback ("unemployed")
+  Idle,     ///< nothing to do: at its coverage centroid, or nothing reachable
+};
+
+/// One robot's command for this iteration.
+struct Decision {
+  RobotMode mode = RobotMode::Idle;
+  double heading = 0.0;        ///< desired direction of travel [rad], world frame
+  double goal_distance = 0.0;  ///< distance [m] to the intermediate goal point along `heading`;
+                               ///< dynamics may use it to slow down; 0 means stay
+};
+
+/// A named tunable of a strategy, declared once so that the command line, scenario files and
+/// summaries can list, validate and echo it.
+struct ParameterSpec {
+  std::string_view name;
+  double default_value;
+  double min_value;
+  double max_value;
+  std::string_view unit;  ///< e.g. "rad", "m", "-" (dimensionless), "bool"
+  std::string_view doc;
+};
+
+/// Values of a strategy's tunables, in the order of its ParameterSpec list.
+using ParameterValues = std::vector<double>;
+
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  /// Registry name, e.g. "discoverage".
+  virtual std::string_view name() const = 0;
+  /// Fills decisions[i] for every robot i (decisions.size() == view.robotCount()).
+  virtual void decide(const TeamView& view, std::span<Decision> decisions) = 0;
+};
+
+}  // namespace dc

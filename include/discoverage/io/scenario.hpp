@@ -1,0 +1,51 @@
+#pragma once
+// Scenario files (YAML): the map, the robots, the strategy and its tunables, seed, limits and
+// output directory of a run. Every key is checked: unknown keys and bad values are errors that
+// name the file, the line and the key.
+//
+//   map: ../maps/office.txt        # relative to the scenario file
+//   robots:
+//     count: 1                     # random seeded starts, or:
+//     starts: [[1.5, 5.0], [2.0, 5.0, 0.0]]   # x, y [m] and optional heading [rad]
+//     dynamics: integrator         # integrator | unicycle
+//     range: 2.0                   # sensing radius r [m]
+//     speed: 0.1                   # v [m/iteration]
+//     radius: 0.0                  # robot radius [m] (obstacle inflation)
+//     unicycle: {turn_rate: 0.5, heading_tolerance: 0.2, gain: 0.5,
+//                heading_noise: 0.0, position_noise: 0.0}
+//   strategy:
+//     name: discoverage            # discoverage | mindist | ...
+//     theta: 0.5                   # any tunable of the strategy; sigma also takes "auto"
+//   geodesic: octile               # octile | any-angle
+//   seed: 1
+//   limits: {max_iterations: 20000, stall_iterations: 0, coverage_iterations: 0}
+//   output: {dir: runs/office}     # relative to the working directory
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "discoverage/sim/config.hpp"
+
+namespace dc::io {
+
+struct Scenario {
+  std::filesystem::path map_path;  ///< resolved against the scenario's directory
+  SimConfig config;
+  std::optional<std::filesystem::path> output_dir;
+};
+
+/// Parses scenario YAML text; `name` is the file name used in messages and `base_dir` the
+/// directory relative paths are resolved against. Throws InputError.
+Scenario parseScenario(std::string_view yaml_text, std::string_view name,
+                       const std::filesystem::path& base_dir);
+/// Reads and parses a scenario file. Throws InputError.
+Scenario loadScenario(const std::filesystem::path& path);
+
+/// Parses "auto" or a number for DisCoverage's sigma: "auto" gives 0 (adaptive).
+std::optional<double> parseSigma(std::string_view text);
+/// Parses "x,y;x,y;..." (optionally "x,y,heading"). Throws InputError naming `what`.
+void parseStartList(std::string_view text, std::string_view what, SimConfig& config);
+
+}  // namespace dc::io

@@ -1,0 +1,53 @@
+#pragma once
+// Everything that defines a simulated run apart from the map: robots, dynamics, sensing,
+// strategy and limits. Plain values; validated by validateConfig().
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "discoverage/core/geodesic.hpp"
+#include "discoverage/explore/registry.hpp"
+
+namespace dc {
+
+enum class DynamicsKind : std::uint8_t {
+  Integrator,  ///< p(k+1) = p(k) + v (cos d, sin d) (paper eq. 7)
+  Unicycle,    ///< bang-bang: turn in place, then drive straight (paper V-B)
+};
+
+/// Bang-bang unicycle control of the e-puck experiment (paper V-B).
+struct UnicycleParams {
+  double turn_rate = 0.5;          ///< maximum turn per iteration [rad/iteration], > 0
+  double heading_tolerance = 0.2;  ///< drive only when |heading error| <= this [rad]
+  double gain = 0.5;               ///< speed = min(v, gain * goal distance) [1/iteration]
+  double heading_noise = 0.0;      ///< std. dev. of Gaussian heading noise per iteration [rad]
+  double position_noise = 0.0;     ///< std. dev. of Gaussian position noise per axis [m]
+};
+
+struct SimConfig {
+  int robot_count = 1;            ///< used when `starts` is empty (random seeded starts)
+  std::vector<Vec2> starts;       ///< start positions [m]; empty = random
+  std::vector<double> start_headings;  ///< [rad]; empty = all 0
+  DynamicsKind dynamics = DynamicsKind::Integrator;
+  UnicycleParams unicycle;
+  double sensor_range = 2.0;  ///< r [m], > 0
+  double speed = 0.1;         ///< v [m/iteration], > 0
+  double robot_radius = 0.0;  ///< [m] >= 0; obstacles are inflated by it for planning and motion
+  DistanceMode distance_mode = DistanceMode::Octile;
+  std::string strategy = "discoverage";
+  ParameterOverrides strategy_parameters;
+  std::uint64_t seed = 1;
+  int max_iterations = 20000;  ///< hard cap
+  int stall_iterations = 0;    ///< stop when explored area has not grown this long; 0 = auto
+  int coverage_iterations = 0; ///< after exploration completes, keep covering this many iterations
+};
+
+/// Checks ranges; returns an empty string when valid, else what is wrong (naming the setting).
+std::string validateConfig(const SimConfig& config);
+
+/// The stall limit actually used: `stall_iterations`, or when 0 twice the iterations needed to
+/// cross the map's width plus height at `speed`, at least 200.
+int effectiveStallLimit(const SimConfig& config, double map_width_m, double map_height_m);
+
+}  // namespace dc

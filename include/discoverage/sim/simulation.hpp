@@ -1,0 +1,135 @@
+#pragma once
+// The simulated world: ground truth, the team's shared belief, the robots, and the step loop.
+//
+// Iteration 0 is the state after every robot has sensed once at its start. Each step():
+//  1. computes the shared fields from the current positions on the known traversable cells:
+//     multi-source geodesic distances and Voronoi partition, first-segment directions, and the
+//     reachable frontier cells of each robot's cell;
+//  2. ends the run when no reachable frontier remains (after `coverage_iterations` more steps of
+//     coverage, if configured), when the explored area has not grown for the stall limit, or at
+//     `max_iterations`;
+//  3. asks the strategy for every robot's decision from that one state (synchronous update);
+//  4. moves every robot (collision-safe dynamics), then every robot senses (ideal communication:
+//     one shared belief map).
+
+#include <memory>
+#include <random>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "discoverage/core/belief_map.hpp"
+#include "discoverage/core/cell_state.hpp"
+#include "discoverage/core/direction_field.hpp"
+#include "discoverage/core/frontier_partition.hpp"
+#include "discoverage/core/geodesic.hpp"
+#include "discoverage/core/sensor.hpp"
+#include "discoverage/explore/strategy.hpp"
+#include "discoverage/sim/config.hpp"
+#include "discoverage/sim/motion.hpp"
+
+namespace dc {
+
+enum class RunStatus : std::uint8_t { Running, Complete, MaxIterations, Stalled };
+std::string_view toString(RunStatus status);
+
+/// One row of metrics.csv.
+struct IterationMetrics {
+  int iteration = 0;
+  double explored_m2 = 0.0;        ///< known free area [m²]
+  double explored_fraction = 0.0;  ///< of the free area reachable from the starts
+  double optimum_m2 = 0.0;         ///< theoretical optimum (paper V-A): initial + N·2vr·k, capped
+  int frontier_cells = 0;          ///< all frontier cells of the belief map
+  int unemployed_robots = 0;       ///< robots without frontier in their cell (covering or idle)
+  double path_length_m = 0.0;      ///< summed over robots [m]
+};
+
+/// Free cells of the truth reachable (4-connected, equivalently 8-connected without corner
+/// cutting) from the cells of `starts`; 1 = reachable.
+Grid<std::uint8_t> reachableFreeCells(const TruthMap& truth, std::span<const Vec2> starts);
+
+/// Empty string when every start is usable, else a message naming the robot and position:
+/// outside the map, inside an obstacle or void, closer than `robot_radius` to an obstacle, or in a
+/// closed pocket much smaller than the largest free region.
+std::string checkStarts(const TruthMap& truth, std::span<const Vec2> starts, double robot_radius);
+
+/// `count` distinct random cell centres in the largest free region (after inflating the truth by
+/// `robot_radius`), drawn from `rng`. Empty when the map has no such cell.
+std::vector<Vec2> randomStarts(const TruthMap& truth, int count, double robot_radius,
+                               std::mt19937_64& rng);
+
+class Simulation {
+ public:
+  /// `starts` must pass checkStarts() and `config` validateConfig(); `strategy` non-null.
+  Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> starts,
+             std::unique_ptr<Strategy> strategy);
+
+  /// Runs one iteration; false when the run has ended (see status()).
+  bool step();
+  /// Steps until the run ends.
+  void run();
+
+  RunStatus status() const { return status_; }
+  int iteration() const { return iteration_; }
+  /// Iteration at which no reachable frontier was left, or -1.
+  int completedAt() const { return completed_at_; }
+  const SimConfig& config() const { return config_; }
+  const TruthMap& truth() const { return truth_; }
+  const BeliefMap& belief() const { return belief_; }
+  std::span<const RobotState> robots() const { return robots_; }
+  const Strategy& strategy() const { return *strategy_; }
+  double reachableFreeArea() const { return reachable_cells_ * truth_.geometry.cellArea(); }
+  int stallLimit() const { return stall_limit_; }
+
+  /// Metrics of every iteration so far (index = iteration).
+  const std::vector<IterationMetrics>& history() const { return history_; }
+  /// Robot states of every iteration so far: robot r at iteration k is [k * robots + r].
+  const std::vector<RobotState>& trajectory() const { return trajectory_; }
+
+  /// Fields of the most recent step (for pictures and tests).
+  const GeodesicField& field() const { return field_; }
+  const DirectionField& directions() const { return directions_; }
+  const FrontierPartition& frontierPartition() const { return partition_; }
+  /// Recomputes the fields for the current positions without stepping, and returns the view a
+  /// strategy would get now.
+  TeamView currentView();
+
+ private:
+  void computeFields();
+  void senseAll();
+  void record();
+
+  TruthMap truth_;
+  SimConfig config_;
+  std::unique_ptr<Strategy> strategy_;
+  Grid<std::uint8_t> truth_blocking_;
+  BeliefMap belief_;
+  std::vector<RobotState> robots_;
+  std::mt19937_64 rng_;
+
+  // Per-iteration buffers, reused.
+  Grid<std::uint8_t> traversable_, blocking_;
+  std::vector<Vec2> positions_;
+  std::vector<double> headings_;
+  GeodesicField field_;
+  GeodesicScratch geodesic_scratch_;
+  DirectionField directions_;
+  DirectionScratch direction_scratch_;
+  FrontierPartition partition_;
+  SensorScratch sensor_scratch_;
+  std::vector<Decision> decisions_;
+
+  RunStatus status_ = RunStatus::Running;
+  int iteration_ = 0;
+  int completed_at_ = -1;
+  int reachable_cells_ = 0;
+  double initial_explored_m2_ = 0.0;
+  int last_growth_iteration_ = 0;
+  int last_known_free_ = 0;
+  int stall_limit_ = 0;
+  std::vector<IterationMetrics> history_;
+  std::vector<RobotState> trajectory_;
+};
+
+}  // namespace dc

@@ -1,0 +1,71 @@
+#include "discoverage/explore/discoverage_strategy.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace dc {
+
+DisCoverageStrategy::DisCoverageStrategy(const ParameterValues& v)
+    : theta_(v.at(0)),
+      sigma_(v.at(1)),
+      follow_local_(v.at(2) != 0.0),
+      nearest_only_(v.at(3) != 0.0),
+      bins_(static_cast<int>(v.at(4))) {
+  assert(v.size() == kParameters.size());
+}
+
+double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
+                                           std::vector<HeadingTerm>& out) const {
+  out.clear();
+  const std::span<const int> cells = view.frontiers.of(robot);
+  const Vec2 p = view.positions[robot];
+  const GridGeometry& geo = view.geometry;
+  double nearest = std::numeric_limits<double>::infinity();
+  int nearest_cell = -1;
+  for (int q : cells) {
+    const double d = view.field.distance[q];
+    if (d < nearest || (d == nearest && q < nearest_cell)) {
+      nearest = d;
+      nearest_cell = q;
+    }
+  }
+  if (nearest_cell < 0) return 0.0;
+  // Adaptive sigma (paper V-A) with a floor of one cell so that a robot standing on a frontier
+  // cell does not divide by zero (the reference simulator produced NaN there).
+  const double sigma = sigma_ > 0.0 ? sigma_ : std::max(nearest, geo.resolution);
+  const double inv = 1.0 / (2.0 * sigma * sigma);
+  auto addTerm = [&](int q) {
+    const Vec2 e = firstSegmentDirection(geo, p, view.directions, q);
+    if (squaredNorm(e) == 0.0) return;  // q is the robot's own point: no direction
+    const double d = view.field.distance[q];
+    // angle(q* - p) = angle(e) because q* = p + d_g e; the weight uses |q* - p| = d_g.
+    out.push_back({angleOf(e), std::exp(-d * d * inv)});
+  };
+  if (nearest_only_) {
+    addTerm(nearest_cell);
+  } else {
+    for (int q : cells) addTerm(q);
+  }
+  return sigma;
+}
+
+void DisCoverageStrategy::decide(const TeamView& view, std::span<Decision> decisions) {
+  const int n = view.robotCount();
+  assert(static_cast<int>(decisions.size()) == n);
+  needs_coverage_.assign(n, 0);
+  for (int i = 0; i < n; ++i) {
+    const double sigma = objectiveTerms(view, i, terms_);
+    if (terms_.empty()) {
+      needs_coverage_[i] = 1;
+      continue;
+    }
+    const HeadingChoice c =
+        follow_local_ ? maximiseHeadingLocal(terms_, theta_, bins_, view.headings[i], search_)
+                      : maximiseHeadingGlobal(terms_, theta_, bins_, search_);
+    decisions[i] = {RobotMode::Explore, c.heading, sigma};
+  }
+  coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);
+}
+
+}  // namespace dc

@@ -1,0 +1,40 @@
+#include "discoverage/explore/mindist_strategy.hpp"
+
+#include <cassert>
+
+namespace dc {
+
+int MinDistStrategy::nearestFrontier(const TeamView& view, int robot) {
+  int best = -1;
+  float best_d = 0.0f;
+  for (int q : view.frontiers.of(robot)) {
+    const float d = view.field.distance[q];
+    if (best < 0 || d < best_d || (d == best_d && q < best)) {
+      best = q;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+void MinDistStrategy::decide(const TeamView& view, std::span<Decision> decisions) {
+  const int n = view.robotCount();
+  assert(static_cast<int>(decisions.size()) == n);
+  needs_coverage_.assign(n, 0);
+  const GridGeometry& geo = view.geometry;
+  for (int i = 0; i < n; ++i) {
+    const int q = nearestFrontier(view, i);
+    const Vec2 p = view.positions[i];
+    const Vec2 e = q >= 0 ? firstSegmentDirection(geo, p, view.directions, q) : Vec2{};
+    if (q < 0 || squaredNorm(e) == 0.0) {
+      needs_coverage_[i] = q < 0;
+      decisions[i] = {RobotMode::Idle, view.headings[i], 0.0};
+      continue;
+    }
+    const int corner = view.directions.first_corner[q];
+    decisions[i] = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner))};
+  }
+  coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);
+}
+
+}  // namespace dc

@@ -1,0 +1,44 @@
+#include "discoverage/sim/config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace dc {
+
+std::string validateConfig(const SimConfig& c) {
+  std::ostringstream e;
+  if (c.starts.empty() && c.robot_count <= 0)
+    e << "robots: need at least one robot (got " << c.robot_count << ")";
+  else if (!(c.sensor_range > 0.0 && std::isfinite(c.sensor_range)))
+    e << "range: sensing range must be a positive number of metres (got " << c.sensor_range << ")";
+  else if (!(c.speed > 0.0 && std::isfinite(c.speed)))
+    e << "speed: must be a positive number of metres per iteration (got " << c.speed << ")";
+  else if (!(c.robot_radius >= 0.0 && std::isfinite(c.robot_radius)))
+    e << "robot_radius: must be >= 0 m (got " << c.robot_radius << ")";
+  else if (c.max_iterations < 0)
+    e << "max_iterations: must be >= 0 (got " << c.max_iterations << ")";
+  else if (c.stall_iterations < 0)
+    e << "stall_iterations: must be >= 0 (got " << c.stall_iterations << ")";
+  else if (c.coverage_iterations < 0)
+    e << "coverage_iterations: must be >= 0 (got " << c.coverage_iterations << ")";
+  else if (!c.start_headings.empty() && c.start_headings.size() != c.starts.size())
+    e << "start headings: " << c.start_headings.size() << " given for " << c.starts.size()
+      << " start positions";
+  else if (!(c.unicycle.turn_rate > 0.0))
+    e << "unicycle.turn_rate: must be > 0 rad/iteration (got " << c.unicycle.turn_rate << ")";
+  else if (!(c.unicycle.heading_tolerance >= 0.0))
+    e << "unicycle.heading_tolerance: must be >= 0 rad";
+  else if (!(c.unicycle.gain > 0.0))
+    e << "unicycle.gain: must be > 0";
+  else if (!(c.unicycle.heading_noise >= 0.0) || !(c.unicycle.position_noise >= 0.0))
+    e << "unicycle noise: standard deviations must be >= 0";
+  return e.str();
+}
+
+int effectiveStallLimit(const SimConfig& c, double w, double h) {
+  if (c.stall_iterations > 0) return c.stall_iterations;
+  return std::max(200, static_cast<int>(std::ceil(2.0 * (w + h) / c.speed)));
+}
+
+}  // namespace dc

@@ -1,0 +1,274 @@
+#include "discoverage/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace dc {
+namespace {
+
+// Labels 4-connected components of cells with mask != 0; returns the label grid (-1 elsewhere)
+// and writes each component's size.
+Grid<std::int32_t> labelComponents(const Grid<std::uint8_t>& mask, std::vector<int>& sizes) {
+  Grid<std::int32_t> label(mask.width(), mask.height(), -1);
+  std::vector<int> stack;
+  sizes.clear();
+  for (int start = 0; start < mask.size(); ++start) {
+    if (!mask[start] || label[start] >= 0) continue;
+    const int id = static_cast<int>(sizes.size());
+    int size = 0;
+    stack.push_back(start);
+    label[start] = id;
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      ++size;
+      const Cell c = mask.cellOf(i);
+      const Cell nb[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
+      for (Cell n : nb) {
+        if (!mask.contains(n)) continue;
+        const int j = mask.index(n);
+        if (mask[j] && label[j] < 0) {
+          label[j] = id;
+          stack.push_back(j);
+        }
+      }
+    }
+    sizes.push_back(size);
+  }
+  return label;
+}
+
+// Truth free cells whose centre is farther than `radius` from every non-free cell centre and
+// from the map border (the configuration space of a disc robot).
+Grid<std::uint8_t> inflatedFree(const TruthMap& truth, double radius) {
+  const GridGeometry& geo = truth.geometry;
+  Grid<std::uint8_t> free(geo.width, geo.height, 0);
+  for (int i = 0; i < free.size(); ++i) free[i] = truth.cells[i] == Truth::Free;
+  if (radius <= 0.0) return free;
+  const int reach = static_cast<int>(std::floor(radius / geo.resolution));
+  Grid<std::uint8_t> out = free;
+  for (int y = 0; y < geo.height; ++y)
+    for (int x = 0; x < geo.width; ++x) {
+      if (!free.at(x, y)) continue;
+      bool ok = true;
+      for (int dy = -reach; dy <= reach && ok; ++dy)
+        for (int dx = -reach; dx <= reach && ok; ++dx) {
+          if ((dx * dx + dy * dy) * geo.resolution * geo.resolution > radius * radius) continue;
+          const int nx = x + dx, ny = y + dy;
+          ok = free.contains(nx, ny) && free.at(nx, ny);
+        }
+      out.at(x, y) = ok ? 1 : 0;
+    }
+  return out;
+}
+
+}  // namespace
+
+std::string_view toString(RunStatus s) {
+  switch (s) {
+    case RunStatus::Running: return "running";
+    case RunStatus::Complete: return "complete";
+    case RunStatus::MaxIterations: return "max_iterations";
+    case RunStatus::Stalled: return "stalled";
+  }
+  return "unknown";
+}
+
+Grid<std::uint8_t> reachableFreeCells(const TruthMap& truth, std::span<const Vec2> starts) {
+  const GridGeometry& geo = truth.geometry;
+  Grid<std::uint8_t> free(geo.width, geo.height, 0);
+  for (int i = 0; i < free.size(); ++i) free[i] = truth.cells[i] == Truth::Free;
+  std::vector<int> sizes;
+  const Grid<std::int32_t> label = labelComponents(free, sizes);
+  std::vector<std::uint8_t> wanted(sizes.size(), 0);
+  for (Vec2 p : starts) {
+    const Cell c = geo.cellAt(p);
+    if (geo.contains(c) && label.at(c) >= 0) wanted[label.at(c)] = 1;
+  }
+  Grid<std::uint8_t> out(geo.width, geo.height, 0);
+  for (int i = 0; i < out.size(); ++i) out[i] = label[i] >= 0 && wanted[label[i]];
+  return out;
+}
+
+std::string checkStarts(const TruthMap& truth, std::span<const Vec2> starts, double robot_radius) {
+  const GridGeometry& geo = truth.geometry;
+  const Grid<std::uint8_t> space = inflatedFree(truth, robot_radius);
+  std::vector<int> sizes;
+  const Grid<std::int32_t> label = labelComponents(space, sizes);
+  const int largest = sizes.empty() ? 0 : *std::max_element(sizes.begin(), sizes.end());
+  for (std::size_t r = 0; r < starts.size(); ++r) {
+    const Vec2 p = starts[r];
+    const Cell c = geo.cellAt(p);
+    std::ostringstream where;
+    where << "robot " << r << " start (" << p.x << ", " << p.y << ")";
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !geo.contains(c)) {
+      std::ostringstream m;
+      m << where.str() << " is outside the map [" << geo.origin.x << ", "
+        << geo.origin.x + geo.widthMetres() << "] x [" << geo.origin.y << ", "
+        << geo.origin.y + geo.heightMetres() << "] m";
+      return m.str();
+    }
+    if (truth.cells.at(c) != Truth::Free) {
+      return where.str() + (truth.cells.at(c) == Truth::Void ? " is outside the environment (unknown cell)"
+                                                              : " is inside an obstacle");
+    }
+    if (!space.at(c)) {
+      std::ostringstream m;
+      m << where.str() << " is closer than the robot radius " << robot_radius
+        << " m to an obstacle or the map border";
+      return m.str();
+    }
+    const int size = sizes[label.at(c)];
+    if (size * 20 < largest) {
+      std::ostringstream m;
+      m << where.str() << " is in a closed pocket of " << size << " cells, cut off from the main free space ("
+        << largest << " cells)";
+      return m.str();
+    }
+    for (std::size_t o = 0; o < r; ++o) {
+      if (starts[o] == p) {
+        std::ostringstream m;
+        m << where.str() << " coincides with robot " << o << "'s start";
+        return m.str();
+      }
+    }
+  }
+  return {};
+}
+
+std::vector<Vec2> randomStarts(const TruthMap& truth, int count, double robot_radius,
+                               std::mt19937_64& rng) {
+  const Grid<std::uint8_t> space = inflatedFree(truth, robot_radius);
+  std::vector<int> sizes;
+  const Grid<std::int32_t> label = labelComponents(space, sizes);
+  if (sizes.empty() || count <= 0) return {};
+  const int largest = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  std::vector<int> candidates;
+  for (int i = 0; i < label.size(); ++i)
+    if (label[i] == largest) candidates.push_back(i);
+  if (static_cast<int>(candidates.size()) < count) return {};
+  // Partial Fisher-Yates with explicit index arithmetic: std::shuffle and the std distributions
+  // other than the engine are not bit-identical across standard libraries.
+  std::vector<Vec2> out;
+  for (int k = 0; k < count; ++k) {
+    const std::uint64_t span = candidates.size() - static_cast<std::size_t>(k);
+    const std::size_t pick = static_cast<std::size_t>(k) + static_cast<std::size_t>(rng() % span);
+    std::swap(candidates[static_cast<std::size_t>(k)], candidates[pick]);
+    out.push_back(truth.geometry.cellCentre(candidates[static_cast<std::size_t>(k)]));
+  }
+  return out;
+}
+
+Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> starts,
+                       std::unique_ptr<Strategy> strategy)
+    : truth_(std::move(truth)),
+      config_(std::move(config)),
+      strategy_(std::move(strategy)),
+      truth_blocking_(blockingMask(truth_)),
+      belief_(truth_.geometry, config_.robot_radius),
+      rng_(config_.seed) {
+  assert(strategy_ && !starts.empty());
+  assert(validateConfig(config_).empty());
+  config_.starts = starts;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    RobotState r;
+    r.position = starts[i];
+    r.heading = config_.start_headings.empty() ? 0.0 : config_.start_headings[i];
+    robots_.push_back(r);
+  }
+  const Grid<std::uint8_t> reachable = reachableFreeCells(truth_, starts);
+  for (std::uint8_t v : reachable) reachable_cells_ += v;
+  stall_limit_ = effectiveStallLimit(config_, truth_.geometry.widthMetres(), truth_.geometry.heightMetres());
+  decisions_.resize(robots_.size());
+  senseAll();
+  initial_explored_m2_ = belief_.knownFreeCount() * truth_.geometry.cellArea();
+  last_known_free_ = belief_.knownFreeCount();
+  record();
+}
+
+void Simulation::senseAll() {
+  for (const RobotState& r : robots_)
+    sense(truth_, truth_blocking_, r.position, config_.sensor_range, belief_, sensor_scratch_);
+}
+
+void Simulation::computeFields() {
+  const GridGeometry& geo = truth_.geometry;
+  const Grid<std::uint8_t>& known = belief_.traversable();
+  traversable_ = known;
+  // A robot's own cell is always usable as a source, even if a newly sensed obstacle inflated it.
+  for (const RobotState& r : robots_) traversable_.at(geo.cellAt(r.position)) = 1;
+  blocking_.reset(geo.width, geo.height);
+  for (int i = 0; i < blocking_.size(); ++i) blocking_[i] = traversable_[i] ? 0 : 1;
+  positions_.clear();
+  headings_.clear();
+  for (const RobotState& r : robots_) {
+    positions_.push_back(r.position);
+    headings_.push_back(r.heading);
+  }
+  computeGeodesicField(traversable_, geo, positions_, config_.distance_mode, field_, geodesic_scratch_);
+  computeDirectionField(blocking_, geo, positions_, field_, directions_, direction_scratch_);
+  partitionFrontiers(belief_.frontierCells(), field_.owner, static_cast<int>(robots_.size()), partition_);
+}
+
+TeamView Simulation::currentView() {
+  computeFields();
+  return TeamView{truth_.geometry, belief_, field_, directions_, partition_, positions_, headings_,
+                  config_.speed};
+}
+
+bool Simulation::step() {
+  if (status_ != RunStatus::Running) return false;
+  const TeamView view = currentView();
+  if (partition_.total() == 0) {
+    if (completed_at_ < 0) completed_at_ = iteration_;
+    if (iteration_ - completed_at_ >= config_.coverage_iterations) {
+      status_ = RunStatus::Complete;
+      return false;
+    }
+  } else if (iteration_ - last_growth_iteration_ >= stall_limit_) {
+    status_ = RunStatus::Stalled;
+    return false;
+  }
+  if (iteration_ >= config_.max_iterations) {
+    status_ = RunStatus::MaxIterations;
+    return false;
+  }
+  strategy_->decide(view, decisions_);
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    applyDynamics(config_, blocking_, truth_.geometry, decisions_[i], rng_, robots_[i]);
+  senseAll();
+  ++iteration_;
+  if (belief_.knownFreeCount() > last_known_free_) {
+    last_known_free_ = belief_.knownFreeCount();
+    last_growth_iteration_ = iteration_;
+  }
+  record();
+  return true;
+}
+
+void Simulation::run() {
+  while (step()) {
+  }
+}
+
+void Simulation::record() {
+  const GridGeometry& geo = truth_.geometry;
+  IterationMetrics m;
+  m.iteration = iteration_;
+  m.explored_m2 = belief_.knownFreeCount() * geo.cellArea();
+  m.explored_fraction = reachable_cells_ > 0 ? static_cast<double>(belief_.knownFreeCount()) / reachable_cells_ : 1.0;
+  const double rate = static_cast<double>(robots_.size()) * 2.0 * config_.speed * config_.sensor_range;
+  m.optimum_m2 = std::min(initial_explored_m2_ + rate * iteration_, reachableFreeArea());
+  m.frontier_cells = static_cast<int>(belief_.frontierCells().size());
+  for (const RobotState& r : robots_) {
+    m.path_length_m += r.path_length;
+    if (iteration_ > 0 && r.mode != RobotMode::Explore) ++m.unemployed_robots;
+  }
+  history_.push_back(m);
+  trajectory_.insert(trajectory_.end(), robots_.begin(), robots_.end());
+}
+
+}  // namespace dc

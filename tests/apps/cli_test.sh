@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# End-to-end checks of the discoverage command line: outputs, determinism, exit codes.
+set -uo pipefail
+bin="$1"
+data="$2"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+check() {  # check NAME COMMAND...
+  local name="$1"; shift
+  if "$@"; then passed=$((passed + 1)); else echo "FAILED: $name"; failed=$((failed + 1)); fi
+}
+expect_exit() {  # expect_exit CODE PATTERN ARGS...
+  local code="$1" pattern="$2"; shift 2
+  local out rc
+  out="$("$bin" "$@" 2>&1)"; rc=$?
+  if [ "$rc" -ne "$code" ]; then echo "exit $rc, expected $code: $*"; echo "$out"; return 1; fi
+  if ! grep -q -- "$pattern" <<<"$out"; then echo "missing '$pattern' in: $out"; return 1; fi
+}
+map="$data/maps/two_rooms.txt"
+
+check "run writes outputs" "$bin" run --map "$map" --range 0.4 --start "0.55,0.25" --out "$tmp/a" -q
+check "metrics header" grep -qx "iteration,explored_m2,explored_fraction,optimum_m2,frontier_cells,unemployed_robots,path_length_m" "$tmp/a/metrics.csv"
+check "trajectories header" grep -qx "iteration,robot,x,y,heading,mode" "$tmp/a/trajectories.csv"
+check "summary status" grep -q '"status": "complete"' "$tmp/a/summary.json"
+check "no temporary files left" bash -c "! ls -a '$tmp/a' | grep -q tmp"
+check "rerun" "$bin" run --map "$map" --range 0.4 --start "0.55,0.25" --out "$tmp/b" -q
+check "deterministic metrics" cmp -s "$tmp/a/metrics.csv" "$tmp/b/metrics.csv"
+check "deterministic trajectories" cmp -s "$tmp/a/trajectories.csv" "$tmp/b/trajectories.csv"
+check "random starts deterministic" bash -c "'$bin' run --map '$map' --robots 3 --seed 5 --range 0.4 --out '$tmp/c' -q && '$bin' run --map '$map' --robots 3 --seed 5 --range 0.4 --out '$tmp/d' -q && cmp -s '$tmp/c/trajectories.csv' '$tmp/d/trajectories.csv'"
+check "start in obstacle" expect_exit 2 "inside an obstacle" run --map "$map" --start "0.05,0.05" --out "$tmp/e"
+check "start outside" expect_exit 2 "outside the map" run --map "$map" --start "50,50" --out "$tmp/e"
+check "negative range" expect_exit 2 "range" run --map "$map" --range -1 --out "$tmp/e"
+check "zero speed" expect_exit 2 "speed" run --map "$map" --speed 0 --out "$tmp/e"
+check "zero robots" expect_exit 2 "robots" run --map "$map" --robots 0 --out "$tmp/e"
+check "bad sigma" expect_exit 2 "sigma" run --map "$map" --sigma fast --out "$tmp/e"
+check "unknown strategy" expect_exit 2 "strategy" run --map "$map" --strategy wander --out "$tmp/e"
+check "missing map" expect_exit 2 "" run --map "$tmp/nope.yaml" --out "$tmp/e"
+check "nothing written on error" test ! -e "$tmp/e"
+check "help" expect_exit 0 "--strategy" run --help
+check "strategies" expect_exit 0 "theta" strategies
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

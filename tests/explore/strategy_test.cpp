@@ -1,0 +1,224 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "discoverage/core/line_of_sight.hpp"
+#include "discoverage/core/sensor.hpp"
+#include "discoverage/explore/coverage_fallback.hpp"
+#include "discoverage/explore/discoverage_strategy.hpp"
+#include "discoverage/explore/mindist_strategy.hpp"
+#include "discoverage/explore/registry.hpp"
+#include "test_maps.hpp"
+
+namespace dc {
+namespace {
+
+// A belief drawn by hand plus the fields a strategy sees. Rows top first:
+// '.' known free, '#' known obstacle, '?' unknown, 'R' a robot on known free.
+struct Scene {
+  GridGeometry geo;
+  BeliefMap belief;
+  std::vector<Vec2> robots;
+  std::vector<double> headings;
+  Grid<std::uint8_t> traversable, blocking;
+  GeodesicField field;
+  GeodesicScratch gs;
+  DirectionField dirs;
+  DirectionScratch ds;
+  FrontierPartition part;
+
+  explicit Scene(const std::vector<std::string_view>& rows, double res = 1.0) {
+    const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows[0].size());
+    geo = GridGeometry{w, h, res, {0.0, 0.0}};
+    belief = BeliefMap(geo, 0.0);
+    for (int r = 0; r < h; ++r)
+      for (int x = 0; x < w; ++x) {
+        const int i = geo.index({x, h - 1 - r});
+        const char c = rows[r][x];
+        if (c == '#') belief.observe(i, Knowledge::Obstacle);
+        if (c == '.' || c == 'R') belief.observe(i, Knowledge::Free);
+        if (c == 'R') robots.push_back(geo.cellCentre(i));
+      }
+    headings.assign(robots.size(), 0.0);
+    compute();
+  }
+  void compute() {
+    traversable = belief.traversable();
+    blocking.reset(geo.width, geo.height);
+    for (int i = 0; i < blocking.size(); ++i) blocking[i] = traversable[i] ? 0 : 1;
+    computeGeodesicField(traversable, geo, robots, DistanceMode::Octile, field, gs);
+    computeDirectionField(blocking, geo, robots, field, dirs, ds);
+    partitionFrontiers(belief.frontierCells(), field.owner, static_cast<int>(robots.size()), part);
+  }
+  TeamView view() const { return TeamView{geo, belief, field, dirs, part, robots, headings, 0.5}; }
+};
+
+std::vector<Decision> decide(Strategy& s, const Scene& scene) {
+  std::vector<Decision> d(scene.robots.size());
+  s.decide(scene.view(), d);
+  return d;
+}
+
+std::unique_ptr<Strategy> make(std::string_view name, const ParameterOverrides& o = {}) {
+  StrategyBuild b = makeStrategy(name, o);
+  EXPECT_TRUE(b.error.empty()) << b.error;
+  return std::move(b.strategy);
+}
+
+TEST(MinDist, HeadsForTheNearestFrontierCell) {
+  const Scene scene({
+      "############",
+      "#?.........#",
+      "#?......R..?",
+      "#?.........#",
+      "############",
+  });
+  auto s = make("mindist");
+  const auto d = decide(*s, scene);
+  // Nearest frontier: the cell left of the '?' at the right end (x = 10, same row), straight east.
+  EXPECT_EQ(d[0].mode, RobotMode::Explore);
+  EXPECT_NEAR(d[0].heading, 0.0, 1e-12);
+  EXPECT_EQ(MinDistStrategy::nearestFrontier(scene.view(), 0), scene.geo.index({10, 2}));
+}
+
+TEST(MinDist, FollowsTheFirstSegmentAroundAWall) {
+  const Scene scene({
+      "#######",
+      "#?....#",
+      "####..#",
+      "#R....#",
+      "#######",
+  });
+  auto s = make("mindist");
+  const auto d = decide(*s, scene);
+  // The frontier is behind the wall: the first segment leads toward the gap, not through the wall.
+  ASSERT_EQ(d[0].mode, RobotMode::Explore);
+  const Vec2 e = unitVector(d[0].heading);
+  const Vec2 next = scene.robots[0] + 0.9 * e;
+  EXPECT_TRUE(segmentClear(scene.blocking, scene.geo, scene.robots[0], next));
+  EXPECT_GT(e.x, 0.5);
+}
+
+TEST(DisCoverage, NearestOnlyEqualsMinDistOnRandomBeliefs) {
+  std::mt19937 rng(11);
+  auto nearest = make("discoverage", {{"nearest_only", 1.0}});
+  auto mindist = make("mindist");
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int w = 24, h = 18;
+    TruthMap truth{GridGeometry{w, h, 0.1, {0.0, 0.0}}, Grid<Truth>(w, h, Truth::Free)};
+    const auto mask = test::randomMask(w, h, 0.18, 500u + static_cast<unsigned>(trial));
+    for (int i = 0; i < mask.size(); ++i) truth.cells[i] = mask[i] ? Truth::Obstacle : Truth::Free;
+    const Grid<std::uint8_t> blocking = blockingMask(truth);
+    Scene scene({std::string(static_cast<std::size_t>(w), '?')});
+    scene.geo = truth.geometry;
+    scene.belief = BeliefMap(truth.geometry, 0.0);
+    scene.robots.clear();
+    SensorScratch ss;
+    std::uniform_int_distribution<int> cell(0, w * h - 1);
+    for (int k = 0; k < 3; ++k) {
+      int c = cell(rng);
+      while (mask[c]) c = cell(rng);
+      const Vec2 p = truth.geometry.cellCentre(c);
+      sense(truth, blocking, p, 0.6, scene.belief, ss);
+      scene.robots.push_back(p);
+    }
+    scene.headings.assign(scene.robots.size(), 0.0);
+    scene.compute();
+    const auto a = decide(*nearest, scene);
+    const auto b = decide(*mindist, scene);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].mode, b[i].mode) << "trial " << trial << " robot " << i;
+      if (a[i].mode == RobotMode::Explore) {
+        EXPECT_NEAR(wrapAngle(a[i].heading - b[i].heading), 0.0, 1e-12);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 20);
+}
+
+TEST(DisCoverage, TurnsIntoTheSideRoomWithMoreFrontier) {
+  // A corridor running east with a wide open side room to the north. The room offers many
+  // frontier cells straight ahead to the north; the corridor a single far one to the east.
+  const Scene scene({
+      "##?????????????###",
+      "##?...........?###",
+      "##?...........?###",
+      "#######...########",
+      "#........R.......?",
+      "##################",
+  });
+  auto dc_strategy = make("discoverage");
+  const auto d = decide(*dc_strategy, scene);
+  ASSERT_EQ(d[0].mode, RobotMode::Explore);
+  EXPECT_GT(std::sin(d[0].heading), 0.5) << "heading " << d[0].heading;
+  // MinDist with its single nearest frontier cell is free to pick either; DisCoverage must not
+  // go east down the corridor.
+}
+
+TEST(DisCoverage, UsesTransformedPointsBehindWalls) {
+  const Scene scene({
+      "#########",
+      "#???????#",
+      "#.......#",
+      "#######.#",
+      "#R......#",
+      "#########",
+  });
+  auto s = make("discoverage");
+  std::vector<HeadingTerm> terms;
+  auto* strategy = dynamic_cast<DisCoverageStrategy*>(s.get());
+  ASSERT_NE(strategy, nullptr);
+  const double sigma = strategy->objectiveTerms(scene.view(), 0, terms);
+  ASSERT_FALSE(terms.empty());
+  EXPECT_GT(sigma, 0.0);
+  // Every frontier is reached through the gap at the east end: all transformed directions point
+  // east-ish along the corridor, none north through the wall.
+  for (const HeadingTerm& t : terms) EXPECT_LT(std::abs(t.angle), 0.6) << t.angle;
+  const auto d = decide(*s, scene);
+  EXPECT_LT(std::abs(d[0].heading), 0.6);
+}
+
+TEST(CoverageFallback, MovesTowardTheCentroidOfItsCell) {
+  const Scene scene({
+      "###########",
+      "#R........#",
+      "#.........#",
+      "#.........#",
+      "###########",
+  });
+  auto s = make("discoverage");
+  const auto d = decide(*s, scene);
+  ASSERT_EQ(d[0].mode, RobotMode::Cover);
+  const Vec2 centroid{5.5, 2.5};
+  EXPECT_NEAR(wrapAngle(d[0].heading - angleOf(centroid - scene.robots[0])), 0.0, 1e-9);
+}
+
+TEST(CoverageFallback, RobotWithoutFrontierCoversWhileTheOtherExplores) {
+  const Scene scene({
+      "##############",
+      "#R.....#.....?",
+      "#......#...R.?",
+      "#......#.....?",
+      "##############",
+  });
+  auto s = make("discoverage");
+  const auto d = decide(*s, scene);
+  EXPECT_EQ(d[0].mode, RobotMode::Cover);
+  EXPECT_EQ(d[1].mode, RobotMode::Explore);
+}
+
+TEST(Registry, RejectsUnknownNamesAndOutOfRangeValues) {
+  EXPECT_NE(makeStrategy("nope", {}).error.find("unknown strategy"), std::string::npos);
+  EXPECT_NE(makeStrategy("discoverage", {{"thetta", 1.0}}).error.find("no parameter 'thetta'"), std::string::npos);
+  EXPECT_NE(makeStrategy("discoverage", {{"theta", -1.0}}).error.find("outside"), std::string::npos);
+  const StrategyBuild ok = makeStrategy("discoverage", {{"theta", 0.3}});
+  ASSERT_TRUE(ok.strategy);
+  EXPECT_DOUBLE_EQ(ok.values[0], 0.3);
+}
+
+}  // namespace
+}  // namespace dc

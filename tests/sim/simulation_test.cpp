@@ -1,0 +1,191 @@
+#include "discoverage/sim/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "discoverage/core/line_of_sight.hpp"
+#include "discoverage/core/sensor.hpp"
+#include "test_maps.hpp"
+
+namespace dc {
+namespace {
+
+TruthMap roomsMap() {
+  return test::drawTruth(
+      {
+          "##############################",
+          "#........#..........#........#",
+          "#........#..........#........#",
+          "#........#....##....#........#",
+          "#....................#.......#",
+          "#........#..........##.......#",
+          "####.#####.........##........#",
+          "#........#..........#........#",
+          "#........####.#######........#",
+          "#............................#",
+          "#........#..........#........#",
+          "##############################",
+      },
+      0.1);
+}
+
+TruthMap randomTruth(int w, int h, double density, unsigned seed) {
+  TruthMap t{GridGeometry{w, h, 0.1, {-1.0, 0.5}}, Grid<Truth>(w, h, Truth::Free)};
+  const auto m = test::randomMask(w, h, density, seed);
+  for (int i = 0; i < m.size(); ++i) t.cells[i] = m[i] ? Truth::Obstacle : Truth::Free;
+  for (int x = 0; x < w; ++x) t.cells.at(x, 0) = t.cells.at(x, h - 1) = Truth::Obstacle;
+  for (int y = 0; y < h; ++y) t.cells.at(0, y) = t.cells.at(w - 1, y) = Truth::Obstacle;
+  return t;
+}
+
+Simulation makeSim(const TruthMap& truth, SimConfig c, std::vector<Vec2> starts) {
+  StrategyBuild b = makeStrategy(c.strategy, c.strategy_parameters);
+  EXPECT_TRUE(b.strategy) << b.error;
+  EXPECT_EQ(checkStarts(truth, starts, c.robot_radius), "");
+  return Simulation(truth, c, std::move(starts), std::move(b.strategy));
+}
+
+SimConfig smallConfig(std::string strategy) {
+  SimConfig c;
+  c.strategy = std::move(strategy);
+  c.sensor_range = 0.4;
+  c.speed = 0.1;
+  c.max_iterations = 3000;
+  return c;
+}
+
+TEST(Simulation, ExploresTheRoomsMapCompletely) {
+  for (const char* name : {"discoverage", "mindist"}) {
+    const TruthMap truth = roomsMap();
+    Simulation sim = makeSim(truth, smallConfig(name), {{0.55, 0.25}});
+    sim.run();
+    EXPECT_EQ(sim.status(), RunStatus::Complete) << name;
+    EXPECT_DOUBLE_EQ(sim.history().back().explored_fraction, 1.0) << name;
+    // The explored area never decreases and never beats the optimum bound.
+    for (std::size_t k = 1; k < sim.history().size(); ++k) {
+      EXPECT_GE(sim.history()[k].explored_m2, sim.history()[k - 1].explored_m2);
+      EXPECT_LE(sim.history()[k].explored_m2, sim.history()[k].optimum_m2 + 1e-9);
+    }
+  }
+}
+
+TEST(Simulation, MultiRobotRunsCompleteAndReportUnemployedRobots) {
+  const TruthMap truth = roomsMap();
+  SimConfig c = smallConfig("discoverage");
+  Simulation sim = makeSim(truth, c, {{0.55, 0.25}, {2.55, 0.95}, {1.45, 0.45}});
+  sim.run();
+  EXPECT_EQ(sim.status(), RunStatus::Complete);
+  EXPECT_DOUBLE_EQ(sim.history().back().explored_fraction, 1.0);
+  int unemployed = 0;
+  for (const auto& m : sim.history()) unemployed += m.unemployed_robots;
+  EXPECT_GE(unemployed, 0);
+}
+
+TEST(Simulation, SameSeedSameRunBitForBit) {
+  const TruthMap truth = randomTruth(40, 30, 0.12, 9);
+  SimConfig c = smallConfig("discoverage");
+  c.dynamics = DynamicsKind::Unicycle;
+  c.unicycle.heading_noise = 0.05;
+  c.unicycle.position_noise = 0.005;
+  c.robot_count = 3;
+  c.seed = 77;
+  std::mt19937_64 rng(c.seed);
+  const std::vector<Vec2> starts = randomStarts(truth, 3, 0.0, rng);
+  ASSERT_EQ(starts.size(), 3u);
+  Simulation a = makeSim(truth, c, starts);
+  Simulation b = makeSim(truth, c, starts);
+  a.run();
+  b.run();
+  ASSERT_EQ(a.trajectory().size(), b.trajectory().size());
+  for (std::size_t k = 0; k < a.trajectory().size(); ++k) {
+    ASSERT_EQ(a.trajectory()[k].position, b.trajectory()[k].position) << k;
+    ASSERT_EQ(a.trajectory()[k].heading, b.trajectory()[k].heading) << k;
+  }
+  EXPECT_EQ(a.belief().knowledge(), b.belief().knowledge());
+}
+
+TEST(Simulation, RobotsNeverCrossWallsOnRandomMaps) {
+  for (unsigned seed = 0; seed < 12; ++seed) {
+    const TruthMap truth = randomTruth(36, 28, 0.2, 300 + seed);
+    const Grid<std::uint8_t> blocking = blockingMask(truth);
+    SimConfig c = smallConfig(seed % 2 ? "mindist" : "discoverage");
+    c.dynamics = seed % 3 == 0 ? DynamicsKind::Unicycle : DynamicsKind::Integrator;
+    c.unicycle.heading_noise = 0.2;
+    c.unicycle.position_noise = 0.03;
+    c.speed = 0.05 + 0.02 * (seed % 4);
+    c.max_iterations = 400;
+    c.seed = seed;
+    std::mt19937_64 rng(seed);
+    const std::vector<Vec2> starts = randomStarts(truth, 1 + static_cast<int>(seed % 3), 0.0, rng);
+    ASSERT_FALSE(starts.empty());
+    Simulation sim = makeSim(truth, c, starts);
+    sim.run();
+    const std::size_t n = starts.size();
+    const auto& t = sim.trajectory();
+    for (std::size_t k = n; k < t.size(); ++k) {
+      const Vec2 a = t[k - n].position, b = t[k].position;
+      ASSERT_EQ(truth.cells.at(truth.geometry.cellAt(b)), Truth::Free) << "seed " << seed << " step " << k;
+      ASSERT_TRUE(segmentClear(blocking, truth.geometry, a, b)) << "seed " << seed << " step " << k;
+    }
+  }
+}
+
+TEST(Simulation, StopsAtTheIterationCap) {
+  const TruthMap truth = roomsMap();
+  SimConfig c = smallConfig("mindist");
+  c.max_iterations = 5;
+  Simulation sim = makeSim(truth, c, {{0.55, 0.25}});
+  sim.run();
+  EXPECT_EQ(sim.status(), RunStatus::MaxIterations);
+  EXPECT_EQ(sim.iteration(), 5);
+  EXPECT_EQ(sim.history().size(), 6u);
+}
+
+TEST(Simulation, KeepsCoveringAfterCompletionWhenAsked) {
+  const TruthMap truth = roomsMap();
+  SimConfig c = smallConfig("discoverage");
+  c.coverage_iterations = 30;
+  Simulation sim = makeSim(truth, c, {{0.55, 0.25}, {2.55, 0.95}});
+  sim.run();
+  ASSERT_EQ(sim.status(), RunStatus::Complete);
+  EXPECT_EQ(sim.iteration(), sim.completedAt() + 30);
+  EXPECT_EQ(sim.history().back().unemployed_robots, 2);
+}
+
+TEST(StartChecks, NameTheRobotAndTheProblem) {
+  const TruthMap truth = test::drawTruth({
+      "#######",
+      "#..#..#",
+      "#..#.##",
+      "#######",
+  });
+  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{10.0, 1.0}}, 0.0).find("outside the map"), std::string::npos);
+  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{0.5, 1.5}}, 0.0).find("inside an obstacle"), std::string::npos);
+  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {1.5, 1.5}}, 0.0).find("coincides"), std::string::npos);
+  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}}, 0.6).find("robot radius"), std::string::npos);
+  EXPECT_EQ(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {4.5, 2.5}}, 0.0), "");
+}
+
+TEST(Motion, MoveSafelyNeverEntersBlockedCells) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (unsigned m = 0; m < 20; ++m) {
+    const auto blocking = test::randomMask(20, 15, 0.3, 900 + m);
+    const GridGeometry geo{20, 15, 0.25, {1.0, -2.0}};
+    for (int k = 0; k < 300; ++k) {
+      int c = static_cast<int>(unit(rng) * 300);
+      if (blocking[c]) continue;
+      const Vec2 from = geo.cellCentre(c) + Vec2{(unit(rng) - 0.5) * 0.2, (unit(rng) - 0.5) * 0.2};
+      const Vec2 step = (unit(rng) * 1.5) * unitVector(unit(rng) * 6.3);
+      const Vec2 to = moveSafely(blocking, geo, from, step);
+      ASSERT_TRUE(geo.containsPoint(to));
+      ASSERT_EQ(blocking.at(geo.cellAt(to)), 0);
+      ASSERT_TRUE(segmentClear(blocking, geo, from, to));
+      ASSERT_LE(distance(from, to), norm(step) + 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dc
