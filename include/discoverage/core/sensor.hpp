@@ -1,0 +1,60 @@
+#pragma once
+// Omnidirectional range sensor with line of sight, writing what it sees into a BeliefMap.
+//
+// Definition (the contract every kernel here meets exactly): a cell is seen from world position p
+// [m] with range r [m] when its centre c satisfies inSensorRange(c, p, r) (closed disk) and
+// segmentClear(truth_blocking, geometry, p, c) holds (include/discoverage/core/line_of_sight.hpp:
+// conservative, symmetric; the seen cell itself may be an obstacle). Nothing is seen from a
+// position outside the map. Seen free cells become Knowledge::Free, seen obstacle and void cells
+// Knowledge::Obstacle.
+//
+// The fast kernel (sense) decides most cells without tracing a ray, using two per-call angular
+// tables around p, and falls back to segmentClear for every cell it cannot decide with a safety
+// margin, so its result equals the per-cell reference (senseReference) exactly; see sensor.cpp.
+
+#include <cstdint>
+#include <vector>
+
+#include "discoverage/core/belief_map.hpp"
+#include "discoverage/core/cell_state.hpp"
+#include "discoverage/core/geometry.hpp"
+#include "discoverage/core/grid.hpp"
+
+namespace dc {
+
+/// Closed-disk range test shared by all kernels: |centre - position|² <= range², world units [m].
+inline bool inSensorRange(Vec2 centre, Vec2 position, double range) {
+  const double dx = centre.x - position.x;
+  const double dy = centre.y - position.y;
+  return dx * dx + dy * dy <= range * range;
+}
+
+/// Reusable buffers of the sensor kernel: create once per thread, pass to every call. After the
+/// buffers have grown to the largest range used, sense() does not allocate.
+struct SensorScratch {
+  std::vector<int> targets;          ///< unknown cells in range of the current call
+  std::vector<double> clear_dist;    ///< per angular bin: nearest blocker touching the bin [cells]
+  std::vector<double> shadow_dist;   ///< per angular bin: nearest full shadow start [cells]
+  /// Statistics, accumulated over calls (reset them freely): rays traced with segmentClear and
+  /// cells decided by the angular tables.
+  std::uint64_t rays_traced = 0;
+  std::uint64_t cells_decided = 0;
+};
+
+/// Senses from world position `position` [m] with range `range` [m] > 0 and records the result in
+/// `belief` (see the definition at the top of this file). `truth_blocking` is
+/// blockingMask(truth); belief, truth and truth_blocking must have the same geometry. Cells already
+/// known in `belief` are skipped (they cannot change). Returns the number of cells that changed.
+/// Cost: O((r/res)²) plus one ray per cell the angular tables cannot decide (near shadow edges).
+int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position, double range,
+          BeliefMap& belief, SensorScratch& scratch);
+
+/// Reference kernel with the same contract as sense(): one segmentClear per cell in range
+/// (O((r/res)³)). Meant for tests and benchmarks.
+int senseReference(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position,
+                   double range, BeliefMap& belief);
+
+/// truth_blocking[i] = 1 for Truth::Obstacle and Truth::Void, 0 for Truth::Free (compute once per map).
+Grid<std::uint8_t> blockingMask(const TruthMap& truth);
+
+}  // namespace dc

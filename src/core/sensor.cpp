@@ -1,0 +1,216 @@
+#include "discoverage/core/sensor.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "discoverage/core/line_of_sight.hpp"
+
+namespace dc {
+
+// How the fast kernel stays exact.
+//
+// Around the sensor position p (grid units), the full turn is cut into B angular bins. Every
+// blocking cell S (other than p's own cell) within range is projected onto the bins:
+//  * its closed angular span [lo, hi], widened by kEps, touches some bins; clear_dist[bin] is the
+//    smallest distance from p to any such S's closed square;
+//  * the bins lying entirely inside (lo + kEps, hi - kEps) are in S's full shadow beyond the
+//    farthest corner of S; shadow_dist[bin] is the smallest such corner distance.
+// A target centre c at distance d whose direction falls in bin b is then
+//  * visible when d < clear_dist[b] - kEps: no blocking square can touch the segment [p, c], since
+//    a square touching it has c's direction in its span and lies no farther than d;
+//  * hidden when d > shadow_dist[b] + kEps: the segment crosses the interior of a blocking square
+//    (not c's own cell: c lies beyond it) with a margin far above rounding;
+//  * otherwise traced with segmentClear, the reference definition.
+// The margins only move undecided cells to the exact fallback, so the result equals the
+// reference, ties included. Positions within kGridLineMargin of a grid line (where squares touch p
+// and cells outside the map matter) use the fallback for every cell.
+// Directions use a pseudo-angle in [0, 4) (monotone in the true angle, and P(θ+π) = P(θ) + 2),
+// which costs one division instead of an atan2.
+
+namespace {
+
+constexpr double kEps = 1e-8;
+constexpr double kGridLineMargin = 1e-7;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Angular bins per cell of range: finer bins decide more cells near shadow edges but cost more to
+// stamp; 6 per cell was the best trade-off in bench/sensing_bench.cpp.
+constexpr double kBinsPerRangeCell = 6.0;
+constexpr int kMinBins = 64;
+constexpr int kMaxBins = 1 << 16;
+
+double pseudoAngle(double dx, double dy) {
+  if (dy >= 0.0) {
+    if (dx >= 0.0) return dy / (dx + dy);
+    return 1.0 - dx / (dy - dx);
+  }
+  if (dx < 0.0) return 2.0 - dy / (-dx - dy);
+  return 3.0 + dx / (dx - dy);
+}
+
+int wrapBin(int b, int bins) {
+  if (b < 0) return b + bins;
+  if (b >= bins) return b - bins;
+  return b;
+}
+
+struct Window {
+  int x0, y0, x1, y1;
+};
+
+// Cells whose square can meet the closed disk of radius rg (grid units) around pg.
+Window windowAround(Vec2 pg, double rg, int w, int h) {
+  return {std::max(0, static_cast<int>(std::floor(pg.x - rg)) - 1),
+          std::max(0, static_cast<int>(std::floor(pg.y - rg)) - 1),
+          std::min(w - 1, static_cast<int>(std::floor(pg.x + rg)) + 1),
+          std::min(h - 1, static_cast<int>(std::floor(pg.y + rg)) + 1)};
+}
+
+bool observeSeen(const TruthMap& truth, int index, BeliefMap& belief) {
+  return belief.observe(index, truth.cells[index] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle);
+}
+
+void stampBlocker(int sx, int sy, Vec2 pg, double rg, double bin_width, int bins,
+                  SensorScratch& scratch) {
+  const double x0 = sx - pg.x;
+  const double x1 = x0 + 1.0;
+  const double y0 = sy - pg.y;
+  const double y1 = y0 + 1.0;
+  const double nx = x0 > 0.0 ? x0 : (x1 < 0.0 ? -x1 : 0.0);
+  const double ny = y0 > 0.0 ? y0 : (y1 < 0.0 ? -y1 : 0.0);
+  const double dmin = std::sqrt(nx * nx + ny * ny);
+  if (dmin > rg + 1e-6) return;  // touches no segment of length <= rg
+  const double fx = std::max(-x0, x1);
+  const double fy = std::max(-y0, y1);
+  const double dmax = std::sqrt(fx * fx + fy * fy);
+
+  // p is outside the closed square (kGridLineMargin), so the span is shorter than a half turn and
+  // the corners can be unwrapped around the direction of the square's centre.
+  const double ref = pseudoAngle(x0 + 0.5, y0 + 0.5);
+  const double xs[2] = {x0, x1};
+  const double ys[2] = {y0, y1};
+  double lo = kInf;
+  double hi = -kInf;
+  for (double cx : xs)
+    for (double cy : ys) {
+      double a = pseudoAngle(cx, cy);
+      if (a - ref > 2.0) a -= 4.0;
+      if (ref - a > 2.0) a += 4.0;
+      lo = std::min(lo, a);
+      hi = std::max(hi, a);
+    }
+
+  const int touch_lo = static_cast<int>(std::floor((lo - kEps) / bin_width));
+  const int touch_hi = static_cast<int>(std::floor((hi + kEps) / bin_width));
+  for (int b = touch_lo; b <= touch_hi; ++b) {
+    double& v = scratch.clear_dist[static_cast<std::size_t>(wrapBin(b, bins))];
+    v = std::min(v, dmin);
+  }
+  const int shade_lo = static_cast<int>(std::ceil((lo + kEps) / bin_width));
+  const int shade_hi = static_cast<int>(std::floor((hi - kEps) / bin_width)) - 1;
+  for (int b = shade_lo; b <= shade_hi; ++b) {
+    double& v = scratch.shadow_dist[static_cast<std::size_t>(wrapBin(b, bins))];
+    v = std::min(v, dmax);
+  }
+}
+
+}  // namespace
+
+Grid<std::uint8_t> blockingMask(const TruthMap& truth) {
+  Grid<std::uint8_t> mask(truth.cells.width(), truth.cells.height(), 0);
+  for (int i = 0; i < mask.size(); ++i) mask[i] = blocksSight(truth.cells[i]) ? 1 : 0;
+  return mask;
+}
+
+int senseReference(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position,
+                   double range, BeliefMap& belief) {
+  assert(range > 0.0);
+  const GridGeometry& g = truth.geometry;
+  assert(belief.geometry() == g && truth_blocking.width() == g.width &&
+         truth_blocking.height() == g.height);
+  const Vec2 pg = g.toGridUnits(position);
+  const Window win = windowAround(pg, range / g.resolution, g.width, g.height);
+  int changed = 0;
+  for (int y = win.y0; y <= win.y1; ++y)
+    for (int x = win.x0; x <= win.x1; ++x) {
+      const Vec2 c = g.cellCentre(Cell{x, y});
+      if (!inSensorRange(c, position, range)) continue;
+      if (!segmentClear(truth_blocking, g, position, c)) continue;
+      changed += observeSeen(truth, y * g.width + x, belief);
+    }
+  return changed;
+}
+
+int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position, double range,
+          BeliefMap& belief, SensorScratch& scratch) {
+  assert(range > 0.0);
+  const GridGeometry& g = truth.geometry;
+  assert(belief.geometry() == g && truth_blocking.width() == g.width &&
+         truth_blocking.height() == g.height);
+  const Vec2 pg = g.toGridUnits(position);
+  const Cell own{static_cast<int>(std::floor(pg.x)), static_cast<int>(std::floor(pg.y))};
+  if (!g.contains(own)) return 0;  // segmentClear sees nothing from outside the map
+  const double rg = range / g.resolution;
+  const Window win = windowAround(pg, rg, g.width, g.height);
+  const int w = g.width;
+
+  scratch.targets.clear();
+  for (int y = win.y0; y <= win.y1; ++y)
+    for (int x = win.x0; x <= win.x1; ++x) {
+      const int i = y * w + x;
+      if (belief.isKnown(i)) continue;
+      if (inSensorRange(g.cellCentre(Cell{x, y}), position, range)) scratch.targets.push_back(i);
+    }
+  if (scratch.targets.empty()) return 0;
+
+  int changed = 0;
+  auto trace = [&](int i) {
+    ++scratch.rays_traced;
+    if (segmentClear(truth_blocking, g, position, g.cellCentre(i))) changed += observeSeen(truth, i, belief);
+  };
+
+  const double fx = pg.x - own.x;
+  const double fy = pg.y - own.y;
+  if (fx < kGridLineMargin || fx > 1.0 - kGridLineMargin || fy < kGridLineMargin ||
+      fy > 1.0 - kGridLineMargin) {
+    for (int i : scratch.targets) trace(i);
+    return changed;
+  }
+
+  const int bins = std::clamp(static_cast<int>(std::ceil(kBinsPerRangeCell * rg)), kMinBins, kMaxBins);
+  const double bin_width = 4.0 / bins;
+  scratch.clear_dist.assign(static_cast<std::size_t>(bins), kInf);
+  scratch.shadow_dist.assign(static_cast<std::size_t>(bins), kInf);
+  for (int y = win.y0; y <= win.y1; ++y) {
+    const std::uint8_t* row = truth_blocking.data() + static_cast<std::ptrdiff_t>(y) * w;
+    for (int x = win.x0; x <= win.x1; ++x) {
+      if (!row[x] || (x == own.x && y == own.y)) continue;
+      stampBlocker(x, y, pg, rg, bin_width, bins, scratch);
+    }
+  }
+
+  const double inv_bin_width = bins / 4.0;
+  for (int i : scratch.targets) {
+    const Cell c = g.cellOf(i);
+    if (c == own) {
+      trace(i);
+      continue;
+    }
+    const double dx = c.x + 0.5 - pg.x;
+    const double dy = c.y + 0.5 - pg.y;
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const int b = std::min(bins - 1, static_cast<int>(pseudoAngle(dx, dy) * inv_bin_width));
+    if (d < scratch.clear_dist[static_cast<std::size_t>(b)] - kEps) {
+      ++scratch.cells_decided;
+      changed += observeSeen(truth, i, belief);
+    } else if (d > scratch.shadow_dist[static_cast<std::size_t>(b)] + kEps) {
+      ++scratch.cells_decided;
+    } else {
+      trace(i);
+    }
+  }
+  return changed;
+}
+
+}  // namespace dc

@@ -1,0 +1,229 @@
+#include "discoverage/core/sensor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "test_maps.hpp"
+
+namespace dc {
+namespace {
+
+// Naive reference for line of sight: does the closed segment [a, b] (grid units) touch the closed
+// unit square of cell (x, y)? Liang-Barsky clipping.
+bool segmentTouchesSquare(Vec2 a, Vec2 b, int x, int y) {
+  double t0 = 0.0, t1 = 1.0;
+  const double d[2] = {b.x - a.x, b.y - a.y};
+  const double p0[2] = {a.x, a.y};
+  const double lo[2] = {static_cast<double>(x), static_cast<double>(y)};
+  for (int k = 0; k < 2; ++k) {
+    const double hi = lo[k] + 1.0;
+    if (d[k] == 0.0) {
+      if (p0[k] < lo[k] || p0[k] > hi) return false;
+      continue;
+    }
+    double ta = (lo[k] - p0[k]) / d[k];
+    double tb = (hi - p0[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Every blocking cell and every cell outside the map (one ring suffices) is tested.
+bool naiveClear(const Grid<std::uint8_t>& g, Vec2 a, Vec2 b) {
+  const Cell ca{static_cast<int>(std::floor(a.x)), static_cast<int>(std::floor(a.y))};
+  const Cell cb{static_cast<int>(std::floor(b.x)), static_cast<int>(std::floor(b.y))};
+  if (!g.contains(ca) || !g.contains(cb)) return false;
+  for (int y = -1; y <= g.height(); ++y)
+    for (int x = -1; x <= g.width(); ++x) {
+      if (Cell{x, y} == ca || Cell{x, y} == cb) continue;
+      if (g.contains(x, y) && !g.at(x, y)) continue;
+      if (segmentTouchesSquare(a, b, x, y)) return false;
+    }
+  return true;
+}
+
+// Brute force: every cell of the map, distance test, naive segment test.
+Grid<Knowledge> naiveSense(const TruthMap& truth, const Grid<std::uint8_t>& blocking, Vec2 position,
+                           double range, Grid<Knowledge> known) {
+  const GridGeometry& geo = truth.geometry;
+  for (int i = 0; i < geo.cellCount(); ++i) {
+    if (known[i] != Knowledge::Unknown) continue;
+    const Vec2 c = geo.cellCentre(i);
+    const double dx = c.x - position.x, dy = c.y - position.y;
+    if (dx * dx + dy * dy > range * range) continue;
+    if (!naiveClear(blocking, geo.toGridUnits(position), geo.toGridUnits(c))) continue;
+    known[i] = truth.cells[i] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle;
+  }
+  return known;
+}
+
+int countDiff(const Grid<Knowledge>& a, const Grid<Knowledge>& b) {
+  int n = 0;
+  for (int i = 0; i < a.size(); ++i) n += a[i] != b[i];
+  return n;
+}
+
+TruthMap randomTruth(int w, int h, double density, std::uint32_t seed, double res, Vec2 origin) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  TruthMap m{GridGeometry{w, h, res, origin}, Grid<Truth>(w, h, Truth::Free)};
+  // Blocks of 1x1 to 3x1 cells, some void, so walls with seams and diagonal gaps both occur.
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (u(rng) >= density) continue;
+      const Truth t = u(rng) < 0.2 ? Truth::Void : Truth::Obstacle;
+      const int len = 1 + static_cast<int>(u(rng) * 3.0);
+      const bool horizontal = u(rng) < 0.5;
+      for (int k = 0; k < len; ++k) {
+        const int cx = horizontal ? x + k : x, cy = horizontal ? y : y + k;
+        if (m.cells.contains(cx, cy)) m.cells.at(cx, cy) = t;
+      }
+    }
+  return m;
+}
+
+enum class PositionKind { Continuous, CellCentre, GridLine };
+
+TEST(Sensor, MatchesBruteForceOnRandomMaps) {
+  std::mt19937 rng(7);
+  SensorScratch scratch;
+  int checked_positions = 0;
+  for (int map = 0; map < 36; ++map) {
+    const double res = (map % 3 == 0) ? 0.25 : 1.0;
+    const Vec2 origin = (map % 3 == 0) ? Vec2{-1.5, 2.25} : Vec2{0.0, 0.0};
+    const int w = 22, h = 17;
+    const TruthMap truth = randomTruth(w, h, 0.04 + 0.02 * (map % 6), 500u + map, res, origin);
+    const auto blocking = blockingMask(truth);
+    BeliefMap belief(truth.geometry, 0.0);
+    BeliefMap reference(truth.geometry, 0.0);
+    std::uniform_real_distribution<double> ux(0.0, w), uy(0.0, h), ur(0.3, 11.0);
+    std::uniform_int_distribution<int> cx(0, w - 1), cy(0, h - 1), kind(0, 5), ri(1, 9);
+    for (int k = 0; k < 12; ++k) {
+      const int kd = kind(rng);
+      const PositionKind pk =
+          kd < 3 ? PositionKind::Continuous : (kd < 5 ? PositionKind::CellCentre : PositionKind::GridLine);
+      Vec2 pg;  // grid units
+      if (pk == PositionKind::Continuous) pg = {ux(rng), uy(rng)};
+      if (pk == PositionKind::CellCentre) pg = {cx(rng) + 0.5, cy(rng) + 0.5};
+      if (pk == PositionKind::GridLine) pg = {static_cast<double>(cx(rng)), uy(rng)};
+      const Vec2 p = origin + res * pg;
+      // Integer radii put cell centres exactly on the range boundary.
+      const double range = res * ((k % 2) ? static_cast<double>(ri(rng)) : ur(rng));
+      const Grid<Knowledge> expected = naiveSense(truth, blocking, p, range, belief.knowledge());
+      const int expected_changes = countDiff(expected, belief.knowledge());
+      const int changes = sense(truth, blocking, p, range, belief, scratch);
+      ASSERT_EQ(changes, expected_changes) << "map " << map << " call " << k;
+      ASSERT_EQ(countDiff(belief.knowledge(), expected), 0)
+          << "map " << map << " call " << k << " p=(" << pg.x << "," << pg.y << ") range " << range;
+      senseReference(truth, blocking, p, range, reference);
+      ASSERT_EQ(reference.knowledge(), belief.knowledge());
+      ++checked_positions;
+    }
+  }
+  EXPECT_EQ(checked_positions, 36 * 12);
+  // The angular tables decide most cells; the rest are traced.
+  EXPECT_GT(scratch.cells_decided, scratch.rays_traced);
+}
+
+TEST(Sensor, MatchesReferenceOnLargerMapsFromFreshBeliefs) {
+  std::mt19937 rng(11);
+  SensorScratch scratch;
+  for (int map = 0; map < 6; ++map) {
+    const TruthMap truth = randomTruth(80, 70, 0.02 + 0.03 * map, 900u + map, 0.1, {3.0, -4.0});
+    const auto blocking = blockingMask(truth);
+    std::uniform_real_distribution<double> ux(0.0, 80.0), uy(0.0, 70.0), ur(1.0, 30.0);
+    for (int k = 0; k < 10; ++k) {
+      BeliefMap fast(truth.geometry), ref(truth.geometry);
+      const Vec2 pg = (k % 2) ? Vec2{std::floor(ux(rng)) + 0.5, std::floor(uy(rng)) + 0.5}
+                              : Vec2{ux(rng), uy(rng)};
+      const Vec2 p = truth.geometry.origin + 0.1 * pg;
+      const double range = 0.1 * ur(rng);
+      const int n = sense(truth, blocking, p, range, fast, scratch);
+      const int m = senseReference(truth, blocking, p, range, ref);
+      ASSERT_EQ(n, m);
+      ASSERT_EQ(fast.knowledge(), ref.knowledge()) << "map " << map << " call " << k;
+    }
+  }
+}
+
+TEST(Sensor, WallHidesTheRoomBehindIt) {
+  const TruthMap truth = test::drawTruth({
+      "#########",
+      "#...#...#",
+      "#...#...#",
+      "#...#...#",
+      "#########",
+  });
+  const auto blocking = blockingMask(truth);
+  BeliefMap belief(truth.geometry);
+  SensorScratch scratch;
+  const int n = sense(truth, blocking, {1.5, 2.5}, 20.0, belief, scratch);
+  const auto& k = belief.knowledge();
+  EXPECT_EQ(k.at(2, 2), Knowledge::Free);
+  EXPECT_EQ(k.at(3, 3), Knowledge::Free);
+  EXPECT_EQ(k.at(4, 2), Knowledge::Obstacle);  // the wall itself is seen
+  EXPECT_EQ(k.at(0, 2), Knowledge::Obstacle);
+  for (int y = 1; y <= 3; ++y)
+    for (int x = 5; x <= 7; ++x) EXPECT_EQ(k.at(x, y), Knowledge::Unknown) << x << "," << y;
+  EXPECT_EQ(n, belief.knownCount());
+  EXPECT_EQ(belief.knownFreeCount(), 9);
+}
+
+TEST(Sensor, VoidBlocksAndBecomesObstacle) {
+  const TruthMap truth = test::drawTruth({
+      "#######",
+      "#..~..#",
+      "#######",
+  });
+  const auto blocking = blockingMask(truth);
+  EXPECT_EQ(blocking.at(3, 1), 1);
+  BeliefMap belief(truth.geometry);
+  SensorScratch scratch;
+  sense(truth, blocking, {1.5, 1.5}, 10.0, belief, scratch);
+  const auto& k = belief.knowledge();
+  EXPECT_EQ(k.at(1, 1), Knowledge::Free);
+  EXPECT_EQ(k.at(2, 1), Knowledge::Free);
+  EXPECT_EQ(k.at(3, 1), Knowledge::Obstacle);
+  EXPECT_EQ(k.at(4, 1), Knowledge::Unknown);
+  EXPECT_EQ(k.at(5, 1), Knowledge::Unknown);
+}
+
+TEST(Sensor, CellAtExactlyTheRangeIsSeen) {
+  for (double res : {1.0, 0.5}) {
+    const TruthMap truth{GridGeometry{9, 9, res, {0.0, 0.0}}, Grid<Truth>(9, 9, Truth::Free)};
+    const auto blocking = blockingMask(truth);
+    BeliefMap belief(truth.geometry);
+    SensorScratch scratch;
+    const Vec2 p = truth.geometry.cellCentre(Cell{4, 4});
+    sense(truth, blocking, p, 3.0 * res, belief, scratch);
+    const auto& k = belief.knowledge();
+    EXPECT_EQ(k.at(7, 4), Knowledge::Free);  // distance exactly 3 cells
+    EXPECT_EQ(k.at(4, 1), Knowledge::Free);
+    EXPECT_EQ(k.at(6, 6), Knowledge::Free);  // sqrt(8)
+    EXPECT_EQ(k.at(8, 4), Knowledge::Unknown);
+    EXPECT_EQ(k.at(7, 5), Knowledge::Unknown);  // sqrt(10)
+    EXPECT_EQ(belief.knownCount(), 29);         // lattice points in the disk of radius 3
+  }
+}
+
+TEST(Sensor, OutsideTheMapSeesNothingAndKnownCellsAreKept) {
+  const TruthMap truth = test::drawTruth({"....", "....", "...."});
+  const auto blocking = blockingMask(truth);
+  BeliefMap belief(truth.geometry);
+  SensorScratch scratch;
+  EXPECT_EQ(sense(truth, blocking, {-0.5, 1.5}, 10.0, belief, scratch), 0);
+  EXPECT_EQ(sense(truth, blocking, {4.0, 1.5}, 10.0, belief, scratch), 0);
+  belief.observe(truth.geometry.index(Cell{1, 1}), Knowledge::Obstacle);  // a wrong first observation wins
+  EXPECT_EQ(sense(truth, blocking, {0.5, 0.5}, 10.0, belief, scratch), 11);
+  EXPECT_EQ(belief.knowledge().at(1, 1), Knowledge::Obstacle);
+  EXPECT_EQ(sense(truth, blocking, {0.5, 0.5}, 10.0, belief, scratch), 0);
+}
+
+}  // namespace
+}  // namespace dc
