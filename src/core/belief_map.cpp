@@ -107,8 +107,8 @@ bool BeliefMap::observe(int index, Knowledge k) {
     if (x < 0 || y < 0 || x >= w || y >= h) continue;
     const int j = y * w + x;
     assert(unknown_neighbours_[j] > 0);
-    --unknown_neighbours_[j];
-    updateFrontier(j);
+    // A neighbour can only stop being a frontier, and only when its last unknown neighbour goes.
+    if (--unknown_neighbours_[j] == 0 && frontier_pos_[static_cast<std::size_t>(j)] >= 0) updateFrontier(j);
   }
 
   if (k == Knowledge::Free) {

@@ -35,8 +35,8 @@ constexpr double kEps = 1e-8;
 constexpr double kGridLineMargin = 1e-7;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Angular bins per cell of range: finer bins decide more cells near shadow edges but cost more to
-// stamp; 6 per cell was the best trade-off in bench/sensing_bench.cpp.
-constexpr double kBinsPerRangeCell = 6.0;
+// stamp; 12 per cell was the best trade-off in bench/sensing_bench.cpp (3..48 tried).
+constexpr double kBinsPerRangeCell = 12.0;
 constexpr int kMinBins = 64;
 constexpr int kMaxBins = 1 << 16;
 
