@@ -15,17 +15,19 @@ namespace dc {
 // blocking cell S (other than p's own cell) within range is projected onto the bins:
 //  * its closed angular span [lo, hi], widened by kEps, touches some bins; clear_dist[bin] is the
 //    smallest distance from p to any such S's closed square;
-//  * the bins lying entirely inside (lo + kEps, hi - kEps) are in S's full shadow beyond the
-//    farthest corner of S; shadow_dist[bin] is the smallest such corner distance.
+//  * the bins lying entirely inside (lo + kEps, hi - kEps) are shadowed by S; shadow_dist[bin] is
+//    the smallest distance from p to such an S's farthest corner.
 // A target centre c at distance d whose direction falls in bin b is then
-//  * visible when d < clear_dist[b] - kEps: no blocking square can touch the segment [p, c], since
-//    a square touching it has c's direction in its span and lies no farther than d;
-//  * hidden when d > shadow_dist[b] + kEps: the segment crosses the interior of a blocking square
-//    (not c's own cell: c lies beyond it) with a margin far above rounding;
+//  * visible when d < clear_dist[b] + 1/2 - kEps. Proof: a square S != c's cell touching [p, c] at
+//    q has c's direction in its span, |p - q| >= dmin(S), and |q - c| >= 1/2 because a cell
+//    centre is at least 1/2 from every point outside its own open square; so d >= dmin(S) + 1/2.
+//  * hidden when d > shadow_dist[b] - 1/2 + kEps. Proof: the ray towards c crosses the interior of
+//    S, entering no farther than dmax(S); c's centre is not in S, and in front of S it would be at
+//    least 1/2 before the entry, so d > dmax(S) - 1/2 puts c behind S: the segment crosses S.
 //  * otherwise traced with segmentClear, the reference definition.
-// The margins only move undecided cells to the exact fallback, so the result equals the
-// reference, ties included. Positions within kGridLineMargin of a grid line (where squares touch p
-// and cells outside the map matter) use the fallback for every cell.
+// The margins (kEps, far above rounding) only move undecided cells to the exact fallback, so the
+// result equals the reference, ties included. Positions within kGridLineMargin of a grid line
+// (where squares touch p and cells outside the map matter) use the fallback for every cell.
 // Directions use a pseudo-angle in [0, 4) (monotone in the true angle, and P(θ+π) = P(θ) + 2),
 // which costs one division instead of an atan2.
 
@@ -201,10 +203,10 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
     const double dy = c.y + 0.5 - pg.y;
     const double d = std::sqrt(dx * dx + dy * dy);
     const int b = std::min(bins - 1, static_cast<int>(pseudoAngle(dx, dy) * inv_bin_width));
-    if (d < scratch.clear_dist[static_cast<std::size_t>(b)] - kEps) {
+    if (d < scratch.clear_dist[static_cast<std::size_t>(b)] + (0.5 - kEps)) {
       ++scratch.cells_decided;
       changed += observeSeen(truth, i, belief);
-    } else if (d > scratch.shadow_dist[static_cast<std::size_t>(b)] + kEps) {
+    } else if (d > scratch.shadow_dist[static_cast<std::size_t>(b)] - (0.5 - kEps)) {
       ++scratch.cells_decided;
     } else {
       trace(i);

@@ -152,6 +152,25 @@ TEST(Sensor, MatchesReferenceOnLargerMapsFromFreshBeliefs) {
   }
 }
 
+// Many fresh positions on small dense maps: stresses the margins of the angular tables, where a
+// ray grazes a blocker next to its target.
+TEST(Sensor, MatchesReferenceAtManyPositionsOnDenseMaps) {
+  std::mt19937 rng(13);
+  SensorScratch scratch;
+  for (int map = 0; map < 4; ++map) {
+    const TruthMap truth = randomTruth(24, 24, 0.10 + 0.04 * map, 1300u + map, 1.0, {0.0, 0.0});
+    const auto blocking = blockingMask(truth);
+    std::uniform_real_distribution<double> u(0.0, 24.0), ur(1.0, 9.0);
+    for (int k = 0; k < 400; ++k) {
+      BeliefMap fast(truth.geometry), ref(truth.geometry);
+      const Vec2 p = (k % 2) ? Vec2{std::floor(u(rng)) + 0.5, std::floor(u(rng)) + 0.5} : Vec2{u(rng), u(rng)};
+      const double range = ur(rng);
+      ASSERT_EQ(sense(truth, blocking, p, range, fast, scratch), senseReference(truth, blocking, p, range, ref));
+      ASSERT_EQ(fast.knowledge(), ref.knowledge()) << "map " << map << " p=(" << p.x << "," << p.y << ")";
+    }
+  }
+}
+
 TEST(Sensor, WallHidesTheRoomBehindIt) {
   const TruthMap truth = test::drawTruth({
       "#########",
