@@ -31,7 +31,7 @@ endif()
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)
-# add_subdirectory(src/io)
+add_subdirectory(src/io)
 # add_subdirectory(apps)
 
 if(DISCOVERAGE_BUILD_TESTS)

@@ -1,0 +1,23 @@
+# io: the only layer that touches files. Map and image formats, atomic writes.
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+
+add_library(discoverage_io
+  atomic_file.cpp
+  errors.cpp
+  map_loader.cpp
+  map_writer.cpp
+  number_text.cpp
+  pgm.cpp
+  png.cpp
+  read_file.cpp
+  ros_image.cpp
+  ros_map_yaml.cpp
+  text_map.cpp
+)
+target_include_directories(discoverage_io PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(discoverage_io
+  PUBLIC discoverage::core
+  PRIVATE discoverage_warnings yaml-cpp PNG::PNG)
+target_compile_features(discoverage_io PUBLIC cxx_std_20)
+add_library(discoverage::io ALIAS discoverage_io)
