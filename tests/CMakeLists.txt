@@ -16,3 +16,15 @@ dc_add_test(core_tests
     core/grid_test.cpp
     core/line_of_sight_test.cpp
   LIBS discoverage::core)
+
+find_package(PNG REQUIRED)  # the PNG tests encode their inputs with libpng
+dc_add_test(io_tests
+  SOURCES
+    io/atomic_file_test.cpp
+    io/map_loader_test.cpp
+    io/pgm_test.cpp
+    io/png_test.cpp
+    io/robustness_test.cpp
+    io/ros_map_test.cpp
+    io/text_map_test.cpp
+  LIBS discoverage::io PNG::PNG)

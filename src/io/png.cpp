@@ -103,6 +103,18 @@ bool isPng(std::span<const std::uint8_t> bytes) {
 
 Image8 decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
   if (!isPng(bytes)) throw InputError(name, "not a PNG file (bad signature)");
+  // IHDR must be the first chunk; checking its size here rejects huge images even when the file
+  // is cut short before libpng would look at the dimensions.
+  if (bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0) {
+    auto be32 = [&](std::size_t at) {
+      return (std::uint64_t{bytes[at]} << 24) | (std::uint64_t{bytes[at + 1]} << 16) |
+             (std::uint64_t{bytes[at + 2]} << 8) | std::uint64_t{bytes[at + 3]};
+    };
+    const std::uint64_t w = be32(16), h = be32(20);
+    if (w * h > static_cast<std::uint64_t>(kMaxCells))
+      throw InputError(name, "image size " + std::to_string(w) + " x " + std::to_string(h) +
+                                 " exceeds the limit of " + std::to_string(kMaxCells) + " pixels");
+  }
   std::vector<std::uint8_t> pixels;
   std::vector<png_bytep> rows;
   PngContext ctx;

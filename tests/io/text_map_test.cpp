@@ -1,0 +1,94 @@
+#include "discoverage/io/text_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "discoverage/io/map_writer.hpp"
+#include "io_test_util.hpp"
+#include "test_maps.hpp"
+
+namespace dc::io {
+namespace {
+
+using test::expectInputError;
+
+TEST(TextMap, ParsesHeaderCommentsAndRows) {
+  const TruthMap m = parseTextMap(
+      "; a comment\n"
+      "resolution: 0.1\n"
+      "origin: -1.5 +2\n"
+      "\n"
+      "###~\n"
+      "; comments may sit between rows\n"
+      "#..~\r\n"
+      "####   \n"
+      "\n",
+      "t.txt");
+  EXPECT_EQ(m.geometry, (GridGeometry{4, 3, 0.1, {-1.5, 2.0}}));
+  EXPECT_EQ(m.cells, test::drawTruth({"###~", "#..~", "####"}, 0.1).cells);
+  EXPECT_EQ(m.cells.at(1, 1), Truth::Free);     // row "#..~" is the middle one
+  EXPECT_EQ(m.cells.at(3, 2), Truth::Void);     // top row is the highest y
+  EXPECT_EQ(m.cells.at(0, 0), Truth::Obstacle);
+}
+
+TEST(TextMap, DefaultsWithoutHeader) {
+  const TruthMap m = parseTextMap("..\n.#\n", "d.txt");
+  EXPECT_EQ(m.geometry, (GridGeometry{2, 2, 1.0, {0.0, 0.0}}));
+  EXPECT_EQ(m.cells.at(1, 0), Truth::Obstacle);
+  EXPECT_EQ(m.cells.at(1, 1), Truth::Free);
+}
+
+TEST(TextMap, RoundTripRandomMaps) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> size_d(1, 17), cell_d(0, 2);
+  std::uniform_real_distribution<double> res_d(0.01, 2.0), org_d(-100.0, 100.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int w = size_d(rng), h = size_d(rng);
+    TruthMap m{GridGeometry{w, h, res_d(rng), {org_d(rng), org_d(rng)}}, Grid<Truth>(w, h)};
+    for (Truth& t : m.cells) t = static_cast<Truth>(cell_d(rng));
+    const TruthMap back = parseTextMap(formatTextMap(m), "rt.txt");
+    EXPECT_EQ(back.geometry, m.geometry);
+    EXPECT_EQ(back.cells, m.cells);
+  }
+}
+
+TEST(TextMap, SaveLoadRoundTrip) {
+  test::ScratchDir dir;
+  TruthMap m = test::drawTruth({"~###", "#..#", "####"}, 0.05);
+  m.geometry.origin = {0.1, -0.2};
+  saveTextMap(m, dir / "m.txt");
+  const TruthMap back = loadTextMapFile(dir / "m.txt");
+  EXPECT_EQ(back.geometry, m.geometry);
+  EXPECT_EQ(back.cells, m.cells);
+}
+
+TEST(TextMap, ErrorsNameLineAndColumn) {
+  auto parse = [](std::string text) { return [text] { parseTextMap(text, "bad.txt"); }; };
+  expectInputError(parse("###\n#.x\n"), {"bad.txt:2:3", "unexpected character 'x'"});
+  expectInputError(parse("; c\n###\n#..#\n"),
+                   {"bad.txt:3", "row has 4 cells, expected 3", "line 2"});
+  expectInputError(parse("resolutoin: 0.1\n#\n"), {"bad.txt:1", "unknown header key 'resolutoin'"});
+  expectInputError(parse("resolution: -1\n#\n"), {"bad.txt:1", "'resolution' must be a number > 0"});
+  expectInputError(parse("resolution: abc\n#\n"), {"bad.txt:1", "abc"});
+  expectInputError(parse("origin: 1\n#\n"), {"bad.txt:1", "'origin' must be two numbers"});
+  expectInputError(parse("origin: 1 2 3\n#\n"), {"bad.txt:1", "'origin'"});
+  expectInputError(parse("resolution: 1\nresolution: 2\n#\n"), {"bad.txt:2", "duplicate"});
+  expectInputError(parse("#\nresolution: 1\n"), {"bad.txt:2", "header line after"});
+  expectInputError(parse("#\n\n#\n"), {"bad.txt:3", "blank line inside"});
+  expectInputError(parse("; only a comment\n"), {"bad.txt", "no map rows"});
+  expectInputError(parse("resolution 0.1\n#\n"), {"bad.txt:1", "key: value"});
+  expectInputError(parse(" ##\n"), {"bad.txt:1:1", "unexpected character ' '"});
+}
+
+TEST(TextMap, FileWrapperNamesFile) {
+  test::ScratchDir dir;
+  expectInputError([&] { loadTextMapFile(dir / "none.txt"); },
+                   {(dir / "none.txt").string(), "does not exist"});
+  test::writeFile(dir / "bad.txt", std::string_view("#.\n#\n"));
+  expectInputError([&] { loadTextMapFile(dir / "bad.txt"); },
+                   {(dir / "bad.txt").string() + ":2", "expected 2"});
+}
+
+}  // namespace
+}  // namespace dc::io
