@@ -1,6 +1,7 @@
 #pragma once
 // Writing truth maps: map_server PGM + YAML pairs and text maps. All writes are atomic.
 
+#include <cstdint>
 #include <filesystem>
 
 #include "discoverage/core/cell_state.hpp"
