@@ -31,8 +31,10 @@ endif()
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)
-# add_subdirectory(src/io)
-# add_subdirectory(apps)
+add_subdirectory(src/explore)
+add_subdirectory(src/sim)
+add_subdirectory(src/io)
+add_subdirectory(apps)
 
 if(DISCOVERAGE_BUILD_TESTS)
   enable_testing()

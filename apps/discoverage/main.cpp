@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   } catch (const dc::io::InputError& e) {
     std::cerr << "discoverage: error: " << e.what() << "\n";
     return 2;
+  } catch (const dc::io::OutputError& e) {
+    std::cerr << "discoverage: error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "discoverage: internal error: " << e.what() << "\n";
     return 1;

@@ -45,9 +45,9 @@ int execute(CLI::App* cmd, const RunOptions& o) {
   SimConfig& c = scenario.config;
   if (!o.map.empty()) scenario.map_path = o.map;
   if (scenario.map_path.empty())
-    throw io::InputError(scenario_path.string() + ": no map given (add 'map:' to the scenario or pass --map)");
+    throw io::InputError(scenario_path.string(), "no map given (add 'map:' to the scenario or pass --map)");
   if (given(cmd, "--strategy")) {
-    if (!findStrategy(o.strategy)) throw io::InputError("--strategy: " + makeStrategy(o.strategy, {}).error);
+    if (!findStrategy(o.strategy)) throw io::InputError("--strategy", makeStrategy(o.strategy, {}).error);
     if (o.strategy != c.strategy) c.strategy_parameters.clear();
     c.strategy = o.strategy;
   }
@@ -77,7 +77,7 @@ int execute(CLI::App* cmd, const RunOptions& o) {
   if (given(cmd, "--theta")) setParam("theta", o.theta);
   if (given(cmd, "--sigma")) {
     const auto s = io::parseSigma(o.sigma);
-    if (!s) throw io::InputError("--sigma: expected a positive number of metres or 'auto', got '" + o.sigma + "'");
+    if (!s) throw io::InputError("--sigma", "expected a positive number of metres or 'auto', got '" + o.sigma + "'");
     setParam("sigma", *s);
   }
   for (const std::string& kv : o.params) {
@@ -85,13 +85,13 @@ int execute(CLI::App* cmd, const RunOptions& o) {
     char* end = nullptr;
     const double v = eq == std::string::npos ? 0.0 : std::strtod(kv.c_str() + eq + 1, &end);
     if (eq == std::string::npos || end == kv.c_str() + eq + 1 || *end != '\0')
-      throw io::InputError("--param: expected NAME=NUMBER, got '" + kv + "'");
+      throw io::InputError("--param", "expected NAME=NUMBER, got '" + kv + "'");
     setParam(kv.substr(0, eq), v);
   }
   const std::string config_error = validateConfig(c);
-  if (!config_error.empty()) throw io::InputError(config_error);
+  if (!config_error.empty()) throw io::InputError("configuration", config_error);
   StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters);
-  if (!build.strategy) throw io::InputError(build.error);
+  if (!build.strategy) throw io::InputError("strategy", build.error);
 
   TruthMap truth = io::loadMap(scenario.map_path);
   std::vector<Vec2> starts = c.starts;
@@ -100,13 +100,12 @@ int execute(CLI::App* cmd, const RunOptions& o) {
     starts = randomStarts(truth, c.robot_count, c.robot_radius, start_rng);
     if (static_cast<int>(starts.size()) != c.robot_count) {
       std::ostringstream m;
-      m << scenario.map_path.string() << ": not enough free cells for " << c.robot_count << " robots of radius "
-        << c.robot_radius << " m";
-      throw io::InputError(m.str());
+      m << "not enough free cells for " << c.robot_count << " robots of radius " << c.robot_radius << " m";
+      throw io::InputError(scenario.map_path.string(), m.str());
     }
   }
   const std::string start_error = checkStarts(truth, starts, c.robot_radius);
-  if (!start_error.empty()) throw io::InputError(start_error);
+  if (!start_error.empty()) throw io::InputError(scenario.map_path.string(), start_error);
 
   std::filesystem::path out_dir = o.out;
   if (out_dir.empty()) {

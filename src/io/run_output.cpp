@@ -142,7 +142,7 @@ std::string summaryJson(const Simulation& sim, const RunInfo& info) {
 void writeRunOutputs(const std::filesystem::path& dir, const Simulation& sim, const RunInfo& info) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string() + ": cannot create the output directory: " + ec.message());
+  if (ec) throw OutputError(dir.string() + ": cannot create the output directory: " + ec.message());
   writeFileAtomic(dir / "metrics.csv", metricsCsv(sim));
   writeFileAtomic(dir / "trajectories.csv", trajectoriesCsv(sim));
   writeFileAtomic(dir / "summary.json", summaryJson(sim, info));

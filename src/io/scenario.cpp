@@ -3,11 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
-#include <fstream>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
 #include "discoverage/io/errors.hpp"
+#include "discoverage/io/read_file.hpp"
 
 namespace dc::io {
 namespace {
@@ -15,11 +16,8 @@ namespace {
 // Errors carry "file:line: key: what is wrong" (1-based line as editors show it).
 [[noreturn]] void fail(std::string_view file, const YAML::Node& node, std::string_view key,
                        std::string_view what) {
-  std::ostringstream m;
-  m << file;
-  if (node.IsDefined() && node.Mark().line >= 0) m << ":" << node.Mark().line + 1;
-  m << ": " << key << ": " << what;
-  throw InputError(m.str());
+  const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+  throw InputError(std::string(file), std::string(key) + ": " + std::string(what), line);
 }
 
 class Reader {
@@ -193,16 +191,16 @@ void parseStartList(std::string_view text, std::string_view what, SimConfig& c) 
       const auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), x);
       if (tok.empty() || ec != std::errc() || ptr != tok.data() + tok.size() || !std::isfinite(x)) {
         std::ostringstream m;
-        m << what << ": start " << index << " '" << item << "': expected x,y or x,y,heading (numbers, metres/radians)";
-        throw InputError(m.str());
+        m << "start " << index << " '" << item << "': expected x,y or x,y,heading (numbers, metres/radians)";
+        throw InputError(std::string(what), m.str());
       }
       v.push_back(x);
       p = e + 1;
     }
     if (v.size() != 2 && v.size() != 3) {
       std::ostringstream m;
-      m << what << ": start " << index << " '" << item << "': expected 2 or 3 numbers";
-      throw InputError(m.str());
+      m << "start " << index << " '" << item << "': expected 2 or 3 numbers";
+      throw InputError(std::string(what), m.str());
     }
     c.starts.push_back({v[0], v[1]});
     headings.push_back(v.size() == 3 ? v[2] : 0.0);
@@ -219,11 +217,9 @@ Scenario parseScenario(std::string_view yaml_text, std::string_view name, const 
   try {
     root = YAML::Load(std::string(yaml_text));
   } catch (const YAML::ParserException& e) {
-    std::ostringstream m;
-    m << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
-    throw InputError(m.str());
+    throw InputError(std::string(name), "YAML syntax error: " + e.msg, e.mark.line + 1, e.mark.column + 1);
   }
-  if (!root.IsDefined() || root.IsNull()) throw InputError(std::string(name) + ": the scenario is empty");
+  if (!root.IsDefined() || root.IsNull()) throw InputError(std::string(name), "the scenario is empty");
   const Reader r(name, root, "", {"map", "robots", "strategy", "geodesic", "seed", "limits", "output"});
   Scenario s;
   if (const auto map = r.get<std::string>("map", "a map file path")) {
@@ -249,16 +245,12 @@ Scenario parseScenario(std::string_view yaml_text, std::string_view name, const 
     if (const auto d = o.get<std::string>("dir", "a directory path")) s.output_dir = std::filesystem::path(*d);
   }
   const std::string err = validateConfig(s.config);
-  if (!err.empty()) throw InputError(std::string(name) + ": " + err);
+  if (!err.empty()) throw InputError(std::string(name), err);
   return s;
 }
 
 Scenario loadScenario(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), path.string(), path.parent_path());
+  return parseScenario(readFileText(path), path.string(), path.parent_path());
 }
 
 }  // namespace dc::io

@@ -190,6 +190,8 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
 }
 
 void Simulation::senseAll() {
+  // The change report is not used here; clearing it keeps its memory bounded.
+  belief_.clearChanges();
   for (const RobotState& r : robots_)
     sense(truth_, truth_blocking_, r.position, config_.sensor_range, belief_, sensor_scratch_);
 }

@@ -27,7 +27,7 @@ std::string trajectoriesCsv(const Simulation& sim);
 /// summary.json text (pretty-printed JSON).
 std::string summaryJson(const Simulation& sim, const RunInfo& info);
 
-/// Creates `dir` if needed and writes the three files. Throws InputError (io boundary) when the
+/// Creates `dir` if needed and writes the three files. Throws OutputError (io boundary) when the
 /// directory cannot be created or written.
 void writeRunOutputs(const std::filesystem::path& dir, const Simulation& sim, const RunInfo& info);
 
