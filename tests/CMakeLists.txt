@@ -15,4 +15,6 @@ dc_add_test(core_tests
   SOURCES
     core/grid_test.cpp
     core/line_of_sight_test.cpp
+    core/geodesic_test.cpp
+    core/direction_field_test.cpp
   LIBS discoverage::core)

@@ -1,6 +1,8 @@
 # core: grid, geometry, geodesic fields, partition, frontiers, sensing. Standard library only.
 add_library(discoverage_core
   line_of_sight.cpp
+  geodesic.cpp
+  direction_field.cpp
 )
 target_include_directories(discoverage_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(discoverage_core PRIVATE discoverage_warnings)

@@ -1,0 +1,205 @@
+#include "discoverage/core/direction_field.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "discoverage/core/line_of_sight.hpp"
+
+namespace dc {
+namespace {
+
+// Slopes closer than this to a shadow edge are ties that floating-point slopes cannot decide
+// reliably; segmentClear decides them. Distinct rational slopes on maps up to 2^15 cells differ by
+// far more than this, and double rounding of a slope is far below it.
+constexpr double kTieEps = 1e-9;
+// The first wedge is widened slightly beyond [0, 1] so that cells on the octant's edges (slope 0 or
+// 1) are not mistaken for shadow-edge ties.
+constexpr double kWedgeMargin = 1e-6;
+constexpr double kInfD = std::numeric_limits<double>::infinity();
+
+// One octant in a frame (u, v) relative to the source point: u >= 0 is the depth along the primary
+// axis, v the offset along the secondary axis, and the octant holds the cells whose centre slope
+// v/u lies in [0, 1]. Column j (cells a0 + sa*j along the primary axis) spans u in
+// [j - fu, j + 1 - fu]; row k spans v in [k - fv, k + 1 - fv].
+struct Octant {
+  int sa;
+  int sb;
+  bool swap;  // primary axis is y
+};
+
+struct SweepContext {
+  const Grid<std::uint8_t>& blocking;
+  const Grid<std::int32_t>& owner;
+  Grid<std::uint8_t>& visible;
+  DirectionScratch& scratch;
+  int margin;
+};
+
+void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
+  const Grid<std::uint8_t>& blocking = ctx.blocking;
+  const int w = blocking.width();
+  const int h = blocking.height();
+  const int cx0 = static_cast<int>(std::floor(p.x));
+  const int cy0 = static_cast<int>(std::floor(p.y));
+  const double fx = p.x - cx0;
+  const double fy = p.y - cy0;
+  const int a0 = oct.swap ? cy0 : cx0;
+  const int b0 = oct.swap ? cx0 : cy0;
+  const int a_len = oct.swap ? h : w;
+  const double fa = oct.swap ? fy : fx;
+  const double fb = oct.swap ? fx : fy;
+  const double fu = oct.sa > 0 ? fa : 1.0 - fa;
+  const double fv = oct.sb > 0 ? fb : 1.0 - fb;
+
+  auto cellIndex = [&](int j, int k) {
+    const int a = a0 + oct.sa * j;
+    const int b = b0 + oct.sb * k;
+    const int x = oct.swap ? b : a;
+    const int y = oct.swap ? a : b;
+    return (x >= 0 && y >= 0 && x < w && y < h) ? y * w + x : -1;
+  };
+
+  auto& current = ctx.scratch.current;
+  auto& next = ctx.scratch.next;
+  current.clear();
+  current.push_back({-kWedgeMargin, 1.0 + kWedgeMargin, 0});
+  for (int j = 0; !current.empty(); ++j) {
+    const int a = a0 + oct.sa * j;
+    if (a < 0 || a >= a_len) break;  // rays leave the grid: blocked
+    const double u0 = std::max(0.0, j - fu);
+    const double u1 = j + 1.0 - fu;
+    if (u1 <= 0.0) continue;  // the column lies behind the source (only column 0 when fu == 1)
+    const double uc = j + 0.5 - fu;
+    // Rays entering the column at the source itself: the partial-column argument below needs u0 > 0.
+    const bool near_source = u0 <= 0.0;
+    next.clear();
+    for (const auto& iv : current) {
+      if (j - iv.last_owned > ctx.margin) continue;
+      const double lo = iv.lo;
+      const double hi = iv.hi;
+      const double vmin = lo < 0.0 ? lo * u1 : lo * u0;
+      const double vmax = hi > 0.0 ? hi * u1 : hi * u0;
+      // Rows whose closed square meets the closed v-range of the wedge in this column.
+      const int kmin = static_cast<int>(std::ceil(vmin + fv - 1.0));
+      const int kmax = static_cast<int>(std::floor(vmax + fv));
+      const std::size_t first_child = next.size();
+      double open_lo = lo;
+      int last_owned = iv.last_owned;
+      for (int k = kmin; k <= kmax; ++k) {
+        const int idx = cellIndex(j, k);
+        const bool is_source_cell = j == 0 && k == 0;  // never blocks (segmentClear's end cell)
+        const bool blocks = !is_source_cell && (idx < 0 || blocking[idx] != 0);
+        if (!blocks) {
+          if (ctx.owner[idx] != source) continue;
+          last_owned = j;
+          if (uc <= 0.0 || ctx.visible[idx]) continue;
+          const double sc = (k + 0.5 - fv) / uc;
+          if (sc < 0.0 || sc > 1.0) continue;  // another octant's cell
+          if (sc <= lo - kTieEps || sc >= hi + kTieEps) continue;
+          // Within the column the ray to the centre stays inside the cell's own row when the slope
+          // is below 1, so only the wedge left by earlier columns matters; at slope 1 the ray passes
+          // through a grid vertex and touches this column's next row as well.
+          const bool tie = near_source || sc <= lo + kTieEps || sc >= hi - kTieEps ||
+                           std::abs(sc - 1.0) < kTieEps;
+          if (!tie) {
+            ctx.visible[idx] = 1;
+          } else {
+            const Cell c = blocking.cellOf(idx);
+            ctx.visible[idx] = segmentClear(blocking, p, Vec2{c.x + 0.5, c.y + 0.5}) ? 1 : 0;
+          }
+          continue;
+        }
+        // Slopes s whose ray s*u, u in [u0, u1], meets the closed square v in [sq_lo, sq_hi].
+        const double sq_lo = k - fv;
+        const double sq_hi = k + 1.0 - fv;
+        double bl;
+        double bh;
+        if (sq_lo > 0.0) {
+          bl = sq_lo / u1;
+          bh = u0 > 0.0 ? sq_hi / u0 : kInfD;
+        } else if (sq_hi < 0.0) {
+          bl = u0 > 0.0 ? sq_lo / u0 : -kInfD;
+          bh = sq_hi / u1;
+        } else if (u0 > 0.0) {
+          bl = sq_lo / u0;
+          bh = sq_hi / u0;
+        } else {
+          bl = -kInfD;  // touches the source point: excluded up front, kept for safety
+          bh = kInfD;
+        }
+        const double piece_hi = std::min(bl, hi);
+        if (piece_hi > open_lo) next.push_back({open_lo, piece_hi, 0});
+        // No early exit when open_lo >= hi: later rows of this column may still hold visible
+        // centres (their rays stop inside the column).
+        open_lo = std::max(open_lo, bh);
+      }
+      if (open_lo < hi) next.push_back({open_lo, hi, 0});
+      for (std::size_t i = first_child; i < next.size(); ++i) next[i].last_owned = last_owned;
+    }
+    current.swap(next);
+  }
+}
+
+}  // namespace
+
+void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry,
+                           std::span<const Vec2> sources, const GeodesicField& field,
+                           DirectionField& out, DirectionScratch& scratch,
+                           const DirectionOptions& options) {
+  assert(blocking.width() == geometry.width && blocking.height() == geometry.height);
+  assert(field.owner.width() == geometry.width && field.owner.height() == geometry.height);
+  const int w = geometry.width;
+  const int h = geometry.height;
+  out.first_corner.reset(w, h, -1);
+  out.visible.reset(w, h, 0);
+
+  SweepContext ctx{blocking, field.owner, out.visible, scratch, options.ownership_margin};
+  constexpr Octant kOctants[8] = {{1, 1, false}, {1, -1, false}, {-1, 1, false}, {-1, -1, false},
+                                  {1, 1, true},  {1, -1, true},  {-1, 1, true},  {-1, -1, true}};
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    const Vec2 p = geometry.toGridUnits(sources[s]);
+    // A source on a grid line next to a blocking cell (or the map edge) sees nothing: every
+    // segment from it touches that square (conventions: touching blocks).
+    const Cell own{static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
+    const bool on_x = p.x == own.x;
+    const bool on_y = p.y == own.y;
+    auto blocks = [&](int x, int y) { return !blocking.contains(x, y) || blocking.at(x, y) != 0; };
+    if ((on_x && blocks(own.x - 1, own.y)) || (on_y && blocks(own.x, own.y - 1)) ||
+        (on_x && on_y && blocks(own.x - 1, own.y - 1)))
+      continue;
+    // The source's own cell: its centre may sit at u = 0 in every octant, where the sweep has no
+    // slope for it.
+    const int own_index = geometry.index(own);
+    if (field.owner[own_index] == static_cast<std::int32_t>(s))
+      out.visible[own_index] = segmentClear(blocking, p, Vec2{own.x + 0.5, own.y + 0.5}) ? 1 : 0;
+    for (const Octant& oct : kOctants) sweepOctant(ctx, p, static_cast<std::int32_t>(s), oct);
+  }
+
+  // Parents are settled before their children, so one pass in settle order suffices.
+  for (int q : field.order) {
+    const std::int32_t par = field.parent[q];
+    out.first_corner[q] = (out.visible[q] || par < 0) ? q : out.first_corner[par];
+  }
+}
+
+Vec2 firstSegmentDirection(const GridGeometry& geometry, Vec2 p, const DirectionField& directions,
+                           int q_index) {
+  const std::int32_t c = directions.first_corner[q_index];
+  if (c < 0) return {0.0, 0.0};
+  const Vec2 v = geometry.cellCentre(c) - p;
+  const double n = norm(v);
+  if (n == 0.0) return {0.0, 0.0};
+  return {v.x / n, v.y / n};
+}
+
+Vec2 starTransform(const GridGeometry& geometry, Vec2 p, const GeodesicField& field,
+                   const DirectionField& directions, int q_index) {
+  assert(field.owner[q_index] >= 0 && "starTransform of an unreachable cell");
+  if (directions.first_corner[q_index] == q_index) return geometry.cellCentre(q_index);
+  const double d = static_cast<double>(field.distance[q_index]);
+  return p + d * firstSegmentDirection(geometry, p, directions, q_index);
+}
+
+}  // namespace dc

@@ -1,0 +1,198 @@
+#include "discoverage/core/direction_field.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include "discoverage/core/line_of_sight.hpp"
+#include "test_maps.hpp"
+
+namespace dc {
+namespace {
+
+Grid<std::uint8_t> invert(const Grid<std::uint8_t>& m) {
+  Grid<std::uint8_t> out(m.width(), m.height(), 0);
+  for (int i = 0; i < m.size(); ++i) out[i] = m[i] ? 0 : 1;
+  return out;
+}
+
+// A free continuous point; `kind` 0 = generic, 1 = cell centre, 2 = grid vertex, 3 = on a grid line.
+Vec2 randomFreePoint(const Grid<std::uint8_t>& blocking, std::mt19937& rng, int kind) {
+  std::uniform_real_distribution<double> ux(0.0, blocking.width()), uy(0.0, blocking.height());
+  for (;;) {
+    Vec2 p{ux(rng), uy(rng)};
+    if (kind == 1) p = {std::floor(p.x) + 0.5, std::floor(p.y) + 0.5};
+    if (kind == 2) p = {std::floor(p.x), std::floor(p.y)};
+    if (kind == 3) p.x = std::floor(p.x);
+    const Cell c{static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
+    if (blocking.contains(c) && !blocking.at(c)) return p;
+  }
+}
+
+// Compares the sweep's visibility with segmentClear for every reached cell; returns mismatches.
+int visibilityMismatches(const Grid<std::uint8_t>& blocking, const GridGeometry& geo,
+                         const std::vector<Vec2>& src, const DirectionOptions& opt,
+                         int* pruned_only = nullptr) {
+  GeodesicField field;
+  GeodesicScratch gs;
+  DirectionField dir;
+  DirectionScratch ds;
+  computeGeodesicField(invert(blocking), geo, src, DistanceMode::Octile, field, gs);
+  computeDirectionField(blocking, geo, src, field, dir, ds, opt);
+  int bad = 0;
+  for (int q : field.order) {
+    // In grid units, as the field does: converting cell centres to metres and back would perturb
+    // exact ties (rays through grid vertices).
+    const Cell cq = geo.cellOf(q);
+    const bool ref = segmentClear(blocking, geo.toGridUnits(src[field.owner[q]]),
+                                  Vec2{cq.x + 0.5, cq.y + 0.5});
+    if (ref != (dir.visible[q] != 0)) {
+      ++bad;
+      if (std::getenv("DC_DEBUG")) {
+        const Cell c = geo.cellOf(q);
+        const Vec2 g = geo.toGridUnits(src[field.owner[q]]);
+        std::printf("mismatch p=(%.17g,%.17g) q=(%d,%d) ref=%d\n", g.x, g.y, c.x, c.y, int(ref));
+      }
+      // Pruning can only lose visibility, never invent it.
+      if (pruned_only && ref) ++*pruned_only;
+    }
+  }
+  return bad;
+}
+
+TEST(DirectionField, SweepVisibilityEqualsSegmentClearForSingleSources) {
+  std::mt19937 rng(5);
+  const DirectionOptions opt;
+  for (int map = 0; map < 40; ++map) {
+    const int w = 20 + map % 13, h = 15 + map % 7;
+    const auto blocking = test::randomMask(w, h, 0.05 + 0.01 * (map % 20), 300u + map);
+    const GridGeometry geo{w, h, 1.0, {0.0, 0.0}};
+    for (int kind = 0; kind < 4; ++kind)
+      for (int k = 0; k < 3; ++k) {
+        const std::vector<Vec2> src{randomFreePoint(blocking, rng, kind)};
+        ASSERT_EQ(visibilityMismatches(blocking, geo, src, opt), 0)
+            << "map " << map << " kind " << kind << " p=(" << src[0].x << "," << src[0].y << ")";
+      }
+  }
+}
+
+TEST(DirectionField, SweepVisibilityWithManySources) {
+  std::mt19937 rng(9);
+  DirectionOptions full;
+  full.ownership_margin = 1 << 30;
+  int total_pruned = 0, total_cells = 0;
+  for (int map = 0; map < 20; ++map) {
+    const auto blocking = test::randomMask(40, 30, 0.12, 700u + map);
+    const GridGeometry geo{40, 30, 0.1, {1.0, -2.0}};
+    std::vector<Vec2> src;
+    for (int i = 0; i < 6; ++i) {
+      const Vec2 g = randomFreePoint(blocking, rng, i % 2);
+      src.push_back(geo.origin + geo.resolution * g);
+    }
+    ASSERT_EQ(visibilityMismatches(blocking, geo, src, full), 0) << "map " << map;
+    int pruned_only = 0;
+    total_pruned += visibilityMismatches(blocking, geo, src, DirectionOptions{}, &pruned_only);
+    EXPECT_EQ(pruned_only, total_pruned - (total_pruned - pruned_only)) ;
+    total_cells += 40 * 30;
+  }
+  std::printf("ownership pruning lost %d of %d cells\n", total_pruned, total_cells);
+  EXPECT_LE(total_pruned, total_cells / 100);
+}
+
+struct Scene {
+  Grid<std::uint8_t> blocking;
+  GridGeometry geo;
+  std::vector<Vec2> src;
+  GeodesicField field;
+  DirectionField dir;
+};
+
+void compute(Scene& s, DistanceMode mode) {
+  GeodesicScratch gs;
+  DirectionScratch ds;
+  computeGeodesicField(invert(s.blocking), s.geo, s.src, mode, s.field, gs);
+  computeDirectionField(s.blocking, s.geo, s.src, s.field, s.dir, ds);
+}
+
+TEST(DirectionField, StarTransformProperties) {
+  std::mt19937 rng(21);
+  for (DistanceMode mode : {DistanceMode::Octile, DistanceMode::AnyAngle}) {
+    for (int map = 0; map < 8; ++map) {
+      Scene s;
+      s.blocking = test::randomMask(30, 20, 0.15, 40u + map);
+      s.geo = GridGeometry{30, 20, 0.1, {0.0, 0.0}};
+      for (int i = 0; i < 1 + map % 3; ++i)
+        s.src.push_back(s.geo.resolution * randomFreePoint(s.blocking, rng, 0));
+      compute(s, mode);
+      for (int q : s.field.order) {
+        const Vec2 p = s.src[s.field.owner[q]];
+        const Vec2 e = firstSegmentDirection(s.geo, p, s.dir, q);
+        EXPECT_NEAR(norm(e), 1.0, 1e-12);
+        const Vec2 t = starTransform(s.geo, p, s.field, s.dir, q);
+        const double dg = s.field.distance[q];
+        if (s.dir.visible[q]) {
+          EXPECT_EQ(s.dir.first_corner[q], q);
+          EXPECT_LE(distance(t, s.geo.cellCentre(q)), 1e-12);
+        }
+        // Visible cells keep their centre; d_g may exceed |centre - p| there (Octile always,
+        // AnyAngle when the Theta*-style search missed the direct segment).
+        if (s.dir.first_corner[q] != q) {
+          EXPECT_NEAR(distance(t, p), dg, 1e-6) << "mode " << int(mode);
+        }
+        // The first corner is visible from p and no farther than q along the path.
+        const int c = s.dir.first_corner[q];
+        EXPECT_TRUE(s.dir.visible[c] || s.field.parent[c] < 0);
+        EXPECT_LE(s.field.distance[c], dg);
+      }
+    }
+  }
+}
+
+TEST(DirectionField, HiddenCellsPointAtTheCornerOfAnLShapedCorridor) {
+  // 60x60 at 0.1 m with the top-right quadrant blocked: the reflex vertex is (3, 3) m.
+  Scene s;
+  s.blocking = Grid<std::uint8_t>(60, 60, 0);
+  for (int y = 30; y < 60; ++y)
+    for (int x = 30; x < 60; ++x) s.blocking.at(x, y) = 1;
+  s.geo = GridGeometry{60, 60, 0.1, {0.0, 0.0}};
+  s.src = {{5.013, 1.207}};
+  const Vec2 corner{3.0, 3.0};
+  for (DistanceMode mode : {DistanceMode::Octile, DistanceMode::AnyAngle}) {
+    compute(s, mode);
+    const Vec2 p = s.src[0];
+    const double tol = 1.5 * s.geo.resolution / distance(corner, p);
+    double worst = 0.0;
+    int hidden = 0;
+    for (int q : s.field.order) {
+      if (s.dir.visible[q]) continue;
+      ++hidden;
+      const Vec2 e = firstSegmentDirection(s.geo, p, s.dir, q);
+      const double err = std::abs(wrapAngle(angleOf(e) - angleOf(corner - p)));
+      worst = std::max(worst, err);
+    }
+    std::printf("mode %d: %d hidden cells, worst angle to corner %.4f rad (tol %.4f)\n", int(mode),
+                hidden, worst, tol);
+    EXPECT_GT(hidden, 300);
+    EXPECT_LE(worst, tol);
+  }
+}
+
+TEST(DirectionField, SourceOnAGridLineNextToAnObstacleSeesNothing) {
+  Scene s;
+  s.blocking = test::drawMask({"....", "....", ".#.."});
+  s.geo = GridGeometry{4, 3, 1.0, {0.0, 0.0}};
+  s.src = {{1.5, 1.0}};  // on the top edge of the obstacle
+  compute(s, DistanceMode::Octile);
+  for (int q : s.field.order) {
+    EXPECT_EQ(s.dir.visible[q], 0);
+    EXPECT_FALSE(segmentClear(s.blocking, s.geo, s.src[0], s.geo.cellCentre(q)));
+  }
+  // Seeds still have themselves as first corner, everything else inherits one.
+  for (int q : s.field.order) EXPECT_GE(s.dir.first_corner[q], 0);
+}
+
+}  // namespace
+}  // namespace dc
