@@ -17,6 +17,8 @@ dc_add_test(core_tests
     core/line_of_sight_test.cpp
     core/belief_map_test.cpp
     core/sensor_test.cpp
+    core/geodesic_test.cpp
+    core/direction_field_test.cpp
   LIBS discoverage::core)
 
 find_package(PNG REQUIRED)  # the PNG tests encode their inputs with libpng

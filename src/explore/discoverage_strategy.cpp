@@ -36,11 +36,12 @@ double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
   const double sigma = sigma_ > 0.0 ? sigma_ : std::max(nearest, geo.resolution);
   const double inv = 1.0 / (2.0 * sigma * sigma);
   auto addTerm = [&](int q) {
-    const Vec2 e = firstSegmentDirection(geo, p, view.directions, q);
-    if (squaredNorm(e) == 0.0) return;  // q is the robot's own point: no direction
-    const double d = view.field.distance[q];
-    // angle(q* - p) = angle(e) because q* = p + d_g e; the weight uses |q* - p| = d_g.
-    out.push_back({angleOf(e), std::exp(-d * d * inv)});
+    // q* = T_p(q): visible cells stay where they are, hidden ones are moved onto the ray of the
+    // first path segment at geodesic distance (paper Def. 3).
+    const Vec2 offset = starTransform(geo, p, view.field, view.directions, q) - p;
+    const double d2 = squaredNorm(offset);
+    if (d2 == 0.0) return;  // q is the robot's own point: no direction
+    out.push_back({angleOf(offset), std::exp(-d2 * inv)});
   };
   if (nearest_only_) {
     addTerm(nearest_cell);
