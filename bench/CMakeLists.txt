@@ -1,5 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(discoverage_bench
   bench_main.cpp
+  geodesic_bench.cpp
 )
 target_link_libraries(discoverage_bench PRIVATE discoverage::core benchmark::benchmark discoverage_warnings)

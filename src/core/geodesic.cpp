@@ -1,6 +1,8 @@
 #include "discoverage/core/geodesic.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstddef>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -91,10 +93,41 @@ void runOctile(Search& s, GeodesicField& out, GeodesicScratch& scratch,
   };
   seedSources(s, geometry, sources, push);
 
-  std::uint8_t* settled = scratch.settled.data();
+  // Allowed moves per cell as a bit mask (bit k = kNeighbours[k], corner rule applied), built in one
+  // sequential pass so that the search loop needs no coordinates, bounds checks or mask reads.
   const int w = s.w;
   const int h = s.h;
   const std::uint8_t* trav = s.trav.data();
+  std::uint8_t* moves = scratch.moves.data();
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* row = trav + static_cast<std::ptrdiff_t>(y) * w;
+    const std::uint8_t* below = y > 0 ? row - w : nullptr;
+    const std::uint8_t* above = y + 1 < h ? row + w : nullptr;
+    for (int x = 0; x < w; ++x) {
+      if (!row[x]) {
+        moves[y * w + x] = 0;
+        continue;
+      }
+      const bool l = x > 0 && row[x - 1];
+      const bool r = x + 1 < w && row[x + 1];
+      const bool d = below && below[x];
+      const bool t = above && above[x];
+      const bool dl = l && d && below[x - 1];
+      const bool dr = r && d && below[x + 1];
+      const bool tl = l && t && above[x - 1];
+      const bool tr = r && t && above[x + 1];
+      // Bit order follows kNeighbours: +x, -x, +y, -y, (+1,+1), (-1,+1), (+1,-1), (-1,-1).
+      moves[y * w + x] = static_cast<std::uint8_t>(r | (l << 1) | (t << 2) | (d << 3) | (tr << 4) |
+                                                   (tl << 5) | (dr << 6) | (dl << 7));
+    }
+  }
+  const int offsets[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
+  constexpr float kCosts[8] = {1.0f, 1.0f, 1.0f, 1.0f, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
+
+  std::uint8_t* settled = scratch.settled.data();
+  float* dist = s.dist;
+  std::int32_t* owner = s.owner;
+  std::int32_t* parent = s.parent;
   for (std::size_t cur = 0; pending > 0; ++cur) {
     std::vector<int>& bucket = buckets[cur & 3u];
     // Relaxations from this bucket go to later slots only, so `bucket` does not grow while read.
@@ -103,34 +136,22 @@ void runOctile(Search& s, GeodesicField& out, GeodesicScratch& scratch,
       if (settled[u]) continue;
       settled[u] = 1;
       out.order.push_back(u);
-      const int x = u % w;
-      const int y = u / w;
-      const float du = s.dist[u];
-      const std::int32_t own = s.owner[u];
-      const bool l = x > 0 && trav[u - 1];
-      const bool r = x + 1 < w && trav[u + 1];
-      const bool d = y > 0 && trav[u - w];
-      const bool t = y + 1 < h && trav[u + w];
-      auto relax = [&](int v, float cost) {
-        if (settled[v]) return;
-        const float cand = du + cost;
-        const bool improves = cand < s.dist[v];
-        if (improves || (cand == s.dist[v] && own < s.owner[v])) {
-          s.dist[v] = cand;
-          s.owner[v] = own;
-          s.parent[v] = u;
+      const float du = dist[u];
+      const std::int32_t own = owner[u];
+      for (unsigned m = moves[u]; m != 0; m &= m - 1) {
+        const int k = std::countr_zero(m);
+        const int v = u + offsets[k];
+        // No settled[v] test: a settled v has dist[v] <= du < cand, so neither branch below fires.
+        const float cand = du + kCosts[k];
+        const bool improves = cand < dist[v];
+        if (improves || (cand == dist[v] && own < owner[v])) {
+          dist[v] = cand;
+          owner[v] = own;
+          parent[v] = u;
           // An equal-distance owner change keeps the queue entry already present.
           if (improves) push(v, cand);
         }
-      };
-      if (l) relax(u - 1, 1.0f);
-      if (r) relax(u + 1, 1.0f);
-      if (d) relax(u - w, 1.0f);
-      if (t) relax(u + w, 1.0f);
-      if (l && d && trav[u - w - 1]) relax(u - w - 1, kSqrt2);
-      if (r && d && trav[u - w + 1]) relax(u - w + 1, kSqrt2);
-      if (l && t && trav[u + w - 1]) relax(u + w - 1, kSqrt2);
-      if (r && t && trav[u + w + 1]) relax(u + w + 1, kSqrt2);
+      }
     }
     pending -= bucket.size();
     bucket.clear();
@@ -211,6 +232,7 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
 
   Search s{traversable, w, h, out.distance.data(), out.owner.data(), out.parent.data()};
   if (mode == DistanceMode::Octile) {
+    scratch.moves.resize(n);
     runOctile(s, out, scratch, geometry, sources);
   } else {
     scratch.blocking.reset(w, h, 0);
@@ -220,8 +242,10 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
     runAnyAngle(s, out, scratch, geometry, sources);
   }
 
+  // One sequential (vectorisable) pass; infinity stays infinity.
   const float res = static_cast<float>(geometry.resolution);
-  for (int v : out.order) out.distance[v] *= res;
+  float* dist = out.distance.data();
+  for (std::size_t i = 0; i < n; ++i) dist[i] *= res;
 }
 
 }  // namespace dc

@@ -51,6 +51,7 @@ struct GeodesicField {
 /// Reusable buffers for computeGeodesicField. Keep one per thread and pass it to every call.
 struct GeodesicScratch {
   std::vector<std::uint8_t> settled;
+  std::vector<std::uint8_t> moves;  ///< Octile: allowed 8-neighbour moves per cell (bit mask)
   std::vector<int> buckets[4];  ///< Octile: circular bucket queue, bucket width = 1 grid unit (res)
   struct HeapEntry {
     float distance;

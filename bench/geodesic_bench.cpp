@@ -1,0 +1,233 @@
+// Geodesic field, partition and direction field against a plain 4-neighbour BFS over the same
+// free cells (the yardstick: the goal is Dijkstra + direction field within 3x of it).
+// Maps: 0 = empty room, 1 = maze (3-cell corridors), 2 = random blocks (~20 % blocked).
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "discoverage/core/direction_field.hpp"
+#include "discoverage/core/geodesic.hpp"
+
+namespace {
+
+using dc::Grid;
+
+Grid<std::uint8_t> makeTraversable(int n, int kind) {
+  Grid<std::uint8_t> t(n, n, 1);
+  std::mt19937 rng(1234u + static_cast<unsigned>(n) * 3u + static_cast<unsigned>(kind));
+  if (kind == 1) {
+    // Coarse cells of 4: 3 free + 1 wall, passages carved by a seeded depth-first search.
+    t.fill(0);
+    const int m = n / 4;
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(m) * m, 0);
+    std::vector<int> stack{0};
+    seen[0] = 1;
+    auto carve = [&](int cx, int cy, int w, int h) {
+      for (int y = cy; y < cy + h && y < n; ++y)
+        for (int x = cx; x < cx + w && x < n; ++x) t.at(x, y) = 1;
+    };
+    carve(0, 0, 3, 3);
+    while (!stack.empty()) {
+      const int c = stack.back();
+      const int x = c % m, y = c / m;
+      int opts[4], k = 0;
+      const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+      for (int d = 0; d < 4; ++d) {
+        const int nx = x + dx[d], ny = y + dy[d];
+        if (nx >= 0 && ny >= 0 && nx < m && ny < m && !seen[ny * m + nx]) opts[k++] = d;
+      }
+      if (k == 0) {
+        stack.pop_back();
+        continue;
+      }
+      const int d = opts[std::uniform_int_distribution<int>(0, k - 1)(rng)];
+      const int nx = x + dx[d], ny = y + dy[d];
+      seen[ny * m + nx] = 1;
+      carve(4 * nx, 4 * ny, 3, 3);
+      carve(4 * std::min(x, nx), 4 * std::min(y, ny), dx[d] ? 7 : 3, dy[d] ? 7 : 3);
+      stack.push_back(ny * m + nx);
+    }
+  } else if (kind == 2) {
+    std::uniform_int_distribution<int> pos(0, n - 1), size(2, std::max(3, n / 32));
+    long blocked = 0;
+    while (blocked < static_cast<long>(n) * n / 5) {
+      const int x0 = pos(rng), y0 = pos(rng), w = size(rng), h = size(rng);
+      for (int y = y0; y < std::min(n, y0 + h); ++y)
+        for (int x = x0; x < std::min(n, x0 + w); ++x)
+          if (t.at(x, y)) {
+            t.at(x, y) = 0;
+            ++blocked;
+          }
+    }
+  }
+  return t;
+}
+
+struct Scene {
+  Grid<std::uint8_t> trav;
+  Grid<std::uint8_t> blocking;
+  dc::GridGeometry geo;
+  std::vector<dc::Vec2> sources;
+};
+
+Scene makeScene(int n, int kind, int source_count) {
+  Scene s;
+  s.trav = makeTraversable(n, kind);
+  s.blocking = Grid<std::uint8_t>(n, n, 0);
+  for (int i = 0; i < s.trav.size(); ++i) s.blocking[i] = s.trav[i] ? 0 : 1;
+  s.geo = dc::GridGeometry{n, n, 0.1, {0.0, 0.0}};
+  std::mt19937 rng(99u + static_cast<unsigned>(n));
+  std::uniform_real_distribution<double> u(0.0, n * 0.1);
+  while (static_cast<int>(s.sources.size()) < source_count) {
+    const dc::Vec2 p{u(rng), u(rng)};
+    if (s.trav.at(s.geo.cellAt(p))) s.sources.push_back(p);
+  }
+  return s;
+}
+
+void setCounters(benchmark::State& state, const Scene& s) {
+  int free_cells = 0;
+  for (auto c : s.trav) free_cells += c != 0;
+  state.counters["free_cells"] = free_cells;
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * free_cells);
+}
+
+// Plain BFS: 4-neighbour FIFO flood from the first source over the same free cells.
+void BM_Bfs(benchmark::State& state) {
+  const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 1);
+  const int w = s.geo.width, h = s.geo.height;
+  Grid<std::int32_t> dist;
+  std::vector<int> queue(static_cast<std::size_t>(w) * h);
+  dist.reset(w, h, -1);
+  for (auto _ : state) {
+    dist.reset(w, h, -1);
+    std::size_t head = 0, tail = 0;
+    const int start = s.geo.index(s.geo.cellAt(s.sources[0]));
+    dist[start] = 0;
+    queue[tail++] = start;
+    const std::uint8_t* t = s.trav.data();
+    std::int32_t* d = dist.data();
+    while (head < tail) {
+      const int u = queue[head++];
+      const int x = u % w, y = u / w;
+      const std::int32_t nd = d[u] + 1;
+      auto visit = [&](int v) {
+        if (t[v] && d[v] < 0) {
+          d[v] = nd;
+          queue[tail++] = v;
+        }
+      };
+      if (x > 0) visit(u - 1);
+      if (x + 1 < w) visit(u + 1);
+      if (y > 0) visit(u - w);
+      if (y + 1 < h) visit(u + w);
+    }
+    benchmark::DoNotOptimize(dist.data());
+  }
+  setCounters(state, s);
+}
+
+void BM_Dijkstra(benchmark::State& state) {
+  const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                            static_cast<int>(state.range(2)));
+  const auto mode = state.range(3) ? dc::DistanceMode::AnyAngle : dc::DistanceMode::Octile;
+  dc::GeodesicField field;
+  dc::GeodesicScratch scratch;
+  dc::computeGeodesicField(s.trav, s.geo, s.sources, mode, field, scratch);  // grow the buffers
+  for (auto _ : state) {
+    dc::computeGeodesicField(s.trav, s.geo, s.sources, mode, field, scratch);
+    benchmark::DoNotOptimize(field.distance.data());
+  }
+  setCounters(state, s);
+}
+
+// Partition = the owner grid of the multi-source field, plus counting each source's cells.
+void BM_Partition(benchmark::State& state) {
+  const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                            static_cast<int>(state.range(2)));
+  dc::GeodesicField field;
+  dc::GeodesicScratch scratch;
+  std::vector<int> cells_per_source(s.sources.size());
+  dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, scratch);
+  for (auto _ : state) {
+    dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, scratch);
+    std::fill(cells_per_source.begin(), cells_per_source.end(), 0);
+    for (int v : field.order) ++cells_per_source[static_cast<std::size_t>(field.owner[v])];
+    benchmark::DoNotOptimize(cells_per_source.data());
+  }
+  setCounters(state, s);
+}
+
+void BM_DirectionField(benchmark::State& state) {
+  const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                            static_cast<int>(state.range(2)));
+  dc::GeodesicField field;
+  dc::GeodesicScratch gs;
+  dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, gs);
+  dc::DirectionField dir;
+  dc::DirectionScratch ds;
+  dc::computeDirectionField(s.blocking, s.geo, s.sources, field, dir, ds);  // grow the buffers
+  for (auto _ : state) {
+    dc::computeDirectionField(s.blocking, s.geo, s.sources, field, dir, ds);
+    benchmark::DoNotOptimize(dir.first_corner.data());
+  }
+  setCounters(state, s);
+}
+
+// The goal metric: Octile Dijkstra + direction field, to compare with BM_Bfs.
+void BM_DijkstraPlusDirection(benchmark::State& state) {
+  const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                            static_cast<int>(state.range(2)));
+  dc::GeodesicField field;
+  dc::GeodesicScratch gs;
+  dc::DirectionField dir;
+  dc::DirectionScratch ds;
+  dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, gs);
+  dc::computeDirectionField(s.blocking, s.geo, s.sources, field, dir, ds);  // grow the buffers
+  for (auto _ : state) {
+    dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, gs);
+    dc::computeDirectionField(s.blocking, s.geo, s.sources, field, dir, ds);
+    benchmark::DoNotOptimize(dir.first_corner.data());
+  }
+  setCounters(state, s);
+}
+
+void sizesAndMaps(benchmark::internal::Benchmark* b, bool with_sources) {
+  for (int n : {64, 256, 1024, 2048})
+    for (int kind : {0, 1, 2}) {
+      if (!with_sources) {
+        b->Args({n, kind});
+        continue;
+      }
+      for (int sources : {1, 16}) b->Args({n, kind, sources});
+    }
+  b->ArgNames(with_sources ? std::vector<std::string>{"n", "map", "sources"}
+                           : std::vector<std::string>{"n", "map"});
+  b->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK(BM_Bfs)->Apply([](auto* b) { sizesAndMaps(b, false); });
+BENCHMARK(BM_Dijkstra)->Apply([](auto* b) {
+  for (int n : {64, 256, 1024, 2048})
+    for (int kind : {0, 1, 2})
+      for (int sources : {1, 16}) b->Args({n, kind, sources, 0});
+  // AnyAngle is O(cells * line-of-sight length): small maps only.
+  for (int n : {64, 256})
+    for (int kind : {0, 1, 2}) b->Args({n, kind, 1, 1});
+  b->ArgNames({"n", "map", "sources", "anyangle"});
+  b->Unit(benchmark::kMillisecond);
+});
+BENCHMARK(BM_Partition)->Apply([](auto* b) {
+  for (int n : {64, 256, 1024, 2048})
+    for (int kind : {0, 1, 2}) b->Args({n, kind, 16});
+  b->ArgNames({"n", "map", "sources"});
+  b->Unit(benchmark::kMillisecond);
+});
+BENCHMARK(BM_DirectionField)->Apply([](auto* b) { sizesAndMaps(b, true); });
+BENCHMARK(BM_DijkstraPlusDirection)->Apply([](auto* b) { sizesAndMaps(b, true); });
+
+}  // namespace
