@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -35,7 +34,7 @@ Vec2 randomFreePoint(const Grid<std::uint8_t>& blocking, std::mt19937& rng, int 
 // Compares the sweep's visibility with segmentClear for every reached cell; returns mismatches.
 int visibilityMismatches(const Grid<std::uint8_t>& blocking, const GridGeometry& geo,
                          const std::vector<Vec2>& src, const DirectionOptions& opt,
-                         int* pruned_only = nullptr) {
+                         int* invented = nullptr) {
   GeodesicField field;
   GeodesicScratch gs;
   DirectionField dir;
@@ -51,13 +50,8 @@ int visibilityMismatches(const Grid<std::uint8_t>& blocking, const GridGeometry&
                                   Vec2{cq.x + 0.5, cq.y + 0.5});
     if (ref != (dir.visible[q] != 0)) {
       ++bad;
-      if (std::getenv("DC_DEBUG")) {
-        const Cell c = geo.cellOf(q);
-        const Vec2 g = geo.toGridUnits(src[field.owner[q]]);
-        std::printf("mismatch p=(%.17g,%.17g) q=(%d,%d) ref=%d\n", g.x, g.y, c.x, c.y, int(ref));
-      }
       // Pruning can only lose visibility, never invent it.
-      if (pruned_only && ref) ++*pruned_only;
+      if (invented && !ref) ++*invented;
     }
   }
   return bad;
@@ -93,9 +87,9 @@ TEST(DirectionField, SweepVisibilityWithManySources) {
       src.push_back(geo.origin + geo.resolution * g);
     }
     ASSERT_EQ(visibilityMismatches(blocking, geo, src, full), 0) << "map " << map;
-    int pruned_only = 0;
-    total_pruned += visibilityMismatches(blocking, geo, src, DirectionOptions{}, &pruned_only);
-    EXPECT_EQ(pruned_only, total_pruned - (total_pruned - pruned_only)) ;
+    int invented = 0;
+    total_pruned += visibilityMismatches(blocking, geo, src, DirectionOptions{}, &invented);
+    EXPECT_EQ(invented, 0);
     total_cells += 40 * 30;
   }
   std::printf("ownership pruning lost %d of %d cells\n", total_pruned, total_cells);

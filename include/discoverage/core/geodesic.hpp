@@ -9,11 +9,15 @@
 // with the true Euclidean distance from the source point to their centres.
 //
 // Accuracy against the true (continuous, Euclidean) geodesic distance between the source point
-// and a cell centre, measured by tests/core/geodesic_test.cpp on 60x60 rooms at res 0.1 m:
-//  * Octile:   d >= Euclidean, d <= 1.0824 * Euclidean (the 8-connected metric: worst at 22.5 deg).
-//              Observed: empty room max +8.2 %, around an L-shaped wall max +8.2 %.
-//  * AnyAngle: Theta*-style relaxation, observed max error +0.6 % (empty room: exact up to float
-//              rounding where the cell is visible from the source; around an L-shaped wall: +0.6 %).
+// and a cell centre, measured by tests/core/geodesic_test.cpp (ModeErrorsAgainstAnalyticDistances)
+// on 60x60 cells at res 0.1 m, an empty room and an L-shaped room (one reflex corner):
+//  * Octile:   never below the truth; at most sqrt(4 - 2 sqrt 2) = 1.0824 times it plus a constant
+//              from the Euclidean seed hop (observed <= 0.07 res). Observed max relative error:
+//              +11.4 % next to the source, +8.1 % (room) / +8.2 % (L) beyond 2 m.
+//  * AnyAngle: never below the truth; observed max error: empty room 0 (float rounding), L-shaped
+//              room +0.63 %. Like Theta*, it can miss the direct segment to a cell that is visible
+//              from the source only through a gap its grid neighbours do not see; such a cell gets
+//              a slightly longer pivot path (the direction field still marks it visible).
 //
 // Cost: Octile O(cells) (bucket queue). AnyAngle O(cells * line-of-sight length), much slower on
 // large open maps; it exists for accuracy, Octile for speed.
