@@ -55,8 +55,25 @@ BeliefMap::BeliefMap(const GridGeometry& geometry, double inflation_radius)
     }
 }
 
+bool BeliefMap::hasOpenUnknownNeighbour(int index) const {
+  const Cell c = geometry_.cellOf(index);
+  const int w = geometry_.width;
+  const int h = geometry_.height;
+  auto unknown = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && knowledge_[y * w + x] == Knowledge::Unknown;
+  };
+  auto wall = [&](int x, int y) { return knowledge_[y * w + x] == Knowledge::Obstacle; };
+  if (unknown(c.x - 1, c.y) || unknown(c.x + 1, c.y) || unknown(c.x, c.y - 1) || unknown(c.x, c.y + 1))
+    return true;
+  for (const int dy : {-1, 1})
+    for (const int dx : {-1, 1})
+      if (unknown(c.x + dx, c.y + dy) && !(wall(c.x + dx, c.y) && wall(c.x, c.y + dy))) return true;
+  return false;
+}
+
 void BeliefMap::updateFrontier(int index) {
-  const bool should = knowledge_[index] == Knowledge::Free && unknown_neighbours_[index] > 0;
+  const bool should = knowledge_[index] == Knowledge::Free && unknown_neighbours_[index] > 0 &&
+                      hasOpenUnknownNeighbour(index);
   int& pos = frontier_pos_[static_cast<std::size_t>(index)];
   if (should == (pos >= 0)) return;
   if (should) {
@@ -107,8 +124,10 @@ bool BeliefMap::observe(int index, Knowledge k) {
     if (x < 0 || y < 0 || x >= w || y >= h) continue;
     const int j = y * w + x;
     assert(unknown_neighbours_[j] > 0);
-    // A neighbour can only stop being a frontier, and only when its last unknown neighbour goes.
-    if (--unknown_neighbours_[j] == 0 && frontier_pos_[static_cast<std::size_t>(j)] >= 0) updateFrontier(j);
+    // A neighbour can only stop being a frontier: when its last unknown neighbour goes, or when
+    // a new obstacle closes the corner in front of its last open diagonal unknown neighbour.
+    --unknown_neighbours_[j];
+    if (frontier_pos_[static_cast<std::size_t>(j)] >= 0) updateFrontier(j);
   }
 
   if (k == Knowledge::Free) {

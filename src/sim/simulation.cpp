@@ -41,26 +41,25 @@ Grid<std::int32_t> labelComponents(const Grid<std::uint8_t>& mask, std::vector<i
   return label;
 }
 
-// Truth free cells whose centre is farther than `radius` from every non-free cell centre and
-// from the map border (the configuration space of a disc robot).
+// Truth free cells a disc robot may stand on: no obstacle, void or outside-the-map cell centre
+// within `radius`, with the same disk as the belief map's inflation so the two always agree.
 Grid<std::uint8_t> inflatedFree(const TruthMap& truth, double radius) {
   const GridGeometry& geo = truth.geometry;
   Grid<std::uint8_t> free(geo.width, geo.height, 0);
   for (int i = 0; i < free.size(); ++i) free[i] = truth.cells[i] == Truth::Free;
   if (radius <= 0.0) return free;
-  const int reach = static_cast<int>(std::floor(radius / geo.resolution));
+  const std::vector<Cell> disk = diskOffsets(radius, geo.resolution);
   Grid<std::uint8_t> out = free;
   for (int y = 0; y < geo.height; ++y)
     for (int x = 0; x < geo.width; ++x) {
       if (!free.at(x, y)) continue;
-      bool ok = true;
-      for (int dy = -reach; dy <= reach && ok; ++dy)
-        for (int dx = -reach; dx <= reach && ok; ++dx) {
-          if ((dx * dx + dy * dy) * geo.resolution * geo.resolution > radius * radius) continue;
-          const int nx = x + dx, ny = y + dy;
-          ok = free.contains(nx, ny) && free.at(nx, ny);
+      for (const Cell d : disk) {
+        const int nx = x + d.x, ny = y + d.y;
+        if (!free.contains(nx, ny) || !free.at(nx, ny)) {
+          out.at(x, y) = 0;
+          break;
         }
-      out.at(x, y) = ok ? 1 : 0;
+      }
     }
   return out;
 }

@@ -12,7 +12,7 @@
 namespace dc {
 namespace {
 
-// Full rescan of the frontier definition.
+// Full rescan of the frontier definition (8-neighbourhood with the closed-corner rule).
 std::set<int> rescanFrontiers(const BeliefMap& b) {
   const auto& k = b.knowledge();
   std::set<int> out;
@@ -22,8 +22,12 @@ std::set<int> rescanFrontiers(const BeliefMap& b) {
       bool unknown_nb = false;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
-          if ((dx || dy) && k.contains(x + dx, y + dy) && k.at(x + dx, y + dy) == Knowledge::Unknown)
-            unknown_nb = true;
+          if ((dx || dy) && k.contains(x + dx, y + dy) && k.at(x + dx, y + dy) == Knowledge::Unknown) {
+            // Diagonals count unless both cells beside the step are known obstacles.
+            const bool closed_corner = dx && dy && k.at(x + dx, y) == Knowledge::Obstacle &&
+                                       k.at(x, y + dy) == Knowledge::Obstacle;
+            if (!closed_corner) unknown_nb = true;
+          }
       if (unknown_nb) out.insert(k.index(x, y));
     }
   return out;
@@ -198,6 +202,29 @@ TEST(BeliefMap, DiskOffsets) {
   EXPECT_EQ(diskOffsets(1.7, 1.0).size(), 9u);
   EXPECT_EQ(diskOffsets(3.0, 1.0).size(), 29u);
   EXPECT_EQ(diskOffsets(0.3, 0.1).size(), diskOffsets(3.0, 1.0).size());
+}
+
+}  // namespace
+}  // namespace dc
+
+namespace dc {
+namespace {
+
+TEST(BeliefMap, UnknownCellInAClosedWallCornerIsNoFrontier) {
+  // The corner cell (0,0) between two known walls can never be seen; the free cell diagonal to it
+  // must not stay a frontier because of it.
+  BeliefMap b(GridGeometry{3, 3, 1.0, {0.0, 0.0}});
+  b.observe(b.geometry().index({1, 1}), Knowledge::Free);
+  for (Cell c : {Cell{1, 0}, Cell{2, 0}, Cell{0, 1}, Cell{0, 2}, Cell{2, 1}, Cell{1, 2}, Cell{2, 2}})
+    b.observe(b.geometry().index(c), c == Cell{2, 2} ? Knowledge::Free : Knowledge::Obstacle);
+  EXPECT_FALSE(b.isFrontier(b.geometry().index({1, 1})));
+  EXPECT_EQ(b.unknownNeighbourCount(b.geometry().index({1, 1})), 1);
+  // Open corner: with one side free the diagonal unknown counts.
+  BeliefMap open(GridGeometry{3, 3, 1.0, {0.0, 0.0}});
+  open.observe(open.geometry().index({1, 1}), Knowledge::Free);
+  open.observe(open.geometry().index({1, 0}), Knowledge::Obstacle);
+  open.observe(open.geometry().index({0, 1}), Knowledge::Free);
+  EXPECT_TRUE(open.isFrontier(open.geometry().index({1, 1})));
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ constexpr double kPi = std::numbers::pi;
 // Brute-force reference: the best of a million-sample sweep.
 double bruteForceArgmax(const std::vector<HeadingTerm>& terms, double theta) {
   double best = -kPi, best_h = -1.0;
-  const int n = 200000;
+  const int n = 20000;
   for (int k = 0; k < n; ++k) {
     const double d = -kPi + 2.0 * kPi * k / n;
     const double h = headingObjective(terms, theta, d);

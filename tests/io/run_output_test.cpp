@@ -18,7 +18,8 @@ Simulation tinyRun(int max_iterations) {
   c.sensor_range = 0.3;
   c.speed = 0.1;
   c.max_iterations = max_iterations;
-  StrategyBuild b = makeStrategy("discoverage", {{"theta", 0.4}});
+  c.strategy_parameters = {{"theta", 0.4}};
+  StrategyBuild b = makeStrategy("discoverage", c.strategy_parameters);
   Simulation sim(truth, c, {{0.15, 0.15}}, std::move(b.strategy));
   sim.run();
   return sim;

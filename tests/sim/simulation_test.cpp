@@ -163,7 +163,7 @@ TEST(StartChecks, NameTheRobotAndTheProblem) {
   EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{10.0, 1.0}}, 0.0).find("outside the map"), std::string::npos);
   EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{0.5, 1.5}}, 0.0).find("inside an obstacle"), std::string::npos);
   EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {1.5, 1.5}}, 0.0).find("coincides"), std::string::npos);
-  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}}, 0.6).find("robot radius"), std::string::npos);
+  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}}, 1.0).find("robot radius"), std::string::npos);
   EXPECT_EQ(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {4.5, 2.5}}, 0.0), "");
 }
 

@@ -8,6 +8,10 @@
 //  * Frontiers: each cell keeps the number of its in-map 8-neighbours that are still Unknown, so a
 //    change re-evaluates only the 3x3 neighbourhood, in O(1) per cell. The frontier list has an
 //    index-of-position array for O(1) membership and O(1) swap-with-last removal.
+//    A diagonal Unknown neighbour counts only when the two cells beside the diagonal step are not
+//    both known obstacles (the same no-corner-cutting rule as motion and line of sight): the cell
+//    in the corner of two walls can never be seen (every sight line to it touches a wall square),
+//    so without the rule a free cell next to every wall corner would stay a frontier for ever.
 //  * Inflation: a FLAG grid (not a counter, because obstacles never disappear) marks the cells whose
 //    centre lies within the inflation radius of the centre of a known obstacle cell or of a cell
 //    outside the map. The disk of integer offsets is precomputed once; a new obstacle stamps it,
@@ -72,7 +76,8 @@ class BeliefMap {
   bool isKnown(int index) const { return knowledge_[index] != Knowledge::Unknown; }
 
   /// Frontier = known-free cell with at least one Unknown cell among its 8 neighbours (cells outside
-  /// the map do not count as unknown). O(1).
+  /// the map do not count as unknown; a diagonal neighbour only when the two cells beside that
+  /// diagonal are not both known obstacles, see above). O(1).
   bool isFrontier(int index) const { return frontier_pos_[static_cast<std::size_t>(index)] >= 0; }
   /// Indices of all frontier cells, without duplicates. Order is deterministic (depends only on the
   /// sequence of observe calls); a removal moves the last element into the removed slot.
@@ -116,6 +121,7 @@ class BeliefMap {
 
  private:
   void updateFrontier(int index);
+  bool hasOpenUnknownNeighbour(int index) const;
   void stampInflation(Cell centre);
 
   GridGeometry geometry_{};

@@ -21,7 +21,8 @@ class MinDistStrategy final : public Strategy {
   std::string_view name() const override { return "mindist"; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
 
-  /// The nearest frontier cell of robot i (ties: lowest cell index), or -1.
+  /// The nearest frontier cell of robot i by geodesic distance (ties: lowest cell index), leaving
+  /// out a cell whose centre is the robot's own point; -1 when there is none.
   static int nearestFrontier(const TeamView& view, int robot);
 
  private:
