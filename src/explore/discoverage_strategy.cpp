@@ -25,8 +25,7 @@ double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
   int nearest_cell = -1;
   for (int q : cells) {
     const double d = view.field.distance[q];
-    // Same exclusion as MinDist: the robot's own point gives no direction.
-    if (squaredNorm(firstSegmentDirection(geo, p, view.directions, q)) == 0.0) continue;
+    if (view.isOwnCell(robot, q)) continue;  // same exclusion as MinDist
     if (d < nearest || (d == nearest && q < nearest_cell)) {
       nearest = d;
       nearest_cell = q;
@@ -38,7 +37,7 @@ double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
   const double sigma = sigma_ > 0.0 ? sigma_ : std::max(nearest, geo.resolution);
   const double inv = 1.0 / (2.0 * sigma * sigma);
   auto addTerm = [&](int q) {
-    if (squaredNorm(firstSegmentDirection(geo, p, view.directions, q)) == 0.0) return;
+    if (view.isOwnCell(robot, q)) return;
     // q* = T_p(q): visible cells stay where they are, hidden ones are moved onto the ray of the
     // first path segment at geodesic distance (paper Def. 3).
     const Vec2 offset = starTransform(geo, p, view.field, view.directions, q) - p;

@@ -7,11 +7,9 @@ namespace dc {
 int MinDistStrategy::nearestFrontier(const TeamView& view, int robot) {
   int best = -1;
   float best_d = 0.0f;
-  const Vec2 p = view.positions[robot];
   for (int q : view.frontiers.of(robot)) {
     const float d = view.field.distance[q];
-    // A frontier cell whose centre is the robot's own point gives no direction to go.
-    if (squaredNorm(firstSegmentDirection(view.geometry, p, view.directions, q)) == 0.0) continue;
+    if (view.isOwnCell(robot, q)) continue;
     if (best < 0 || d < best_d || (d == best_d && q < best)) {
       best = q;
       best_d = d;
@@ -29,8 +27,7 @@ void MinDistStrategy::decide(const TeamView& view, std::span<Decision> decisions
     const int q = nearestFrontier(view, i);
     const Vec2 p = view.positions[i];
     const Vec2 e = q >= 0 ? firstSegmentDirection(geo, p, view.directions, q) : Vec2{};
-    assert(q < 0 || squaredNorm(e) > 0.0);
-    if (q < 0) {
+    if (q < 0 || squaredNorm(e) == 0.0) {
       needs_coverage_[i] = 1;
       continue;
     }

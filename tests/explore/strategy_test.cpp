@@ -83,6 +83,32 @@ TEST(MinDist, HeadsForTheNearestFrontierCell) {
   EXPECT_EQ(MinDistStrategy::nearestFrontier(scene.view(), 0), scene.geo.index({10, 2}));
 }
 
+TEST(MinDist, NeverTargetsTheCellItStandsIn) {
+  // The robot's own cell is a frontier (its diagonal neighbour is unknown); heading for its own
+  // cell centre would make it circle that point for ever. It must target another frontier cell.
+  Scene scene({
+      "#######",
+      "#?....#",
+      "#.R...#",
+      "#.....#",
+      "#######",
+  });
+  scene.robots[0] = scene.robots[0] + Vec2{0.3, -0.3};
+  scene.compute();
+  const int own = scene.geo.index(scene.geo.cellAt(scene.robots[0]));
+  ASSERT_TRUE(scene.belief.isFrontier(own));
+  auto s = make("mindist");
+  const int target = MinDistStrategy::nearestFrontier(scene.view(), 0);
+  EXPECT_NE(target, own);
+  EXPECT_TRUE(scene.belief.isFrontier(target));
+  const auto d = decide(*s, scene);
+  EXPECT_EQ(d[0].mode, RobotMode::Explore);
+  auto dcs = make("discoverage");
+  std::vector<HeadingTerm> terms;
+  dynamic_cast<DisCoverageStrategy*>(dcs.get())->objectiveTerms(scene.view(), 0, terms);
+  EXPECT_EQ(terms.size(), scene.belief.frontierCells().size() - 1);  // all but the own cell
+}
+
 TEST(MinDist, FollowsTheFirstSegmentAroundAWall) {
   const Scene scene({
       "#######",

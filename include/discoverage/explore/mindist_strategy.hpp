@@ -22,7 +22,7 @@ class MinDistStrategy final : public Strategy {
   void decide(const TeamView& view, std::span<Decision> decisions) override;
 
   /// The nearest frontier cell of robot i by geodesic distance (ties: lowest cell index), leaving
-  /// out a cell whose centre is the robot's own point; -1 when there is none.
+  /// out the robot's own cell (TeamView::isOwnCell); -1 when there is none.
   static int nearestFrontier(const TeamView& view, int robot);
 
  private:

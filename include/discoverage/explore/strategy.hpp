@@ -32,6 +32,12 @@ struct TeamView {
   double speed = 0.0;                  ///< nominal travel per iteration v [m/iteration]
 
   int robotCount() const { return static_cast<int>(positions.size()); }
+  /// True when frontier cell q is the cell robot i stands in. Strategies leave such cells out as
+  /// targets: sensing from inside the cell has already revealed what it can, and steering toward
+  /// the robot's own cell centre only makes it circle that point.
+  bool isOwnCell(int robot, int q) const {
+    return geometry.index(geometry.cellAt(positions[static_cast<std::size_t>(robot)])) == q;
+  }
 };
 
 enum class RobotMode : std::uint8_t {
