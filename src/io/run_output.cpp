@@ -30,7 +30,10 @@ std::string_view modeName(RobotMode m) {
 nlohmann::json configJson(const Simulation& sim, const RunInfo& info) {
   const SimConfig& c = sim.config();
   nlohmann::json j;
-  j["map"] = info.map_path.string();
+  // Absolute, so that the summary can be replayed from any directory.
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(info.map_path, ec);
+  j["map"] = (ec ? info.map_path : absolute.lexically_normal()).string();
   nlohmann::json starts = nlohmann::json::array();
   for (std::size_t i = 0; i < c.starts.size(); ++i) {
     const double h = c.start_headings.empty() ? 0.0 : c.start_headings[i];

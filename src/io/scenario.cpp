@@ -220,6 +220,9 @@ Scenario parseScenario(std::string_view yaml_text, std::string_view name, const 
     throw InputError(std::string(name), "YAML syntax error: " + e.msg, e.mark.line + 1, e.mark.column + 1);
   }
   if (!root.IsDefined() || root.IsNull()) throw InputError(std::string(name), "the scenario is empty");
+  // A run's summary.json repeats its resolved configuration under "config": accept it as is, so
+  // that any finished run can be repeated (JSON is YAML).
+  if (root.IsMap() && root["status"] && root["config"]) root = root["config"];
   const Reader r(name, root, "", {"map", "robots", "strategy", "geodesic", "seed", "limits", "output"});
   Scenario s;
   if (const auto map = r.get<std::string>("map", "a map file path")) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "discoverage/io/scenario.hpp"
 #include "test_maps.hpp"
 
 namespace dc::io {
@@ -49,6 +50,23 @@ TEST(RunOutput, SummaryHoldsStatusMilestonesAndResolvedConfig) {
   EXPECT_DOUBLE_EQ(j["config"]["strategy"]["sigma"].get<double>(), 0.0);
   EXPECT_EQ(j["config"]["robots"]["starts"][0][0].get<double>(), 0.15);
   EXPECT_DOUBLE_EQ(j["wall_time_s"].get<double>(), 0.25);
+}
+
+TEST(RunOutput, SummaryIsAScenarioThatRepeatsTheRun) {
+  const Simulation sim = tinyRun(1000);
+  const std::string summary = summaryJson(sim, {"/maps/tiny.txt", 0.0});
+  const Scenario again = parseScenario(summary, "summary.json", "/elsewhere");
+  EXPECT_EQ(again.map_path, std::filesystem::path("/maps/tiny.txt"));
+  EXPECT_EQ(again.config.starts, sim.config().starts);
+  EXPECT_EQ(again.config.strategy, "discoverage");
+  EXPECT_DOUBLE_EQ(again.config.sensor_range, sim.config().sensor_range);
+  EXPECT_DOUBLE_EQ(again.config.speed, sim.config().speed);
+  EXPECT_EQ(again.config.max_iterations, 1000);
+  // Re-running from it gives the same trajectory.
+  StrategyBuild b = makeStrategy(again.config.strategy, again.config.strategy_parameters);
+  Simulation rerun(sim.truth(), again.config, again.config.starts, std::move(b.strategy));
+  rerun.run();
+  EXPECT_EQ(trajectoriesCsv(rerun), trajectoriesCsv(sim));
 }
 
 TEST(RunOutput, UnreachedMilestonesAreNull) {

@@ -20,6 +20,9 @@
 //   seed: 1
 //   limits: {max_iterations: 20000, stall_iterations: 0, coverage_iterations: 0}
 //   output: {dir: runs/office}     # relative to the working directory
+//
+// A run's summary.json is accepted too: its "config" object has exactly this form, so
+// `discoverage run runs/x/summary.json` repeats that run.
 
 #include <filesystem>
 #include <optional>
