@@ -16,18 +16,12 @@ bool clearStep(const Grid<std::uint8_t>& blocking, const GridGeometry& geo, Vec2
 
 }  // namespace
 
-Vec2 moveSafely(const Grid<std::uint8_t>& blocking, const GridGeometry& geo, Vec2 from, Vec2 step) {
-  if (step.x == 0.0 && step.y == 0.0) return from;
-  if (clearStep(blocking, geo, from, from + step)) return from + step;
-  // Slide: keep the larger axis component that is clear.
-  const Vec2 along_x{step.x, 0.0}, along_y{0.0, step.y};
-  const bool x_first = std::abs(step.x) >= std::abs(step.y);
-  for (const Vec2 s : {x_first ? along_x : along_y, x_first ? along_y : along_x}) {
-    if ((s.x != 0.0 || s.y != 0.0) && clearStep(blocking, geo, from, from + s)) return from + s;
-  }
-  // Stop short: clearance is monotone along the segment, so bisect on the fraction.
+// Largest fraction f in [0, 1] of `step` with a clear move. Clearance is monotone along a
+// segment (a sub-segment touches a subset of the squares), so bisection finds it.
+double clearFraction(const Grid<std::uint8_t>& blocking, const GridGeometry& geo, Vec2 from, Vec2 step) {
+  if (clearStep(blocking, geo, from, from + step)) return 1.0;
   double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < 30; ++i) {
+  for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (lo + hi);
     if (clearStep(blocking, geo, from, from + mid * step)) {
       lo = mid;
@@ -35,7 +29,30 @@ Vec2 moveSafely(const Grid<std::uint8_t>& blocking, const GridGeometry& geo, Vec
       hi = mid;
     }
   }
-  return lo > 0.0 ? from + lo * step : from;
+  return lo;
+}
+
+Vec2 moveSafely(const Grid<std::uint8_t>& blocking, const GridGeometry& geo, Vec2 from, Vec2 step) {
+  const double length = norm(step);
+  if (length == 0.0) return from;
+  if (clearStep(blocking, geo, from, from + step)) return from + step;
+  // Candidates: stop short along the step, or slide along either axis. The one that gets
+  // farthest in the commanded direction wins (ties: the straight move), so a robot pressed
+  // against a wall slides along it and a robot heading into a dead end still closes in.
+  const double f = clearFraction(blocking, geo, from, step);
+  Vec2 best = from + f * step;
+  double best_progress = f * length;
+  for (const Vec2 axis : {Vec2{step.x, 0.0}, Vec2{0.0, step.y}}) {
+    const double axis_length = norm(axis);
+    if (axis_length <= 1e-9 * length) continue;
+    const double g = clearFraction(blocking, geo, from, axis);
+    const double progress = g * axis_length * axis_length / length;
+    if (progress > best_progress) {
+      best_progress = progress;
+      best = from + g * axis;
+    }
+  }
+  return best_progress > 0.0 ? best : from;
 }
 
 void applyDynamics(const SimConfig& config, const Grid<std::uint8_t>& blocking,

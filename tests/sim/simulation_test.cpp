@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "discoverage/core/line_of_sight.hpp"
@@ -165,6 +166,26 @@ TEST(StartChecks, NameTheRobotAndTheProblem) {
   EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {1.5, 1.5}}, 0.0).find("coincides"), std::string::npos);
   EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}}, 1.0).find("robot radius"), std::string::npos);
   EXPECT_EQ(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {4.5, 2.5}}, 0.0), "");
+}
+
+TEST(Motion, ClosesInOnAWallStraightAheadInsteadOfSlidingByNothing) {
+  // Heading north (cos(pi/2) is 6e-17, not 0) toward a free cell with a wall behind it: the
+  // robot must advance to just short of the wall, not "slide" east by 1e-17 m.
+  const auto blocking = test::drawMask({"...#...", ".......", "......."});
+  const GridGeometry geo{7, 3, 0.05, {0.0, 0.0}};
+  const Vec2 from{3.5 * 0.05, 0.0029 * 0.05};
+  const Vec2 to = moveSafely(blocking, geo, from, 0.1 * unitVector(std::numbers::pi / 2));
+  EXPECT_GT(to.y, 1.99 * 0.05);
+  EXPECT_LT(to.y, 2.0 * 0.05);
+  EXPECT_NEAR(to.x, from.x, 1e-12);
+}
+
+TEST(Motion, SlidesAlongAWall) {
+  const auto blocking = test::drawMask({"#######", ".......", "......."});
+  const GridGeometry geo{7, 3, 1.0, {0.0, 0.0}};
+  const Vec2 to = moveSafely(blocking, geo, {1.5, 1.5}, {1.0, 1.0});
+  EXPECT_NEAR(to.x, 2.5, 1e-12);  // the x component survives in full
+  EXPECT_LT(to.y, 2.0);
 }
 
 TEST(Motion, MoveSafelyNeverEntersBlockedCells) {

@@ -13,9 +13,9 @@ namespace dc {
 
 /// Moves from `from` by `step` [m] as far as the blocking mask allows: the full step when the
 /// straight segment is clear (conservative line of sight, include/discoverage/core/line_of_sight.hpp)
-/// and ends on a free cell; otherwise it slides along the wall (the longer clear axis component);
-/// otherwise it stops at the farthest clear point of the step (bisection). `from` must lie on a
-/// free cell; the result always does, and from it the robot can move again.
+/// and ends on a free cell; otherwise whichever gets farthest in the commanded direction of: stopping
+/// at the farthest clear point of the step, or sliding along the x or y axis (each as far as clear).
+/// `from` must lie on a free cell; the result always does, and from it the robot can move again.
 Vec2 moveSafely(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry, Vec2 from,
                 Vec2 step);
 
