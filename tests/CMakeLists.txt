@@ -39,11 +39,13 @@ dc_add_test(explore_tests
   SOURCES
     explore/heading_objective_test.cpp
     explore/strategy_test.cpp
+    explore/coordinated_strategy_test.cpp
   LIBS discoverage::explore)
 
 dc_add_test(sim_tests
   SOURCES
     sim/simulation_test.cpp
+    sim/coordinated_simulation_test.cpp
   LIBS discoverage::sim)
 
 add_test(NAME cli_end_to_end

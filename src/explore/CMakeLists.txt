@@ -1,5 +1,6 @@
 # explore: exploration strategies behind one interface (include/discoverage/explore/strategy.hpp).
 add_library(discoverage_explore
+  coordinated_strategy.cpp
   coverage_fallback.cpp
   discoverage_strategy.cpp
   heading_objective.cpp

@@ -3,16 +3,19 @@
 #include <array>
 #include <sstream>
 
+#include "discoverage/explore/coordinated_strategy.hpp"
 #include "discoverage/explore/discoverage_strategy.hpp"
 #include "discoverage/explore/mindist_strategy.hpp"
 
 namespace dc {
 namespace {
 
-const std::array<StrategyInfo, 2> kStrategies{{
+const std::array<StrategyInfo, 3> kStrategies{{
     {"discoverage", "Haumann et al., ICRA 2011 (non-convex DisCoverage)",
      DisCoverageStrategy::kParameters},
     {"mindist", "Yamauchi, CIRA 1997 (nearest frontier)", MinDistStrategy::kParameters},
+    {"coordinated", "Burgard, Moors, Stachniss, Schneider, IEEE T-RO 2005 (cost-utility assignment)",
+     CoordinatedStrategy::kParameters},
 }};
 
 std::string names() {
@@ -67,6 +70,8 @@ StrategyBuild makeStrategy(std::string_view name, const ParameterOverrides& over
   }
   if (name == "discoverage") {
     out.strategy = std::make_unique<DisCoverageStrategy>(out.values);
+  } else if (name == "coordinated") {
+    out.strategy = std::make_unique<CoordinatedStrategy>(out.values);
   } else {
     out.strategy = std::make_unique<MinDistStrategy>(out.values);
   }

@@ -216,8 +216,8 @@ void Simulation::computeFields() {
 
 TeamView Simulation::currentView() {
   computeFields();
-  return TeamView{truth_.geometry, belief_, field_, directions_, partition_, positions_, headings_,
-                  config_.speed};
+  return TeamView{truth_.geometry, belief_, traversable_, blocking_, field_, directions_,
+                  partition_, positions_, headings_, config_.speed, config_.sensor_range};
 }
 
 bool Simulation::step() {

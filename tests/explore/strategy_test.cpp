@@ -28,6 +28,7 @@ struct Scene {
   DirectionField dirs;
   DirectionScratch ds;
   FrontierPartition part;
+  double sensor_range = 2.0;  // [m]
 
   explicit Scene(const std::vector<std::string_view>& rows, double res = 1.0) {
     const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows[0].size());
@@ -52,7 +53,10 @@ struct Scene {
     computeDirectionField(blocking, geo, robots, field, dirs, ds);
     partitionFrontiers(belief.frontierCells(), field.owner, static_cast<int>(robots.size()), part);
   }
-  TeamView view() const { return TeamView{geo, belief, field, dirs, part, robots, headings, 0.5}; }
+  TeamView view() const {
+    return TeamView{geo, belief, traversable, blocking, field, dirs, part, robots, headings, 0.5,
+                    sensor_range};
+  }
 };
 
 std::vector<Decision> decide(Strategy& s, const Scene& scene) {

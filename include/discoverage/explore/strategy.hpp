@@ -24,12 +24,17 @@ namespace dc {
 struct TeamView {
   const GridGeometry& geometry;
   const BeliefMap& belief;
+  /// The mask the fields were computed on (1 = traversable): the belief's known traversable cells
+  /// plus every robot's own cell. Strategies that compute further geodesic fields use this one.
+  const Grid<std::uint8_t>& traversable;
+  const Grid<std::uint8_t>& blocking;  ///< its inverse (1 = blocks), the line-of-sight mask
   const GeodesicField& field;          ///< multi-source field from all robot positions
   const DirectionField& directions;    ///< first path segments of `field`
   const FrontierPartition& frontiers;  ///< reachable frontier cells of each robot's Voronoi cell
   std::span<const Vec2> positions;     ///< robot positions [m]
   std::span<const double> headings;    ///< previous commanded headings [rad]
   double speed = 0.0;                  ///< nominal travel per iteration v [m/iteration]
+  double sensor_range = 0.0;           ///< sensing radius r [m] of every robot (> 0 in a run)
 
   int robotCount() const { return static_cast<int>(positions.size()); }
 };

@@ -1,0 +1,124 @@
+#include "discoverage/explore/coordinated_strategy.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace dc {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+CoordinatedStrategy::CoordinatedStrategy(const ParameterValues& v)
+    : beta_(v.at(0)), utility_range_(v.at(1)) {
+  assert(v.size() == kParameters.size());
+}
+
+void CoordinatedStrategy::computeRobotFields(const TeamView& view) {
+  const std::size_t n = view.positions.size();
+  // Grows once for a team; resize keeps the existing fields' buffers.
+  if (fields_.size() < n) {
+    fields_.resize(n);
+    directions_.resize(n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::span<const Vec2> source = view.positions.subspan(i, 1);
+    // Same metric as the shared field, so that a lone robot's costs equal MinDist's distances.
+    computeGeodesicField(view.traversable, view.geometry, source, view.field.mode, fields_[i],
+                         geodesic_scratch_);
+    computeDirectionField(view.blocking, view.geometry, source, fields_[i], directions_[i],
+                          direction_scratch_);
+  }
+}
+
+void CoordinatedStrategy::computeCosts(const TeamView& view) {
+  const GridGeometry& geo = view.geometry;
+  // The partition groups cells by Voronoi owner; one global index order makes the tie rule
+  // independent of the partition.
+  targets_.assign(view.frontiers.cells.begin(), view.frontiers.cells.end());
+  std::sort(targets_.begin(), targets_.end());
+  target_xy_.clear();
+  for (int t : targets_) target_xy_.push_back(geo.cellCentre(t));
+
+  const std::size_t n = view.positions.size(), count = targets_.size();
+  cost_.assign(n * count, kInf);
+  double longest = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = view.positions[i];
+    for (std::size_t k = 0; k < count; ++k) {
+      const int t = targets_[k];
+      // Unreached cells and the robot's own point both give a zero direction: no target.
+      if (squaredNorm(firstSegmentDirection(geo, p, directions_[i], t)) == 0.0) continue;
+      const double d = fields_[i].distance[t];
+      cost_[i * count + k] = d;
+      longest = std::max(longest, d);
+    }
+  }
+  if (longest <= 0.0) return;
+  const double inv = 1.0 / longest;
+  for (double& c : cost_)
+    if (c != kInf) c *= inv;
+}
+
+void CoordinatedStrategy::assignGreedily(double range) {
+  const std::size_t count = targets_.size();
+  const std::size_t n = assigned_.size();
+  utility_.assign(count, 1.0);
+  assignments_.clear();
+  const double inv_range = 1.0 / range;
+  const double range2 = range * range;
+  for (std::size_t round = 0; round < n; ++round) {
+    Assignment best;
+    double best_score = -kInf;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (assigned_[i]) continue;
+      const double* cost = cost_.data() + i * count;
+      for (std::size_t k = 0; k < count; ++k) {
+        if (cost[k] == kInf) continue;
+        const double s = utility_[k] - beta_ * cost[k];
+        // Strict >: robot-major, ascending-cell scan keeps the lowest robot, then cell, on ties.
+        if (s > best_score) {
+          best_score = s;
+          best = {static_cast<int>(i), static_cast<int>(k), s};
+        }
+      }
+    }
+    if (best.robot < 0) break;  // nobody left can reach a target
+    assigned_[static_cast<std::size_t>(best.robot)] = 1;
+    const Vec2 c = target_xy_[static_cast<std::size_t>(best.target)];
+    for (std::size_t k = 0; k < count; ++k) {
+      const double d2 = squaredNorm(target_xy_[k] - c);
+      if (d2 < range2) utility_[k] -= 1.0 - std::sqrt(d2) * inv_range;
+    }
+    best.target = targets_[static_cast<std::size_t>(best.target)];
+    assignments_.push_back(best);
+  }
+}
+
+void CoordinatedStrategy::decide(const TeamView& view, std::span<Decision> decisions) {
+  const int n = view.robotCount();
+  assert(static_cast<int>(decisions.size()) == n);
+  const double range = utility_range_ > 0.0 ? utility_range_ : view.sensor_range;
+  assert(range > 0.0 && "TeamView::sensor_range must be set when utility_range is 0");
+
+  computeRobotFields(view);
+  computeCosts(view);
+  assigned_.assign(static_cast<std::size_t>(n), 0);
+  assignGreedily(range);
+
+  needs_coverage_.assign(static_cast<std::size_t>(n), 1);
+  const GridGeometry& geo = view.geometry;
+  for (const Assignment& a : assignments_) {
+    const std::size_t i = static_cast<std::size_t>(a.robot);
+    const Vec2 p = view.positions[i];
+    const Vec2 e = firstSegmentDirection(geo, p, directions_[i], a.target);
+    assert(squaredNorm(e) > 0.0);
+    const int corner = directions_[i].first_corner[a.target];
+    decisions[i] = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner))};
+    needs_coverage_[i] = 0;
+  }
+  coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);
+}
+
+}  // namespace dc
