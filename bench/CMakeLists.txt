@@ -3,5 +3,7 @@ add_executable(discoverage_bench
   bench_main.cpp
   sensing_bench.cpp
   geodesic_bench.cpp
+  strategy_bench.cpp
 )
 target_link_libraries(discoverage_bench PRIVATE discoverage::core benchmark::benchmark discoverage_warnings)
+target_link_libraries(discoverage_bench PRIVATE discoverage::explore)  # strategy_bench.cpp

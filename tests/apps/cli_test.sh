@@ -29,6 +29,7 @@ check "rerun" "$bin" run --map "$map" --range 0.4 --start "0.55,0.25" --out "$tm
 check "deterministic metrics" cmp -s "$tmp/a/metrics.csv" "$tmp/b/metrics.csv"
 check "deterministic trajectories" cmp -s "$tmp/a/trajectories.csv" "$tmp/b/trajectories.csv"
 check "random starts deterministic" bash -c "'$bin' run --map '$map' --robots 3 --seed 5 --range 0.4 --out '$tmp/c' -q && '$bin' run --map '$map' --robots 3 --seed 5 --range 0.4 --out '$tmp/d' -q && cmp -s '$tmp/c/trajectories.csv' '$tmp/d/trajectories.csv'"
+check "coordinated strategy completes" bash -c "'$bin' run --map '$map' --strategy coordinated --param beta=0.5 --robots 3 --seed 2 --range 0.4 --out '$tmp/f' -q && grep -q '\"status\": \"complete\"' '$tmp/f/summary.json'"
 check "start in obstacle" expect_exit 2 "inside an obstacle" run --map "$map" --start "0.05,0.05" --out "$tmp/e"
 check "start outside" expect_exit 2 "outside the map" run --map "$map" --start "50,50" --out "$tmp/e"
 check "negative range" expect_exit 2 "range" run --map "$map" --range -1 --out "$tmp/e"
