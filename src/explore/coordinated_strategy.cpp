@@ -48,7 +48,8 @@ void CoordinatedStrategy::computeCosts(const TeamView& view) {
     const Vec2 p = view.positions[i];
     for (std::size_t k = 0; k < count; ++k) {
       const int t = targets_[k];
-      // Unreached cells and the robot's own point both give a zero direction: no target.
+      // Unreached cells give a zero direction; the robot's own cell is left out as in MinDist.
+      if (view.isOwnCell(static_cast<int>(i), t)) continue;
       if (squaredNorm(firstSegmentDirection(geo, p, directions_[i], t)) == 0.0) continue;
       const double d = fields_[i].distance[t];
       cost_[i * count + k] = d;
