@@ -5,45 +5,13 @@
 #include <algorithm>
 #include <random>
 
+#include "naive_line_of_sight.hpp"
 #include "test_maps.hpp"
 
 namespace dc {
 namespace {
 
-// Naive reference: does the closed segment [a, b] touch the closed unit square of cell (x, y)?
-// Liang-Barsky clipping of the segment against the square.
-bool segmentTouchesSquare(Vec2 a, Vec2 b, int x, int y) {
-  double t0 = 0.0, t1 = 1.0;
-  const double d[2] = {b.x - a.x, b.y - a.y};
-  const double p0[2] = {a.x, a.y};
-  const double lo[2] = {static_cast<double>(x), static_cast<double>(y)};
-  for (int k = 0; k < 2; ++k) {
-    const double hi = lo[k] + 1.0;
-    if (d[k] == 0.0) {
-      if (p0[k] < lo[k] || p0[k] > hi) return false;
-      continue;
-    }
-    double ta = (lo[k] - p0[k]) / d[k];
-    double tb = (hi - p0[k]) / d[k];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-bool naiveClear(const Grid<std::uint8_t>& g, Vec2 a, Vec2 b) {
-  const Cell ca{static_cast<int>(std::floor(a.x)), static_cast<int>(std::floor(a.y))};
-  const Cell cb{static_cast<int>(std::floor(b.x)), static_cast<int>(std::floor(b.y))};
-  if (!g.contains(ca) || !g.contains(cb)) return false;
-  for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x) {
-      if (!g.at(x, y) || Cell{x, y} == ca || Cell{x, y} == cb) continue;
-      if (segmentTouchesSquare(a, b, x, y)) return false;
-    }
-  return true;
-}
+using test::naiveClear;
 
 TEST(LineOfSight, OpenRoomIsClear) {
   const auto g = test::drawMask({".....", ".....", "....."});

@@ -10,66 +10,15 @@
 #include "discoverage/explore/discoverage_strategy.hpp"
 #include "discoverage/explore/mindist_strategy.hpp"
 #include "discoverage/explore/registry.hpp"
+#include "explore/scene.hpp"
 #include "test_maps.hpp"
 
 namespace dc {
 namespace {
 
-// A belief drawn by hand plus the fields a strategy sees. Rows top first:
-// '.' known free, '#' known obstacle, '?' unknown, 'R' a robot on known free.
-struct Scene {
-  GridGeometry geo;
-  BeliefMap belief;
-  std::vector<Vec2> robots;
-  std::vector<double> headings;
-  Grid<std::uint8_t> traversable, blocking;
-  GeodesicField field;
-  GeodesicScratch gs;
-  DirectionField dirs;
-  DirectionScratch ds;
-  FrontierPartition part;
-  double sensor_range = 2.0;  // [m]
-
-  explicit Scene(const std::vector<std::string_view>& rows, double res = 1.0) {
-    const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows[0].size());
-    geo = GridGeometry{w, h, res, {0.0, 0.0}};
-    belief = BeliefMap(geo, 0.0);
-    for (int r = 0; r < h; ++r)
-      for (int x = 0; x < w; ++x) {
-        const int i = geo.index({x, h - 1 - r});
-        const char c = rows[r][x];
-        if (c == '#') belief.observe(i, Knowledge::Obstacle);
-        if (c == '.' || c == 'R') belief.observe(i, Knowledge::Free);
-        if (c == 'R') robots.push_back(geo.cellCentre(i));
-      }
-    headings.assign(robots.size(), 0.0);
-    compute();
-  }
-  void compute() {
-    traversable = belief.traversable();
-    blocking.reset(geo.width, geo.height);
-    for (int i = 0; i < blocking.size(); ++i) blocking[i] = traversable[i] ? 0 : 1;
-    computeGeodesicField(traversable, geo, robots, DistanceMode::Octile, field, gs);
-    computeDirectionField(blocking, geo, robots, field, dirs, ds);
-    partitionFrontiers(belief.frontierCells(), field.owner, static_cast<int>(robots.size()), part);
-  }
-  TeamView view() const {
-    return TeamView{geo, belief, traversable, blocking, field, dirs, part, robots, headings, 0.5,
-                    sensor_range};
-  }
-};
-
-std::vector<Decision> decide(Strategy& s, const Scene& scene) {
-  std::vector<Decision> d(scene.robots.size());
-  s.decide(scene.view(), d);
-  return d;
-}
-
-std::unique_ptr<Strategy> make(std::string_view name, const ParameterOverrides& o = {}) {
-  StrategyBuild b = makeStrategy(name, o);
-  EXPECT_TRUE(b.error.empty()) << b.error;
-  return std::move(b.strategy);
-}
+using test::Scene;
+using test::decide;
+using test::make;
 
 TEST(MinDist, HeadsForTheNearestFrontierCell) {
   const Scene scene({
@@ -137,26 +86,7 @@ TEST(DisCoverage, NearestOnlyEqualsMinDistOnRandomBeliefs) {
   auto mindist = make("mindist");
   int compared = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    const int w = 24, h = 18;
-    TruthMap truth{GridGeometry{w, h, 0.1, {0.0, 0.0}}, Grid<Truth>(w, h, Truth::Free)};
-    const auto mask = test::randomMask(w, h, 0.18, 500u + static_cast<unsigned>(trial));
-    for (int i = 0; i < mask.size(); ++i) truth.cells[i] = mask[i] ? Truth::Obstacle : Truth::Free;
-    const Grid<std::uint8_t> blocking = blockingMask(truth);
-    Scene scene({std::string(static_cast<std::size_t>(w), '?')});
-    scene.geo = truth.geometry;
-    scene.belief = BeliefMap(truth.geometry, 0.0);
-    scene.robots.clear();
-    SensorScratch ss;
-    std::uniform_int_distribution<int> cell(0, w * h - 1);
-    for (int k = 0; k < 3; ++k) {
-      int c = cell(rng);
-      while (mask[c]) c = cell(rng);
-      const Vec2 p = truth.geometry.cellCentre(c);
-      sense(truth, blocking, p, 0.6, scene.belief, ss);
-      scene.robots.push_back(p);
-    }
-    scene.headings.assign(scene.robots.size(), 0.0);
-    scene.compute();
+    Scene scene = test::randomSensedScene(500u + static_cast<unsigned>(trial), rng, 3);
     const auto a = decide(*nearest, scene);
     const auto b = decide(*mindist, scene);
     for (std::size_t i = 0; i < a.size(); ++i) {
