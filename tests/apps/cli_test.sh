@@ -31,6 +31,9 @@ check "deterministic trajectories" cmp -s "$tmp/a/trajectories.csv" "$tmp/b/traj
 check "random starts deterministic" bash -c "'$bin' run --map '$map' --robots 3 --seed 5 --range 0.4 --out '$tmp/c' -q && '$bin' run --map '$map' --robots 3 --seed 5 --range 0.4 --out '$tmp/d' -q && cmp -s '$tmp/c/trajectories.csv' '$tmp/d/trajectories.csv'"
 check "repeat from summary" bash -c "'$bin' run '$tmp/a/summary.json' --out '$tmp/f' -q && cmp -s '$tmp/a/trajectories.csv' '$tmp/f/trajectories.csv'"
 check "coordinated strategy completes" bash -c "'$bin' run --map '$map' --strategy coordinated --param beta=0.5 --robots 3 --seed 2 --range 0.4 --out '$tmp/g' -q && grep -q '\"status\": \"complete\"' '$tmp/g/summary.json'"
+check "bundled office scenario" "$bin" run --max-iterations 20 --out "$tmp/office" -q
+check "bundled office summary" grep -q '"status": "max_iterations"' "$tmp/office/summary.json"
+check "bundled e-puck scenario" "$bin" run "$data/../../data/scenarios/epuck.yaml" --max-iterations 30 --out "$tmp/epuck" -q
 check "start in obstacle" expect_exit 2 "inside an obstacle" run --map "$map" --start "0.05,0.05" --out "$tmp/e"
 check "start outside" expect_exit 2 "outside the map" run --map "$map" --start "50,50" --out "$tmp/e"
 check "negative range" expect_exit 2 "range" run --map "$map" --range -1 --out "$tmp/e"
