@@ -34,6 +34,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/explore)
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
+add_subdirectory(src/render)
 add_subdirectory(apps)
 
 if(DISCOVERAGE_BUILD_TESTS)

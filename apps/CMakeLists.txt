@@ -2,7 +2,8 @@ find_package(CLI11 REQUIRED)
 add_executable(discoverage
   discoverage/main.cpp
   discoverage/run_command.cpp
+  discoverage/render_command.cpp
 )
 target_compile_definitions(discoverage PRIVATE DISCOVERAGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                DISCOVERAGE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(discoverage PRIVATE discoverage::io discoverage::sim CLI11::CLI11 discoverage_warnings)
+target_link_libraries(discoverage PRIVATE discoverage::io discoverage::render discoverage::sim CLI11::CLI11 discoverage_warnings)

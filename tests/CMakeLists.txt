@@ -33,6 +33,7 @@ dc_add_test(io_tests
     io/text_map_test.cpp
     io/scenario_test.cpp
     io/run_output_test.cpp
+    io/run_reader_test.cpp
   LIBS discoverage::io PNG::PNG)
 
 dc_add_test(explore_tests
@@ -44,7 +45,17 @@ dc_add_test(explore_tests
 dc_add_test(sim_tests
   SOURCES
     sim/simulation_test.cpp
+    sim/replay_test.cpp
   LIBS discoverage::sim)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)  # the render tests decode PNGs with Cairo
+dc_add_test(render_tests
+  SOURCES
+    render/map_picture_test.cpp
+    render/plot_test.cpp
+    render/figures_test.cpp
+  LIBS discoverage::render PkgConfig::TEST_CAIRO)
 
 add_test(NAME cli_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:discoverage>

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "render_command.hpp"
 #include "discoverage/io/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const auto run = dc::app::addRunCommand(app);
   const auto strategies = dc::app::addStrategiesCommand(app);
+  const auto render = dc::app::addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -27,6 +29,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("strategies")) return strategies();
+    if (app.got_subcommand("render")) return render();
   } catch (const dc::io::InputError& e) {
     std::cerr << "discoverage: error: " << e.what() << "\n";
     return 2;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "render_command.hpp"
 #include "discoverage/explore/registry.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/map_loader.hpp"
@@ -37,7 +38,7 @@ struct RunOptions {
 
 bool given(CLI::App* cmd, const char* name) { return cmd->count(name) > 0; }
 
-int execute(CLI::App* cmd, const RunOptions& o) {
+int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   io::Scenario scenario;
   std::filesystem::path scenario_path = o.scenario;
   if (o.scenario.empty() && o.map.empty()) scenario_path = dataDirectory() / "scenarios" / "office.yaml";
@@ -121,7 +122,9 @@ int execute(CLI::App* cmd, const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(std::move(truth), c, starts, std::move(build.strategy));
   auto last_print = t0;
+  render.begin(sim, out_dir);
   while (sim.step()) {
+    render.afterStep(sim);
     const auto now = std::chrono::steady_clock::now();
     if (progress && now - last_print > std::chrono::milliseconds(200)) {
       last_print = now;
@@ -133,6 +136,7 @@ int execute(CLI::App* cmd, const RunOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (progress) std::fprintf(stderr, "\r%70s\r", "");
   io::writeRunOutputs(out_dir, sim, {scenario.map_path, wall});
+  const std::string pictures = render.finish(sim);
   if (!o.quiet) {
     const IterationMetrics& m = sim.history().back();
     std::printf("%s: %s after %d iterations, explored %.2f %% of %.1f m2, path %.1f m, %.3f s (%.3f ms/iteration)\n",
@@ -140,6 +144,7 @@ int execute(CLI::App* cmd, const RunOptions& o) {
                 100.0 * m.explored_fraction, sim.reachableFreeArea(), m.path_length_m, wall,
                 sim.iteration() > 0 ? 1000.0 * wall / sim.iteration() : 0.0);
     std::printf("wrote %s/{metrics.csv,trajectories.csv,summary.json}\n", out_dir.string().c_str());
+    if (!pictures.empty()) std::printf("wrote %s/{%s}\n", out_dir.string().c_str(), pictures.c_str());
   }
   return 0;
 }
@@ -184,7 +189,8 @@ std::function<int()> addRunCommand(CLI::App& app) {
       ->check(CLI::IsMember({"octile", "any-angle"}));
   cmd->add_option("--out", opts->out, "Output directory (default runs/<map>-<strategy>-seed<seed>)");
   cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success");
-  return [cmd, opts] { return execute(cmd, *opts); };
+  auto render = addRunRenderOptions(cmd);
+  return [cmd, opts, render] { return execute(cmd, *opts, *render); };
 }
 
 std::function<int()> addStrategiesCommand(CLI::App& app) {

@@ -6,6 +6,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(discoverage_io
   atomic_file.cpp
   errors.cpp
+  file_stream.cpp
   map_loader.cpp
   map_writer.cpp
   number_text.cpp
@@ -13,6 +14,7 @@ add_library(discoverage_io
   png.cpp
   read_file.cpp
   run_output.cpp
+  run_reader.cpp
   scenario.cpp
   ros_image.cpp
   ros_map_yaml.cpp

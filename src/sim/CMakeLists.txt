@@ -2,6 +2,7 @@
 add_library(discoverage_sim
   config.cpp
   motion.cpp
+  replay.cpp
   simulation.cpp
 )
 target_include_directories(discoverage_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)

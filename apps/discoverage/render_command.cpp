@@ -1,0 +1,270 @@
+// `discoverage run --render/--snapshots/--animate` and `discoverage render RUN_DIR`.
+
+#include "render_command.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "discoverage/explore/discoverage_strategy.hpp"
+#include "discoverage/explore/registry.hpp"
+#include "discoverage/io/atomic_file.hpp"
+#include "discoverage/io/errors.hpp"
+#include "discoverage/io/map_loader.hpp"
+#include "discoverage/io/run_reader.hpp"
+#include "discoverage/render/figures.hpp"
+#include "discoverage/render/map_picture.hpp"
+#include "discoverage/render/plot.hpp"
+#include "discoverage/sim/replay.hpp"
+
+namespace dc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxAutoFrames = 300;
+constexpr int kFrameDelayCs = 5;
+constexpr int kLastFrameDelayCs = 200;
+
+render::ImageFormat formatOf(const std::string& name) {
+  const auto f = render::parseImageFormat(name);
+  if (!f) throw io::InputError("--format", "expected png, svg or pdf, got '" + name + "'");
+  return *f;
+}
+
+std::string iterationName(const char* stem, int iteration, std::string_view ext) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s%06d.%s", stem, iteration, std::string(ext).c_str());
+  return buf;
+}
+
+render::MapScene sceneOf(const BeliefMap& belief, const TruthMap& truth, const GeodesicField& field,
+                         std::span<const RobotState> trajectory, int robots, const SimConfig& c) {
+  render::MapScene scene;
+  scene.belief = &belief;
+  scene.truth = &truth.cells;
+  if (field.owner.width() == belief.geometry().width && field.owner.height() == belief.geometry().height)
+    scene.owner = &field.owner;
+  scene.trajectory = trajectory;
+  scene.robot_count = robots;
+  scene.sensor_range = c.sensor_range;
+  scene.robot_radius = c.robot_radius;
+  return scene;
+}
+
+render::MapScene sceneOf(const Simulation& sim) {
+  return sceneOf(sim.belief(), sim.truth(), sim.field(), sim.trajectory(),
+                 static_cast<int>(sim.robots().size()), sim.config());
+}
+
+void writeImage(const fs::path& path, const render::EncodedImage& image) {
+  io::writeFileAtomic(path, image.bytes);
+}
+
+// map.EXT and progress.EXT; returns their names.
+std::string writeMapAndProgress(const fs::path& dir, render::ImageFormat format, const render::MapScene& scene,
+                                std::span<const IterationMetrics> metrics, const std::string& name) {
+  const std::string ext(render::extension(format));
+  writeImage(dir / ("map." + ext), render::renderMap(scene, format));
+  const render::ProgressRun run{name, metrics};
+  writeImage(dir / ("progress." + ext),
+             render::renderLinePlot(render::progressPlot(std::span(&run, 1)), format));
+  return "map." + ext + ", progress." + ext;
+}
+
+}  // namespace
+
+void RunRenderHooks::begin(const Simulation& sim, const fs::path& out_dir) {
+  out_dir_ = out_dir;
+  format_ = formatOf(options.format);
+  if (options.snapshots > 0 || options.animate) io::createDirectories(out_dir_);
+  if (options.snapshots > 0) io::createDirectories(out_dir_ / "snapshots");
+  if (options.animate) {
+    stride_ = options.animate_every;
+    auto_stride_ = stride_ <= 0;
+    if (auto_stride_) {
+      // Frames for about 2.5 times the theoretical optimum (paper V-A): N robots sweep at most
+      // 2·v·r m² per iteration each.
+      const SimConfig& c = sim.config();
+      const double rate = static_cast<double>(sim.robots().size()) * 2.0 * c.speed * c.sensor_range;
+      const double left_m2 = sim.reachableFreeArea() - sim.history().back().explored_m2;
+      const double expected = 2.5 * std::max(0.0, left_m2) / rate + c.coverage_iterations;
+      stride_ = std::max(1, static_cast<int>(std::ceil(expected / kMaxAutoFrames)));
+    }
+    gif_file_ = std::make_unique<io::AtomicFileStream>(out_dir_ / "run.gif");
+    const render::Raster first = render::renderMapRaster(sceneOf(sim), render::MapStyle{1, 24, 800});
+    io::AtomicFileStream* file = gif_file_.get();
+    gif_ = std::make_unique<render::GifEncoder>(first.width, first.height,
+                                                [file](std::span<const std::uint8_t> b) { file->write(b); });
+    gif_->addFrame(first, kFrameDelayCs);
+    last_frame_iteration_ = sim.iteration();
+  }
+  if (options.snapshots > 0) afterStep(sim);
+}
+
+void RunRenderHooks::addFrame(const Simulation& sim, int delay_cs) {
+  gif_->addFrame(render::renderMapRaster(sceneOf(sim), render::MapStyle{1, 24, 800}), delay_cs);
+  last_frame_iteration_ = sim.iteration();
+  // Runs much longer than expected: keep the frame count growing slowly (the stride doubles at
+  // 300 frames, and again every further 100).
+  if (auto_stride_ && gif_->frameCount() >= kMaxAutoFrames && (gif_->frameCount() - kMaxAutoFrames) % 100 == 0)
+    stride_ *= 2;
+}
+
+void RunRenderHooks::afterStep(const Simulation& sim) {
+  const int k = sim.iteration();
+  if (options.snapshots > 0 && k % options.snapshots == 0 && k != last_snapshot_iteration_) {
+    writeImage(out_dir_ / "snapshots" / iterationName("iter_", k, render::extension(format_)),
+               render::renderMap(sceneOf(sim), format_));
+    last_snapshot_iteration_ = k;
+  }
+  if (gif_ && k - last_frame_iteration_ >= stride_) addFrame(sim, kFrameDelayCs);
+}
+
+std::string RunRenderHooks::finish(const Simulation& sim) {
+  std::string wrote;
+  auto add = [&](const std::string& s) { wrote += (wrote.empty() ? "" : ", ") + s; };
+  const int k = sim.iteration();
+  if (options.snapshots > 0 && k != last_snapshot_iteration_) {
+    writeImage(out_dir_ / "snapshots" / iterationName("iter_", k, render::extension(format_)),
+               render::renderMap(sceneOf(sim), format_));
+    last_snapshot_iteration_ = k;
+  }
+  if (options.snapshots > 0) add("snapshots/");
+  if (gif_) {
+    // The final state, held on screen before the animation loops.
+    addFrame(sim, kLastFrameDelayCs);
+    gif_->finish();
+    gif_file_->commit();
+    add("run.gif (" + std::to_string(gif_->frameCount()) + " frames)");
+  }
+  if (options.render) add(writeMapAndProgress(out_dir_, format_, sceneOf(sim), sim.history(), sim.config().strategy));
+  return wrote;
+}
+
+std::shared_ptr<RunRenderHooks> addRunRenderOptions(CLI::App* run) {
+  auto hooks = std::make_shared<RunRenderHooks>();
+  RunRenderHooks::Options& o = hooks->options;
+  run->add_flag("--render", o.render,
+                "Also write map.<format> (final belief, trajectories, partition) and progress.<format> "
+                "(explored area and theoretical optimum over iterations)");
+  run->add_option("--render-format", o.format, "Picture format of --render and --snapshots: png (default), svg or pdf")
+      ->check(CLI::IsMember({"png", "svg", "pdf"}));
+  run->add_option("--snapshots", o.snapshots,
+                  "Write snapshots/iter_NNNNNN.<format> (map picture) every K iterations, and of the final state")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--animate", o.animate,
+                "Write run.gif, an animated GIF of the map (frames encoded as the run goes; the final frame is held 2 s)");
+  run->add_option("--animate-every", o.animate_every,
+                  "A GIF frame every K iterations (default: chosen from the theoretical optimum so that a typical "
+                  "run has at most ~300 frames; longer runs then double the step at 300 frames and every 100 after)")
+      ->check(CLI::PositiveNumber);
+  return hooks;
+}
+
+namespace {
+
+struct RenderOptions {
+  std::string run_dir, format = "png", map, out;
+  int iteration = -1, robot = 0;
+  bool objective = false, star = false, quiet = false;
+};
+
+int executeRender(const RenderOptions& o) {
+  const render::ImageFormat format = formatOf(o.format);
+  const fs::path dir = o.run_dir;
+  io::RunOutputs run = io::loadRunOutputs(dir);
+  const fs::path map_path = o.map.empty() ? run.map_path : fs::path(o.map);
+  if (o.map.empty() && !fs::exists(map_path))
+    throw io::InputError((dir / "summary.json").string(),
+                         "the recorded map '" + map_path.string() +
+                             "' does not exist (relative paths are taken from the current directory); pass --map");
+  const TruthMap truth = io::loadMap(map_path);
+  for (const RobotState& r : run.trajectory)
+    if (!truth.geometry.containsPoint(r.position) || truth.cells.at(truth.geometry.cellAt(r.position)) != Truth::Free)
+      throw io::InputError(map_path.string(), "the run's trajectory leaves the free cells of this map: wrong --map?");
+  if (o.robot < 0 || o.robot >= run.robot_count)
+    throw io::InputError("--robot", "expected 0.." + std::to_string(run.robot_count - 1));
+  const bool progress = !o.quiet && isatty(STDERR_FILENO);
+  if (progress) std::fprintf(stderr, "replaying %zu iterations...", run.metrics.size());
+  const ReplayedState state = replayState(truth, run.config, run.trajectory, run.robot_count, o.iteration);
+  if (progress) std::fprintf(stderr, "\r%40s\r", "");
+
+  const fs::path out = o.out.empty() ? dir : fs::path(o.out);
+  io::createDirectories(out);
+  const std::size_t n = static_cast<std::size_t>(run.robot_count);
+  const std::span<const RobotState> upto(run.trajectory.data(), (static_cast<std::size_t>(state.iteration) + 1) * n);
+  const render::MapScene scene = sceneOf(state.belief, truth, state.field, upto, run.robot_count, run.config);
+  const std::span<const IterationMetrics> metrics(run.metrics.data(), static_cast<std::size_t>(state.iteration) + 1);
+  std::string wrote = writeMapAndProgress(out, format, scene, metrics, run.config.strategy);
+
+  const std::string ext(render::extension(format));
+  char tag_buf[48];
+  std::snprintf(tag_buf, sizeof tag_buf, "_iter%06d_robot%d", state.iteration, o.robot);
+  const std::string tag = tag_buf;
+  if (o.objective) {
+    StrategyBuild build = makeStrategy(run.config.strategy, run.config.strategy_parameters);
+    auto* dis = dynamic_cast<DisCoverageStrategy*>(build.strategy.get());
+    if (!dis) throw io::InputError("--objective", "the run's strategy '" + run.config.strategy + "' is not discoverage");
+    std::vector<HeadingTerm> terms;
+    const TeamView view = state.view();
+    dis->objectiveTerms(view, o.robot, terms);
+    if (terms.empty()) throw io::InputError("--objective", "robot " + std::to_string(o.robot) +
+                                                               " has no frontier cells at iteration " +
+                                                               std::to_string(state.iteration));
+    std::vector<Decision> decisions(n);
+    dis->decide(view, decisions);
+    const std::string title = "DisCoverage objective, robot " + std::to_string(o.robot) + ", iteration " +
+                              std::to_string(state.iteration);
+    writeImage(out / ("objective" + tag + "." + ext),
+               render::renderLinePlot(render::objectivePlot(terms, dis->theta(), decisions[o.robot].heading, title), format));
+    wrote += ", objective" + tag + "." + ext;
+  }
+  if (o.star) {
+    render::StarScene s;
+    s.belief = &state.belief;
+    s.field = &state.field;
+    s.directions = &state.directions;
+    s.robot = state.positions[static_cast<std::size_t>(o.robot)];
+    s.frontier = state.frontiers.of(o.robot);
+    s.path_stride = std::max(1, static_cast<int>(s.frontier.size()) / 150);
+    s.robot_colour = o.robot;
+    writeImage(out / ("star" + tag + "." + ext), render::renderStarTransform(s, format));
+    wrote += ", star" + tag + "." + ext;
+  }
+  if (!o.quiet) std::printf("wrote %s/{%s}\n", out.string().c_str(), wrote.c_str());
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addRenderCommand(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Redraw the pictures of a finished run from its output directory without running it again:\n"
+      "map.<format> and progress.<format>. The belief is rebuilt by sensing again along trajectories.csv\n"
+      "on the map recorded in summary.json.");
+  cmd->add_option("run_dir", o->run_dir, "Output directory of a run (summary.json, metrics.csv, trajectories.csv)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--format", o->format, "png (default), svg or pdf")->check(CLI::IsMember({"png", "svg", "pdf"}));
+  cmd->add_option("--map", o->map, "Map to use instead of the one recorded in summary.json")->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Directory for the pictures (default: RUN_DIR)");
+  cmd->add_option("--iteration", o->iteration,
+                  "Draw the state after this iteration (default: the last; the progress plot stops there too)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--objective", o->objective,
+                "Also write objective_iterNNNNNN_robotR.<format>: DisCoverage's H*(delta) of --robot at that "
+                "iteration, with the heading it chose (discoverage runs only)");
+  cmd->add_flag("--star", o->star,
+                "Also write star_iterNNNNNN_robotR.<format>: --robot's frontier cells, their geodesic paths and "
+                "their star-shaped transforms q* = T_p(q)");
+  cmd->add_option("--robot", o->robot, "Robot of --objective and --star (default 0)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
+  return [o] { return executeRender(*o); };
+}
+
+}  // namespace dc::app

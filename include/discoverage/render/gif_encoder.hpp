@@ -1,0 +1,46 @@
+#pragma once
+// Animated GIF encoder (giflib) that streams: each frame is encoded when it is added and its bytes
+// go straight to a caller-supplied sink (e.g. dc::io::AtomicFileStream), so only the previous frame
+// is kept in memory. Frames use one fixed global 256-colour palette: the exact map, ink and robot
+// colours plus a 6x6x6 colour cube for everything else (anti-aliased edges, tints), so colours do not
+// flicker between frames. Only the rectangle that changed since the previous frame is stored.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+
+#include "discoverage/render/image.hpp"
+
+namespace dc::render {
+
+class GifEncoder {
+ public:
+  using Sink = std::function<void(std::span<const std::uint8_t>)>;
+
+  /// Starts a looping animation of width x height px (> 0, <= 65535) and writes the header to `sink`.
+  GifEncoder(int width, int height, Sink sink);
+  ~GifEncoder();
+  GifEncoder(const GifEncoder&) = delete;
+  GifEncoder& operator=(const GifEncoder&) = delete;
+
+  /// Encodes one frame shown for `delay_cs` centiseconds (1..65535). Contract: same size as the
+  /// animation, finish() not yet called.
+  void addFrame(const Raster& frame, int delay_cs);
+  /// Writes the trailer. Further addFrame calls are contract violations.
+  void finish();
+  int frameCount() const { return frames_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int frames_ = 0;
+};
+
+/// Palette index the encoder uses for an 0xRRGGBB colour (exact for the colours of colours.hpp and
+/// robotColour, nearest cube entry otherwise); exposed for tests.
+int gifPaletteIndex(std::uint32_t rgb);
+/// The palette entry `index` (0..255) as 0xRRGGBB.
+std::uint32_t gifPaletteColour(int index);
+
+}  // namespace dc::render

@@ -1,0 +1,75 @@
+#pragma once
+// Pictures of a team's belief map: cells in the paper's colours (see colours.hpp), an optional
+// geodesic Voronoi partition tint per robot, robot trajectories in per-robot colours, the robots
+// with heading and sensing disk, and a scale bar in metres.
+//
+// The world frame is kept: x to the right and y UP, so row 0 of the grid (the bottom row) is the
+// bottom row of cells in the picture. Every cell is a square of `cell_px` pixels; the map sits
+// inside a margin, with the scale bar in a strip below it.
+
+#include <cstdint>
+#include <span>
+
+#include "discoverage/core/belief_map.hpp"
+#include "discoverage/core/cell_state.hpp"
+#include "discoverage/render/image.hpp"
+#include "discoverage/sim/motion.hpp"
+
+namespace dc::render {
+
+/// What to draw. All pointers/spans stay owned by the caller; only `belief` is required.
+struct MapScene {
+  const BeliefMap* belief = nullptr;
+  /// Optional ground truth on the same grid: its Void cells are drawn in colours::kVoid
+  /// (whether sensed or not), the rest follows the belief.
+  const Grid<Truth>* truth = nullptr;
+  /// Optional geodesic Voronoi owner per cell (GeodesicField::owner; -1 = none): known free cells
+  /// owned by robot i are tinted with robot i's colour.
+  const Grid<std::int32_t>* owner = nullptr;
+  /// Robot states over time in Simulation::trajectory() layout: robot r at iteration k is
+  /// trajectory[k * robot_count + r]. The last iteration gives the robots' current poses; earlier
+  /// ones the trajectories. May be empty (no robots drawn).
+  std::span<const RobotState> trajectory;
+  int robot_count = 0;
+  double sensor_range = 0.0;  ///< sensing disk radius [m]; 0 = no disk
+  double robot_radius = 0.0;  ///< body radius [m]; drawn at least MapStyle::min_robot_px
+};
+
+/// How to draw it.
+struct MapStyle {
+  int min_cell_px = 4;       ///< smallest cell edge [px] (wins over max_image_px), >= 1
+  int max_cell_px = 24;      ///< largest cell edge [px], >= min_cell_px
+  int max_image_px = 1600;   ///< the map area's longer side is at most this [px] (unless min_cell_px forces more)
+  bool partition = true;     ///< tint by `owner` when given
+  bool trajectories = true;  ///< draw the trajectories
+  bool sensing_disks = true; ///< draw the sensing disks
+  bool scale_bar = true;     ///< draw the scale bar strip below the map
+  double min_robot_px = 6.0; ///< smallest drawn robot body radius [px]
+};
+
+/// Where things go: the picture is `width` x `height` px; cell (x, y) covers the pixels
+/// [map_left + x·cell_px, map_left + (x+1)·cell_px) × [map_top + (H-1-y)·cell_px, map_top + (H-y)·cell_px)
+/// for a grid of H rows.
+struct MapLayout {
+  int cell_px = 0;
+  int map_left = 0;
+  int map_top = 0;
+  int map_width = 0;   ///< [px]
+  int map_height = 0;  ///< [px]
+  int width = 0;       ///< whole picture [px]
+  int height = 0;      ///< whole picture [px]
+};
+
+/// The layout renderMap uses for a grid of this geometry. cell_px = clamp(max_image_px / longer
+/// side in cells, min_cell_px, max_cell_px). Contract: geometry has at least one cell.
+MapLayout mapLayout(const GridGeometry& geometry, const MapStyle& style = {});
+
+/// Renders the scene to PNG, SVG or PDF bytes of mapLayout(...) size. Contract (asserted):
+/// scene.belief non-null; truth/owner, when given, have the belief's size; trajectory.size() is a
+/// multiple of robot_count.
+EncodedImage renderMap(const MapScene& scene, ImageFormat format, const MapStyle& style = {});
+
+/// Same picture as an in-memory raster (for animations).
+Raster renderMapRaster(const MapScene& scene, const MapStyle& style = {});
+
+}  // namespace dc::render

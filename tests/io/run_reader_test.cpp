@@ -1,0 +1,90 @@
+#include "discoverage/io/run_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "discoverage/io/atomic_file.hpp"
+#include "discoverage/io/errors.hpp"
+#include "discoverage/io/file_stream.hpp"
+#include "discoverage/io/run_output.hpp"
+#include "test_maps.hpp"
+
+namespace dc::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path freshDir(const char* name) {
+  const fs::path dir = fs::temp_directory_path() / ("discoverage_" + std::string(name) + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(RunReader, ReadsBackWhatARunWrote) {
+  const TruthMap truth = test::drawTruth({"##########", "#........#", "#...##...#", "#........#", "##########"}, 0.1);
+  SimConfig c;
+  c.sensor_range = 0.3;
+  c.robot_radius = 0.0;
+  c.strategy_parameters = {{"theta", 0.4}};
+  StrategyBuild b = makeStrategy("discoverage", c.strategy_parameters);
+  Simulation sim(truth, c, {{0.15, 0.15}, {0.85, 0.35}}, std::move(b.strategy));
+  sim.run();
+  const fs::path dir = freshDir("run_reader");
+  writeRunOutputs(dir, sim, {"some/map.txt", 0.0});
+  const RunOutputs r = loadRunOutputs(dir);
+  EXPECT_EQ(r.map_path, fs::path("some/map.txt"));
+  EXPECT_EQ(r.status, "complete");
+  EXPECT_EQ(r.robot_count, 2);
+  EXPECT_EQ(r.config.sensor_range, 0.3);
+  EXPECT_EQ(r.config.strategy, "discoverage");
+  ASSERT_EQ(r.metrics.size(), sim.history().size());
+  ASSERT_EQ(r.trajectory.size(), sim.trajectory().size());
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    EXPECT_EQ(r.trajectory[i].position, sim.trajectory()[i].position);  // bit-exact
+    EXPECT_EQ(r.trajectory[i].heading, sim.trajectory()[i].heading);
+    EXPECT_EQ(r.trajectory[i].mode, sim.trajectory()[i].mode);
+  }
+  EXPECT_EQ(r.metrics.back().explored_m2, sim.history().back().explored_m2);
+  EXPECT_EQ(r.metrics.back().optimum_m2, sim.history().back().optimum_m2);
+
+  // A truncated trajectory file is reported with the file name.
+  writeFileAtomic(dir / "trajectories.csv", std::string_view("iteration,robot,x,y,heading,mode\n0,0,0.15,0.15,0,idle\n"));
+  try {
+    loadRunOutputs(dir);
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("trajectories.csv"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(RunReader, MissingSummaryNamesTheDirectory) {
+  const fs::path dir = freshDir("run_reader_missing");
+  createDirectories(dir);
+  EXPECT_THROW(loadRunOutputs(dir), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(FileStream, CommitsAtomicallyAndCleansUpWithoutCommit) {
+  const fs::path dir = freshDir("file_stream");
+  createDirectories(dir / "a");
+  {
+    AtomicFileStream s(dir / "a" / "x.bin");
+    const std::uint8_t bytes[] = {1, 2, 3};
+    s.write(bytes);
+    s.write(bytes);
+    EXPECT_FALSE(fs::exists(dir / "a" / "x.bin"));
+    s.commit();
+    EXPECT_EQ(s.bytesWritten(), 6u);
+  }
+  EXPECT_EQ(fs::file_size(dir / "a" / "x.bin"), 6u);
+  { AtomicFileStream s(dir / "a" / "y.bin"); }
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir / "a")) ++files;
+  EXPECT_EQ(files, 1);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dc::io
