@@ -85,12 +85,12 @@ void RunRenderHooks::begin(const Simulation& sim, const fs::path& out_dir) {
     stride_ = options.animate_every;
     auto_stride_ = stride_ <= 0;
     if (auto_stride_) {
-      // Frames for about 2.5 times the theoretical optimum (paper V-A): N robots sweep at most
+      // Frames for about 5 times the theoretical optimum (paper V-A): N robots sweep at most
       // 2·v·r m² per iteration each.
       const SimConfig& c = sim.config();
       const double rate = static_cast<double>(sim.robots().size()) * 2.0 * c.speed * c.sensor_range;
       const double left_m2 = sim.reachableFreeArea() - sim.history().back().explored_m2;
-      const double expected = 2.5 * std::max(0.0, left_m2) / rate + c.coverage_iterations;
+      const double expected = 5.0 * std::max(0.0, left_m2) / rate + c.coverage_iterations;
       stride_ = std::max(1, static_cast<int>(std::ceil(expected / kMaxAutoFrames)));
     }
     gif_file_ = std::make_unique<io::AtomicFileStream>(out_dir_ / "run.gif");

@@ -15,12 +15,13 @@ namespace {
 // Splits CSV text into rows of fields (no quoting: run outputs never quote).
 struct Csv {
   std::string name;
+  std::string text;  // owns what the rows view
   std::vector<std::vector<std::string_view>> rows;  // without the header
 };
 
-Csv readCsv(const std::filesystem::path& path, const std::string& text, std::string_view header) {
-  Csv csv{path.string(), {}};
-  std::string_view rest = text;
+Csv readCsv(const std::filesystem::path& path, std::string_view header) {
+  Csv csv{path.string(), readFileText(path), {}};
+  std::string_view rest = csv.text;
   int line = 0;
   bool first = true;
   while (!rest.empty()) {
@@ -138,7 +139,7 @@ RunOutputs loadRunOutputs(const std::filesystem::path& dir) {
     throw InputError(summary_path.string(), "robots.count does not match robots.starts");
 
   const std::filesystem::path metrics_path = dir / "metrics.csv";
-  const Csv m = readCsv(metrics_path, readFileText(metrics_path),
+  const Csv m = readCsv(metrics_path,
                         "iteration,explored_m2,explored_fraction,optimum_m2,frontier_cells,unemployed_robots,path_length_m");
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
     checkColumns(m, i, 7);
@@ -157,7 +158,7 @@ RunOutputs loadRunOutputs(const std::filesystem::path& dir) {
   if (out.metrics.empty()) throw InputError(m.name, "no rows");
 
   const std::filesystem::path traj_path = dir / "trajectories.csv";
-  const Csv t = readCsv(traj_path, readFileText(traj_path), "iteration,robot,x,y,heading,mode");
+  const Csv t = readCsv(traj_path, "iteration,robot,x,y,heading,mode");
   const auto n = static_cast<std::size_t>(out.robot_count);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     checkColumns(t, i, 6);

@@ -37,7 +37,8 @@ std::uint32_t cellColour(const MapScene& s, const MapStyle& style, int i) {
     case Knowledge::Free: break;
   }
   if (s.belief->isFrontier(i)) return colours::kFrontier;
-  if (style.partition && s.owner && (*s.owner)[i] >= 0)
+  // With one robot the partition is the whole map: no tint, so that free space stays white.
+  if (style.partition && s.owner && s.robot_count >= 2 && (*s.owner)[i] >= 0)
     return toHex(mix(hexColour(colours::kFree), robotColour((*s.owner)[i]), kTintAmount));
   return colours::kFree;
 }

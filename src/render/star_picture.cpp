@@ -75,8 +75,12 @@ EncodedImage renderStarTransform(const StarScene& s, ImageFormat format, int wid
         while (end < geo.width && fadedCell(s.belief->at(y * geo.width + end)) == c) ++end;
         if (c != colours::kFree) {
           const Vec2 a = geo.cellCentre(Cell{x, y});
-          const double l = p.x(a.x - geo.resolution / 2), t = p.y(a.y + geo.resolution / 2);
-          cairo_rectangle(cr, l, t, (end - x) * cell_px, cell_px);
+          // Edges snapped to whole pixels: no hairline seams between neighbouring runs.
+          const double l = std::round(p.x(a.x - geo.resolution / 2));
+          const double t = std::round(p.y(a.y + geo.resolution / 2));
+          const double r = std::round(p.x(a.x - geo.resolution / 2 + (end - x) * geo.resolution));
+          const double b = std::round(p.y(a.y - geo.resolution / 2));
+          cairo_rectangle(cr, l, t, r - l, b - t);
           setColour(cr, c);
           cairo_fill(cr);
         }

@@ -40,5 +40,22 @@ check "missing map" expect_exit 2 "" run --map "$tmp/nope.yaml" --out "$tmp/e"
 check "nothing written on error" test ! -e "$tmp/e"
 check "help" expect_exit 0 "--strategy" run --help
 check "strategies" expect_exit 0 "theta" strategies
+check "run --render writes pictures" "$bin" run --map "$map" --range 0.4 --start "0.55,0.25;2.55,0.95" --render --snapshots 20 --animate --out "$tmp/r" -q
+check "map.png is a PNG" bash -c "head -c 8 '$tmp/r/map.png' | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
+check "progress.png written" test -s "$tmp/r/progress.png"
+check "snapshots written" test -s "$tmp/r/snapshots/iter_000000.png" -a -s "$tmp/r/snapshots/iter_000020.png"
+check "animation is a GIF" bash -c "head -c 6 '$tmp/r/run.gif' | grep -q GIF89a"
+check "no temporary picture files" bash -c "! (ls -a '$tmp/r'; ls -a '$tmp/r/snapshots') | grep -q tmp"
+check "render RUN_DIR" "$bin" render "$tmp/r" --out "$tmp/rr" -q
+check "render redraws the same map" cmp -s "$tmp/r/map.png" "$tmp/rr/map.png"
+check "render redraws the same progress" cmp -s "$tmp/r/progress.png" "$tmp/rr/progress.png"
+check "render svg" bash -c "'$bin' render '$tmp/r' --format svg --out '$tmp/rs' -q && grep -q '<svg' '$tmp/rs/map.svg' && grep -q '<svg' '$tmp/rs/progress.svg'"
+check "render pdf" bash -c "'$bin' render '$tmp/r' --format pdf --out '$tmp/rp' -q && head -c 4 '$tmp/rp/map.pdf' | grep -q '%PDF'"
+check "render objective and star" bash -c "'$bin' render '$tmp/r' --iteration 5 --objective --star --robot 1 --out '$tmp/ro' -q && test -s '$tmp/ro/objective_iter000005_robot1.png' && test -s '$tmp/ro/star_iter000005_robot1.png'"
+check "run --render-format svg" bash -c "'$bin' run --map '$map' --range 0.4 --start '0.55,0.25' --render --render-format svg --out '$tmp/rsv' -q && test -s '$tmp/rsv/map.svg'"
+check "render not a run dir" expect_exit 2 "summary.json" render "$tmp"
+check "render bad format" expect_exit 2 "format" render "$tmp/r" --format bmp
+check "render help" expect_exit 0 "--objective" render --help
+check "run help lists picture options" expect_exit 0 "--animate-every" run --help
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

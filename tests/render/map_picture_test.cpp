@@ -82,13 +82,15 @@ TEST(MapPicture, VoidPartitionAndRobots) {
   truth.at(5, 0) = Truth::Void;
   Grid<std::int32_t> owner(6, 4, -1);
   owner.at(1, 2) = 1;
-  const std::vector<RobotState> traj = {{{0.0, 3.0}, 0.0, 0.0, RobotMode::Explore}};  // cell (2, 2)
+  // Robot 0 at the lower-left corner of cell (2, 2), robot 1 far right.
+  const std::vector<RobotState> traj = {{{0.0, 3.0}, 0.0, 0.0, RobotMode::Explore},
+                                        {{1.75, 2.75}, 0.0, 0.0, RobotMode::Explore}};
   MapScene scene;
   scene.belief = &belief;
   scene.truth = &truth;
   scene.owner = &owner;
   scene.trajectory = traj;
-  scene.robot_count = 1;
+  scene.robot_count = 2;
   scene.sensor_range = 0.0;
   const MapLayout l = mapLayout(belief.geometry());
   const Raster r = test::decodePng(renderMap(scene, ImageFormat::Png).bytes);
