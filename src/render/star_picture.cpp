@@ -36,14 +36,20 @@ EncodedImage renderStarTransform(const StarScene& s, ImageFormat format, int wid
   const GridGeometry& geo = s.belief->geometry();
   std::vector<Vec2> images;
   images.reserve(s.frontier.size());
-  Vec2 lo = geo.origin, hi = {geo.origin.x + geo.widthMetres(), geo.origin.y + geo.heightMetres()};
+  // The window: the robot, its frontier cells and their images, with some surroundings, so that
+  // a small frontier in a large map stays readable.
+  Vec2 lo = s.robot, hi = s.robot;
+  auto grow = [&](Vec2 v) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+  };
   for (int q : s.frontier) {
     const Vec2 img = starTransform(geo, s.robot, *s.field, *s.directions, q);
     images.push_back(img);
-    lo = {std::min(lo.x, img.x), std::min(lo.y, img.y)};
-    hi = {std::max(hi.x, img.x), std::max(hi.y, img.y)};
+    grow(img);
+    grow(geo.cellCentre(q));
   }
-  const double margin_m = 2.0 * geo.resolution;
+  const double margin_m = std::max(10.0 * geo.resolution, 0.15 * std::max(hi.x - lo.x, hi.y - lo.y));
   lo = {lo.x - margin_m, lo.y - margin_m};
   hi = {hi.x + margin_m, hi.y + margin_m};
 

@@ -43,7 +43,8 @@ struct StarScene {
   int robot_colour = 0;           ///< robotColour index
 };
 
-/// Two panels side by side over the same world window (the map plus every q* = T_p(q)): left, the
+/// Two panels side by side over the same world window (p, every q and every q* = T_p(q), plus a
+/// margin of 15 % or at least 10 cells): left, the
 /// frontier cells q (orange) and their geodesic paths to p (GeodesicField::parent chains); right,
 /// the images q* (robot colour) with the straight segments p -> q* that replace those paths.
 /// Cells use the map colours, faded so the geometry stays readable. Width about `width_px`.
