@@ -118,7 +118,8 @@ void drawRobots(cairo_t* cr, const MapScene& s, const MapStyle& style, const Fra
   for (std::size_t r = 0; r < n; ++r) {
     const RobotState& now = s.trajectory[(iterations - 1) * n + r];
     const double cx = f.x(now.position.x), cy = f.y(now.position.y);
-    const double body = std::max(s.robot_radius * f.px_per_m(), style.min_robot_px);
+    // At least min_robot_px and a third of a cell, so robots stay visible on coarse and fine maps.
+    const double body = std::max({s.robot_radius * f.px_per_m(), style.min_robot_px, 0.35 * f.layout.cell_px});
     cairo_arc(cr, cx, cy, body, 0.0, 2.0 * M_PI);
     setColour(cr, robotColour(static_cast<int>(r)));
     cairo_fill_preserve(cr);

@@ -33,7 +33,7 @@ struct MapScene {
   std::span<const RobotState> trajectory;
   int robot_count = 0;
   double sensor_range = 0.0;  ///< sensing disk radius [m]; 0 = no disk
-  double robot_radius = 0.0;  ///< body radius [m]; drawn at least MapStyle::min_robot_px
+  double robot_radius = 0.0;  ///< body radius [m]; drawn at least MapStyle::min_robot_px and 0.35 cells
 };
 
 /// How to draw it.
