@@ -148,7 +148,7 @@ std::shared_ptr<RunRenderHooks> addRunRenderOptions(CLI::App* run) {
   auto hooks = std::make_shared<RunRenderHooks>();
   RunRenderHooks::Options& o = hooks->options;
   run->add_flag("--render", o.render,
-                "Also write map.<format> (final belief, trajectories, partition) and progress.<format> "
+                "Also write map.<format> (final belief, trajectories, Voronoi partition tint with 2+ robots) and progress.<format> "
                 "(explored area and theoretical optimum over iterations)");
   run->add_option("--render-format", o.format, "Picture format of --render and --snapshots: png (default), svg or pdf")
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
