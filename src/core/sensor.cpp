@@ -119,6 +119,20 @@ void stampBlocker(int sx, int sy, Vec2 pg, double rg, double bin_width, int bins
 
 }  // namespace
 
+bool blockerSurfaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b) {
+  // Midpoints of the faces turned toward the sensor, moved inside the cell by kFaceInset so that
+  // the blocker itself is the segment's end cell (excluded from the test). A sight line then
+  // reaches the face without touching the neighbouring squares down to grazing angles of
+  // atan(2 * kFaceInset).
+  constexpr double kFaceInset = 1e-3;
+  const double cx = b.x + 0.5, cy = b.y + 0.5;
+  if (pg.x < b.x && segmentClear(truth_blocking, pg, {b.x + kFaceInset, cy})) return true;
+  if (pg.x > b.x + 1 && segmentClear(truth_blocking, pg, {b.x + 1 - kFaceInset, cy})) return true;
+  if (pg.y < b.y && segmentClear(truth_blocking, pg, {cx, b.y + kFaceInset})) return true;
+  if (pg.y > b.y + 1 && segmentClear(truth_blocking, pg, {cx, b.y + 1 - kFaceInset})) return true;
+  return false;
+}
+
 Grid<std::uint8_t> blockingMask(const TruthMap& truth) {
   Grid<std::uint8_t> mask(truth.cells.width(), truth.cells.height(), 0);
   for (int i = 0; i < mask.size(); ++i) mask[i] = blocksSight(truth.cells[i]) ? 1 : 0;
@@ -138,8 +152,9 @@ int senseReference(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocki
     for (int x = win.x0; x <= win.x1; ++x) {
       const Vec2 c = g.cellCentre(Cell{x, y});
       if (!inSensorRange(c, position, range)) continue;
-      if (!segmentClear(truth_blocking, g, position, c)) continue;
-      changed += observeSeen(truth, y * g.width + x, belief);
+      const bool seen = segmentClear(truth_blocking, g, position, c) ||
+                        (truth_blocking.at(x, y) && blockerSurfaceVisible(truth_blocking, pg, {x, y}));
+      if (seen) changed += observeSeen(truth, y * g.width + x, belief);
     }
   return changed;
 }
@@ -167,9 +182,22 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
   if (scratch.targets.empty()) return 0;
 
   int changed = 0;
+  // Blockers hidden at their centre may still show a face: tested after the main pass.
+  scratch.hidden_blockers.clear();
+  auto hidden = [&](int i) {
+    if (truth_blocking[i]) scratch.hidden_blockers.push_back(i);
+  };
   auto trace = [&](int i) {
     ++scratch.rays_traced;
-    if (segmentClear(truth_blocking, g, position, g.cellCentre(i))) changed += observeSeen(truth, i, belief);
+    if (segmentClear(truth_blocking, g, position, g.cellCentre(i))) {
+      changed += observeSeen(truth, i, belief);
+    } else {
+      hidden(i);
+    }
+  };
+  auto faces = [&] {
+    for (int i : scratch.hidden_blockers)
+      if (blockerSurfaceVisible(truth_blocking, pg, g.cellOf(i))) changed += observeSeen(truth, i, belief);
   };
 
   const double fx = pg.x - own.x;
@@ -177,6 +205,7 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
   if (fx < kGridLineMargin || fx > 1.0 - kGridLineMargin || fy < kGridLineMargin ||
       fy > 1.0 - kGridLineMargin) {
     for (int i : scratch.targets) trace(i);
+    faces();
     return changed;
   }
 
@@ -208,10 +237,12 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
       changed += observeSeen(truth, i, belief);
     } else if (d > scratch.shadow_dist[static_cast<std::size_t>(b)] - (0.5 - kEps)) {
       ++scratch.cells_decided;
+      hidden(i);
     } else {
       trace(i);
     }
   }
+  faces();
   return changed;
 }
 

@@ -14,7 +14,7 @@ namespace {
 
 using test::naiveClear;
 
-// Brute force: every cell of the map, distance test, naive segment test.
+// Brute force: every cell of the map, distance test, naive segment tests (centre, then faces).
 Grid<Knowledge> naiveSense(const TruthMap& truth, const Grid<std::uint8_t>& blocking, Vec2 position,
                            double range, Grid<Knowledge> known) {
   const GridGeometry& geo = truth.geometry;
@@ -23,7 +23,18 @@ Grid<Knowledge> naiveSense(const TruthMap& truth, const Grid<std::uint8_t>& bloc
     const Vec2 c = geo.cellCentre(i);
     const double dx = c.x - position.x, dy = c.y - position.y;
     if (dx * dx + dy * dy > range * range) continue;
-    if (!naiveClear(blocking, geo.toGridUnits(position), geo.toGridUnits(c))) continue;
+    const Vec2 pg = geo.toGridUnits(position);
+    bool seen = naiveClear(blocking, pg, geo.toGridUnits(c));
+    if (!seen && blocking[i]) {
+      // A blocker also counts as seen when a face turned toward the sensor is reached.
+      const Cell b = geo.cellOf(i);
+      const double in = 1e-3;
+      seen = (pg.x < b.x && naiveClear(blocking, pg, {b.x + in, b.y + 0.5})) ||
+             (pg.x > b.x + 1 && naiveClear(blocking, pg, {b.x + 1 - in, b.y + 0.5})) ||
+             (pg.y < b.y && naiveClear(blocking, pg, {b.x + 0.5, b.y + in})) ||
+             (pg.y > b.y + 1 && naiveClear(blocking, pg, {b.x + 0.5, b.y + 1 - in}));
+    }
+    if (!seen) continue;
     known[i] = truth.cells[i] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle;
   }
   return known;
@@ -208,6 +219,30 @@ TEST(Sensor, OutsideTheMapSeesNothingAndKnownCellsAreKept) {
   EXPECT_EQ(sense(truth, blocking, {0.5, 0.5}, 10.0, belief, scratch), 11);
   EXPECT_EQ(belief.knowledge().at(1, 1), Knowledge::Obstacle);
   EXPECT_EQ(sense(truth, blocking, {0.5, 0.5}, 10.0, belief, scratch), 0);
+}
+
+}  // namespace
+}  // namespace dc
+
+namespace dc {
+namespace {
+
+TEST(Sensor, SeesAWallAtAGrazingAngle) {
+  // A long wall along the top; from the far left, the lines to the centres of the distant wall
+  // cells all touch the neighbouring wall cell, but the rays hit their bottom faces.
+  const TruthMap truth = test::drawTruth({
+      "####################",
+      "....................",
+      "....................",
+  });
+  const Grid<std::uint8_t> blocking = blockingMask(truth);
+  BeliefMap belief(truth.geometry);
+  SensorScratch scratch;
+  sense(truth, blocking, {0.5, 0.5}, 15.0, belief, scratch);
+  for (int x = 1; x < 15; ++x) EXPECT_EQ(belief.knowledge().at(x, 2), Knowledge::Obstacle) << x;
+  BeliefMap reference(truth.geometry);
+  senseReference(truth, blocking, {0.5, 0.5}, 15.0, reference);
+  EXPECT_EQ(reference.knowledge(), belief.knowledge());
 }
 
 }  // namespace

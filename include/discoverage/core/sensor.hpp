@@ -4,8 +4,12 @@
 // Definition (the contract every kernel here meets exactly): a cell is seen from world position p
 // [m] with range r [m] when its centre c satisfies inSensorRange(c, p, r) (closed disk) and
 // segmentClear(truth_blocking, geometry, p, c) holds (include/discoverage/core/line_of_sight.hpp:
-// conservative, symmetric; the seen cell itself may be an obstacle). Nothing is seen from a
-// position outside the map. Seen free cells become Knowledge::Free, seen obstacle and void cells
+// conservative, symmetric; the seen cell itself may be an obstacle). An obstacle or void cell in
+// range is also seen when a sight line reaches the middle of one of its faces turned toward p
+// (blockerSurfaceVisible): a ray hits its surface. Without that, a wall seen at a grazing angle
+// stays unknown (every line to a wall cell's centre then touches its neighbour in the wall) and
+// robots would have to drive along every wall to "see" it. Nothing is seen from a position
+// outside the map. Seen free cells become Knowledge::Free, seen obstacle and void cells
 // Knowledge::Obstacle.
 //
 // The fast kernel (sense) decides most cells without tracing a ray, using two per-call angular
@@ -35,6 +39,7 @@ struct SensorScratch {
   std::vector<int> targets;          ///< unknown cells in range of the current call
   std::vector<double> clear_dist;    ///< per angular bin: nearest blocker touching the bin [cells]
   std::vector<double> shadow_dist;   ///< per angular bin: nearest full shadow start [cells]
+  std::vector<int> hidden_blockers;  ///< blocking targets whose centre is hidden
   /// Statistics, accumulated over calls (reset them freely): rays traced with segmentClear and
   /// cells decided by the angular tables.
   std::uint64_t rays_traced = 0;
@@ -53,6 +58,10 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
 /// (O((r/res)³)). Meant for tests and benchmarks.
 int senseReference(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position,
                    double range, BeliefMap& belief);
+
+/// True when the segment from `pg` (grid units) to the middle of a face of blocking cell `b` turned
+/// toward `pg` (moved 1e-3 cells inside b) is clear: the sensor's ray hits b's surface.
+bool blockerSurfaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b);
 
 /// truth_blocking[i] = 1 for Truth::Obstacle and Truth::Void, 0 for Truth::Free (compute once per map).
 Grid<std::uint8_t> blockingMask(const TruthMap& truth);
