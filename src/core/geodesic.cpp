@@ -75,88 +75,242 @@ void seedSources(Search& s, const GridGeometry& geometry, std::span<const Vec2> 
   }
 }
 
-// Octile search. Edge costs are 1 and sqrt(2) grid units, so a bucket queue with bucket width 1 (the
-// minimum edge cost) is exact: when bucket B = [B, B+1) is the lowest non-empty one, every tentative
-// distance elsewhere is >= B and any relaxation adds >= 1, so nothing can improve a node in bucket B
-// any more; all of them are final and can be settled in any order. A relaxation from bucket B lands
-// below B + 1 + sqrt(2) < B + 3 and seeds lie below 2.13, so at most three buckets are live at once
-// and four circular slots suffice. Each cell is pushed at most once per improvement (<= 8 times),
-// giving O(cells) with no ordering work at all.
-void runOctile(Search& s, GeodesicField& out, GeodesicScratch& scratch,
-               const GridGeometry& geometry, std::span<const Vec2> sources) {
-  auto& buckets = scratch.buckets;
-  for (auto& b : buckets) b.clear();
-  std::size_t pending = 0;
-  auto push = [&](int v, float d) {
-    buckets[static_cast<std::size_t>(d) & 3u].push_back(v);
-    ++pending;
-  };
-  seedSources(s, geometry, sources, push);
+// Octile search on a padded working grid of 64-bit keys, one per cell, with a 1-cell border:
+//   key = float bits of the distance [grid units] << 32 | owner << 8 | code,
+//   code 1 = seed (parent -1), 2 + k = reached by move kNeighbours[k], kBlocked = 0 for blocked and
+//   border cells, kUnreached = all ones.
+// Distances are >= 0, so their float bits order like the values and one unsigned comparison of
+// keys is the whole update rule: shorter wins, then the lower source index, then (irrelevant to the
+// contract) the lower code, so a seed keeps parent -1 against an equal relaxation. A relaxation is
+// a branchless min store; blocked neighbours hold the minimum key and never change, and a diagonal
+// whose corner is blocked offers the maximum key, so the loop needs no masks or bounds checks.
+//
+// Bucket queue: edge costs are 1 and sqrt(2) grid units, so a bucket queue with bucket width 1 (the
+// minimum edge cost) is exact: when bucket B = [B, B+1) is the lowest non-empty one, every
+// tentative distance elsewhere is >= B and any relaxation adds >= 1, so nothing can improve a cell
+// in bucket B any more; all of them are final and can be settled in any order. A relaxation from
+// bucket B lands in bucket B + 1 (orthogonal) or B + 1 / B + 2 (diagonal), seeds lie below 2.13, so
+// at most three buckets are live at once and four circular slots suffice.
+// A cell is queued only when its distance moves to a different bucket, so it appears at most once
+// per bucket; an entry is stale when the cell has since moved to a lower (already settled) bucket,
+// which the pop detects from the key alone (no settled flags). Pushes are branchless: the cell is
+// always written at the slot's tail and the tail advances only when the push is real.
+namespace octile {
 
-  // Allowed moves per cell as a bit mask (bit k = kNeighbours[k], corner rule applied), built in one
-  // sequential pass so that the search loop needs no coordinates, bounds checks or mask reads.
-  const int w = s.w;
-  const int h = s.h;
-  const std::uint8_t* trav = s.trav.data();
-  std::uint8_t* moves = scratch.moves.data();
-  for (int y = 0; y < h; ++y) {
-    const std::uint8_t* row = trav + static_cast<std::ptrdiff_t>(y) * w;
-    const std::uint8_t* below = y > 0 ? row - w : nullptr;
-    const std::uint8_t* above = y + 1 < h ? row + w : nullptr;
-    for (int x = 0; x < w; ++x) {
-      if (!row[x]) {
-        moves[y * w + x] = 0;
-        continue;
-      }
-      const bool l = x > 0 && row[x - 1];
-      const bool r = x + 1 < w && row[x + 1];
-      const bool d = below && below[x];
-      const bool t = above && above[x];
-      const bool dl = l && d && below[x - 1];
-      const bool dr = r && d && below[x + 1];
-      const bool tl = l && t && above[x - 1];
-      const bool tr = r && t && above[x + 1];
-      // Bit order follows kNeighbours: +x, -x, +y, -y, (+1,+1), (-1,+1), (+1,-1), (-1,-1).
-      moves[y * w + x] = static_cast<std::uint8_t>(r | (l << 1) | (t << 2) | (d << 3) | (tr << 4) |
-                                                   (tl << 5) | (dr << 6) | (dl << 7));
-    }
+constexpr std::uint64_t kBlocked = 0;
+constexpr std::uint64_t kUnreached = ~std::uint64_t{0};
+constexpr std::uint64_t kSeedCode = 1;
+constexpr std::uint64_t kOwnerMask = 0xFFFFFF00u;
+constexpr int kMaxSources = 1 << 24;
+// Above this a float distance in grid units no longer grows by 1 per orthogonal step.
+constexpr std::int64_t kMaxBucket = (std::int64_t{1} << 24) - 4;
+
+inline std::uint32_t bitsOf(float f) { return std::bit_cast<std::uint32_t>(f); }
+inline std::uint64_t keyOf(float d, std::uint64_t owner_and_code) {
+  return (std::uint64_t{bitsOf(d)} << 32) | owner_and_code;
+}
+inline std::uint32_t distanceBits(std::uint64_t key) { return static_cast<std::uint32_t>(key >> 32); }
+
+struct Queue {
+  std::vector<std::int32_t>* slots;  // 4 circular slots; size() is the capacity
+  std::size_t tails[4];
+
+  std::int32_t* data(std::int64_t bucket) { return slots[bucket & 3].data(); }
+  std::size_t& tail(std::int64_t bucket) { return tails[bucket & 3]; }
+  // Room for `extra` more writes (real or not) at the tail of `bucket`.
+  void reserve(std::int64_t bucket, std::size_t extra) {
+    auto& v = slots[bucket & 3];
+    const std::size_t need = tails[bucket & 3] + extra;
+    if (need > v.size()) v.resize(std::max<std::size_t>(std::max(2 * v.size(), need), 1024));
   }
-  const int offsets[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
-  constexpr float kCosts[8] = {1.0f, 1.0f, 1.0f, 1.0f, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
+};
 
-  std::uint8_t* settled = scratch.settled.data();
-  float* dist = s.dist;
-  std::int32_t* owner = s.owner;
-  std::int32_t* parent = s.parent;
-  for (std::size_t cur = 0; pending > 0; ++cur) {
-    std::vector<int>& bucket = buckets[cur & 3u];
-    // Relaxations from this bucket go to later slots only, so `bucket` does not grow while read.
-    for (std::size_t i = 0; i < bucket.size(); ++i) {
-      const int u = bucket[i];
-      if (settled[u]) continue;
-      settled[u] = 1;
-      out.order.push_back(u);
-      const float du = dist[u];
-      const std::int32_t own = owner[u];
-      for (unsigned m = moves[u]; m != 0; m &= m - 1) {
-        const int k = std::countr_zero(m);
-        const int v = u + offsets[k];
-        // No settled[v] test: a settled v has dist[v] <= du < cand, so neither branch below fires.
-        const float cand = du + kCosts[k];
-        const bool improves = cand < dist[v];
-        if (improves || (cand == dist[v] && own < owner[v])) {
-          dist[v] = cand;
-          owner[v] = own;
-          parent[v] = u;
-          // An equal-distance owner change keeps the queue entry already present.
-          if (improves) push(v, cand);
-        }
+// Padded index of cell (x, y) and back; W = width + 2.
+struct Padding {
+  std::ptrdiff_t W;
+  int w;
+  double inv_W;
+  std::ptrdiff_t at(int x, int y) const { return (y + 1) * W + (x + 1); }
+  // (u + 0.5) / W never lies within 0.5 / W of an integer, far beyond double rounding.
+  int unpad(std::ptrdiff_t u) const {
+    const auto yp = static_cast<std::ptrdiff_t>((static_cast<double>(u) + 0.5) * inv_W);
+    return static_cast<int>(u - w - 1 - 2 * yp);
+  }
+};
+
+void fillKeys(const Grid<std::uint8_t>& trav, const Padding& pad, std::uint64_t* keys) {
+  const int w = trav.width();
+  const int h = trav.height();
+  const std::ptrdiff_t W = pad.W;
+  std::fill(keys, keys + W, kBlocked);
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* t = trav.data() + static_cast<std::ptrdiff_t>(y) * w;
+    std::uint64_t* row = keys + (y + 1) * W;
+    row[0] = kBlocked;
+    for (int x = 0; x < w; ++x) row[x + 1] = t[x] != 0 ? kUnreached : kBlocked;
+    row[W - 1] = kBlocked;
+  }
+  std::fill(keys + (h + 1) * W, keys + (h + 2) * W, kBlocked);
+}
+
+void seed(std::uint64_t* keys, Queue& q, const Padding& pad, const GridGeometry& geometry,
+          std::span<const Vec2> sources) {
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    const Vec2 p = geometry.toGridUnits(sources[i]);
+    const Cell c = geometry.cellAt(sources[i]);
+    assert(geometry.contains(c) && "source outside the grid");
+    const std::ptrdiff_t cu = pad.at(c.x, c.y);
+    assert(keys[cu] != kBlocked && "source on a non-traversable cell");
+    const std::uint64_t owner_and_code = (std::uint64_t{i} << 8) | kSeedCode;
+    for (int k = -1; k < 8; ++k) {
+      const Offset o = k < 0 ? Offset{0, 0, 0.0f} : kNeighbours[k];
+      const std::ptrdiff_t v = cu + o.dy * pad.W + o.dx;
+      if (keys[v] == kBlocked) continue;
+      if (o.dx != 0 && o.dy != 0 &&
+          (keys[cu + o.dx] == kBlocked || keys[cu + o.dy * pad.W] == kBlocked))
+        continue;
+      const int x = c.x + o.dx;
+      const int y = c.y + o.dy;
+      const float d = static_cast<float>(std::hypot(x + 0.5 - p.x, y + 0.5 - p.y));
+      const std::uint64_t key = keyOf(d, owner_and_code);
+      if (key >= keys[v]) continue;
+      const auto bucket = static_cast<std::int64_t>(d);
+      // Queued already when the old distance lies in the same bucket.
+      const bool queued = keys[v] != kUnreached &&
+                          static_cast<std::int64_t>(std::bit_cast<float>(distanceBits(keys[v]))) == bucket;
+      keys[v] = key;
+      if (!queued) {
+        q.reserve(bucket, 1);
+        q.data(bucket)[q.tail(bucket)++] = static_cast<std::int32_t>(v);
       }
     }
-    pending -= bucket.size();
-    bucket.clear();
   }
 }
+
+// Returns the number of settled cells, written to `order` as unpadded indices.
+std::size_t search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order) {
+  const std::ptrdiff_t W = pad.W;
+  std::size_t settled = 0;
+  for (std::int64_t cur = 0; q.tail(cur) + q.tail(cur + 1) + q.tail(cur + 2) > 0; ++cur) {
+    assert(cur < kMaxBucket && "geodesic distance too long for float grid units");
+    const std::uint32_t cur_bits = bitsOf(static_cast<float>(cur));
+    const std::uint32_t b2_bits = bitsOf(static_cast<float>(cur + 2));
+    const std::uint32_t b3_bits = bitsOf(static_cast<float>(cur + 3));
+    const float two = static_cast<float>(cur + 2);
+    const std::size_t count = q.tail(cur);
+    // Worst case per settled cell: 4 orthogonal writes to cur + 1, 4 diagonal writes to either.
+    q.reserve(cur + 1, 8 * count);
+    q.reserve(cur + 2, 4 * count);
+    // Relaxations from this bucket go to the next two slots only, so this one is stable.
+    const std::int32_t* bucket = q.data(cur);
+    std::int32_t* const q1 = q.data(cur + 1);
+    std::int32_t* const q2 = q.data(cur + 2);
+    std::size_t t1 = q.tail(cur + 1);
+    std::size_t t2 = q.tail(cur + 2);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::ptrdiff_t u = bucket[i];
+      const std::uint64_t ku = keys[u];
+      if (distanceBits(ku) < cur_bits) continue;  // stale: settled in an earlier bucket
+      order[settled++] = pad.unpad(u);
+
+      const float du = std::bit_cast<float>(distanceBits(ku));
+      const std::uint64_t owner = ku & kOwnerMask;
+      const std::uint64_t kE = keys[u + 1];
+      const std::uint64_t kW = keys[u - 1];
+      const std::uint64_t kN = keys[u + W];
+      const std::uint64_t kS = keys[u - W];
+      const std::uint64_t ko = keyOf(du + 1.0f, owner);
+      // A real push needs the old distance to lie in a later bucket than the offer's: cur + 1
+      // for orthogonal offers, cur + 1 or cur + 2 for diagonal ones.
+      auto ortho = [&](std::ptrdiff_t v, std::uint64_t kv, std::uint64_t code) {
+        keys[v] = std::min(ko | code, kv);
+        q1[t1] = static_cast<std::int32_t>(v);
+        t1 += distanceBits(kv) >= b2_bits;  // blocked (key 0) never qualifies
+      };
+      ortho(u + 1, kE, 2);
+      ortho(u - 1, kW, 3);
+      ortho(u + W, kN, 4);
+      ortho(u - W, kS, 5);
+
+      const float dd = du + kSqrt2;
+      const bool near = dd < two;
+      std::int32_t* const qd = near ? q1 : q2;
+      std::size_t td = near ? t1 : t2;
+      // A diagonal whose corner is blocked offers all ones and may not push: its push limit is
+      // raised beyond any 32-bit distance.
+      const std::uint64_t limit = near ? b2_bits : b3_bits;
+      const std::uint64_t kd = keyOf(dd, owner);
+      const std::uint64_t cE = std::uint64_t{kE == kBlocked};
+      const std::uint64_t cW = std::uint64_t{kW == kBlocked};
+      const std::uint64_t cN = std::uint64_t{kN == kBlocked};
+      const std::uint64_t cS = std::uint64_t{kS == kBlocked};
+      auto diag = [&](std::ptrdiff_t v, std::uint64_t closed, std::uint64_t code) {
+        const std::uint64_t kv = keys[v];
+        keys[v] = std::min((kd | code) | (std::uint64_t{0} - closed), kv);
+        qd[td] = static_cast<std::int32_t>(v);
+        td += (kv >> 32) >= (limit | (closed << 32));
+      };
+      diag(u + W + 1, cE | cN, 6);
+      diag(u + W - 1, cW | cN, 7);
+      diag(u - W + 1, cE | cS, 8);
+      diag(u - W - 1, cW | cS, 9);
+      if (near) {
+        t1 = td;
+      } else {
+        t2 = td;
+      }
+    }
+    q.tail(cur + 1) = t1;
+    q.tail(cur + 2) = t2;
+    q.tail(cur) = 0;
+  }
+  return settled;
+}
+
+// Writes distance [m], owner and parent of every cell from the keys, one sequential pass.
+void unpack(const std::uint64_t* keys, const Padding& pad, int h, float res, GeodesicField& out) {
+  const int w = pad.w;
+  // Parent offset (unpadded) per code; codes 0 (blocked), 1 (seed) and 255 (unreached) have none.
+  const int step[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
+  float* dist = out.distance.data();
+  std::int32_t* owner = out.owner.data();
+  std::int32_t* parent = out.parent.data();
+  for (int y = 0; y < h; ++y) {
+    const std::uint64_t* row = keys + pad.at(0, y);
+    const int base = y * w;
+    for (int x = 0; x < w; ++x) {
+      const std::uint64_t k = row[x];
+      const bool reached = k + 1 > 1;  // neither kBlocked nor kUnreached
+      const auto move = static_cast<unsigned>(k & 0xFFu) - 2u;
+      const int q = base + x;
+      dist[q] = reached ? std::bit_cast<float>(distanceBits(k)) * res : kInf;
+      owner[q] = reached ? static_cast<std::int32_t>((k >> 8) & 0xFFFFFFu) : -1;
+      parent[q] = reached && move < 8u ? q - step[move] : -1;
+    }
+  }
+}
+
+void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
+         std::span<const Vec2> sources, GeodesicField& out, GeodesicScratch& scratch) {
+  assert(sources.size() < static_cast<std::size_t>(kMaxSources) && "too many sources");
+  const int w = geometry.width;
+  const int h = geometry.height;
+  const Padding pad{w + 2, w, 1.0 / static_cast<double>(w + 2)};
+  const std::size_t padded = static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2);
+  if (scratch.keys.size() < padded) scratch.keys.resize(padded);
+  std::uint64_t* keys = scratch.keys.data();
+  fillKeys(traversable, pad, keys);
+
+  Queue q{scratch.buckets, {0, 0, 0, 0}};
+  seed(keys, q, pad, geometry, sources);
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  // Only the cells beyond the previous call's count are value-initialised here.
+  out.order.resize(n);
+  out.order.resize(search(keys, q, pad, out.order.data()));
+  unpack(keys, pad, h, static_cast<float>(geometry.resolution), out);
+}
+
+}  // namespace octile
 
 // Any-angle search (Theta*-style, multi-source): a binary heap because the straight-segment
 // candidates have arbitrary lengths.
@@ -221,26 +375,30 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
   const int w = geometry.width;
   const int h = geometry.height;
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  out.mode = mode;
+  out.geometry = geometry;
+  if (mode == DistanceMode::Octile) {
+    // Every cell is overwritten by the search, so the grids are only reshaped when their size
+    // changes.
+    if (out.distance.width() != w || out.distance.height() != h) out.distance.reset(w, h);
+    if (out.owner.width() != w || out.owner.height() != h) out.owner.reset(w, h);
+    if (out.parent.width() != w || out.parent.height() != h) out.parent.reset(w, h);
+    octile::run(traversable, geometry, sources, out, scratch);
+    return;
+  }
+
   out.distance.reset(w, h, kInf);
   out.owner.reset(w, h, -1);
   out.parent.reset(w, h, -1);
   out.order.clear();
   out.order.reserve(n);
-  out.mode = mode;
-  out.geometry = geometry;
   scratch.settled.assign(n, 0);
-
+  scratch.blocking.reset(w, h, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    scratch.blocking.data()[i] = traversable.data()[i] != 0 ? 0 : 1;
+  scratch.heap.reserve(n);
   Search s{traversable, w, h, out.distance.data(), out.owner.data(), out.parent.data()};
-  if (mode == DistanceMode::Octile) {
-    scratch.moves.resize(n);
-    runOctile(s, out, scratch, geometry, sources);
-  } else {
-    scratch.blocking.reset(w, h, 0);
-    for (std::size_t i = 0; i < n; ++i)
-      scratch.blocking.data()[i] = traversable.data()[i] != 0 ? 0 : 1;
-    scratch.heap.reserve(n);
-    runAnyAngle(s, out, scratch, geometry, sources);
-  }
+  runAnyAngle(s, out, scratch, geometry, sources);
 
   // One sequential (vectorisable) pass; infinity stays infinity.
   const float res = static_cast<float>(geometry.resolution);

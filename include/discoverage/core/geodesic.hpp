@@ -54,9 +54,10 @@ struct GeodesicField {
 
 /// Reusable buffers for computeGeodesicField. Keep one per thread and pass it to every call.
 struct GeodesicScratch {
-  std::vector<std::uint8_t> settled;
-  std::vector<std::uint8_t> moves;  ///< Octile: allowed 8-neighbour moves per cell (bit mask)
-  std::vector<int> buckets[4];  ///< Octile: circular bucket queue, bucket width = 1 grid unit (res)
+  std::vector<std::uint8_t> settled;  ///< AnyAngle: settled flags
+  /// Octile: per cell of the grid padded by a blocked 1-cell border, distance | owner | parent move
+  std::vector<std::uint64_t> keys;
+  std::vector<std::int32_t> buckets[4];  ///< Octile: circular bucket queue, bucket width = 1 grid unit (res)
   struct HeapEntry {
     float distance;
     int cell;
