@@ -48,18 +48,23 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
   const int a0 = oct.swap ? cy0 : cx0;
   const int b0 = oct.swap ? cx0 : cy0;
   const int a_len = oct.swap ? h : w;
+  const int b_len = oct.swap ? w : h;
   const double fa = oct.swap ? fy : fx;
   const double fb = oct.swap ? fx : fy;
   const double fu = oct.sa > 0 ? fa : 1.0 - fa;
   const double fv = oct.sb > 0 ? fb : 1.0 - fb;
-
-  auto cellIndex = [&](int j, int k) {
-    const int a = a0 + oct.sa * j;
-    const int b = b0 + oct.sb * k;
-    const int x = oct.swap ? b : a;
-    const int y = oct.swap ? a : b;
-    return (x >= 0 && y >= 0 && x < w && y < h) ? y * w + x : -1;
-  };
+  // Cell (j, k) of the octant frame is flat index origin + j * step_a + k * step_b; row k lies in
+  // the grid for k in [k_in_lo, k_in_hi].
+  const std::ptrdiff_t step_a = oct.sa * (oct.swap ? std::ptrdiff_t{w} : 1);
+  const std::ptrdiff_t step_b = oct.sb * (oct.swap ? 1 : std::ptrdiff_t{w});
+  const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(cy0) * w + cx0;
+  const int k_in_lo = oct.sb > 0 ? -b0 : b0 - b_len + 1;
+  const int k_in_hi = oct.sb > 0 ? b_len - 1 - b0 : b0;
+  // Raw pointers in locals: stores through the uint8 visibility grid could alias anything else.
+  const std::uint8_t* const blk = blocking.data();
+  const std::int32_t* const own = ctx.owner.data();
+  std::uint8_t* const vis = ctx.visible.data();
+  const int margin = ctx.margin;
 
   auto& current = ctx.scratch.current;
   auto& next = ctx.scratch.next;
@@ -72,11 +77,14 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
     const double u1 = j + 1.0 - fu;
     if (u1 <= 0.0) continue;  // the column lies behind the source (only column 0 when fu == 1)
     const double uc = j + 0.5 - fu;
+    const double inv_uc = 1.0 / uc;
     // Rays entering the column at the source itself: the partial-column argument below needs u0 > 0.
     const bool near_source = u0 <= 0.0;
+    const std::ptrdiff_t column = origin + j * step_a;
     next.clear();
-    for (const auto& iv : current) {
-      if (j - iv.last_owned > ctx.margin) continue;
+    for (std::size_t n = 0; n < current.size(); ++n) {
+      const auto iv = current[n];
+      if (j - iv.last_owned > margin) continue;
       const double lo = iv.lo;
       const double hi = iv.hi;
       const double vmin = lo < 0.0 ? lo * u1 : lo * u0;
@@ -88,15 +96,19 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
       double open_lo = lo;
       int last_owned = iv.last_owned;
       for (int k = kmin; k <= kmax; ++k) {
-        const int idx = cellIndex(j, k);
+        const std::ptrdiff_t idx = column + k * step_b;
+        const bool inside = k >= k_in_lo && k <= k_in_hi;
         const bool is_source_cell = j == 0 && k == 0;  // never blocks (segmentClear's end cell)
-        const bool blocks = !is_source_cell && (idx < 0 || blocking[idx] != 0);
+        const bool blocks = !is_source_cell && (!inside || blk[idx] != 0);
         if (!blocks) {
-          if (ctx.owner[idx] != source) continue;
+          if (own[idx] != source) continue;
           last_owned = j;
-          if (uc <= 0.0 || ctx.visible[idx]) continue;
-          const double sc = (k + 0.5 - fv) / uc;
-          if (sc < 0.0 || sc > 1.0) continue;  // another octant's cell
+          if (uc <= 0.0 || vis[idx]) continue;
+          // Exact octant membership (slope in [0, 1]) without rounding; the slope itself only
+          // meets the wedge with the kTieEps margin, where a product is as good as a quotient.
+          const double num = k + 0.5 - fv;
+          if (num < 0.0 || num > uc) continue;  // another octant's cell
+          const double sc = num * inv_uc;
           if (sc <= lo - kTieEps || sc >= hi + kTieEps) continue;
           // Within the column the ray to the centre stays inside the cell's own row when the slope
           // is below 1, so only the wedge left by earlier columns matters; at slope 1 the ray passes
@@ -104,10 +116,10 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
           const bool tie = near_source || sc <= lo + kTieEps || sc >= hi - kTieEps ||
                            std::abs(sc - 1.0) < kTieEps;
           if (!tie) {
-            ctx.visible[idx] = 1;
+            vis[idx] = 1;
           } else {
-            const Cell c = blocking.cellOf(idx);
-            ctx.visible[idx] = segmentClear(blocking, p, Vec2{c.x + 0.5, c.y + 0.5}) ? 1 : 0;
+            const Cell c = blocking.cellOf(static_cast<int>(idx));
+            vis[idx] = segmentClear(blocking, p, Vec2{c.x + 0.5, c.y + 0.5}) ? 1 : 0;
           }
           continue;
         }
@@ -142,6 +154,33 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
   }
 }
 
+// First corners from visibility and parents: visible cells and seeds are their own first corner,
+// every other reached cell inherits its parent's. One sequential pass settles the first group; the
+// rest follow their parent chains up to a settled cell, writing the result along the chain, so
+// each cell is resolved once and the memory traffic stays sequential where it can.
+void resolveFirstCorners(const GeodesicField& field, const Grid<std::uint8_t>& visible,
+                         Grid<std::int32_t>& first_corner, std::vector<std::int32_t>& chain) {
+  constexpr std::int32_t kPending = -2;
+  const int n = first_corner.size();
+  const std::int32_t* owner = field.owner.data();
+  const std::int32_t* parent = field.parent.data();
+  const std::uint8_t* vis = visible.data();
+  std::int32_t* fc = first_corner.data();
+  for (int q = 0; q < n; ++q)
+    fc[q] = owner[q] < 0 ? -1 : (vis[q] != 0 || parent[q] < 0 ? q : kPending);
+  for (int q = 0; q < n; ++q) {
+    if (fc[q] != kPending) continue;
+    chain.clear();
+    std::int32_t c = q;
+    while (fc[c] == kPending) {
+      chain.push_back(c);
+      c = parent[c];
+    }
+    const std::int32_t corner = fc[c];
+    for (std::int32_t v : chain) fc[v] = corner;
+  }
+}
+
 }  // namespace
 
 void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry,
@@ -152,7 +191,8 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   assert(field.owner.width() == geometry.width && field.owner.height() == geometry.height);
   const int w = geometry.width;
   const int h = geometry.height;
-  out.first_corner.reset(w, h, -1);
+  // first_corner is overwritten everywhere by resolveFirstCorners.
+  if (out.first_corner.width() != w || out.first_corner.height() != h) out.first_corner.reset(w, h);
   out.visible.reset(w, h, 0);
 
   SweepContext ctx{blocking, field.owner, out.visible, scratch, options.ownership_margin};
@@ -177,11 +217,7 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     for (const Octant& oct : kOctants) sweepOctant(ctx, p, static_cast<std::int32_t>(s), oct);
   }
 
-  // Parents are settled before their children, so one pass in settle order suffices.
-  for (int q : field.order) {
-    const std::int32_t par = field.parent[q];
-    out.first_corner[q] = (out.visible[q] || par < 0) ? q : out.first_corner[par];
-  }
+  resolveFirstCorners(field, out.visible, out.first_corner, scratch.chain);
 }
 
 Vec2 firstSegmentDirection(const GridGeometry& geometry, Vec2 p, const DirectionField& directions,

@@ -58,6 +58,7 @@ struct DirectionScratch {
   };
   std::vector<Interval> current;
   std::vector<Interval> next;
+  std::vector<std::int32_t> chain;  ///< parent chain being resolved to its first corner
 };
 
 /// Computes first corners for every cell reached by `field` (computed on the same geometry from the
