@@ -1,10 +1,12 @@
 // Geodesic field, partition and direction field against a plain 4-neighbour BFS over the same
 // free cells (the yardstick: the goal is Dijkstra + direction field within 3x of it).
+// BM_GoalRatio runs both BFS variants and Dijkstra + direction field on the same map in one run.
 // Maps: 0 = empty room, 1 = maze (3-cell corridors), 2 = random blocks (~20 % blocked).
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <ctime>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -97,37 +99,66 @@ void setCounters(benchmark::State& state, const Scene& s) {
 }
 
 // Plain BFS: 4-neighbour FIFO flood from the first source over the same free cells.
+void plainBfs(const Scene& s, Grid<std::int32_t>& dist, std::vector<int>& queue) {
+  const int w = s.geo.width, h = s.geo.height;
+  dist.reset(w, h, -1);
+  std::size_t head = 0, tail = 0;
+  const int start = s.geo.index(s.geo.cellAt(s.sources[0]));
+  dist[start] = 0;
+  queue[tail++] = start;
+  const std::uint8_t* t = s.trav.data();
+  std::int32_t* d = dist.data();
+  while (head < tail) {
+    const int u = queue[head++];
+    const int x = u % w, y = u / w;
+    const std::int32_t nd = d[u] + 1;
+    auto visit = [&](int v) {
+      if (t[v] && d[v] < 0) {
+        d[v] = nd;
+        queue[tail++] = v;
+      }
+    };
+    if (x > 0) visit(u - 1);
+    if (x + 1 < w) visit(u + 1);
+    if (y > 0) visit(u - w);
+    if (y + 1 < h) visit(u + w);
+  }
+  benchmark::DoNotOptimize(dist.data());
+}
+
+// The same flood written for speed: a padded distance grid (border and blocked cells -2, built
+// from the mask in every call) so the loop needs no coordinates, divisions or bounds checks.
+void paddedBfs(const Scene& s, std::vector<std::int32_t>& dist, std::vector<int>& queue) {
+  const int w = s.geo.width, h = s.geo.height, W = w + 2;
+  dist.assign(static_cast<std::size_t>(W) * (h + 2), -2);
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* t = s.trav.data() + static_cast<std::ptrdiff_t>(y) * w;
+    std::int32_t* row = dist.data() + static_cast<std::ptrdiff_t>(y + 1) * W + 1;
+    for (int x = 0; x < w; ++x) row[x] = t[x] ? -1 : -2;
+  }
+  const dc::Cell c = s.geo.cellAt(s.sources[0]);
+  std::int32_t* d = dist.data();
+  std::size_t head = 0, tail = 0;
+  const int start = (c.y + 1) * W + c.x + 1;
+  d[start] = 0;
+  queue[tail++] = start;
+  while (head < tail) {
+    const int u = queue[head++];
+    const std::int32_t nd = d[u] + 1;
+    for (int v : {u + 1, u - 1, u + W, u - W})
+      if (d[v] == -1) {
+        d[v] = nd;
+        queue[tail++] = v;
+      }
+  }
+  benchmark::DoNotOptimize(dist.data());
+}
+
 void BM_Bfs(benchmark::State& state) {
   const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 1);
-  const int w = s.geo.width, h = s.geo.height;
   Grid<std::int32_t> dist;
-  std::vector<int> queue(static_cast<std::size_t>(w) * h);
-  dist.reset(w, h, -1);
-  for (auto _ : state) {
-    dist.reset(w, h, -1);
-    std::size_t head = 0, tail = 0;
-    const int start = s.geo.index(s.geo.cellAt(s.sources[0]));
-    dist[start] = 0;
-    queue[tail++] = start;
-    const std::uint8_t* t = s.trav.data();
-    std::int32_t* d = dist.data();
-    while (head < tail) {
-      const int u = queue[head++];
-      const int x = u % w, y = u / w;
-      const std::int32_t nd = d[u] + 1;
-      auto visit = [&](int v) {
-        if (t[v] && d[v] < 0) {
-          d[v] = nd;
-          queue[tail++] = v;
-        }
-      };
-      if (x > 0) visit(u - 1);
-      if (x + 1 < w) visit(u + 1);
-      if (y > 0) visit(u - w);
-      if (y + 1 < h) visit(u + w);
-    }
-    benchmark::DoNotOptimize(dist.data());
-  }
+  std::vector<int> queue(static_cast<std::size_t>(s.geo.width) * s.geo.height);
+  for (auto _ : state) plainBfs(s, dist, queue);
   setCounters(state, s);
 }
 
@@ -196,6 +227,49 @@ void BM_DijkstraPlusDirection(benchmark::State& state) {
   setCounters(state, s);
 }
 
+// The goal in one benchmark: per iteration, the plain BFS, the padded BFS and Octile
+// Dijkstra + direction field on the same map, each timed in process CPU time (robust on a shared
+// machine). Counters: milliseconds of each and the ratios of Dijkstra + direction to each BFS.
+void BM_GoalRatio(benchmark::State& state) {
+  const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                            static_cast<int>(state.range(2)));
+  Grid<std::int32_t> bfs_dist;
+  std::vector<std::int32_t> padded_dist;
+  std::vector<int> queue(static_cast<std::size_t>(s.geo.width + 2) * (s.geo.height + 2));
+  dc::GeodesicField field;
+  dc::GeodesicScratch gs;
+  dc::DirectionField dir;
+  dc::DirectionScratch ds;
+  auto dijkstraPlusDirection = [&] {
+    dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, gs);
+    dc::computeDirectionField(s.blocking, s.geo, s.sources, field, dir, ds);
+    benchmark::DoNotOptimize(dir.first_corner.data());
+  };
+  plainBfs(s, bfs_dist, queue);  // grow every buffer
+  paddedBfs(s, padded_dist, queue);
+  dijkstraPlusDirection();
+  double t_bfs = 0.0, t_padded = 0.0, t_dpd = 0.0;
+  auto cpu = [] { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; };
+  for (auto _ : state) {
+    const double t0 = cpu();
+    plainBfs(s, bfs_dist, queue);
+    const double t1 = cpu();
+    paddedBfs(s, padded_dist, queue);
+    const double t2 = cpu();
+    dijkstraPlusDirection();
+    const double t3 = cpu();
+    t_bfs += t1 - t0;
+    t_padded += t2 - t1;
+    t_dpd += t3 - t2;
+  }
+  const double it = static_cast<double>(state.iterations());
+  state.counters["bfs_ms"] = 1e3 * t_bfs / it;
+  state.counters["bfs_padded_ms"] = 1e3 * t_padded / it;
+  state.counters["dij_dir_ms"] = 1e3 * t_dpd / it;
+  state.counters["ratio_bfs"] = t_bfs > 0.0 ? t_dpd / t_bfs : 0.0;
+  state.counters["ratio_padded"] = t_padded > 0.0 ? t_dpd / t_padded : 0.0;
+}
+
 void sizesAndMaps(benchmark::internal::Benchmark* b, bool with_sources) {
   for (int n : {64, 256, 1024, 2048})
     for (int kind : {0, 1, 2}) {
@@ -229,5 +303,6 @@ BENCHMARK(BM_Partition)->Apply([](auto* b) {
 });
 BENCHMARK(BM_DirectionField)->Apply([](auto* b) { sizesAndMaps(b, true); });
 BENCHMARK(BM_DijkstraPlusDirection)->Apply([](auto* b) { sizesAndMaps(b, true); });
+BENCHMARK(BM_GoalRatio)->Apply([](auto* b) { sizesAndMaps(b, true); });
 
 }  // namespace

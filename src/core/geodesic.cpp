@@ -194,8 +194,9 @@ std::size_t search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order
   for (std::int64_t cur = 0; q.tail(cur) + q.tail(cur + 1) + q.tail(cur + 2) > 0; ++cur) {
     assert(cur < kMaxBucket && "geodesic distance too long for float grid units");
     const std::uint32_t cur_bits = bitsOf(static_cast<float>(cur));
-    const std::uint32_t b2_bits = bitsOf(static_cast<float>(cur + 2));
-    const std::uint32_t b3_bits = bitsOf(static_cast<float>(cur + 3));
+    // Keys at or above these have their distance in bucket cur + 2 / cur + 3 or later.
+    const std::uint64_t b2_key = std::uint64_t{bitsOf(static_cast<float>(cur + 2))} << 32;
+    const std::uint64_t b3_key = std::uint64_t{bitsOf(static_cast<float>(cur + 3))} << 32;
     const float two = static_cast<float>(cur + 2);
     const std::size_t count = q.tail(cur);
     // Worst case per settled cell: 4 orthogonal writes to cur + 1, 4 diagonal writes to either.
@@ -211,7 +212,7 @@ std::size_t search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order
       const std::ptrdiff_t u = bucket[i];
       const std::uint64_t ku = keys[u];
       if (distanceBits(ku) < cur_bits) continue;  // stale: settled in an earlier bucket
-      order[settled++] = pad.unpad(u);
+      order[settled++] = static_cast<int>(u);  // padded; unpadded after the search
 
       const float du = std::bit_cast<float>(distanceBits(ku));
       const std::uint64_t owner = ku & kOwnerMask;
@@ -225,7 +226,7 @@ std::size_t search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order
       auto ortho = [&](std::ptrdiff_t v, std::uint64_t kv, std::uint64_t code) {
         keys[v] = std::min(ko | code, kv);
         q1[t1] = static_cast<std::int32_t>(v);
-        t1 += distanceBits(kv) >= b2_bits;  // blocked (key 0) never qualifies
+        t1 += kv >= b2_key;  // blocked (key 0) never qualifies
       };
       ortho(u + 1, kE, 2);
       ortho(u - 1, kW, 3);
@@ -236,9 +237,9 @@ std::size_t search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order
       const bool near = dd < two;
       std::int32_t* const qd = near ? q1 : q2;
       std::size_t td = near ? t1 : t2;
-      // A diagonal whose corner is blocked offers all ones and may not push: its push limit is
-      // raised beyond any 32-bit distance.
-      const std::uint64_t limit = near ? b2_bits : b3_bits;
+      // A push needs kv > limit; a diagonal whose corner is blocked offers all ones and may not
+      // push, so its limit is all ones too.
+      const std::uint64_t limit = (near ? b2_key : b3_key) - 1;
       const std::uint64_t kd = keyOf(dd, owner);
       const std::uint64_t cE = std::uint64_t{kE == kBlocked};
       const std::uint64_t cW = std::uint64_t{kW == kBlocked};
@@ -248,7 +249,7 @@ std::size_t search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order
         const std::uint64_t kv = keys[v];
         keys[v] = std::min((kd | code) | (std::uint64_t{0} - closed), kv);
         qd[td] = static_cast<std::int32_t>(v);
-        td += (kv >> 32) >= (limit | (closed << 32));
+        td += kv > (limit | (std::uint64_t{0} - closed));
       };
       diag(u + W + 1, cE | cN, 6);
       diag(u + W - 1, cW | cN, 7);
@@ -307,6 +308,7 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   // Only the cells beyond the previous call's count are value-initialised here.
   out.order.resize(n);
   out.order.resize(search(keys, q, pad, out.order.data()));
+  for (int& u : out.order) u = pad.unpad(u);
   unpack(keys, pad, h, static_cast<float>(geometry.resolution), out);
 }
 

@@ -145,6 +145,33 @@ TEST(DirectionField, StarTransformProperties) {
   }
 }
 
+TEST(DirectionField, FirstCornersFollowTheSettleOrderRecursionAndBuffersAreReusable) {
+  std::mt19937 rng(31);
+  DirectionField reused;
+  DirectionScratch reused_scratch;
+  for (DistanceMode mode : {DistanceMode::Octile, DistanceMode::AnyAngle}) {
+    for (int map = 0; map < 10; ++map) {
+      Scene s;
+      const int w = 20 + 3 * map, h = 35 - 2 * map;
+      s.blocking = test::randomMask(w, h, 0.2, 60u + map);
+      s.geo = GridGeometry{w, h, 0.1, {0.0, 0.0}};
+      for (int i = 0; i < 1 + map % 4; ++i)
+        s.src.push_back(s.geo.resolution * randomFreePoint(s.blocking, rng, i % 4));
+      compute(s, mode);
+      // Reference: parents come before children in `order`.
+      std::vector<int> ref(static_cast<std::size_t>(w * h), -1);
+      for (int q : s.field.order) {
+        const int par = s.field.parent[q];
+        ref[q] = (s.dir.visible[q] || par < 0) ? q : ref[par];
+      }
+      for (int i = 0; i < w * h; ++i) ASSERT_EQ(s.dir.first_corner[i], ref[i]) << "map " << map;
+      computeDirectionField(s.blocking, s.geo, s.src, s.field, reused, reused_scratch);
+      EXPECT_EQ(reused.first_corner, s.dir.first_corner);
+      EXPECT_EQ(reused.visible, s.dir.visible);
+    }
+  }
+}
+
 TEST(DirectionField, HiddenCellsPointAtTheCornerOfAnLShapedCorridor) {
   // 60x60 at 0.1 m with the top-right quadrant blocked: the reflex vertex is (3, 3) m.
   Scene s;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <queue>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "discoverage/core/line_of_sight.hpp"
@@ -133,6 +134,107 @@ TEST(Geodesic, OctileMatchesPerSourceReferenceOnRandomMaps) {
       }
       EXPECT_GT(field.distance[v] + geo.resolution * (1.0 + 1e-5), running_max);
       running_max = std::max(running_max, field.distance[v]);
+    }
+  }
+}
+
+// Naive multi-source reference in the field's own arithmetic: float grid units, the same seeding,
+// (distance, source index) compared lexicographically, metres applied once at the end. The Octile
+// field must equal it bit for bit (distance and owner).
+struct FloatReference {
+  std::vector<float> distance;
+  std::vector<int> owner;
+};
+FloatReference floatReference(const Grid<std::uint8_t>& trav, const GridGeometry& geo,
+                              const std::vector<Vec2>& sources) {
+  const std::size_t n = static_cast<std::size_t>(trav.size());
+  FloatReference r{std::vector<float>(n, std::numeric_limits<float>::infinity()),
+                   std::vector<int>(n, -1)};
+  using Item = std::tuple<float, int, int>;  // distance, owner, cell
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> pq;
+  auto offer = [&](int v, float d, int own) {
+    if (d < r.distance[v] || (d == r.distance[v] && own < r.owner[v])) {
+      r.distance[v] = d;
+      r.owner[v] = own;
+      pq.push({d, own, v});
+    }
+  };
+  for (int s = 0; s < static_cast<int>(sources.size()); ++s) {
+    const Vec2 p = geo.toGridUnits(sources[s]);
+    const Cell c = geo.cellAt(sources[s]);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell nb{c.x + dx, c.y + dy};
+        if (!(dx == 0 && dy == 0) && !edgeAllowed(trav, c, nb)) continue;
+        offer(geo.index(nb), static_cast<float>(std::hypot(nb.x + 0.5 - p.x, nb.y + 0.5 - p.y)), s);
+      }
+  }
+  while (!pq.empty()) {
+    const auto [du, own, u] = pq.top();
+    pq.pop();
+    if (du != r.distance[u] || own != r.owner[u]) continue;
+    const Cell cu = geo.cellOf(u);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell nb{cu.x + dx, cu.y + dy};
+        if (!edgeAllowed(trav, cu, nb)) continue;
+        offer(geo.index(nb), du + (dx != 0 && dy != 0 ? 1.41421356237309505f : 1.0f), own);
+      }
+  }
+  const float res = static_cast<float>(geo.resolution);
+  for (float& d : r.distance) d *= res;
+  return r;
+}
+
+TEST(Geodesic, OctileEqualsFloatReferenceBitForBit) {
+  std::mt19937 rng(17);
+  GeodesicField field;
+  GeodesicScratch scratch;
+  for (int map = 0; map < 24; ++map) {
+    const int w = 25 + map % 9, h = 18 + map % 5;
+    const auto trav = invert(test::randomMask(w, h, 0.1 + 0.02 * (map % 10), 40u + map));
+    const GridGeometry geo{w, h, 0.07 + 0.01 * map, {0.2 * map, -0.5}};
+    auto sources = randomFreeSources(trav, geo, 1 + map % 8, rng);
+    // Sources at cell centres (a seed at distance 0), on grid lines and on grid vertices.
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+      const Cell c = geo.cellAt(sources[i]);
+      Vec2 p = sources[i];
+      if (i % 4 == 0) p = geo.cellCentre(c);  // source 0 at a centre: key (0, 0, seed)
+      if (i % 4 == 2) p.x = geo.origin.x + c.x * geo.resolution;
+      if (i % 4 == 3) p = geo.origin + geo.resolution * Vec2{double(c.x), double(c.y)};
+      if (geo.cellAt(p) == c) sources[i] = p;  // rounding may leave the cell: keep the original
+    }
+    computeGeodesicField(trav, geo, sources, DistanceMode::Octile, field, scratch);
+    const auto ref = floatReference(trav, geo, sources);
+    std::vector<int> seen(static_cast<std::size_t>(trav.size()), 0);
+    for (int v : field.order) ++seen[v];
+    for (int i = 0; i < trav.size(); ++i) {
+      ASSERT_EQ(field.distance[i], ref.distance[i]) << "map " << map << " cell " << i;
+      ASSERT_EQ(field.owner[i], ref.owner[i]) << "map " << map << " cell " << i;
+      EXPECT_EQ(seen[i], ref.owner[i] >= 0 ? 1 : 0) << "map " << map << " cell " << i;
+    }
+  }
+}
+
+TEST(Geodesic, ReusedBuffersGiveTheSameFieldAsFreshOnes) {
+  std::mt19937 rng(23);
+  GeodesicField reused;
+  GeodesicScratch scratch;
+  const int sizes[][2] = {{40, 30}, {12, 9}, {40, 30}, {33, 41}};
+  for (int r = 0; r < 4; ++r) {
+    const int w = sizes[r][0], h = sizes[r][1];
+    const auto trav = invert(test::randomMask(w, h, 0.2, 80u + r));
+    const GridGeometry geo{w, h, 0.1, {0.0, 0.0}};
+    const auto sources = randomFreeSources(trav, geo, 1 + r, rng);
+    for (DistanceMode mode : {DistanceMode::Octile, DistanceMode::AnyAngle}) {
+      computeGeodesicField(trav, geo, sources, mode, reused, scratch);
+      GeodesicField fresh;
+      GeodesicScratch fresh_scratch;
+      computeGeodesicField(trav, geo, sources, mode, fresh, fresh_scratch);
+      EXPECT_EQ(reused.distance, fresh.distance);
+      EXPECT_EQ(reused.owner, fresh.owner);
+      EXPECT_EQ(reused.parent, fresh.parent);
+      EXPECT_EQ(reused.order, fresh.order);
     }
   }
 }
