@@ -64,8 +64,9 @@ struct DirectionScratch {
 /// Computes first corners for every cell reached by `field` (computed on the same geometry from the
 /// same `sources` [m]). `blocking` is the line-of-sight mask (1 = blocks; normally the inverse of the
 /// traversable mask given to computeGeodesicField; reached cells must not block).
-/// Cost: O(cells) plus the segmentClear fallbacks at exact shadow-edge ties. No heap allocation once
-/// `out` and `scratch` have grown.
+/// Cost: O(cells) plus the segmentClear fallbacks at exact shadow-edge ties. First corners of
+/// hidden cells are resolved along parent chains (each cell once), not in settle order, so the
+/// field's `order` is not read. No heap allocation once `out` and `scratch` have grown.
 void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry,
                            std::span<const Vec2> sources, const GeodesicField& field,
                            DirectionField& out, DirectionScratch& scratch,

@@ -19,8 +19,9 @@
 //              from the source only through a gap its grid neighbours do not see; such a cell gets
 //              a slightly longer pivot path (the direction field still marks it visible).
 //
-// Cost: Octile O(cells) (bucket queue). AnyAngle O(cells * line-of-sight length), much slower on
-// large open maps; it exists for accuracy, Octile for speed.
+// Cost: Octile O(cells) (bucket queue, branch-free relaxation; about 3-4x a plain 4-neighbour BFS
+// over the same cells, bench/geodesic_bench.cpp BM_GoalRatio). AnyAngle O(cells * line-of-sight
+// length), much slower on large open maps; it exists for accuracy, Octile for speed.
 
 #include <cstdint>
 #include <span>
@@ -79,9 +80,16 @@ struct GeodesicScratch {
 ///
 /// Ties: a cell equidistant (in float arithmetic) from several sources goes to the lowest source
 /// index; the rule is applied at every relaxation, so it propagates along the shortest-path tree.
+/// Octile: distances are computed in float grid units (seed hops rounded to float, then + 1 or
+/// + sqrt(2) per step in float) and scaled to metres once, so distance and owner are exactly the
+/// lexicographic (distance, source index) minimum over all paths in that arithmetic, independent
+/// of the processing order. Among several parents giving the same distance and owner, a seed keeps
+/// parent -1 and otherwise a fixed direction order decides (deterministic, otherwise unspecified).
 ///
 /// Contract (asserted): traversable has geometry's size; every source lies inside the grid on a
-/// traversable cell. An empty `sources` yields an all-unreachable field.
+/// traversable cell; Octile: fewer than 2^24 sources and geodesic distances below 2^24 - 4 cells
+/// (float grid units stop resolving a step beyond that). An empty `sources` yields an
+/// all-unreachable field.
 /// No heap allocation once `out` and `scratch` have grown to the map size.
 void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
                           std::span<const Vec2> sources, DistanceMode mode, GeodesicField& out,
