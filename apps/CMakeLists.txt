@@ -2,6 +2,7 @@ find_package(CLI11 REQUIRED)
 add_executable(discoverage
   discoverage/main.cpp
   discoverage/run_command.cpp
+  discoverage/batch_command.cpp
 )
 target_compile_definitions(discoverage PRIVATE DISCOVERAGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                DISCOVERAGE_VERSION="${PROJECT_VERSION}")

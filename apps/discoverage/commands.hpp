@@ -12,6 +12,10 @@ std::function<int()> addRunCommand(CLI::App& app);
 /// Registers `strategies` (lists strategies and their tunables).
 std::function<int()> addStrategiesCommand(CLI::App& app);
 
+/// Registers `batch`, `merge` and `report` (batch_command.cpp); the callable returns -1 when
+/// none of them was given.
+std::function<int()> addBatchCommands(CLI::App& app);
+
 /// Directory of the bundled maps and scenarios.
 std::filesystem::path dataDirectory();
 

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const auto run = dc::app::addRunCommand(app);
   const auto strategies = dc::app::addStrategiesCommand(app);
+  const auto batch = dc::app::addBatchCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("strategies")) return strategies();
+    if (const int rc = batch(); rc >= 0) return rc;
   } catch (const dc::io::InputError& e) {
     std::cerr << "discoverage: error: " << e.what() << "\n";
     return 2;

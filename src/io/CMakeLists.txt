@@ -5,6 +5,9 @@ find_package(nlohmann_json REQUIRED)
 
 add_library(discoverage_io
   atomic_file.cpp
+  batch_output.cpp
+  batch_report.cpp
+  sweep.cpp
   errors.cpp
   map_loader.cpp
   map_writer.cpp
