@@ -33,6 +33,8 @@ dc_add_test(io_tests
     io/text_map_test.cpp
     io/scenario_test.cpp
     io/run_output_test.cpp
+    io/sweep_test.cpp
+    io/batch_output_test.cpp
   LIBS discoverage::io PNG::PNG)
 
 dc_add_test(explore_tests
@@ -44,8 +46,13 @@ dc_add_test(explore_tests
 dc_add_test(sim_tests
   SOURCES
     sim/simulation_test.cpp
+    sim/batch_test.cpp
+    sim/statistics_test.cpp
   LIBS discoverage::sim)
 
 add_test(NAME cli_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:discoverage>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli_batch_end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/batch_cli_test.sh $<TARGET_FILE:discoverage>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -121,6 +121,17 @@ void writeRuns(const std::filesystem::path& path, std::span<const RunRecord> rec
   writeFileAtomic(path, text);
 }
 
+// A kill during writeFileAtomic leaves its temporary file (".<name>.tmp.<pid>.<n>") behind; a
+// resumed batch is the only writer of its directory, so any such file is stale.
+void removeStaleTemporaries(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos)
+      std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 }  // namespace
 
 std::filesystem::path sweepCopyPath(const std::filesystem::path& dir) { return dir / "sweep.yaml"; }
@@ -266,6 +277,8 @@ std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir, std:
                      "this batch was started with a different sweep file; resume with that file or use a new --out");
   std::filesystem::create_directories(dir / "curves", ec);
   if (ec) throw OutputError((dir / "curves").string() + ": cannot create: " + ec.message());
+  removeStaleTemporaries(dir);
+  removeStaleTemporaries(dir / "curves");
 
   RunsTable table = readRunsCsv(runsCsvPath(dir));
   std::vector<RunRecord> kept;

@@ -1,0 +1,114 @@
+#include "discoverage/io/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include "discoverage/io/errors.hpp"
+
+namespace dc::io {
+namespace {
+
+std::string errorOf(std::string_view yaml) {
+  try {
+    parseSweep(yaml, "sweep.yaml", "/base");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Sweep, ParsesEveryKeyAndExpandsVariants) {
+  const Sweep s = parseSweep(R"(
+maps:
+  - maps/office.txt
+  - {file: /abs/two_rooms.txt, name: rooms}
+strategies:
+  - mindist
+  - {name: discoverage, theta: [0.3, 0.5], sigma: [auto, 1.5]}
+team_sizes: [1, 4]
+ranges: 1.5
+speeds: [0.05, 0.1]
+starts: 20
+seed: 9
+robot_radius: 0.035
+dynamics: unicycle
+unicycle: {turn_rate: 0.3, heading_noise: 0.01}
+geodesic: any-angle
+limits: {max_iterations: 500, stall_iterations: 50, coverage_iterations: 3}
+)",
+                             "sweep.yaml", "/base");
+  EXPECT_EQ(s.spec.maps, (std::vector<std::string>{"office", "rooms"}));
+  EXPECT_EQ(s.map_paths[0], std::filesystem::path("/base/maps/office.txt"));
+  EXPECT_EQ(s.map_paths[1], std::filesystem::path("/abs/two_rooms.txt"));
+  ASSERT_EQ(s.spec.strategies.size(), 5u);
+  EXPECT_EQ(s.spec.strategies[0].label, "mindist");
+  EXPECT_EQ(s.spec.strategies[1].label, "discoverage(theta=0.3,sigma=auto)");
+  EXPECT_EQ(s.spec.strategies[2].label, "discoverage(theta=0.3,sigma=1.5)");
+  EXPECT_EQ(s.spec.strategies[3].label, "discoverage(theta=0.5,sigma=auto)");
+  EXPECT_EQ(s.spec.strategies[4].label, "discoverage(theta=0.5,sigma=1.5)");
+  EXPECT_EQ(s.spec.strategies[2].parameters, (ParameterOverrides{{"theta", 0.3}, {"sigma", 1.5}}));
+  EXPECT_EQ(s.spec.strategies[1].parameters[1].second, 0.0);  // auto
+  EXPECT_EQ(s.spec.team_sizes, (std::vector<int>{1, 4}));
+  EXPECT_EQ(s.spec.ranges, (std::vector<double>{1.5}));
+  EXPECT_EQ(s.spec.speeds, (std::vector<double>{0.05, 0.1}));
+  EXPECT_EQ(s.spec.starts, 20);
+  EXPECT_EQ(s.spec.seed, 9u);
+  EXPECT_EQ(s.spec.base.robot_radius, 0.035);
+  EXPECT_EQ(s.spec.base.dynamics, DynamicsKind::Unicycle);
+  EXPECT_EQ(s.spec.base.unicycle.turn_rate, 0.3);
+  EXPECT_EQ(s.spec.base.unicycle.heading_noise, 0.01);
+  EXPECT_EQ(s.spec.base.distance_mode, DistanceMode::AnyAngle);
+  EXPECT_EQ(s.spec.base.max_iterations, 500);
+  EXPECT_EQ(s.spec.base.stall_iterations, 50);
+  EXPECT_EQ(s.spec.base.coverage_iterations, 3);
+  EXPECT_EQ(sweepSize(s.spec), 2u * 5 * 2 * 1 * 2 * 20);
+}
+
+TEST(Sweep, DefaultsAndDerivedMapNames) {
+  const Sweep s = parseSweep("maps: [a/two_rooms.txt]\nstrategies: [mindist]\nteam_sizes: 3\n", "s", "/b");
+  EXPECT_EQ(s.spec.maps, std::vector<std::string>{"two-rooms"});  // '_' is the id separator
+  EXPECT_EQ(s.spec.team_sizes, std::vector<int>{3});
+  EXPECT_EQ(s.spec.ranges, std::vector<double>{2.0});
+  EXPECT_EQ(s.spec.speeds, std::vector<double>{0.1});
+  EXPECT_EQ(s.spec.starts, 1);
+  EXPECT_EQ(s.spec.seed, 1u);
+}
+
+TEST(Sweep, ErrorsNameFileLineAndKey) {
+  const std::string base = "maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: [1]\n";
+  EXPECT_EQ(errorOf(base + "speed: 0.1\n"), "sweep.yaml:4: speed: unknown key (expected one of: maps, strategies, "
+                                            "team_sizes, ranges, speeds, starts, seed, robot_radius, dynamics, "
+                                            "unicycle, geodesic, limits)");
+  EXPECT_EQ(errorOf(base + "ranges: [1, -2]\n"), "sweep.yaml:4: ranges: must be > 0");
+  EXPECT_EQ(errorOf(base + "ranges: [1, 1]\n"), "sweep.yaml:4: ranges: value listed twice");
+  EXPECT_EQ(errorOf(base + "starts: 0\n"), "sweep.yaml:4: starts: must be between 1 and 1000000");
+  EXPECT_EQ(errorOf(base + "starts: many\n"), "sweep.yaml:4: starts: expected a whole number");
+  EXPECT_EQ(errorOf(base + "limits: {max_iters: 3}\n"),
+            "sweep.yaml:4: limits.max_iters: unknown key (expected one of: max_iterations, stall_iterations, "
+            "coverage_iterations)");
+  EXPECT_EQ(errorOf(base + "dynamics: car\n"), "sweep.yaml:4: dynamics: expected integrator or unicycle, got 'car'");
+  EXPECT_EQ(errorOf("maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: [1, 0]\n"),
+            "sweep.yaml:3: team_sizes: must be between 1 and 100000");
+  EXPECT_EQ(errorOf("maps: [m.txt]\nteam_sizes: [1]\n"), "sweep.yaml: strategies: missing (required)");
+  EXPECT_NE(errorOf("maps: [m.txt]\nstrategies:\n  - {name: discoverage, thetta: 1}\nteam_sizes: [1]\n")
+                .find("sweep.yaml:3: strategies.thetta: "),
+            std::string::npos);
+  EXPECT_NE(errorOf("maps: [m.txt]\nstrategies:\n  - {name: discoverage, theta: [0.3, -1]}\nteam_sizes: [1]\n")
+                .find("sweep.yaml:3: strategies.theta: "),
+            std::string::npos);
+  EXPECT_NE(errorOf("maps: [m.txt]\nstrategies: [wander]\nteam_sizes: [1]\n").find("sweep.yaml:2: strategies.name: "),
+            std::string::npos);
+  EXPECT_EQ(errorOf("maps: [m.txt]\nstrategies: [mindist, mindist]\nteam_sizes: [1]\n"),
+            "sweep.yaml:2: strategies: variant 'mindist' is listed twice");
+  EXPECT_EQ(errorOf("maps: [a/m.txt, b/m.txt]\nstrategies: [mindist]\nteam_sizes: [1]\n"),
+            "sweep.yaml:1: maps: two maps are named 'm'; give one a different name:");
+  EXPECT_EQ(errorOf("maps:\n  - {file: m.txt, name: my_map}\nstrategies: [mindist]\nteam_sizes: [1]\n"),
+            "sweep.yaml:2: maps.name: use letters, digits, '.' and '-' only");
+  EXPECT_EQ(errorOf("maps: []\nstrategies: [mindist]\nteam_sizes: [1]\n"),
+            "sweep.yaml:1: maps: expected a non-empty list of map files");
+  EXPECT_NE(errorOf("maps: [m.txt\n").find("sweep.yaml:"), std::string::npos);  // YAML syntax
+  EXPECT_EQ(errorOf(base + "starts: 1000000\nranges: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]\n"),
+            "sweep.yaml: the sweep has more than 10000000 runs");
+}
+
+}  // namespace
+}  // namespace dc::io
