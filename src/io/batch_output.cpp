@@ -132,6 +132,21 @@ void removeStaleTemporaries(const std::filesystem::path& dir) {
   }
 }
 
+// What createFresh() leaves when killed before it wrote sweep.yaml: at most an empty curves/,
+// a header-only runs.csv and temporaries.
+bool startedButEmpty(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool temporary = name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos;
+    const bool empty_curves = name == "curves" && std::filesystem::is_directory(entry.path(), ec) &&
+                              std::filesystem::is_empty(entry.path(), ec);
+    const bool header_only = name == "runs.csv" && std::filesystem::file_size(entry.path(), ec) <= kHeader.size() + 1;
+    if (!temporary && !empty_curves && !header_only) return false;
+  }
+  return !ec;
+}
+
 }  // namespace
 
 std::filesystem::path sweepCopyPath(const std::filesystem::path& dir) { return dir / "sweep.yaml"; }
@@ -270,8 +285,12 @@ std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir, std:
     throw InputError(dir.string(), "the output directory is not empty; pass --resume to continue that batch, "
                                    "or choose a new directory (results are never overwritten)");
   std::error_code ec;
-  if (!std::filesystem::exists(sweepCopyPath(dir), ec))
-    throw InputError(dir.string(), "not a batch directory (no sweep.yaml); choose a new directory");
+  if (!std::filesystem::exists(sweepCopyPath(dir), ec)) {
+    if (!startedButEmpty(dir))
+      throw InputError(dir.string(), "not a batch directory (no sweep.yaml); choose a new directory");
+    createFresh(dir, sweep_text);  // killed while it was being created: nothing to keep
+    return {};
+  }
   if (readFileText(sweepCopyPath(dir)) != sweep_text)
     throw InputError(sweepCopyPath(dir).string(),
                      "this batch was started with a different sweep file; resume with that file or use a new --out");

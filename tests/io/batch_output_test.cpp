@@ -83,6 +83,10 @@ TEST(BatchOutput, NewDirectoriesOnlyResumeWithTheSameSweep) {
   EXPECT_THROW(openBatchDirectory(dir, "sweep: 1\n", false), InputError);  // never overwrite
   EXPECT_THROW(openBatchDirectory(dir, "sweep: 2\n", true), InputError);   // other sweep
   EXPECT_TRUE(openBatchDirectory(dir, "sweep: 1\n", true).empty());
+  // Killed while creating the directory (before sweep.yaml): resume starts afresh.
+  fs::remove(dir / "sweep.yaml");
+  EXPECT_TRUE(openBatchDirectory(dir, "sweep: 3\n", true).empty());
+  EXPECT_EQ(readFileText(dir / "sweep.yaml"), "sweep: 3\n");
   const fs::path other = freshDir("other");
   fs::create_directories(other);
   writeFileAtomic(other / "notes.txt", "x");
