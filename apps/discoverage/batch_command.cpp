@@ -45,7 +45,8 @@ std::size_t writeDirectoryReport(const std::filesystem::path& dir) {
   context.recorded_runs = table.records.size();
   const std::filesystem::path sweep = io::sweepCopyPath(dir);
   if (std::filesystem::exists(sweep))
-    context.expected_runs = sweepSize(io::parseSweep(io::readFileText(sweep), sweep.string(), dir).spec);
+    context.expected_runs =
+        sweepSize(io::parseSweep(io::readFileText(sweep), sweep.string(), dir).spec);
   io::writeReport(dir, summarizeBatch(table.records), context);
   return table.records.size();
 }
@@ -53,8 +54,10 @@ std::size_t writeDirectoryReport(const std::filesystem::path& dir) {
 std::string duration(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
   return buf;
 }
 
@@ -65,10 +68,13 @@ int executeBatch(const BatchOptions& o) {
   Shard shard;
   if (!o.shard.empty()) {
     const auto s = parseShard(o.shard);
-    if (!s) throw io::InputError("--shard", "expected K/N with 1 <= K <= N, e.g. 2/8; got '" + o.shard + "'");
+    if (!s)
+      throw io::InputError("--shard",
+                           "expected K/N with 1 <= K <= N, e.g. 2/8; got '" + o.shard + "'");
     shard = *s;
   }
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs =
+      o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 
   std::vector<TruthMap> maps;
   for (const auto& path : sweep.map_paths) maps.push_back(io::loadMap(path));
@@ -76,7 +82,8 @@ int executeBatch(const BatchOptions& o) {
   const std::vector<RunSpec> mine = shardRuns(all, shard);
 
   int repaired = 0;
-  const std::vector<RunRecord> done = io::openBatchDirectory(o.out, sweep_text, o.resume, &repaired);
+  const std::vector<RunRecord> done =
+      io::openBatchDirectory(o.out, sweep_text, o.resume, &repaired);
   std::unordered_set<std::string> done_ids;
   for (const RunRecord& r : done) done_ids.insert(r.id);
   std::vector<RunSpec> todo;
@@ -84,8 +91,8 @@ int executeBatch(const BatchOptions& o) {
     if (!done_ids.count(r.id)) todo.push_back(r);
   const std::size_t skipped = mine.size() - todo.size();
   if (repaired > 0 && !o.quiet)
-    std::fprintf(stderr, "discoverage: dropped %d incomplete row(s) of %s; those runs are redone\n", repaired,
-                 io::runsCsvPath(o.out).string().c_str());
+    std::fprintf(stderr, "discoverage: dropped %d incomplete row(s) of %s; those runs are redone\n",
+                 repaired, io::runsCsvPath(o.out).string().c_str());
 
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -96,25 +103,29 @@ int executeBatch(const BatchOptions& o) {
     ++finished;
     if (result.record.outcome == RunOutcome::InvalidStart) ++invalid;
     const auto now = std::chrono::steady_clock::now();
-    if (progress && (now - last_print > std::chrono::milliseconds(200) || finished == todo.size())) {
+    if (progress &&
+        (now - last_print > std::chrono::milliseconds(200) || finished == todo.size())) {
       last_print = now;
       const double elapsed = std::chrono::duration<double>(now - t0).count();
       const double rate = elapsed > 0.0 ? static_cast<double>(finished) / elapsed : 0.0;
       const double eta = rate > 0.0 ? static_cast<double>(todo.size() - finished) / rate : 0.0;
-      std::fprintf(stderr, "\r%zu/%zu runs  %.2f runs/s  ETA %s   ", skipped + finished, mine.size(), rate,
-                   duration(eta).c_str());
+      std::fprintf(stderr, "\r%zu/%zu runs  %.2f runs/s  ETA %s   ", skipped + finished,
+                   mine.size(), rate, duration(eta).c_str());
     }
   });
   if (progress && !todo.empty()) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::size_t reported = writeDirectoryReport(o.out);
   if (!o.quiet) {
-    std::printf("batch: %zu run(s) done in %s on %d thread(s), %zu already done; shard %d/%d has %zu of %zu runs; "
-                "%zu in %s/runs.csv, report in %s/report.md\n",
-                finished, duration(wall).c_str(), jobs, skipped, shard.k, shard.n, mine.size(), all.size(), reported,
-                o.out.c_str(), o.out.c_str());
+    std::printf(
+        "batch: %zu run(s) done in %s on %d thread(s), %zu already done; shard %d/%d has %zu of "
+        "%zu runs; "
+        "%zu in %s/runs.csv, report in %s/report.md\n",
+        finished, duration(wall).c_str(), jobs, skipped, shard.k, shard.n, mine.size(), all.size(),
+        reported, o.out.c_str(), o.out.c_str());
     if (invalid > 0)
-      std::printf("batch: %zu run(s) had no valid start configuration (status invalid_start)\n", invalid);
+      std::printf("batch: %zu run(s) had no valid start configuration (status invalid_start)\n",
+                  invalid);
   }
   return 0;
 }
@@ -138,14 +149,16 @@ int executeMerge(const MergeOptions& o) {
                                ": shards of different sweeps cannot be merged");
   }
   const std::filesystem::path first_sweep = io::sweepCopyPath(o.inputs.front());
-  const io::Sweep sweep = io::parseSweep(inputs.front().sweep_text, first_sweep.string(), o.inputs.front());
+  const io::Sweep sweep =
+      io::parseSweep(inputs.front().sweep_text, first_sweep.string(), o.inputs.front());
 
   std::vector<RunRecord> records;
   std::vector<std::filesystem::path> sources;
   std::vector<std::string> ids;
   std::unordered_map<std::string, std::string> where;  // id -> directories holding it
   for (std::size_t d = 0; d < inputs.size(); ++d) {
-    const std::unordered_set<std::string> no_curve(inputs[d].missing_curves.begin(), inputs[d].missing_curves.end());
+    const std::unordered_set<std::string> no_curve(inputs[d].missing_curves.begin(),
+                                                   inputs[d].missing_curves.end());
     for (const RunRecord& r : inputs[d].runs.records) {
       if (no_curve.count(r.id)) continue;  // counts as missing: resume that shard first
       ids.push_back(r.id);
@@ -158,21 +171,23 @@ int executeMerge(const MergeOptions& o) {
   if (!check.ok()) {
     std::string m = "cannot merge:";
     if (!check.missing.empty())
-      m += "\n  " + std::to_string(check.missing.size()) + " run(s) missing (resume their shard): " +
-           listSome(check.missing);
+      m += "\n  " + std::to_string(check.missing.size()) +
+           " run(s) missing (resume their shard): " + listSome(check.missing);
     if (!check.duplicated.empty()) {
-      m += "\n  " + std::to_string(check.duplicated.size()) + " run(s) duplicated: " + listSome(check.duplicated);
+      m += "\n  " + std::to_string(check.duplicated.size()) +
+           " run(s) duplicated: " + listSome(check.duplicated);
       m += " (e.g. " + check.duplicated.front() + " in " + where[check.duplicated.front()] + ")";
     }
     if (!check.unexpected.empty())
-      m += "\n  " + std::to_string(check.unexpected.size()) + " run(s) not in the sweep: " + listSome(check.unexpected);
+      m += "\n  " + std::to_string(check.unexpected.size()) +
+           " run(s) not in the sweep: " + listSome(check.unexpected);
     throw io::InputError(o.inputs.front(), m);
   }
   io::writeMergedDirectory(o.out, inputs.front().sweep_text, records, sources);
   writeDirectoryReport(o.out);
   if (!o.quiet)
-    std::printf("merge: %zu runs from %zu directories into %s (report in %s/report.md)\n", records.size(),
-                inputs.size(), o.out.c_str(), o.out.c_str());
+    std::printf("merge: %zu runs from %zu directories into %s (report in %s/report.md)\n",
+                records.size(), inputs.size(), o.out.c_str(), o.out.c_str());
   return 0;
 }
 
@@ -181,25 +196,37 @@ int executeMerge(const MergeOptions& o) {
 std::function<int()> addBatchCommands(CLI::App& app) {
   auto b = std::make_shared<BatchOptions>();
   CLI::App* batch = app.add_subcommand(
-      "batch", "Run a sweep (maps x strategies x team sizes x ranges x speeds x seeded starts) on worker threads;\n"
-               "writes DIR/runs.csv, DIR/curves/ and DIR/report.{md,csv}. See docs/batch.md.");
+      "batch",
+      "Run a sweep (maps x strategies x team sizes x ranges x speeds x seeded starts) on worker "
+      "threads;\n"
+      "writes DIR/runs.csv, DIR/curves/ and DIR/report.{md,csv}. See docs/batch.md.");
   batch->add_option("sweep", b->sweep, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
-  batch->add_option("--out", b->out, "Output directory (must be new or empty unless --resume)")->required();
-  batch->add_option("--jobs,-j", b->jobs, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
-  batch->add_option("--shard", b->shard, "Run only slice K of N (1-based), runs with index mod N = K - 1");
-  batch->add_flag("--resume", b->resume, "Continue the batch in --out: skip finished runs, redo the rest");
+  batch->add_option("--out", b->out, "Output directory (must be new or empty unless --resume)")
+      ->required();
+  batch->add_option("--jobs,-j", b->jobs, "Worker threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  batch->add_option("--shard", b->shard,
+                    "Run only slice K of N (1-based), runs with index mod N = K - 1");
+  batch->add_flag("--resume", b->resume,
+                  "Continue the batch in --out: skip finished runs, redo the rest");
   batch->add_flag("--quiet,-q", b->quiet, "No progress line and no summary");
 
   auto m = std::make_shared<MergeOptions>();
   CLI::App* merge = app.add_subcommand(
-      "merge", "Combine shard directories of one sweep; fails naming runs that are missing or duplicated.");
-  merge->add_option("dirs", m->inputs, "Shard output directories")->required()->check(CLI::ExistingDirectory);
+      "merge",
+      "Combine shard directories of one sweep; fails naming runs that are missing or duplicated.");
+  merge->add_option("dirs", m->inputs, "Shard output directories")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   merge->add_option("--out", m->out, "Merged output directory (must be new or empty)")->required();
   merge->add_flag("--quiet,-q", m->quiet, "Print nothing on success");
 
   auto r = std::make_shared<ReportOptions>();
-  CLI::App* report = app.add_subcommand("report", "(Re)write DIR/report.md and DIR/report.csv from DIR/runs.csv.");
-  report->add_option("dir", r->dir, "Batch output directory")->required()->check(CLI::ExistingDirectory);
+  CLI::App* report =
+      app.add_subcommand("report", "(Re)write DIR/report.md and DIR/report.csv from DIR/runs.csv.");
+  report->add_option("dir", r->dir, "Batch output directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   report->add_flag("--quiet,-q", r->quiet, "Print nothing on success");
 
   return [=] {
@@ -207,7 +234,8 @@ std::function<int()> addBatchCommands(CLI::App& app) {
     if (merge->parsed()) return executeMerge(*m);
     if (report->parsed()) {
       const std::size_t n = writeDirectoryReport(r->dir);
-      if (!r->quiet) std::printf("report: %zu runs, wrote %s/report.md and report.csv\n", n, r->dir.c_str());
+      if (!r->quiet)
+        std::printf("report: %zu runs, wrote %s/report.md and report.csv\n", n, r->dir.c_str());
       return 0;
     }
     return -1;

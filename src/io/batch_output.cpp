@@ -20,8 +20,10 @@ namespace dc::io {
 namespace {
 
 constexpr std::string_view kHeader =
-    "run_id,index,map,strategy,strategy_name,team_size,range_m,speed_m_per_it,robot_radius_m,dynamics,"
-    "start_index,seed,starts,status,iterations,it50,it90,it95,it99,it100,explored_fraction,path_length_m,"
+    "run_id,index,map,strategy,strategy_name,team_size,range_m,speed_m_per_it,robot_radius_m,"
+    "dynamics,"
+    "start_index,seed,starts,status,iterations,it50,it90,it95,it99,it100,explored_fraction,path_"
+    "length_m,"
     "unemployed_robot_iterations,wall_time_s";
 constexpr std::size_t kColumns = 24;
 
@@ -45,9 +47,12 @@ std::optional<std::vector<std::string>> splitCsv(std::string_view line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char ch = line[i];
     if (quoted) {
-      if (ch != '"') fields.back() += ch;
-      else if (i + 1 < line.size() && line[i + 1] == '"') fields.back() += line[++i];
-      else quoted = false;
+      if (ch != '"')
+        fields.back() += ch;
+      else if (i + 1 < line.size() && line[i + 1] == '"')
+        fields.back() += line[++i];
+      else
+        quoted = false;
     } else if (ch == '"') {
       quoted = true;
     } else if (ch == ',') {
@@ -102,7 +107,8 @@ std::optional<std::vector<Vec2>> parseStarts(std::string_view text) {
 bool isEmptyOrMissing(const std::filesystem::path& dir) {
   std::error_code ec;
   if (!std::filesystem::exists(dir, ec)) return true;
-  if (!std::filesystem::is_directory(dir, ec)) throw InputError(dir.string(), "exists and is not a directory");
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError(dir.string(), "exists and is not a directory");
   return std::filesystem::is_empty(dir, ec);
 }
 
@@ -138,10 +144,12 @@ bool startedButEmpty(const std::filesystem::path& dir) {
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    const bool temporary = name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos;
+    const bool temporary =
+        name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos;
     const bool empty_curves = name == "curves" && std::filesystem::is_directory(entry.path(), ec) &&
                               std::filesystem::is_empty(entry.path(), ec);
-    const bool header_only = name == "runs.csv" && std::filesystem::file_size(entry.path(), ec) <= kHeader.size() + 1;
+    const bool header_only =
+        name == "runs.csv" && std::filesystem::file_size(entry.path(), ec) <= kHeader.size() + 1;
     if (!temporary && !empty_curves && !header_only) return false;
   }
   return !ec;
@@ -149,13 +157,19 @@ bool startedButEmpty(const std::filesystem::path& dir) {
 
 }  // namespace
 
-std::filesystem::path sweepCopyPath(const std::filesystem::path& dir) { return dir / "sweep.yaml"; }
-std::filesystem::path runsCsvPath(const std::filesystem::path& dir) { return dir / "runs.csv"; }
+std::filesystem::path sweepCopyPath(const std::filesystem::path& dir) {
+  return dir / "sweep.yaml";
+}
+std::filesystem::path runsCsvPath(const std::filesystem::path& dir) {
+  return dir / "runs.csv";
+}
 std::filesystem::path curvePath(const std::filesystem::path& dir, std::string_view run_id) {
   return dir / "curves" / (std::string(run_id) + ".csv");
 }
 
-std::string runsCsvHeader() { return std::string(kHeader) + "\n"; }
+std::string runsCsvHeader() {
+  return std::string(kHeader) + "\n";
+}
 
 std::string runsCsvRow(const RunRecord& r) {
   std::string out;
@@ -210,8 +224,8 @@ std::optional<RunRecord> parseRunsCsvRow(std::string_view line) {
   const auto path = detail::parseFiniteDouble(f[21]);
   const auto unemployed = parseWhole<long long>(f[22]);
   const auto wall = detail::parseFiniteDouble(f[23]);
-  if (r.id.empty() || !index || !team || !range || !speed || !radius || !start || !seed || !starts || !outcome ||
-      !iterations || !explored || !path || !unemployed || !wall)
+  if (r.id.empty() || !index || !team || !range || !speed || !radius || !start || !seed ||
+      !starts || !outcome || !iterations || !explored || !path || !unemployed || !wall)
     return std::nullopt;
   for (std::size_t i = 0; i < r.iterations_to.size(); ++i) {
     if (f[15 + i].empty()) {
@@ -260,8 +274,10 @@ RunsTable readRunsCsv(const std::filesystem::path& path) {
       header = false;
       continue;
     }
-    if (auto r = parseRunsCsvRow(line)) table.records.push_back(std::move(*r));
-    else ++table.malformed_lines;
+    if (auto r = parseRunsCsvRow(line))
+      table.records.push_back(std::move(*r));
+    else
+      ++table.malformed_lines;
   }
   if (header && !text.empty() && !table.partial_last_line)
     throw InputError(path.string(), "not a runs.csv of this version (no header)", 1);
@@ -274,26 +290,29 @@ std::string curveCsv(std::span<const double> curve) {
   return out;
 }
 
-std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir, std::string_view sweep_text, bool resume,
-                                          int* repaired) {
+std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir,
+                                          std::string_view sweep_text, bool resume, int* repaired) {
   if (repaired) *repaired = 0;
   if (isEmptyOrMissing(dir)) {
     createFresh(dir, sweep_text);
     return {};
   }
   if (!resume)
-    throw InputError(dir.string(), "the output directory is not empty; pass --resume to continue that batch, "
-                                   "or choose a new directory (results are never overwritten)");
+    throw InputError(dir.string(),
+                     "the output directory is not empty; pass --resume to continue that batch, "
+                     "or choose a new directory (results are never overwritten)");
   std::error_code ec;
   if (!std::filesystem::exists(sweepCopyPath(dir), ec)) {
     if (!startedButEmpty(dir))
-      throw InputError(dir.string(), "not a batch directory (no sweep.yaml); choose a new directory");
+      throw InputError(dir.string(),
+                       "not a batch directory (no sweep.yaml); choose a new directory");
     createFresh(dir, sweep_text);  // killed while it was being created: nothing to keep
     return {};
   }
   if (readFileText(sweepCopyPath(dir)) != sweep_text)
     throw InputError(sweepCopyPath(dir).string(),
-                     "this batch was started with a different sweep file; resume with that file or use a new --out");
+                     "this batch was started with a different sweep file; resume with that file or "
+                     "use a new --out");
   std::filesystem::create_directories(dir / "curves", ec);
   if (ec) throw OutputError((dir / "curves").string() + ": cannot create: " + ec.message());
   removeStaleTemporaries(dir);
@@ -358,16 +377,20 @@ BatchDirectory readBatchDirectory(const std::filesystem::path& dir) {
 }
 
 void writeMergedDirectory(const std::filesystem::path& dir, std::string_view sweep_text,
-                          std::span<const RunRecord> records, std::span<const std::filesystem::path> sources) {
+                          std::span<const RunRecord> records,
+                          std::span<const std::filesystem::path> sources) {
   if (!isEmptyOrMissing(dir))
-    throw InputError(dir.string(), "the merge output directory is not empty (results are never overwritten)");
+    throw InputError(dir.string(),
+                     "the merge output directory is not empty (results are never overwritten)");
   createFresh(dir, sweep_text);
   std::vector<std::size_t> order(records.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return records[a].index < records[b].index; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return records[a].index < records[b].index; });
   std::vector<RunRecord> sorted;
   for (const std::size_t i : order) {
-    writeFileAtomic(curvePath(dir, records[i].id), readFileBytes(curvePath(sources[i], records[i].id)));
+    writeFileAtomic(curvePath(dir, records[i].id),
+                    readFileBytes(curvePath(sources[i], records[i].id)));
     sorted.push_back(records[i]);
   }
   writeRuns(runsCsvPath(dir), sorted);

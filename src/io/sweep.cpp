@@ -13,7 +13,8 @@ namespace dc::io {
 namespace {
 
 // Same message form as scenario files: "file:line: key: what is wrong".
-[[noreturn]] void fail(std::string_view file, const YAML::Node& node, std::string_view key, std::string_view what) {
+[[noreturn]] void fail(std::string_view file, const YAML::Node& node, std::string_view key,
+                       std::string_view what) {
   const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
   throw InputError(std::string(file), std::string(key) + ": " + std::string(what), line);
 }
@@ -29,13 +30,15 @@ void checkKeys(std::string_view file, const YAML::Node& map, std::string_view wh
       ok = ok || a == key;
       list += (list.empty() ? "" : ", ") + std::string(a);
     }
-    if (!ok) fail(file, kv.first, what.empty() ? key : std::string(what) + "." + key,
-                  "unknown key (expected one of: " + list + ")");
+    if (!ok)
+      fail(file, kv.first, what.empty() ? key : std::string(what) + "." + key,
+           "unknown key (expected one of: " + list + ")");
   }
 }
 
 template <class T>
-T scalar(std::string_view file, const YAML::Node& n, std::string_view key, std::string_view expected) {
+T scalar(std::string_view file, const YAML::Node& n, std::string_view key,
+         std::string_view expected) {
   try {
     if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
     return n.as<T>();
@@ -51,7 +54,8 @@ double number(std::string_view file, const YAML::Node& n, std::string_view key, 
   return v;
 }
 
-int whole(std::string_view file, const YAML::Node& n, std::string_view key, long long min, long long max) {
+int whole(std::string_view file, const YAML::Node& n, std::string_view key, long long min,
+          long long max) {
   const long long v = scalar<long long>(file, n, key, "a whole number");
   if (v < min || v > max)
     fail(file, n, key, "must be between " + std::to_string(min) + " and " + std::to_string(max));
@@ -61,7 +65,8 @@ int whole(std::string_view file, const YAML::Node& n, std::string_view key, long
 // A scalar or a non-empty list of scalars, as the list of its nodes.
 std::vector<YAML::Node> items(std::string_view file, const YAML::Node& n, std::string_view key) {
   if (n.IsScalar()) return {n};
-  if (!n.IsSequence() || n.size() == 0) fail(file, n, key, "expected a value or a non-empty list of values");
+  if (!n.IsSequence() || n.size() == 0)
+    fail(file, n, key, "expected a value or a non-empty list of values");
   std::vector<YAML::Node> out;
   for (const auto& item : n) out.push_back(item);
   return out;
@@ -70,18 +75,21 @@ std::vector<YAML::Node> items(std::string_view file, const YAML::Node& n, std::s
 bool validName(std::string_view s) {
   if (s.empty()) return false;
   for (const char ch : s)
-    if (!((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '.' ||
-          ch == '-'))
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+          ch == '.' || ch == '-'))
       return false;
   return true;
 }
 
-void readMaps(std::string_view file, const YAML::Node& n, const std::filesystem::path& base, Sweep& s) {
-  if (!n.IsSequence() || n.size() == 0) fail(file, n, "maps", "expected a non-empty list of map files");
+void readMaps(std::string_view file, const YAML::Node& n, const std::filesystem::path& base,
+              Sweep& s) {
+  if (!n.IsSequence() || n.size() == 0)
+    fail(file, n, "maps", "expected a non-empty list of map files");
   std::set<std::string> names;
   for (const auto& item : n) {
     std::string path, name;
-    // yaml-cpp nodes alias: assigning to a copy of `item` would overwrite `item`, hence no reassignment.
+    // yaml-cpp nodes alias: assigning to a copy of `item` would overwrite `item`, hence no
+    // reassignment.
     const YAML::Node name_node = item.IsMap() && item["name"] ? item["name"] : item;
     if (item.IsMap()) {
       checkKeys(file, item, "maps", {"file", "name"});
@@ -89,7 +97,8 @@ void readMaps(std::string_view file, const YAML::Node& n, const std::filesystem:
       path = scalar<std::string>(file, item["file"], "maps.file", "a map file path");
       if (item["name"]) {
         name = scalar<std::string>(file, name_node, "maps.name", "a name");
-        if (!validName(name)) fail(file, name_node, "maps.name", "use letters, digits, '.' and '-' only");
+        if (!validName(name))
+          fail(file, name_node, "maps.name", "use letters, digits, '.' and '-' only");
       }
     } else {
       path = scalar<std::string>(file, item, "maps", "a map file path or {file: ..., name: ...}");
@@ -97,10 +106,12 @@ void readMaps(std::string_view file, const YAML::Node& n, const std::filesystem:
     if (name.empty()) {
       for (const char ch : std::filesystem::path(path).stem().string())
         name += validName(std::string_view(&ch, 1)) ? ch : '-';
-      if (name.empty()) fail(file, item, "maps", "cannot derive a name from '" + path + "'; add name:");
+      if (name.empty())
+        fail(file, item, "maps", "cannot derive a name from '" + path + "'; add name:");
     }
     if (!names.insert(name).second)
-      fail(file, name_node, "maps", "two maps are named '" + name + "'; give one a different name:");
+      fail(file, name_node, "maps",
+           "two maps are named '" + name + "'; give one a different name:");
     std::filesystem::path p(path);
     if (p.is_relative()) p = base / p;
     s.spec.maps.push_back(name);
@@ -109,12 +120,15 @@ void readMaps(std::string_view file, const YAML::Node& n, const std::filesystem:
 }
 
 void readStrategies(std::string_view file, const YAML::Node& n, SweepSpec& spec) {
-  if (!n.IsSequence() || n.size() == 0) fail(file, n, "strategies", "expected a non-empty list of strategies");
+  if (!n.IsSequence() || n.size() == 0)
+    fail(file, n, "strategies", "expected a non-empty list of strategies");
   std::set<std::string> labels;
   for (const auto& item : n) {
-    if (item.IsMap() && !item["name"]) fail(file, item, "strategies.name", "missing (e.g. name: discoverage)");
+    if (item.IsMap() && !item["name"])
+      fail(file, item, "strategies.name", "missing (e.g. name: discoverage)");
     const YAML::Node name_node = item.IsMap() ? item["name"] : item;
-    const std::string name = scalar<std::string>(file, name_node, "strategies.name", "a strategy name");
+    const std::string name =
+        scalar<std::string>(file, name_node, "strategies.name", "a strategy name");
     const StrategyInfo* info = findStrategy(name);
     if (!info) fail(file, name_node, "strategies.name", makeStrategy(name, {}).error);
 
@@ -140,7 +154,8 @@ void readStrategies(std::string_view file, const YAML::Node& n, SweepSpec& spec)
             axis.values.emplace_back(0.0, "auto");
             continue;
           }
-          value = scalar<double>(file, v, qualified, key == "sigma" ? "a number [m] or auto" : "a number");
+          value = scalar<double>(file, v, qualified,
+                                 key == "sigma" ? "a number [m] or auto" : "a number");
           const std::string err = makeStrategy(name, {{key, value}}).error;
           if (!err.empty()) fail(file, v, qualified, err);
           axis.values.emplace_back(value, detail::formatDouble(value));
@@ -160,7 +175,8 @@ void readStrategies(std::string_view file, const YAML::Node& n, SweepSpec& spec)
         v.label += (a == 0 ? "(" : ",") + axes[a].key + "=" + text;
       }
       if (!axes.empty()) v.label += ")";
-      if (!labels.insert(v.label).second) fail(file, item, "strategies", "variant '" + v.label + "' is listed twice");
+      if (!labels.insert(v.label).second)
+        fail(file, item, "strategies", "variant '" + v.label + "' is listed twice");
       spec.strategies.push_back(std::move(v));
       std::size_t a = axes.size();
       while (a > 0 && ++pos[a - 1] == axes[a - 1].values.size()) pos[--a] = 0;
@@ -183,75 +199,100 @@ std::vector<T> list(std::string_view file, const YAML::Node& n, std::string_view
 
 }  // namespace
 
-Sweep parseSweep(std::string_view yaml_text, std::string_view name, const std::filesystem::path& base_dir) {
+Sweep parseSweep(std::string_view yaml_text, std::string_view name,
+                 const std::filesystem::path& base_dir) {
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml_text));
   } catch (const YAML::ParserException& e) {
-    throw InputError(std::string(name), "YAML syntax error: " + e.msg, e.mark.line + 1, e.mark.column + 1);
+    throw InputError(std::string(name), "YAML syntax error: " + e.msg, e.mark.line + 1,
+                     e.mark.column + 1);
   }
-  if (!root.IsDefined() || root.IsNull()) throw InputError(std::string(name), "the sweep file is empty");
-  checkKeys(name, root, "", {"maps", "strategies", "team_sizes", "ranges", "speeds", "starts", "seed",
-                             "robot_radius", "dynamics", "unicycle", "geodesic", "limits"});
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError(std::string(name), "the sweep file is empty");
+  checkKeys(name, root, "",
+            {"maps", "strategies", "team_sizes", "ranges", "speeds", "starts", "seed",
+             "robot_radius", "dynamics", "unicycle", "geodesic", "limits"});
   for (const char* key : {"maps", "strategies", "team_sizes"})
     if (!root[key]) throw InputError(std::string(name), std::string(key) + ": missing (required)");
   Sweep s;
   SweepSpec& spec = s.spec;
   readMaps(name, root["maps"], base_dir, s);
   readStrategies(name, root["strategies"], spec);
-  spec.team_sizes = list<int>(name, root["team_sizes"], "team_sizes",
-                              [&](const YAML::Node& n) { return whole(name, n, "team_sizes", 1, 100000); });
+  spec.team_sizes = list<int>(name, root["team_sizes"], "team_sizes", [&](const YAML::Node& n) {
+    return whole(name, n, "team_sizes", 1, 100000);
+  });
   spec.ranges = {spec.base.sensor_range};
   spec.speeds = {spec.base.speed};
   if (root["ranges"])
-    spec.ranges = list<double>(name, root["ranges"], "ranges",
-                               [&](const YAML::Node& n) { return number(name, n, "ranges", false); });
+    spec.ranges = list<double>(name, root["ranges"], "ranges", [&](const YAML::Node& n) {
+      return number(name, n, "ranges", false);
+    });
   if (root["speeds"])
-    spec.speeds = list<double>(name, root["speeds"], "speeds",
-                               [&](const YAML::Node& n) { return number(name, n, "speeds", false); });
+    spec.speeds = list<double>(name, root["speeds"], "speeds", [&](const YAML::Node& n) {
+      return number(name, n, "speeds", false);
+    });
   if (root["starts"]) spec.starts = whole(name, root["starts"], "starts", 1, 1'000'000);
-  if (root["seed"]) spec.seed = scalar<unsigned long long>(name, root["seed"], "seed", "a non-negative whole number");
+  if (root["seed"])
+    spec.seed =
+        scalar<unsigned long long>(name, root["seed"], "seed", "a non-negative whole number");
   SimConfig& c = spec.base;
-  if (root["robot_radius"]) c.robot_radius = number(name, root["robot_radius"], "robot_radius", true);
+  if (root["robot_radius"])
+    c.robot_radius = number(name, root["robot_radius"], "robot_radius", true);
   if (const YAML::Node d = root["dynamics"]) {
     const std::string v = scalar<std::string>(name, d, "dynamics", "integrator or unicycle");
-    if (v == "integrator") c.dynamics = DynamicsKind::Integrator;
-    else if (v == "unicycle") c.dynamics = DynamicsKind::Unicycle;
-    else fail(name, d, "dynamics", "expected integrator or unicycle, got '" + v + "'");
+    if (v == "integrator")
+      c.dynamics = DynamicsKind::Integrator;
+    else if (v == "unicycle")
+      c.dynamics = DynamicsKind::Unicycle;
+    else
+      fail(name, d, "dynamics", "expected integrator or unicycle, got '" + v + "'");
   }
   if (const YAML::Node u = root["unicycle"]) {
-    checkKeys(name, u, "unicycle", {"turn_rate", "heading_tolerance", "gain", "heading_noise", "position_noise"});
-    if (u["turn_rate"]) c.unicycle.turn_rate = number(name, u["turn_rate"], "unicycle.turn_rate", false);
+    checkKeys(name, u, "unicycle",
+              {"turn_rate", "heading_tolerance", "gain", "heading_noise", "position_noise"});
+    if (u["turn_rate"])
+      c.unicycle.turn_rate = number(name, u["turn_rate"], "unicycle.turn_rate", false);
     if (u["heading_tolerance"])
-      c.unicycle.heading_tolerance = number(name, u["heading_tolerance"], "unicycle.heading_tolerance", true);
+      c.unicycle.heading_tolerance =
+          number(name, u["heading_tolerance"], "unicycle.heading_tolerance", true);
     if (u["gain"]) c.unicycle.gain = number(name, u["gain"], "unicycle.gain", false);
-    if (u["heading_noise"]) c.unicycle.heading_noise = number(name, u["heading_noise"], "unicycle.heading_noise", true);
+    if (u["heading_noise"])
+      c.unicycle.heading_noise = number(name, u["heading_noise"], "unicycle.heading_noise", true);
     if (u["position_noise"])
-      c.unicycle.position_noise = number(name, u["position_noise"], "unicycle.position_noise", true);
+      c.unicycle.position_noise =
+          number(name, u["position_noise"], "unicycle.position_noise", true);
   }
   if (const YAML::Node g = root["geodesic"]) {
     const std::string v = scalar<std::string>(name, g, "geodesic", "octile or any-angle");
-    if (v == "octile") c.distance_mode = DistanceMode::Octile;
-    else if (v == "any-angle") c.distance_mode = DistanceMode::AnyAngle;
-    else fail(name, g, "geodesic", "expected octile or any-angle, got '" + v + "'");
+    if (v == "octile")
+      c.distance_mode = DistanceMode::Octile;
+    else if (v == "any-angle")
+      c.distance_mode = DistanceMode::AnyAngle;
+    else
+      fail(name, g, "geodesic", "expected octile or any-angle, got '" + v + "'");
   }
   if (const YAML::Node l = root["limits"]) {
     checkKeys(name, l, "limits", {"max_iterations", "stall_iterations", "coverage_iterations"});
     constexpr long long kMax = 1'000'000'000;
-    if (l["max_iterations"]) c.max_iterations = whole(name, l["max_iterations"], "limits.max_iterations", 0, kMax);
+    if (l["max_iterations"])
+      c.max_iterations = whole(name, l["max_iterations"], "limits.max_iterations", 0, kMax);
     if (l["stall_iterations"])
       c.stall_iterations = whole(name, l["stall_iterations"], "limits.stall_iterations", 0, kMax);
     if (l["coverage_iterations"])
-      c.coverage_iterations = whole(name, l["coverage_iterations"], "limits.coverage_iterations", 0, kMax);
+      c.coverage_iterations =
+          whole(name, l["coverage_iterations"], "limits.coverage_iterations", 0, kMax);
   }
   const std::string err = validateConfig(c);
   if (!err.empty()) throw InputError(std::string(name), err);
   // Checked with a division so that the product cannot overflow.
   std::size_t runs = 1;
-  for (const std::size_t factor : {spec.maps.size(), spec.strategies.size(), spec.team_sizes.size(),
-                                   spec.ranges.size(), spec.speeds.size(), static_cast<std::size_t>(spec.starts)}) {
+  for (const std::size_t factor :
+       {spec.maps.size(), spec.strategies.size(), spec.team_sizes.size(), spec.ranges.size(),
+        spec.speeds.size(), static_cast<std::size_t>(spec.starts)}) {
     if (runs > kMaxSweepRuns / factor)
-      throw InputError(std::string(name), "the sweep has more than " + std::to_string(kMaxSweepRuns) + " runs");
+      throw InputError(std::string(name),
+                       "the sweep has more than " + std::to_string(kMaxSweepRuns) + " runs");
     runs *= factor;
   }
   // Ids join names with '_'; map names cannot hold '_', so distinct parameters give distinct ids
@@ -260,7 +301,8 @@ Sweep parseSweep(std::string_view yaml_text, std::string_view name, const std::f
   std::set<std::string> ids;
   for (const RunSpec& r : expanded)
     if (!ids.insert(r.id).second)
-      throw InputError(std::string(name), "two runs would share the id '" + r.id + "'; rename a strategy variant");
+      throw InputError(std::string(name),
+                       "two runs would share the id '" + r.id + "'; rename a strategy variant");
   return s;
 }
 

@@ -34,10 +34,12 @@ std::uint64_t splitmix64(std::uint64_t x) {
 std::string slug(std::string_view label) {
   std::string out;
   for (const char ch : label) {
-    const bool keep = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
-                      ch == '.' || ch == '-' || ch == '=';
-    if (keep) out += ch;
-    else if (ch != ')') out += '-';
+    const bool keep = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                      (ch >= '0' && ch <= '9') || ch == '.' || ch == '-' || ch == '=';
+    if (keep)
+      out += ch;
+    else if (ch != ')')
+      out += '-';
   }
   return out;
 }
@@ -49,7 +51,8 @@ std::size_t sweepSize(const SweepSpec& s) {
          s.strategies.size() * s.ranges.size() * s.speeds.size();
 }
 
-std::uint64_t startSeed(std::uint64_t base_seed, std::string_view map_name, int team_size, int start_index) {
+std::uint64_t startSeed(std::uint64_t base_seed, std::string_view map_name, int team_size,
+                        int start_index) {
   std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a: stable across platforms, unlike std::hash
   for (const char ch : map_name) {
     h ^= static_cast<unsigned char>(ch);
@@ -81,8 +84,9 @@ std::vector<RunSpec> expandSweep(const SweepSpec& s) {
               run.speed = sp;
               run.seed = seed;
               run.id = s.maps[static_cast<std::size_t>(m)] + "_n" +
-                       std::to_string(s.team_sizes[static_cast<std::size_t>(t)]) + "_s" + std::to_string(st) +
-                       "_" + slug(s.strategies[static_cast<std::size_t>(v)].label) + "_r" +
+                       std::to_string(s.team_sizes[static_cast<std::size_t>(t)]) + "_s" +
+                       std::to_string(st) + "_" +
+                       slug(s.strategies[static_cast<std::size_t>(v)].label) + "_r" +
                        number(s.ranges[static_cast<std::size_t>(r)]) + "_v" +
                        number(s.speeds[static_cast<std::size_t>(sp)]);
               runs.push_back(std::move(run));
@@ -110,7 +114,8 @@ std::vector<RunSpec> shardRuns(std::span<const RunSpec> runs, Shard shard) {
   assert(shard.n >= 1 && shard.k >= 1 && shard.k <= shard.n);
   std::vector<RunSpec> out;
   for (const RunSpec& r : runs)
-    if (r.index % static_cast<std::size_t>(shard.n) == static_cast<std::size_t>(shard.k - 1)) out.push_back(r);
+    if (r.index % static_cast<std::size_t>(shard.n) == static_cast<std::size_t>(shard.k - 1))
+      out.push_back(r);
   return out;
 }
 
@@ -130,10 +135,14 @@ SimConfig runConfig(const SweepSpec& s, const RunSpec& run) {
 
 std::string_view toString(RunOutcome o) {
   switch (o) {
-    case RunOutcome::Complete: return "complete";
-    case RunOutcome::MaxIterations: return "max_iterations";
-    case RunOutcome::Stalled: return "stalled";
-    case RunOutcome::InvalidStart: return "invalid_start";
+    case RunOutcome::Complete:
+      return "complete";
+    case RunOutcome::MaxIterations:
+      return "max_iterations";
+    case RunOutcome::Stalled:
+      return "stalled";
+    case RunOutcome::InvalidStart:
+      return "invalid_start";
   }
   return "complete";
 }
@@ -180,10 +189,16 @@ RunResult executeRun(const SweepSpec& s, const RunSpec& run, const TruthMap& tru
   sim.run();
 
   switch (sim.status()) {
-    case RunStatus::Complete: rec.outcome = RunOutcome::Complete; break;
-    case RunStatus::MaxIterations: rec.outcome = RunOutcome::MaxIterations; break;
+    case RunStatus::Complete:
+      rec.outcome = RunOutcome::Complete;
+      break;
+    case RunStatus::MaxIterations:
+      rec.outcome = RunOutcome::MaxIterations;
+      break;
     case RunStatus::Stalled:
-    case RunStatus::Running: rec.outcome = RunOutcome::Stalled; break;
+    case RunStatus::Running:
+      rec.outcome = RunOutcome::Stalled;
+      break;
   }
   rec.iterations = sim.iteration();
   out.curve.reserve(sim.history().size());
@@ -191,7 +206,8 @@ RunResult executeRun(const SweepSpec& s, const RunSpec& run, const TruthMap& tru
     out.curve.push_back(m.explored_fraction);
     rec.unemployed_robot_iterations += m.unemployed_robots;
     for (std::size_t i = 0; i < kMilestones.size(); ++i)
-      if (rec.iterations_to[i] < 0 && m.explored_fraction >= kMilestones[i] - 1e-9) rec.iterations_to[i] = m.iteration;
+      if (rec.iterations_to[i] < 0 && m.explored_fraction >= kMilestones[i] - 1e-9)
+        rec.iterations_to[i] = m.iteration;
   }
   rec.explored_fraction = sim.history().back().explored_fraction;
   rec.path_length_m = sim.history().back().path_length_m;
@@ -199,8 +215,8 @@ RunResult executeRun(const SweepSpec& s, const RunSpec& run, const TruthMap& tru
   return out;
 }
 
-void runBatch(const SweepSpec& spec, std::span<const RunSpec> runs, std::span<const TruthMap> maps, int jobs,
-              const std::function<void(RunResult&&)>& sink) {
+void runBatch(const SweepSpec& spec, std::span<const RunSpec> runs, std::span<const TruthMap> maps,
+              int jobs, const std::function<void(RunResult&&)>& sink) {
   assert(jobs >= 1);
   assert(maps.size() == spec.maps.size());
   std::atomic<std::size_t> next{0};
@@ -223,7 +239,8 @@ void runBatch(const SweepSpec& spec, std::span<const RunSpec> runs, std::span<co
       }
     }
   };
-  const int threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), runs.size()));
+  const int threads =
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), runs.size()));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   if (threads > 0) worker();
@@ -239,8 +256,10 @@ CoverageCheck checkCoverage(std::span<const RunSpec> expected, std::span<const s
   for (const RunSpec& r : expected) {
     known.insert(r.id);
     const auto it = seen.find(r.id);
-    if (it == seen.end()) out.missing.push_back(r.id);
-    else if (it->second > 1) out.duplicated.push_back(r.id);
+    if (it == seen.end())
+      out.missing.push_back(r.id);
+    else if (it->second > 1)
+      out.duplicated.push_back(r.id);
   }
   std::unordered_set<std::string> reported;
   for (const std::string& id : found)

@@ -46,8 +46,10 @@ double betaContinuedFraction(double a, double b, double x) {
 double incompleteBeta(double a, double b, double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
-  if (x < (a + 1.0) / (a + b + 2.0)) return std::exp(log_front) * betaContinuedFraction(a, b, x) / a;
+  const double log_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+  if (x < (a + 1.0) / (a + b + 2.0))
+    return std::exp(log_front) * betaContinuedFraction(a, b, x) / a;
   return 1.0 - std::exp(log_front) * betaContinuedFraction(b, a, 1.0 - x) / b;
 }
 
@@ -93,13 +95,15 @@ Summary summarize(std::span<const double> values) {
   double squares = 0.0;
   for (const double v : values) squares += (v - s.mean) * (v - s.mean);
   s.std = std::sqrt(squares / (s.n - 1));
-  const double half_width = studentTQuantile(0.975, s.n - 1) * s.std / std::sqrt(static_cast<double>(s.n));
+  const double half_width =
+      studentTQuantile(0.975, s.n - 1) * s.std / std::sqrt(static_cast<double>(s.n));
   s.ci_low = s.mean - half_width;
   s.ci_high = s.mean + half_width;
   return s;
 }
 
-PairedComparison comparePaired(std::span<const double> candidate, std::span<const double> baseline) {
+PairedComparison comparePaired(std::span<const double> candidate,
+                               std::span<const double> baseline) {
   assert(candidate.size() == baseline.size());
   PairedComparison out;
   std::vector<double> diff;
@@ -110,9 +114,12 @@ PairedComparison comparePaired(std::span<const double> candidate, std::span<cons
     }
     const double d = candidate[i] - baseline[i];
     diff.push_back(d);
-    if (d < 0.0) ++out.wins;
-    else if (d > 0.0) ++out.losses;
-    else ++out.ties;
+    if (d < 0.0)
+      ++out.wins;
+    else if (d > 0.0)
+      ++out.losses;
+    else
+      ++out.ties;
   }
   out.difference = summarize(diff);
   return out;
@@ -120,10 +127,14 @@ PairedComparison comparePaired(std::span<const double> candidate, std::span<cons
 
 std::string_view toString(ReportMetric m) {
   switch (m) {
-    case ReportMetric::Iterations90: return "it90";
-    case ReportMetric::Iterations99: return "it99";
-    case ReportMetric::Iterations100: return "it100";
-    case ReportMetric::PathLength: return "path_m";
+    case ReportMetric::Iterations90:
+      return "it90";
+    case ReportMetric::Iterations99:
+      return "it99";
+    case ReportMetric::Iterations100:
+      return "it100";
+    case ReportMetric::PathLength:
+      return "path_m";
   }
   return "it90";
 }
@@ -134,18 +145,24 @@ double metricValue(const RunRecord& r, ReportMetric m) {
     return it < 0 ? kNaN : static_cast<double>(it);
   };
   switch (m) {
-    case ReportMetric::Iterations90: return iterations(1);
-    case ReportMetric::Iterations99: return iterations(3);
-    case ReportMetric::Iterations100: return iterations(4);
-    case ReportMetric::PathLength: return r.outcome == RunOutcome::Complete ? r.path_length_m : kNaN;
+    case ReportMetric::Iterations90:
+      return iterations(1);
+    case ReportMetric::Iterations99:
+      return iterations(3);
+    case ReportMetric::Iterations100:
+      return iterations(4);
+    case ReportMetric::PathLength:
+      return r.outcome == RunOutcome::Complete ? r.path_length_m : kNaN;
   }
   return kNaN;
 }
 
-BatchSummary summarizeBatch(std::span<const RunRecord> records, std::string_view baseline_strategy) {
+BatchSummary summarizeBatch(std::span<const RunRecord> records,
+                            std::string_view baseline_strategy) {
   std::vector<const RunRecord*> sorted;
   for (const RunRecord& r : records) sorted.push_back(&r);
-  std::sort(sorted.begin(), sorted.end(), [](const RunRecord* a, const RunRecord* b) { return a->index < b->index; });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const RunRecord* a, const RunRecord* b) { return a->index < b->index; });
 
   using Condition = std::tuple<std::string, int, double, double>;  // map, team, range, speed
   using Key = std::tuple<Condition, std::string>;                  // + strategy label
@@ -172,13 +189,16 @@ BatchSummary summarizeBatch(std::span<const RunRecord> records, std::string_view
   for (std::size_t g = 0; g < out.groups.size(); ++g) {
     GroupSummary& group = out.groups[g];
     group.runs = static_cast<int>(members[g].size());
-    for (const RunRecord* r : members[g]) group.complete += r->outcome == RunOutcome::Complete ? 1 : 0;
+    for (const RunRecord* r : members[g])
+      group.complete += r->outcome == RunOutcome::Complete ? 1 : 0;
     for (std::size_t m = 0; m < kReportMetricCount; ++m) {
       std::vector<double> values;
       for (const RunRecord* r : members[g]) {
         const double v = metricValue(*r, static_cast<ReportMetric>(m));
-        if (std::isnan(v)) ++group.metrics[m].not_reached;
-        else values.push_back(v);
+        if (std::isnan(v))
+          ++group.metrics[m].not_reached;
+        else
+          values.push_back(v);
       }
       group.metrics[m].summary = summarize(values);
     }
@@ -205,7 +225,9 @@ BatchSummary summarizeBatch(std::span<const RunRecord> records, std::string_view
       for (const RunRecord* r : members[g]) {
         const auto b = baseline_by_start.find(r->start);
         cand.push_back(metricValue(*r, static_cast<ReportMetric>(m)));
-        ref.push_back(b == baseline_by_start.end() ? kNaN : metricValue(*b->second, static_cast<ReportMetric>(m)));
+        ref.push_back(b == baseline_by_start.end()
+                          ? kNaN
+                          : metricValue(*b->second, static_cast<ReportMetric>(m)));
       }
       p.metrics[m] = comparePaired(cand, ref);
     }

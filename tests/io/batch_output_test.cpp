@@ -202,17 +202,23 @@ TEST(BatchReport, MarkdownAndCsvShowTheStatistics) {
   const BatchSummary s = summarizeBatch(records);
   const std::string md = reportMarkdown(s, {"test", 4, 2});
   EXPECT_NE(md.find("2 runs recorded of 4 in the sweep (**2 missing**"), std::string::npos);
-  EXPECT_NE(md.find("| office | mindist | 2 | 2 | 0.1 | 2 | 0 | 15.0 +- 7.1 | 15.0 | [-48.5, 78.5] |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| office | mindist | 2 | 2 | 0.1 | 2 | 0 | 15.0 +- 7.1 | 15.0 | [-48.5, 78.5] |"),
+      std::string::npos)
       << md;
-  EXPECT_NE(md.find("| office | mindist | 2 | 2 | 0.1 | 1 | 1 | 16.0 +- - | 16.0 | [-, -] |"), std::string::npos);
+  EXPECT_NE(md.find("| office | mindist | 2 | 2 | 0.1 | 1 | 1 | 16.0 +- - | 16.0 | [-, -] |"),
+            std::string::npos);
   const std::string csv = reportCsv(s);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "section,map,strategy,baseline,team_size,range_m,speed_m_per_it,metric,runs,complete,n,excluded,mean,"
+            "section,map,strategy,baseline,team_size,range_m,speed_m_per_it,metric,runs,complete,n,"
+            "excluded,mean,"
             "std,median,ci_low,ci_high,wins,ties,losses");
-  EXPECT_NE(csv.find("\nsummary,office,mindist,,2,2,0.1,it90,2,0,2,0,15,7.0710678118654755,15,"), std::string::npos)
+  EXPECT_NE(csv.find("\nsummary,office,mindist,,2,2,0.1,it90,2,0,2,0,15,7.0710678118654755,15,"),
+            std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\nsummary,office,mindist,,2,2,0.1,it100,2,0,1,1,16,,16,,,,,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nsummary,office,mindist,,2,2,0.1,it100,2,0,1,1,16,,16,,,,,\n"),
+            std::string::npos)
+      << csv;
 }
 
 }  // namespace

@@ -64,7 +64,8 @@ limits: {max_iterations: 500, stall_iterations: 50, coverage_iterations: 3}
 }
 
 TEST(Sweep, DefaultsAndDerivedMapNames) {
-  const Sweep s = parseSweep("maps: [a/two_rooms.txt]\nstrategies: [mindist]\nteam_sizes: 3\n", "s", "/b");
+  const Sweep s =
+      parseSweep("maps: [a/two_rooms.txt]\nstrategies: [mindist]\nteam_sizes: 3\n", "s", "/b");
   EXPECT_EQ(s.spec.maps, std::vector<std::string>{"two-rooms"});  // '_' is the id separator
   EXPECT_EQ(s.spec.team_sizes, std::vector<int>{3});
   EXPECT_EQ(s.spec.ranges, std::vector<double>{2.0});
@@ -75,34 +76,42 @@ TEST(Sweep, DefaultsAndDerivedMapNames) {
 
 TEST(Sweep, ErrorsNameFileLineAndKey) {
   const std::string base = "maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: [1]\n";
-  EXPECT_EQ(errorOf(base + "speed: 0.1\n"), "sweep.yaml:4: speed: unknown key (expected one of: maps, strategies, "
-                                            "team_sizes, ranges, speeds, starts, seed, robot_radius, dynamics, "
-                                            "unicycle, geodesic, limits)");
+  EXPECT_EQ(errorOf(base + "speed: 0.1\n"),
+            "sweep.yaml:4: speed: unknown key (expected one of: maps, strategies, "
+            "team_sizes, ranges, speeds, starts, seed, robot_radius, dynamics, "
+            "unicycle, geodesic, limits)");
   EXPECT_EQ(errorOf(base + "ranges: [1, -2]\n"), "sweep.yaml:4: ranges: must be > 0");
   EXPECT_EQ(errorOf(base + "ranges: [1, 1]\n"), "sweep.yaml:4: ranges: value listed twice");
   EXPECT_EQ(errorOf(base + "starts: 0\n"), "sweep.yaml:4: starts: must be between 1 and 1000000");
   EXPECT_EQ(errorOf(base + "starts: many\n"), "sweep.yaml:4: starts: expected a whole number");
   EXPECT_EQ(errorOf(base + "limits: {max_iters: 3}\n"),
-            "sweep.yaml:4: limits.max_iters: unknown key (expected one of: max_iterations, stall_iterations, "
+            "sweep.yaml:4: limits.max_iters: unknown key (expected one of: max_iterations, "
+            "stall_iterations, "
             "coverage_iterations)");
-  EXPECT_EQ(errorOf(base + "dynamics: car\n"), "sweep.yaml:4: dynamics: expected integrator or unicycle, got 'car'");
+  EXPECT_EQ(errorOf(base + "dynamics: car\n"),
+            "sweep.yaml:4: dynamics: expected integrator or unicycle, got 'car'");
   EXPECT_EQ(errorOf("maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: [1, 0]\n"),
             "sweep.yaml:3: team_sizes: must be between 1 and 100000");
-  EXPECT_EQ(errorOf("maps: [m.txt]\nteam_sizes: [1]\n"), "sweep.yaml: strategies: missing (required)");
-  EXPECT_NE(errorOf("maps: [m.txt]\nstrategies:\n  - {name: discoverage, thetta: 1}\nteam_sizes: [1]\n")
-                .find("sweep.yaml:3: strategies.thetta: "),
-            std::string::npos);
-  EXPECT_NE(errorOf("maps: [m.txt]\nstrategies:\n  - {name: discoverage, theta: [0.3, -1]}\nteam_sizes: [1]\n")
+  EXPECT_EQ(errorOf("maps: [m.txt]\nteam_sizes: [1]\n"),
+            "sweep.yaml: strategies: missing (required)");
+  EXPECT_NE(
+      errorOf("maps: [m.txt]\nstrategies:\n  - {name: discoverage, thetta: 1}\nteam_sizes: [1]\n")
+          .find("sweep.yaml:3: strategies.thetta: "),
+      std::string::npos);
+  EXPECT_NE(errorOf("maps: [m.txt]\nstrategies:\n  - {name: discoverage, theta: [0.3, "
+                    "-1]}\nteam_sizes: [1]\n")
                 .find("sweep.yaml:3: strategies.theta: "),
             std::string::npos);
-  EXPECT_NE(errorOf("maps: [m.txt]\nstrategies: [wander]\nteam_sizes: [1]\n").find("sweep.yaml:2: strategies.name: "),
+  EXPECT_NE(errorOf("maps: [m.txt]\nstrategies: [wander]\nteam_sizes: [1]\n")
+                .find("sweep.yaml:2: strategies.name: "),
             std::string::npos);
   EXPECT_EQ(errorOf("maps: [m.txt]\nstrategies: [mindist, mindist]\nteam_sizes: [1]\n"),
             "sweep.yaml:2: strategies: variant 'mindist' is listed twice");
   EXPECT_EQ(errorOf("maps: [a/m.txt, b/m.txt]\nstrategies: [mindist]\nteam_sizes: [1]\n"),
             "sweep.yaml:1: maps: two maps are named 'm'; give one a different name:");
-  EXPECT_EQ(errorOf("maps:\n  - {file: m.txt, name: my_map}\nstrategies: [mindist]\nteam_sizes: [1]\n"),
-            "sweep.yaml:2: maps.name: use letters, digits, '.' and '-' only");
+  EXPECT_EQ(
+      errorOf("maps:\n  - {file: m.txt, name: my_map}\nstrategies: [mindist]\nteam_sizes: [1]\n"),
+      "sweep.yaml:2: maps.name: use letters, digits, '.' and '-' only");
   EXPECT_EQ(errorOf("maps: []\nstrategies: [mindist]\nteam_sizes: [1]\n"),
             "sweep.yaml:1: maps: expected a non-empty list of map files");
   EXPECT_NE(errorOf("maps: [m.txt\n").find("sweep.yaml:"), std::string::npos);  // YAML syntax

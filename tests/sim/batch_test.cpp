@@ -12,19 +12,15 @@ namespace dc {
 namespace {
 
 TruthMap room() {
-  return test::drawTruth({"##########",
-                          "#....#...#",
-                          "#....#...#",
-                          "#........#",
-                          "#....#...#",
-                          "##########"},
-                         0.25);
+  return test::drawTruth(
+      {"##########", "#....#...#", "#....#...#", "#........#", "#....#...#", "##########"}, 0.25);
 }
 
 SweepSpec tinySpec() {
   SweepSpec s;
   s.maps = {"a", "b"};
-  s.strategies = {{"mindist", "mindist", {}}, {"discoverage(theta=0.3)", "discoverage", {{"theta", 0.3}}}};
+  s.strategies = {{"mindist", "mindist", {}},
+                  {"discoverage(theta=0.3)", "discoverage", {{"theta", 0.3}}}};
   s.team_sizes = {1, 2};
   s.ranges = {0.5, 1};
   s.speeds = {0.1};
@@ -40,7 +36,8 @@ TEST(Batch, ExpandsInTheDocumentedOrderWithStableIds) {
   ASSERT_EQ(runs.size(), 2u * 2 * 3 * 2 * 2 * 1);
   for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].index, i);
   EXPECT_EQ(runs[0].id, "a_n1_s0_mindist_r0.5_v0.1");
-  EXPECT_EQ(runs[1].id, "a_n1_s0_mindist_r1_v0.1");  // range innermost but one (speed has one value)
+  EXPECT_EQ(runs[1].id,
+            "a_n1_s0_mindist_r1_v0.1");  // range innermost but one (speed has one value)
   EXPECT_EQ(runs[2].id, "a_n1_s0_discoverage-theta=0.3_r0.5_v0.1");
   EXPECT_EQ(runs[4].id, "a_n1_s1_mindist_r0.5_v0.1");
   EXPECT_EQ(runs[12].id, "a_n2_s0_mindist_r0.5_v0.1");
@@ -123,7 +120,8 @@ TEST(Batch, PairedRunsShareStartsAndRunsAreDeterministic) {
       EXPECT_GE(a.record.iterations_to[4], a.record.iterations_to[3]);  // complete runs reach 100 %
       EXPECT_LE(a.record.iterations_to[4], a.record.iterations);
     }
-    const auto [it, inserted] = starts.try_emplace({a.record.team_size, a.record.start}, a.record.starts);
+    const auto [it, inserted] =
+        starts.try_emplace({a.record.team_size, a.record.start}, a.record.starts);
     if (!inserted) {
       ASSERT_EQ(it->second.size(), a.record.starts.size());
       for (std::size_t i = 0; i < it->second.size(); ++i) {

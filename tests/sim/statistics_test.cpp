@@ -81,9 +81,12 @@ RunRecord record(std::string strategy, int start, int it90, int it100, double pa
 TEST(Statistics, BatchSummaryOfATinySweep) {
   // Three starts; discoverage never finishes from start 2 (excluded from it99/it100/path).
   const std::vector<RunRecord> records = {
-      record("discoverage(theta=0.3)", 0, 8, 12, 3.0),  record("mindist", 0, 10, 14, 4.0),
-      record("mindist", 1, 20, 24, 5.0),                record("discoverage(theta=0.3)", 1, 20, 22, 5.5),
-      record("discoverage(theta=0.3)", 2, 35, -1, 9.0), record("mindist", 2, 30, 40, 6.0),
+      record("discoverage(theta=0.3)", 0, 8, 12, 3.0),
+      record("mindist", 0, 10, 14, 4.0),
+      record("mindist", 1, 20, 24, 5.0),
+      record("discoverage(theta=0.3)", 1, 20, 22, 5.5),
+      record("discoverage(theta=0.3)", 2, 35, -1, 9.0),
+      record("mindist", 2, 30, 40, 6.0),
   };
   const BatchSummary s = summarizeBatch(records);
   EXPECT_EQ(s.baseline, "mindist");

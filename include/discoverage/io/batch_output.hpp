@@ -58,8 +58,9 @@ std::string curveCsv(std::span<const double> curve);
 /// Otherwise, without `resume`: InputError (results are never overwritten); with `resume`:
 /// InputError when its sweep.yaml differs from `sweep_text`, else runs.csv is repaired if needed.
 /// `repaired` (optional) receives how many rows were dropped. Throws OutputError on write errors.
-std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir, std::string_view sweep_text,
-                                          bool resume, int* repaired = nullptr);
+std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir,
+                                          std::string_view sweep_text, bool resume,
+                                          int* repaired = nullptr);
 
 /// Records a finished run durably: curve file, then its runs.csv row. Throws OutputError.
 void appendRun(const std::filesystem::path& dir, const RunResult& result);
@@ -81,6 +82,7 @@ BatchDirectory readBatchDirectory(const std::filesystem::path& dir);
 /// sweep.yaml, runs.csv with `records` sorted by run index, and the curve file of each record
 /// copied from its source directory `sources[i]` (parallel to `records`).
 void writeMergedDirectory(const std::filesystem::path& dir, std::string_view sweep_text,
-                          std::span<const RunRecord> records, std::span<const std::filesystem::path> sources);
+                          std::span<const RunRecord> records,
+                          std::span<const std::filesystem::path> sources);
 
 }  // namespace dc::io

@@ -1,5 +1,6 @@
 #pragma once
-// report.md and report.csv of a batch directory (statistics: include/discoverage/sim/statistics.hpp).
+// report.md and report.csv of a batch directory (statistics:
+// include/discoverage/sim/statistics.hpp).
 //
 // report.csv is long format, one row per group and metric:
 //   section,map,strategy,baseline,team_size,range_m,speed_m_per_it,metric,runs,complete,n,excluded,
@@ -17,7 +18,7 @@
 namespace dc::io {
 
 struct ReportContext {
-  std::string title;            ///< e.g. the batch directory
+  std::string title;              ///< e.g. the batch directory
   std::size_t expected_runs = 0;  ///< runs of the sweep; 0 = unknown
   std::size_t recorded_runs = 0;  ///< rows in runs.csv
 };
@@ -26,6 +27,7 @@ std::string reportMarkdown(const BatchSummary& summary, const ReportContext& con
 std::string reportCsv(const BatchSummary& summary);
 
 /// Writes `dir`/report.md and `dir`/report.csv atomically. Throws OutputError.
-void writeReport(const std::filesystem::path& dir, const BatchSummary& summary, const ReportContext& context);
+void writeReport(const std::filesystem::path& dir, const BatchSummary& summary,
+                 const ReportContext& context);
 
 }  // namespace dc::io

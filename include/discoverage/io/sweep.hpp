@@ -16,9 +16,9 @@
 //   seed: 1                         # base seed
 //   robot_radius: 0.0               # [m]
 //   dynamics: integrator            # integrator | unicycle
-//   unicycle: {turn_rate: 0.5, heading_tolerance: 0.2, gain: 0.5, heading_noise: 0, position_noise: 0}
-//   geodesic: octile                # octile | any-angle
-//   limits: {max_iterations: 20000, stall_iterations: 0, coverage_iterations: 0}
+//   unicycle: {turn_rate: 0.5, heading_tolerance: 0.2, gain: 0.5, heading_noise: 0, position_noise:
+//   0} geodesic: octile                # octile | any-angle limits: {max_iterations: 20000,
+//   stall_iterations: 0, coverage_iterations: 0}
 //
 // Required: maps, strategies, team_sizes. Defaults: ranges 2, speeds 0.1, starts 1, seed 1, and
 // the SimConfig defaults for the rest. Variant label: the name alone without tunables, else
@@ -44,7 +44,8 @@ inline constexpr std::size_t kMaxSweepRuns = 10'000'000;
 
 /// Parses sweep YAML; `name` is used in messages, `base_dir` resolves relative map paths (the
 /// maps are not opened). Throws InputError.
-Sweep parseSweep(std::string_view yaml_text, std::string_view name, const std::filesystem::path& base_dir);
+Sweep parseSweep(std::string_view yaml_text, std::string_view name,
+                 const std::filesystem::path& base_dir);
 /// Reads and parses a sweep file. Throws InputError.
 Sweep loadSweep(const std::filesystem::path& path);
 

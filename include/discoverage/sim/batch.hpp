@@ -39,13 +39,13 @@ struct StrategyVariant {
 
 /// A sweep after parsing: the value lists of every dimension and the settings shared by all runs.
 struct SweepSpec {
-  std::vector<std::string> maps;  ///< map names, unique, characters [A-Za-z0-9._-] only
+  std::vector<std::string> maps;            ///< map names, unique, characters [A-Za-z0-9._-] only
   std::vector<StrategyVariant> strategies;  ///< unique labels
-  std::vector<int> team_sizes;    ///< robots per team, > 0
-  std::vector<double> ranges;     ///< sensing radii r [m], > 0
-  std::vector<double> speeds;     ///< v [m/iteration], > 0
-  int starts = 1;                 ///< seeded random start configurations per (map, team size), > 0
-  std::uint64_t seed = 1;         ///< base seed
+  std::vector<int> team_sizes;              ///< robots per team, > 0
+  std::vector<double> ranges;               ///< sensing radii r [m], > 0
+  std::vector<double> speeds;               ///< v [m/iteration], > 0
+  int starts = 1;          ///< seeded random start configurations per (map, team size), > 0
+  std::uint64_t seed = 1;  ///< base seed
   /// Robot radius, dynamics, unicycle parameters, geodesic mode and limits shared by all runs;
   /// its robot count, starts, strategy, range, speed and seed are replaced per run.
   SimConfig base;
@@ -106,9 +106,10 @@ struct RunRecord {
   std::vector<Vec2> starts;  ///< [m]
   RunOutcome outcome = RunOutcome::Complete;
   int iterations = 0;
-  std::array<int, kMilestones.size()> iterations_to{};  ///< first iteration reaching each; -1 = never
-  double explored_fraction = 0.0;                      ///< at the end
-  double path_length_m = 0.0;                          ///< summed over robots, at the end [m]
+  std::array<int, kMilestones.size()>
+      iterations_to{};                        ///< first iteration reaching each; -1 = never
+  double explored_fraction = 0.0;             ///< at the end
+  double path_length_m = 0.0;                 ///< summed over robots, at the end [m]
   long long unemployed_robot_iterations = 0;  ///< sum over iterations 0..end of unemployed robots
   double wall_time_s = 0.0;                   ///< simulation time (not comparable across machines)
 };

@@ -24,8 +24,8 @@ double studentTQuantile(double p, int df);
 struct Summary {
   int n = 0;
   double mean = 0.0;
-  double std = 0.0;     ///< sample standard deviation (n - 1)
-  double median = 0.0;  ///< mean of the two middle values for even n
+  double std = 0.0;                    ///< sample standard deviation (n - 1)
+  double median = 0.0;                 ///< mean of the two middle values for even n
   double ci_low = 0.0, ci_high = 0.0;  ///< 95 % t interval of the mean
 };
 Summary summarize(std::span<const double> values);
@@ -82,6 +82,7 @@ struct BatchSummary {
 
 /// Groups `records` and summarises them. The baseline is the first variant (by run index) whose
 /// strategy name is `baseline_strategy`; without one, `paired` is empty.
-BatchSummary summarizeBatch(std::span<const RunRecord> records, std::string_view baseline_strategy = "mindist");
+BatchSummary summarizeBatch(std::span<const RunRecord> records,
+                            std::string_view baseline_strategy = "mindist");
 
 }  // namespace dc
