@@ -223,19 +223,31 @@ void runBatch(const SweepSpec& spec, std::span<const RunSpec> runs, std::span<co
   std::atomic<bool> stop{false};
   std::mutex sink_mutex, failure_mutex;
   std::exception_ptr failure;
+  auto fail = [&] {
+    const std::lock_guard lock(failure_mutex);
+    if (!failure) failure = std::current_exception();
+    stop.store(true);
+  };
   auto worker = [&] {
     while (!stop.load()) {
       const std::size_t i = next.fetch_add(1);
       if (i >= runs.size()) return;
+      RunResult result;
       try {
-        RunResult result = executeRun(spec, runs[i], maps[static_cast<std::size_t>(runs[i].map)]);
-        const std::lock_guard lock(sink_mutex);
-        if (stop.load()) return;
+        result = executeRun(spec, runs[i], maps[static_cast<std::size_t>(runs[i].map)]);
+      } catch (...) {
+        fail();
+        return;
+      }
+      // `stop` is set before the sink lock is released, so no result is handed over after a
+      // failed sink call.
+      const std::lock_guard lock(sink_mutex);
+      if (stop.load()) return;
+      try {
         sink(std::move(result));
       } catch (...) {
-        const std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        stop.store(true);
+        fail();
+        return;
       }
     }
   };
