@@ -34,6 +34,8 @@ dc_add_test(io_tests
     io/scenario_test.cpp
     io/run_output_test.cpp
     io/run_reader_test.cpp
+    io/sweep_test.cpp
+    io/batch_output_test.cpp
   LIBS discoverage::io PNG::PNG)
 
 dc_add_test(explore_tests
@@ -48,6 +50,8 @@ dc_add_test(sim_tests
     sim/simulation_test.cpp
     sim/coordinated_simulation_test.cpp
     sim/replay_test.cpp
+    sim/batch_test.cpp
+    sim/statistics_test.cpp
   LIBS discoverage::sim)
 
 find_package(PkgConfig REQUIRED)
@@ -61,4 +65,7 @@ dc_add_test(render_tests
 
 add_test(NAME cli_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:discoverage>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli_batch_end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/batch_cli_test.sh $<TARGET_FILE:discoverage>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
