@@ -103,7 +103,7 @@ TEST(DisCoverage, NearestOnlyEqualsMinDistOnRandomBeliefs) {
 TEST(DisCoverage, TurnsIntoTheSideRoomWithMoreFrontier) {
   // A corridor running east with a wide open side room to the north. The room offers many
   // frontier cells straight ahead to the north; the corridor a single far one to the east.
-  const Scene scene({
+  Scene scene({
       "##?????????????###",
       "##?...........?###",
       "##?...........?###",
@@ -111,10 +111,15 @@ TEST(DisCoverage, TurnsIntoTheSideRoomWithMoreFrontier) {
       "#........R.......?",
       "##################",
   });
-  auto dc_strategy = make("discoverage");
+  auto dc_strategy = make("discoverage", {{"follow_local_optimum", 0.0}});
   const auto d = decide(*dc_strategy, scene);
   ASSERT_EQ(d[0].mode, RobotMode::Explore);
   EXPECT_GT(std::sin(d[0].heading), 0.5) << "heading " << d[0].heading;
+  // The eq. (8) local climb from a previous heading pointing north-east ends on the same peak.
+  auto local = make("discoverage");
+  scene.headings[0] = 1.0;
+  const auto l = decide(*local, scene);
+  EXPECT_NEAR(wrapAngle(l[0].heading - d[0].heading), 0.0, 1e-6);
   // MinDist with its single nearest frontier cell is free to pick either; DisCoverage must not
   // go east down the corridor.
 }

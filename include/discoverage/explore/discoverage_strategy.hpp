@@ -28,8 +28,9 @@ class DisCoverageStrategy final : public Strategy {
       {"sigma", 0.0, 0.0, 1e6, "m",
        "standard deviation of the distance component; 0 = adaptive: the geodesic distance to the "
        "nearest frontier cell (paper V-A), at least one cell"},
-      {"follow_local_optimum", 0.0, 0.0, 1.0, "bool",
-       "1 = climb to the local optimum from the previous heading (paper eq. 8); 0 = global argmax"},
+      {"follow_local_optimum", 1.0, 0.0, 1.0, "bool",
+       "1 = climb to the local optimum from the previous heading (paper eq. 8, the default: it "
+       "keeps a robot from flip-flopping between two nearly equal peaks); 0 = global argmax"},
       {"nearest_only", 0.0, 0.0, 1.0, "bool",
        "1 = use only the nearest frontier cell (then DisCoverage reduces to MinDist, paper IV-C)"},
       {"heading_bins", 180.0, 16.0, 4096.0, "-",
