@@ -41,9 +41,10 @@ block(12, W - 2, 30, 31)
 block(30, 34, 30, 31, value=False)
 block(12, 13, 21, 29)
 block(12, 13, 24, 28, value=False)
-# Furniture: a table in the lower-left room, a cabinet in the upper-right room.
+# Furniture: a table in the lower-left room, a cabinet in the corner of the upper-right room (flush
+# with both walls: a gap behind it narrower than a robot could be neither entered nor seen into).
 block(8, 13, 8, 12)
-block(31, 36, 34, 36)
+block(31, W - 2, 34, H - 2)
 
 # Free space must be one connected region (4-connected).
 free = [(x, y) for y in range(H) for x in range(W) if not grid[y][x]]

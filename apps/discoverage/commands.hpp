@@ -16,6 +16,9 @@ std::function<int()> addStrategiesCommand(CLI::App& app);
 /// none of them was given.
 std::function<int()> addBatchCommands(CLI::App& app);
 
+/// Registers `demo` (demo_command.cpp): the paper's figures from the bundled scenarios.
+std::function<int()> addDemoCommand(CLI::App& app);
+
 /// Directory of the bundled maps and scenarios.
 std::filesystem::path dataDirectory();
 

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const auto strategies = dc::app::addStrategiesCommand(app);
   const auto render = dc::app::addRenderCommand(app);
   const auto batch = dc::app::addBatchCommands(app);
+  const auto demo = dc::app::addDemoCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("strategies")) return strategies();
     if (app.got_subcommand("render")) return render();
     if (const int rc = batch(); rc >= 0) return rc;
+    if (app.got_subcommand("demo")) return demo();
   } catch (const dc::io::InputError& e) {
     std::cerr << "discoverage: error: " << e.what() << "\n";
     return 2;

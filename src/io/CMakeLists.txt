@@ -7,6 +7,7 @@ add_library(discoverage_io
   atomic_file.cpp
   batch_output.cpp
   batch_report.cpp
+  comparison_table.cpp
   sweep.cpp
   errors.cpp
   file_stream.cpp

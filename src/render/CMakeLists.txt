@@ -12,6 +12,7 @@ add_library(discoverage_render
   nice_number.cpp
   map_picture.cpp
   plot.cpp
+  scenes.cpp
   star_picture.cpp
 )
 target_include_directories(discoverage_render PUBLIC ${PROJECT_SOURCE_DIR}/include)

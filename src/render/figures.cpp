@@ -1,8 +1,10 @@
 #include "discoverage/render/figures.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace dc::render {
 
@@ -12,18 +14,34 @@ LinePlot progressPlot(std::span<const ProgressRun> runs, const std::string& titl
   plot.x_label = "iteration";
   plot.y_label = "explored area [m²]";
   plot.legend = LegendPlace::BottomRight;
+  // Runs of the same setting (same start, team and map) share one optimum line even when they
+  // end at different iterations: the line follows the longest of them.
+  std::vector<std::size_t> line_of(runs.size());
+  std::vector<std::size_t> lines;  // index of the run whose optimum starts each line
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    const bool own_optimum =
-        r == 0 || runs[r].metrics.size() != runs[0].metrics.size() ||
-        !std::equal(runs[r].metrics.begin(), runs[r].metrics.end(), runs[0].metrics.begin(),
-                    [](const IterationMetrics& a, const IterationMetrics& b) { return a.optimum_m2 == b.optimum_m2; });
-    if (!own_optimum) continue;
+    line_of[r] = lines.size();
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+      const auto& a = runs[lines[l]].metrics;
+      const auto& b = runs[r].metrics;
+      const std::size_t common = std::min(a.size(), b.size());
+      if (std::equal(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(common), b.begin(),
+                     [](const IterationMetrics& x, const IterationMetrics& y) { return x.optimum_m2 == y.optimum_m2; })) {
+        line_of[r] = l;
+        break;
+      }
+    }
+    if (line_of[r] == lines.size()) lines.push_back(r);
+  }
+  for (std::size_t l = 0; l < lines.size(); ++l) {
     Series opt;
-    opt.name = r == 0 ? "theoretical optimum" : "optimum (" + runs[r].name + ")";
+    opt.name = l == 0 ? "theoretical optimum" : "optimum (" + runs[lines[l]].name + ")";
     opt.rgb = hexColour(colours::kOptimum);
     opt.dash = LineDash::Dashed;
     opt.width_px = 1.5;
-    for (const IterationMetrics& m : runs[r].metrics) opt.points.push_back({double(m.iteration), m.optimum_m2});
+    std::size_t longest = lines[l];
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      if (line_of[r] == l && runs[r].metrics.size() > runs[longest].metrics.size()) longest = r;
+    for (const IterationMetrics& m : runs[longest].metrics) opt.points.push_back({double(m.iteration), m.optimum_m2});
     plot.series.push_back(std::move(opt));
   }
   for (std::size_t r = 0; r < runs.size(); ++r) {

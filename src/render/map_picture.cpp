@@ -17,6 +17,8 @@ using detail::setColour;
 
 constexpr int kMargin = 12;        // [px] around the map
 constexpr int kStripHeight = 34;   // [px] scale bar and legend below the map
+constexpr int kTitleHeight = 30;   // [px] title strip above the map
+constexpr double kTitleFontPx = 16.0;
 constexpr double kTintAmount = 0.22;
 
 struct Frame {
@@ -136,7 +138,23 @@ void drawRobots(cairo_t* cr, const MapScene& s, const MapStyle& style, const Fra
   cairo_restore(cr);
 }
 
-void drawStrip(cairo_t* cr, const MapScene& s, const MapLayout& l, double px_per_m) {
+// The title, shortened with "..." until it fits the picture's width.
+void drawTitle(cairo_t* cr, const std::string& title, const MapLayout& l) {
+  detail::setFont(cr, kTitleFontPx, true);
+  std::string text = title;
+  const double room = l.width - 2.0 * l.map_left;
+  while (text.size() > 3 && detail::measure(cr, text).width > room) {
+    text.resize(text.size() - 4);
+    // Do not leave half of a UTF-8 sequence before the ellipsis.
+    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
+    if (!text.empty() && static_cast<unsigned char>(text.back()) >= 0xC0) text.pop_back();
+    text += "...";
+  }
+  setColour(cr, colours::kInk);
+  detail::drawText(cr, text, l.map_left, l.map_top - kTitleHeight / 2.0 - 2.0, 0.0, 0.5);
+}
+
+void drawStrip(cairo_t* cr, const MapScene& s, const MapStyle& style, const MapLayout& l, double px_per_m) {
   const double map_width_m = l.map_width / px_per_m;
   const double bar_m = detail::niceLengthAtMost(map_width_m / 4.0);
   const double bar_px = bar_m * px_per_m;
@@ -158,11 +176,18 @@ void drawStrip(cairo_t* cr, const MapScene& s, const MapLayout& l, double px_per
 
   // Legend of the cell colours, right-aligned, only as far as it fits.
   struct Item {
-    const char* name;
+    std::string name;
     std::uint32_t colour;
+    bool robot = false;  // a disc swatch instead of a square
   };
-  std::vector<Item> items{{"unknown", colours::kUnknown}, {"free", colours::kFree},
-                          {"frontier", colours::kFrontier}, {"obstacle", colours::kObstacle}};
+  std::vector<Item> items;
+  if (style.robot_legend && s.robot_count >= 2 && !s.trajectory.empty())
+    for (int r = 0; r < s.robot_count; ++r) items.push_back({"robot " + std::to_string(r + 1), toHex(robotColour(r)), true});
+  for (const Item& it : std::initializer_list<Item>{{"unknown", colours::kUnknown},
+                                                    {"free", colours::kFree},
+                                                    {"frontier", colours::kFrontier},
+                                                    {"obstacle", colours::kObstacle}})
+    items.push_back(it);
   if (s.truth && std::find(s.truth->begin(), s.truth->end(), Truth::Void) != s.truth->end())
     items.push_back({"outside", colours::kVoid});
   const double swatch = 11.0, gap = 6.0, spacing = 14.0;
@@ -172,7 +197,10 @@ void drawStrip(cairo_t* cr, const MapScene& s, const MapLayout& l, double px_per
   double x = l.map_left + l.map_width - total;
   if (x < used) return;
   for (const Item& it : items) {
-    cairo_rectangle(cr, x + 0.5, y - swatch / 2 + 0.5, swatch, swatch);
+    if (it.robot)
+      cairo_arc(cr, x + swatch / 2, y, swatch / 2, 0.0, 2.0 * M_PI);
+    else
+      cairo_rectangle(cr, x + 0.5, y - swatch / 2 + 0.5, swatch, swatch);
     setColour(cr, it.colour);
     cairo_fill_preserve(cr);
     setColour(cr, colours::kInk);
@@ -188,7 +216,8 @@ void draw(cairo_t* cr, const MapScene& scene, const MapStyle& style, const MapLa
   drawCells(cr, scene, style, layout);
   const Frame f{scene.belief->geometry(), layout};
   drawRobots(cr, scene, style, f);
-  if (style.scale_bar) drawStrip(cr, scene, layout, f.px_per_m());
+  if (style.scale_bar) drawStrip(cr, scene, style, layout, f.px_per_m());
+  if (!style.title.empty()) drawTitle(cr, style.title, layout);
 }
 
 void checkScene(const MapScene& s) {
@@ -209,11 +238,11 @@ MapLayout mapLayout(const GridGeometry& geometry, const MapStyle& style) {
   MapLayout l;
   l.cell_px = std::clamp(style.max_image_px / longer, style.min_cell_px, style.max_cell_px);
   l.map_left = kMargin;
-  l.map_top = kMargin;
+  l.map_top = kMargin + (style.title.empty() ? 0 : kTitleHeight);
   l.map_width = geometry.width * l.cell_px;
   l.map_height = geometry.height * l.cell_px;
   l.width = l.map_width + 2 * kMargin;
-  l.height = l.map_height + 2 * kMargin + (style.scale_bar ? kStripHeight - kMargin / 2 : 0);
+  l.height = l.map_top + l.map_height + kMargin + (style.scale_bar ? kStripHeight - kMargin / 2 : 0);
   return l;
 }
 

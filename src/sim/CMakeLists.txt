@@ -2,6 +2,8 @@
 add_library(discoverage_sim
   batch.cpp
   config.cpp
+  experiment.cpp
+  stages.cpp
   statistics.cpp
   motion.cpp
   replay.cpp

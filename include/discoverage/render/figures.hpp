@@ -23,8 +23,9 @@ struct ProgressRun {
 };
 
 /// Explored area [m²] over iterations, one series per run in robot colours 0, 1, ..., plus the
-/// theoretical optimum (IterationMetrics::optimum_m2, dashed grey) of the first run; a run whose
-/// optimum differs from the first one's gets its own dashed optimum line.
+/// theoretical optimum (IterationMetrics::optimum_m2, dashed grey). Runs whose optima agree over
+/// their common iterations (same map, team and start) share one optimum line, drawn as far as the
+/// longest of them; a run whose optimum differs gets its own dashed line "optimum (name)".
 LinePlot progressPlot(std::span<const ProgressRun> runs, const std::string& title = "Exploration progress");
 
 /// H*(δ) over δ in [-π, π) from `samples` >= 16 exact evaluations of headingObjective(terms,

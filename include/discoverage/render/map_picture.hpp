@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 
 #include "discoverage/core/belief_map.hpp"
 #include "discoverage/core/cell_state.hpp"
@@ -46,6 +47,12 @@ struct MapStyle {
   bool sensing_disks = true; ///< draw the sensing disks
   bool scale_bar = true;     ///< draw the scale bar strip below the map
   double min_robot_px = 6.0; ///< smallest drawn robot body radius [px]
+  /// Optional title in a strip above the map (one line, bold; cut with "..." when wider than the
+  /// picture). Empty = no strip.
+  std::string title{};
+  /// With robot_count >= 2, the scale bar strip also names the robots ("robot 1", ...) next to
+  /// their colours, so that captions can refer to them.
+  bool robot_legend = true;
 };
 
 /// Where things go: the picture is `width` x `height` px; cell (x, y) covers the pixels

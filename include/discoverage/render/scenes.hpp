@@ -1,0 +1,21 @@
+#pragma once
+// Map scenes of a simulation, for renderMap: its current state, or an earlier iteration of its
+// run rebuilt with replayState (include/discoverage/sim/replay.hpp).
+
+#include "discoverage/render/map_picture.hpp"
+#include "discoverage/sim/replay.hpp"
+#include "discoverage/sim/simulation.hpp"
+
+namespace dc::render {
+
+/// The current state of `sim`: belief, truth (void cells), the partition of the most recent step
+/// (when one was computed), the whole trajectory, sensing range and robot radius. The scene
+/// refers into `sim`, which must outlive it.
+MapScene simulationScene(const Simulation& sim);
+
+/// The state after iteration `state.iteration` of `sim`'s run (state from replayState on sim's
+/// truth, config and trajectory): the replayed belief and partition, the trajectory up to that
+/// iteration. Refers into both, which must outlive it. Contract: state.iteration <= sim.iteration().
+MapScene replayedScene(const ReplayedState& state, const Simulation& sim);
+
+}  // namespace dc::render
