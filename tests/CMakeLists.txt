@@ -36,6 +36,7 @@ dc_add_test(io_tests
     io/run_reader_test.cpp
     io/sweep_test.cpp
     io/batch_output_test.cpp
+    io/comparison_table_test.cpp
   LIBS discoverage::io PNG::PNG)
 
 dc_add_test(explore_tests
@@ -52,6 +53,7 @@ dc_add_test(sim_tests
     sim/replay_test.cpp
     sim/batch_test.cpp
     sim/statistics_test.cpp
+    sim/stages_test.cpp
   LIBS discoverage::sim)
 
 find_package(PkgConfig REQUIRED)
@@ -61,6 +63,7 @@ dc_add_test(render_tests
     render/map_picture_test.cpp
     render/plot_test.cpp
     render/figures_test.cpp
+    render/demo_pictures_test.cpp
   LIBS discoverage::render PkgConfig::TEST_CAIRO)
 
 add_test(NAME cli_end_to_end
@@ -69,3 +72,5 @@ add_test(NAME cli_end_to_end
 add_test(NAME cli_batch_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/batch_cli_test.sh $<TARGET_FILE:discoverage>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli_demo_end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/demo_cli_test.sh $<TARGET_FILE:discoverage>)
