@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 // --quick: office runs stop here, enough to show every figure kind (the e-puck run is short
 // anyway and stays complete, so that its stages exist).
-constexpr int kQuickOfficeIterations = 300;
+constexpr int kQuickOfficeIterations = 150;
 
 struct DemoOptions {
   std::string out = "demo", format = "png";
@@ -36,7 +36,8 @@ struct DemoOptions {
 struct Writer {
   fs::path dir;
   bool quiet;
-  void operator()(const std::string& name, const render::EncodedImage& image, const std::string& what) const {
+  void operator()(const std::string& name, const render::EncodedImage& image,
+                  const std::string& what) const {
     write(name, std::string(image.bytes.begin(), image.bytes.end()), what);
   }
   void write(const std::string& name, const std::string& bytes, const std::string& what) const {
@@ -72,8 +73,11 @@ std::string fixed1(double v) {
 }
 
 std::string runSummary(const Simulation& sim) {
-  const std::string end = sim.status() == RunStatus::Complete ? "complete after " : std::string(toString(sim.status())) + " at ";
-  return end + std::to_string(sim.iteration()) + " iterations, path " + fixed1(sim.history().back().path_length_m) + " m";
+  const std::string end = sim.status() == RunStatus::Complete
+                              ? "complete after "
+                              : std::string(toString(sim.status())) + " at ";
+  return end + std::to_string(sim.iteration()) + " iterations, path " +
+         fixed1(sim.history().back().path_length_m) + " m";
 }
 
 void office(const DemoOptions& o, const Writer& write, render::ImageFormat format) {
@@ -84,7 +88,8 @@ void office(const DemoOptions& o, const Writer& write, render::ImageFormat forma
     const char* label;
     const char* file;
   };
-  const Entry entries[] = {{"discoverage", "DisCoverage", "fig4a"}, {"mindist", "MinDist", "fig4b"}};
+  const Entry entries[] = {{"discoverage", "DisCoverage", "fig4a"},
+                           {"mindist", "MinDist", "fig4b"}};
   std::vector<FinishedRun> runs;
   std::vector<io::ComparisonRow> rows;
   for (const Entry& e : entries) {
@@ -97,16 +102,23 @@ void office(const DemoOptions& o, const Writer& write, render::ImageFormat forma
     rows.push_back(io::comparisonRow(sim, e.name, runs.back().wall_time_s));
     render::MapStyle style;
     style.sensing_disks = false;
-    style.title = std::string("Fig. 4") + e.file[4] + ": " + e.label + " in the office, " + runSummary(sim);
-    write(std::string(e.file) + "." + ext, render::renderMap(render::simulationScene(sim), format, style),
+    style.min_robot_px = 8.0;  // one small robot on a 1600 px map: keep its end pose findable
+    style.title =
+        std::string("Fig. 4") + e.file[4] + ": " + e.label + " in the office, " + runSummary(sim);
+    write(std::string(e.file) + "." + ext,
+          render::renderMap(render::simulationScene(sim), format, style),
           std::string(e.label) + " trajectory on the final map");
   }
   const render::ProgressRun progress[] = {{entries[0].label, runs[0].sim->history()},
                                           {entries[1].label, runs[1].sim->history()}};
-  write("fig4c." + ext,
-        render::renderLinePlot(render::progressPlot(progress, "Fig. 4c: exploration progress in the office, one robot"), format),
-        "explored area of both runs and the theoretical optimum");
-  write.write("fig4_table.csv", io::comparisonCsv(rows), "iterations to 90/99/100 %, path length, wall time (last column)");
+  write(
+      "fig4c." + ext,
+      render::renderLinePlot(
+          render::progressPlot(progress, "Fig. 4c: exploration progress in the office, one robot"),
+          format),
+      "explored area of both runs and the theoretical optimum");
+  write.write("fig4_table.csv", io::comparisonCsv(rows),
+              "iterations to 90/99/100 %, path length, wall time (last column)");
   const std::string md = io::comparisonMarkdown(rows);
   write.write("fig4_table.md", md, "the same table in markdown");
   if (!o.quiet) std::printf("\n%s\n", md.c_str());
@@ -118,22 +130,25 @@ void epuck(const Writer& write, render::ImageFormat format) {
   const FinishedRun run = simulate(s, s.scenario.config);
   const Simulation& sim = *run.sim;
   const int robots = static_cast<int>(sim.robots().size());
-  const std::vector<Stage> stages = pickStages(sim.history(), sim.trajectory(), robots, sim.completedAt());
+  const std::vector<Stage> stages =
+      pickStages(sim.history(), sim.trajectory(), robots, sim.completedAt());
   char letter = 'a';
   for (const Stage& stage : stages) {
-    const ReplayedState state = replayState(sim.truth(), sim.config(), sim.trajectory(), robots, stage.iteration);
+    const ReplayedState state =
+        replayState(sim.truth(), sim.config(), sim.trajectory(), robots, stage.iteration);
     render::MapStyle style;
     const std::string caption = stageCaption(stage);
     style.title = std::string("Fig. 5") + letter + ", two e-pucks, " + caption;
-    write(std::string("fig5") + letter + "." + ext, render::renderMap(render::replayedScene(state, sim), format, style),
-          caption);
+    write(std::string("fig5") + letter + "." + ext,
+          render::renderMap(render::replayedScene(state, sim), format, style), caption);
     ++letter;
   }
   render::MapStyle style;
   style.sensing_disks = false;
   style.partition = false;
   style.title = "Fig. 5j: trajectories of both e-pucks, " + runSummary(sim);
-  write("fig5j." + ext, render::renderMap(render::simulationScene(sim), format, style), "trajectories of both robots");
+  write("fig5j." + ext, render::renderMap(render::simulationScene(sim), format, style),
+        "trajectories of both robots");
 }
 
 int executeDemo(const DemoOptions& o) {
@@ -153,10 +168,14 @@ std::function<int()> addDemoCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "demo",
       "Reproduce the paper's experiments on the bundled scenarios and write their figures:\n"
-      "fig4a/fig4b (DisCoverage and MinDist trajectories in the office), fig4c (their progress with the\n"
-      "theoretical optimum), fig4_table.{md,csv} (iterations to 90/99/100 %, path length, wall time),\n"
-      "fig5a... (stages of the two e-puck run: start, a robot unemployed and employed again, exploration\n"
-      "complete, final coverage) and fig5j (both e-pucks' trajectories). Same bytes on every run, apart\n"
+      "fig4a/fig4b (DisCoverage and MinDist trajectories in the office), fig4c (their progress "
+      "with the\n"
+      "theoretical optimum), fig4_table.{md,csv} (iterations to 90/99/100 %, path length, wall "
+      "time),\n"
+      "fig5a... (stages of the two e-puck run: start, a robot unemployed and employed again, "
+      "exploration\n"
+      "complete, final coverage) and fig5j (both e-pucks' trajectories). Same bytes on every run, "
+      "apart\n"
       "from the wall times in the tables.");
   cmd->add_option("--out", o->out, "Output directory (default demo)");
   cmd->add_option("--format", o->format, "Figure format: png (default), svg or pdf")

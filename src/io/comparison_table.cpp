@@ -35,23 +35,26 @@ ComparisonRow comparisonRow(const Simulation& sim, std::string strategy, double 
 
 std::string comparisonCsv(std::span<const ComparisonRow> rows) {
   std::string out =
-      "strategy,status,iterations,iterations_to_90,iterations_to_99,iterations_to_100,path_length_m,wall_time_s\n";
+      "strategy,status,iterations,iterations_to_90,iterations_to_99,iterations_to_100,path_length_"
+      "m,wall_time_s\n";
   for (const ComparisonRow& r : rows) {
-    out += r.strategy + ',' + r.status + ',' + std::to_string(r.iterations) + ',' + milestone(r.to90, "") + ',' +
-           milestone(r.to99, "") + ',' + milestone(r.to100, "") + ',' + fixed(r.path_length_m, 2) + ',' +
-           fixed(r.wall_time_s, 3) + '\n';
+    out += r.strategy + ',' + r.status + ',' + std::to_string(r.iterations) + ',' +
+           milestone(r.to90, "") + ',' + milestone(r.to99, "") + ',' + milestone(r.to100, "") +
+           ',' + fixed(r.path_length_m, 2) + ',' + fixed(r.wall_time_s, 3) + '\n';
   }
   return out;
 }
 
 std::string comparisonMarkdown(std::span<const ComparisonRow> rows) {
   std::string out =
-      "| strategy | status | iterations | to 90 % | to 99 % | to 100 % | path length [m] | wall time [s] |\n"
+      "| strategy | status | iterations | to 90 % | to 99 % | to 100 % | path length [m] | wall "
+      "time [s] |\n"
       "|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (const ComparisonRow& r : rows) {
     out += "| " + r.strategy + " | " + r.status + " | " + std::to_string(r.iterations) + " | " +
-           milestone(r.to90, "-") + " | " + milestone(r.to99, "-") + " | " + milestone(r.to100, "-") + " | " +
-           fixed(r.path_length_m, 2) + " | " + fixed(r.wall_time_s, 3) + " |\n";
+           milestone(r.to90, "-") + " | " + milestone(r.to99, "-") + " | " +
+           milestone(r.to100, "-") + " | " + fixed(r.path_length_m, 2) + " | " +
+           fixed(r.wall_time_s, 3) + " |\n";
   }
   return out;
 }

@@ -7,7 +7,8 @@
 
 namespace dc {
 
-std::string resolveStarts(const TruthMap& truth, const SimConfig& config, std::vector<Vec2>& starts) {
+std::string resolveStarts(const TruthMap& truth, const SimConfig& config,
+                          std::vector<Vec2>& starts) {
   starts = config.starts;
   if (starts.empty()) {
     std::mt19937_64 rng(config.seed ^ 0x5bd1e995ULL);
@@ -31,7 +32,8 @@ FinishedRun runToEnd(const TruthMap& truth, const SimConfig& config) {
   run.error = resolveStarts(truth, config, starts);
   if (!run.error.empty()) return run;
   const auto t0 = std::chrono::steady_clock::now();
-  run.sim = std::make_unique<Simulation>(truth, config, std::move(starts), std::move(build.strategy));
+  run.sim =
+      std::make_unique<Simulation>(truth, config, std::move(starts), std::move(build.strategy));
   run.sim->run();
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;

@@ -41,8 +41,7 @@ check "csv header" grep -qx "strategy,status,iterations,iterations_to_90,iterati
 check "csv rows" bash -c "[ \$(wc -l < '$tmp/a/fig4_table.csv') -eq 3 ] && grep -q '^discoverage,' '$tmp/a/fig4_table.csv' && grep -q '^mindist,' '$tmp/a/fig4_table.csv' && ! awk -F, 'NF != 8' '$tmp/a/fig4_table.csv' | grep -q ."
 check "markdown header" grep -q "^| strategy | status | iterations | to 90 % | to 99 % | to 100 % | path length \[m\] | wall time \[s\] |$" "$tmp/a/fig4_table.md"
 check "no temporary files left" bash -c "! ls -a '$tmp/a' | grep -q tmp"
-check "rerun" "$bin" demo --quick --out "$tmp/b" -q
-check "rerun prints nothing with -q" bash -c "[ -z \"\$('$bin' demo --quick --out '$tmp/c' -q)\" ]"
+check "rerun with -q prints nothing" bash -c "[ -z \"\$('$bin' demo --quick --out '$tmp/b' -q)\" ]"
 for f in fig4a fig4b fig4c fig5a fig5b fig5c fig5d fig5e fig5j; do
   check "$f.png identical on a rerun" cmp -s "$tmp/a/$f.png" "$tmp/b/$f.png"
 done

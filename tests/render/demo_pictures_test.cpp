@@ -39,7 +39,8 @@ TEST(MapTitle, AddsAStripAboveTheMapAndKeepsTheCellsWhereTheLayoutSays) {
   const Simulation sim = twoRobots(truth, 3);
   MapStyle plain;
   MapStyle titled;
-  titled.title = "Fig. 5b: a title long enough to be cut at the right edge of this small picture, surely";
+  titled.title =
+      "Fig. 5b: a title long enough to be cut at the right edge of this small picture, surely";
   const MapLayout a = mapLayout(truth.geometry, plain);
   const MapLayout b = mapLayout(truth.geometry, titled);
   EXPECT_EQ(b.height, a.height + (b.map_top - a.map_top));
@@ -49,7 +50,8 @@ TEST(MapTitle, AddsAStripAboveTheMapAndKeepsTheCellsWhereTheLayoutSays) {
   EXPECT_EQ(test::pngSize(png.bytes), std::make_pair(b.width, b.height));
   const Raster r = test::decodePng(png.bytes);
   // Below the strip the picture is the untitled one, shifted down by the strip.
-  const Raster plain_r = test::decodePng(renderMap(simulationScene(sim), ImageFormat::Png, plain).bytes);
+  const Raster plain_r =
+      test::decodePng(renderMap(simulationScene(sim), ImageFormat::Png, plain).bytes);
   const int dy = b.map_top - a.map_top;
   for (int y = a.map_top - 1; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) ASSERT_EQ(r.at(x, y + dy), plain_r.at(x, y)) << x << "," << y;
@@ -84,10 +86,12 @@ TEST(MapLegend, NamesTheRobotsInTheirColoursWithTwoOrMore) {
     return n;
   };
   const std::uint32_t red = toHex(robotColour(1));
-  const Raster with = test::decodePng(renderMap(simulationScene(sim), ImageFormat::Png, style).bytes);
+  const Raster with =
+      test::decodePng(renderMap(simulationScene(sim), ImageFormat::Png, style).bytes);
   EXPECT_GT(countColour(with, red), 20);
   style.robot_legend = false;
-  const Raster without = test::decodePng(renderMap(simulationScene(sim), ImageFormat::Png, style).bytes);
+  const Raster without =
+      test::decodePng(renderMap(simulationScene(sim), ImageFormat::Png, style).bytes);
   EXPECT_EQ(countColour(without, red), 0);
 }
 

@@ -24,7 +24,8 @@ std::vector<RobotState> trajectoryOf(const std::vector<int>& unemployed, int who
   std::vector<RobotState> t(unemployed.size() * 2);
   for (std::size_t k = 0; k < unemployed.size(); ++k)
     for (int r = 0; r < 2; ++r)
-      t[k * 2 + r].mode = (k > 0 && (unemployed[k] == 0 || r != who)) ? RobotMode::Explore : RobotMode::Cover;
+      t[k * 2 + r].mode =
+          (k > 0 && (unemployed[k] == 0 || r != who)) ? RobotMode::Explore : RobotMode::Cover;
   return t;
 }
 

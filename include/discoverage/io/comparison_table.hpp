@@ -18,7 +18,8 @@ struct ComparisonRow {
   std::string strategy;  ///< name shown in the first column
   std::string status;    ///< toString(RunStatus)
   int iterations = 0;    ///< iterations run
-  int to90 = -1, to99 = -1, to100 = -1;  ///< first iteration reaching 90/99/100 % (iterationsTo), -1 = never
+  int to90 = -1, to99 = -1,
+      to100 = -1;              ///< first iteration reaching 90/99/100 % (iterationsTo), -1 = never
   double path_length_m = 0.0;  ///< summed over robots at the end [m]
   double wall_time_s = 0.0;    ///< [s]
 };

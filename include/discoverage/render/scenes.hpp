@@ -15,7 +15,8 @@ MapScene simulationScene(const Simulation& sim);
 
 /// The state after iteration `state.iteration` of `sim`'s run (state from replayState on sim's
 /// truth, config and trajectory): the replayed belief and partition, the trajectory up to that
-/// iteration. Refers into both, which must outlive it. Contract: state.iteration <= sim.iteration().
+/// iteration. Refers into both, which must outlive it. Contract: state.iteration <=
+/// sim.iteration().
 MapScene replayedScene(const ReplayedState& state, const Simulation& sim);
 
 }  // namespace dc::render

@@ -17,7 +17,8 @@ namespace dc {
 /// The starts of a run: `config.starts` when given, else `config.robot_count` random starts
 /// drawn from a generator seeded with `config.seed ^ 0x5bd1e995` (as `discoverage run` does).
 /// Returns an empty string and fills `starts` when they pass checkStarts(), else what is wrong.
-std::string resolveStarts(const TruthMap& truth, const SimConfig& config, std::vector<Vec2>& starts);
+std::string resolveStarts(const TruthMap& truth, const SimConfig& config,
+                          std::vector<Vec2>& starts);
 
 struct FinishedRun {
   std::unique_ptr<Simulation> sim;  ///< null when `error` is set

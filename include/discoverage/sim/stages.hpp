@@ -20,12 +20,13 @@ struct UnemploymentStretch {
   int length() const { return first < 0 ? 0 : last - first + 1; }
 };
 
-/// The longest stretch that ends before `before_iteration` (exclusive; e.g. Simulation::completedAt(),
-/// so that the coverage phase after completion, where every robot is unemployed, does not count).
-/// Ties go to the earlier stretch. `metrics` indexed by iteration (Simulation::history()). A
-/// stretch still open at `before_iteration` is left out: it has no end to show. Returns a stretch
-/// with first = -1 when there is none.
-UnemploymentStretch longestUnemployment(std::span<const IterationMetrics> metrics, int before_iteration);
+/// The longest stretch that ends before `before_iteration` (exclusive; e.g.
+/// Simulation::completedAt(), so that the coverage phase after completion, where every robot is
+/// unemployed, does not count). Ties go to the earlier stretch. `metrics` indexed by iteration
+/// (Simulation::history()). A stretch still open at `before_iteration` is left out: it has no end
+/// to show. Returns a stretch with first = -1 when there is none.
+UnemploymentStretch longestUnemployment(std::span<const IterationMetrics> metrics,
+                                        int before_iteration);
 
 enum class StageKind : std::uint8_t {
   Initial,           ///< iteration 0: every robot has sensed once at its start
@@ -46,8 +47,9 @@ struct Stage {
 /// `completed_at` >= 0 and it differs from the last iteration; Final. Stages falling on the same
 /// iteration as an earlier one are left out. `trajectory` in Simulation::trajectory() layout with
 /// one entry per robot per metrics row. Contract (asserted): metrics non-empty, robot_count > 0.
-std::vector<Stage> pickStages(std::span<const IterationMetrics> metrics, std::span<const RobotState> trajectory,
-                              int robot_count, int completed_at);
+std::vector<Stage> pickStages(std::span<const IterationMetrics> metrics,
+                              std::span<const RobotState> trajectory, int robot_count,
+                              int completed_at);
 
 /// A short caption of a stage, e.g. "iteration 16: robot 2 unemployed" (robots counted from 1 as
 /// in the pictures' legends).
