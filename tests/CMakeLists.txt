@@ -54,6 +54,8 @@ dc_add_test(sim_tests
     sim/statistics_test.cpp
   LIBS discoverage::sim)
 
+dc_add_test(golden_tests SOURCES sim/golden_test.cpp LIBS discoverage::io discoverage::sim)  # pinned seeded runs
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)  # the render tests decode PNGs with Cairo
 dc_add_test(render_tests

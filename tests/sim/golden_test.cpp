@@ -1,0 +1,199 @@
+// Golden runs: the exact outcome of several seeded simulations, pinned so that performance work
+// cannot change results unnoticed. Each case pins an FNV-1a hash of the final belief map, the
+// iteration count and status, a hash of the whole trajectory (positions, headings and modes of
+// every robot at every iteration, bit for bit) and the final positions as exact hex floats.
+//
+// Runs are capped (300 iterations on the office map) to stay fast under ASan; the state at the cap
+// is pinned. Floating-point results do not depend on the build type (no -ffast-math, and the x86-64
+// baseline has no FMA to contract into), so the same values hold in the release and asan presets.
+//
+// If a change is *meant* to alter results, re-pin with DISCOVERAGE_GOLDEN_PRINT=1 (prints the
+// actual values) and say why in the commit message.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "discoverage/io/map_loader.hpp"
+#include "discoverage/sim/simulation.hpp"
+
+namespace dc {
+namespace {
+
+struct Fnv1a {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= p[i];
+      h *= 0x100000001b3ULL;
+    }
+  }
+  void real(double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    bytes(&bits, sizeof bits);
+  }
+};
+
+std::filesystem::path testData() {
+  const char* dir = std::getenv("DISCOVERAGE_TEST_DATA");
+  return dir ? dir : "tests/data";
+}
+
+// The bundled maps sit next to the test data: <source>/tests/data -> <source>/data/maps.
+std::filesystem::path bundledMap(const char* name) { return testData() / ".." / ".." / "data" / "maps" / name; }
+
+struct Golden {
+  std::uint64_t belief_hash;
+  std::uint64_t trajectory_hash;
+  int iterations;
+  RunStatus status;
+  std::vector<Vec2> final_positions;
+};
+
+struct Outcome {
+  std::uint64_t belief_hash = 0;
+  std::uint64_t trajectory_hash = 0;
+  int iterations = 0;
+  RunStatus status = RunStatus::Running;
+  std::vector<Vec2> final_positions;
+};
+
+Outcome runCase(const std::filesystem::path& map, SimConfig c) {
+  const TruthMap truth = io::loadMap(map);
+  std::vector<Vec2> starts = c.starts;
+  if (starts.empty()) {
+    std::mt19937_64 rng(c.seed ^ 0x5bd1e995ULL);  // as the command line does
+    starts = randomStarts(truth, c.robot_count, c.robot_radius, rng);
+  }
+  EXPECT_EQ(checkStarts(truth, starts, c.robot_radius), "");
+  StrategyBuild b = makeStrategy(c.strategy, c.strategy_parameters);
+  EXPECT_TRUE(b.strategy) << b.error;
+  Simulation sim(truth, c, starts, std::move(b.strategy));
+  sim.run();
+  Outcome o;
+  Fnv1a belief;
+  const Grid<Knowledge>& k = sim.belief().knowledge();
+  for (int i = 0; i < k.size(); ++i) {
+    const auto v = static_cast<std::uint8_t>(k[i]);
+    belief.bytes(&v, 1);
+  }
+  o.belief_hash = belief.h;
+  Fnv1a traj;
+  for (const RobotState& r : sim.trajectory()) {
+    traj.real(r.position.x);
+    traj.real(r.position.y);
+    traj.real(r.heading);
+    traj.real(r.path_length);
+    const auto mode = static_cast<std::uint8_t>(r.mode);
+    traj.bytes(&mode, 1);
+  }
+  o.trajectory_hash = traj.h;
+  o.iterations = sim.iteration();
+  o.status = sim.status();
+  for (const RobotState& r : sim.robots()) o.final_positions.push_back(r.position);
+  return o;
+}
+
+void expectGolden(const char* name, const Outcome& o, const Golden& g) {
+  if (std::getenv("DISCOVERAGE_GOLDEN_PRINT")) {
+    std::printf("%s: {0x%016llxULL, 0x%016llxULL, %d, RunStatus::%s, {", name,
+                static_cast<unsigned long long>(o.belief_hash),
+                static_cast<unsigned long long>(o.trajectory_hash), o.iterations,
+                std::string(toString(o.status)).c_str());
+    for (const Vec2 p : o.final_positions) std::printf("{%a, %a}, ", p.x, p.y);
+    std::printf("}}\n");
+  }
+  EXPECT_EQ(o.belief_hash, g.belief_hash) << name;
+  EXPECT_EQ(o.trajectory_hash, g.trajectory_hash) << name;
+  EXPECT_EQ(o.iterations, g.iterations) << name;
+  EXPECT_EQ(o.status, g.status) << name;
+  ASSERT_EQ(o.final_positions.size(), g.final_positions.size()) << name;
+  for (std::size_t r = 0; r < g.final_positions.size(); ++r) {
+    EXPECT_EQ(o.final_positions[r].x, g.final_positions[r].x) << name << " robot " << r;
+    EXPECT_EQ(o.final_positions[r].y, g.final_positions[r].y) << name << " robot " << r;
+  }
+}
+
+SimConfig officeConfig(const char* strategy, int robots) {
+  SimConfig c;  // data/scenarios/office.yaml
+  c.strategy = strategy;
+  c.sensor_range = 2.0;
+  c.speed = 0.1;
+  c.seed = 1;
+  c.max_iterations = 300;
+  if (robots == 1) {
+    c.starts = {{1.0, 5.0}};
+  } else {
+    c.robot_count = robots;
+  }
+  return c;
+}
+
+TEST(Golden, OfficeDisCoverageOneRobot) {
+  expectGolden("office discoverage 1", runCase(bundledMap("office.txt"), officeConfig("discoverage", 1)),
+               {0xb7393dcf37f9ed69ULL, 0x861825548030764cULL, 300, RunStatus::MaxIterations, {{0x1.a60f3faa3196fp+3, 0x1.e2160d2b2d242p+2}}});
+}
+
+TEST(Golden, OfficeDisCoverageThreeRobots) {
+  expectGolden("office discoverage 3", runCase(bundledMap("office.txt"), officeConfig("discoverage", 3)),
+               {0x9808e4743b2b6e6dULL, 0xcc3437425e5f192bULL, 300, RunStatus::MaxIterations, {{0x1.b0b9cf203d1e4p+3, 0x1.c245b7655d747p+1}, {0x1.9ecf37f8d99eep+1, 0x1.8d4cce68a146fp+1}, {0x1.8eb417d85f9bdp+3, 0x1.a4492ac1d39f6p+1}}});
+}
+
+TEST(Golden, OfficeMinDistOneRobot) {
+  expectGolden("office mindist 1", runCase(bundledMap("office.txt"), officeConfig("mindist", 1)),
+               {0x8c112b2e265d6de8ULL, 0x1e3a3669c2222236ULL, 300, RunStatus::MaxIterations, {{0x1.2e7ab373b443ep+3, 0x1.8e6d1adc650b8p+0}}});
+}
+
+TEST(Golden, OfficeMinDistThreeRobots) {
+  expectGolden("office mindist 3", runCase(bundledMap("office.txt"), officeConfig("mindist", 3)),
+               {0x2353d45f1224a1d8ULL, 0x6a68b7123f5c8da3ULL, 300, RunStatus::MaxIterations, {{0x1.b04e9c5b89bbfp+3, 0x1.14fa697349528p+2}, {0x1.6cccccccd0f2bp+1, 0x1.233332fded1b5p+2}, {0x1.c4b5dacfbfca5p+2, 0x1.61ef1da9bd7c8p+2}}});
+}
+
+// Unicycle with heading and position noise, inflated obstacles, run to completion plus coverage.
+TEST(Golden, TwoRoomsUnicycleWithNoise) {
+  SimConfig c;
+  c.strategy = "discoverage";
+  c.sensor_range = 0.4;
+  c.speed = 0.1;
+  c.robot_radius = 0.05;
+  c.dynamics = DynamicsKind::Unicycle;
+  c.unicycle.heading_noise = 0.05;
+  c.unicycle.position_noise = 0.005;
+  c.seed = 7;
+  c.starts = {{0.55, 0.25}, {2.55, 0.95}};
+  c.max_iterations = 3000;
+  c.coverage_iterations = 20;
+  expectGolden("two_rooms unicycle", runCase(testData() / "maps" / "two_rooms.txt", c),
+               {0xff521222ecb716dcULL, 0x6859f7563c4408ddULL, 133, RunStatus::Complete, {{0x1.108586c0c45c4p+0, 0x1.539cd5cd18766p-1}, {0x1.3710bf383ef9cp+1, 0x1.13d5678eaff8bp-1}}});
+}
+
+// The coordinated baseline and MinDist with many robots on the small map, run to completion.
+TEST(Golden, TwoRoomsCoordinatedAndMinDistFourRobots) {
+  for (const char* strategy : {"coordinated", "mindist"}) {
+    SimConfig c;
+    c.strategy = strategy;
+    c.sensor_range = 0.4;
+    c.speed = 0.1;
+    c.robot_count = 4;
+    c.seed = 3;
+    c.max_iterations = 3000;
+    c.coverage_iterations = 10;
+    const Outcome o = runCase(testData() / "maps" / "two_rooms.txt", c);
+    if (std::string(strategy) == "coordinated") {
+      expectGolden("two_rooms coordinated 4", o, {0xff521222ecb716dcULL, 0xb1372c739cc2043eULL, 30, RunStatus::Complete, {{0x1.399999999999ap+1, 0x1.199999999999ap-1}, {0x1.1999999999999p-1, 0x1p-2}, {0x1.199999999999ap-1, 0x1.b333333333334p-1}, {0x1.7333333333334p+0, 0x1.4cccccccccccdp-1}}});
+    } else {
+      expectGolden("two_rooms mindist 4", o, {0xff521222ecb716dcULL, 0x65f4675541954073ULL, 32, RunStatus::Complete, {{0x1.399999999999ap+1, 0x1.199999999999ap-1}, {0x1.ccccccccccccdp-2, 0x1.199999999999ap-1}, {0x1.2666666666667p+0, 0x1.b333333333334p-1}, {0x1.a666666666667p+0, 0x1.199999999999ap-1}}});
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dc
