@@ -4,6 +4,7 @@ add_executable(discoverage
   discoverage/run_command.cpp
   discoverage/render_command.cpp
   discoverage/batch_command.cpp
+  discoverage/bench_command.cpp
 )
 target_compile_definitions(discoverage PRIVATE DISCOVERAGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                DISCOVERAGE_VERSION="${PROJECT_VERSION}")

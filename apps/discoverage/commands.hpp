@@ -16,6 +16,9 @@ std::function<int()> addStrategiesCommand(CLI::App& app);
 /// none of them was given.
 std::function<int()> addBatchCommands(CLI::App& app);
 
+/// Registers `bench` (bench_command.cpp): per-phase timing without output files.
+std::function<int()> addBenchCommand(CLI::App& app);
+
 /// Directory of the bundled maps and scenarios.
 std::filesystem::path dataDirectory();
 

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const auto strategies = dc::app::addStrategiesCommand(app);
   const auto render = dc::app::addRenderCommand(app);
   const auto batch = dc::app::addBatchCommands(app);
+  const auto bench = dc::app::addBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("strategies")) return strategies();
     if (app.got_subcommand("render")) return render();
+    if (app.got_subcommand("bench")) return bench();
     if (const int rc = batch(); rc >= 0) return rc;
   } catch (const dc::io::InputError& e) {
     std::cerr << "discoverage: error: " << e.what() << "\n";

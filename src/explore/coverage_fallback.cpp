@@ -1,6 +1,7 @@
 #include "discoverage/explore/coverage_fallback.hpp"
 
 #include <cassert>
+#include <chrono>
 #include <limits>
 
 namespace dc {
@@ -14,6 +15,7 @@ void coverageDecisions(const TeamView& view, std::span<const std::uint8_t> needs
   bool any = false;
   for (int i = 0; i < n; ++i) any = any || needs_coverage[i];
   if (!any) return;
+  const auto t0 = view.times ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
 
   s.sum_x.assign(n, 0.0);
   s.sum_y.assign(n, 0.0);
@@ -61,6 +63,8 @@ void coverageDecisions(const TeamView& view, std::span<const std::uint8_t> needs
     const int corner = view.directions.first_corner[target];
     d.goal_distance = distance(p, geo.cellCentre(corner >= 0 ? corner : target));
   }
+  if (view.times)
+    view.times->fallback_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace dc

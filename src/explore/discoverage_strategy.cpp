@@ -1,6 +1,7 @@
 #include "discoverage/explore/discoverage_strategy.hpp"
 
 #include <cassert>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -57,7 +58,10 @@ void DisCoverageStrategy::decide(const TeamView& view, std::span<Decision> decis
   assert(static_cast<int>(decisions.size()) == n);
   needs_coverage_.assign(n, 0);
   for (int i = 0; i < n; ++i) {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = view.times ? Clock::now() : Clock::time_point{};
     const double sigma = objectiveTerms(view, i, terms_);
+    if (view.times) view.times->objective_s += std::chrono::duration<double>(Clock::now() - t0).count();
     if (terms_.empty()) {
       needs_coverage_[i] = 1;
       continue;

@@ -4,6 +4,7 @@ add_library(discoverage_sim
   config.cpp
   statistics.cpp
   motion.cpp
+  profile.cpp
   replay.cpp
   simulation.cpp
 )

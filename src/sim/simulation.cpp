@@ -203,6 +203,7 @@ void Simulation::computeFields() {
   for (const RobotState& r : robots_) traversable_.at(geo.cellAt(r.position)) = 1;
   blocking_.reset(geo.width, geo.height);
   for (int i = 0; i < blocking_.size(); ++i) blocking_[i] = traversable_[i] ? 0 : 1;
+  endPhase(Phase::Masks);
   positions_.clear();
   headings_.clear();
   for (const RobotState& r : robots_) {
@@ -210,18 +211,37 @@ void Simulation::computeFields() {
     headings_.push_back(r.heading);
   }
   computeGeodesicField(traversable_, geo, positions_, config_.distance_mode, field_, geodesic_scratch_);
+  endPhase(Phase::Geodesic);
   computeDirectionField(blocking_, geo, positions_, field_, directions_, direction_scratch_);
+  endPhase(Phase::Directions);
   partitionFrontiers(belief_.frontierCells(), field_.owner, static_cast<int>(robots_.size()), partition_);
+  endPhase(Phase::Partition);
 }
 
 TeamView Simulation::currentView() {
   computeFields();
-  return TeamView{truth_.geometry, belief_, traversable_, blocking_, field_, directions_,
-                  partition_, positions_, headings_, config_.speed, config_.sensor_range};
+  return TeamView{truth_.geometry, belief_,  traversable_, blocking_,
+                  field_,          directions_, partition_,  positions_,
+                  headings_,       config_.speed, config_.sensor_range, profile_ ? &decide_times_ : nullptr};
+}
+
+void Simulation::startPhases() {
+  if (!profile_) return;
+  *profile_ = PhaseTimes{};
+  decide_times_ = DecideTimes{};
+  phase_start_ = std::chrono::steady_clock::now();
+}
+
+void Simulation::endPhase(Phase phase) {
+  if (!profile_) return;
+  const auto now = std::chrono::steady_clock::now();
+  (*profile_)[phase] += std::chrono::duration<double>(now - phase_start_).count();
+  phase_start_ = now;
 }
 
 bool Simulation::step() {
   if (status_ != RunStatus::Running) return false;
+  startPhases();
   const TeamView view = currentView();
   if (partition_.total() == 0) {
     if (completed_at_ < 0) completed_at_ = iteration_;
@@ -238,15 +258,26 @@ bool Simulation::step() {
     return false;
   }
   strategy_->decide(view, decisions_);
+  if (profile_) {
+    // decide() as a whole lands in Heading; its timed parts are moved to their own phases.
+    endPhase(Phase::Heading);
+    PhaseTimes& t = *profile_;
+    t[Phase::Objective] = decide_times_.objective_s;
+    t[Phase::Fallback] = decide_times_.fallback_s;
+    t[Phase::Heading] -= decide_times_.objective_s + decide_times_.fallback_s;
+  }
   for (std::size_t i = 0; i < robots_.size(); ++i)
     applyDynamics(config_, blocking_, truth_.geometry, decisions_[i], rng_, robots_[i]);
+  endPhase(Phase::Motion);
   senseAll();
+  endPhase(Phase::Sensing);
   ++iteration_;
   if (belief_.knownFreeCount() > last_known_free_) {
     last_known_free_ = belief_.knownFreeCount();
     last_growth_iteration_ = iteration_;
   }
   record();
+  endPhase(Phase::Record);
   return true;
 }
 

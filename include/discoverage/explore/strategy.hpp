@@ -20,6 +20,13 @@
 
 namespace dc {
 
+/// Optional timing of parts of Strategy::decide() [s], accumulated (+=) by the strategies that have
+/// such parts when TeamView::times is set (a profiler); the caller zeroes it.
+struct DecideTimes {
+  double objective_s = 0.0;  ///< building the objective (DisCoverage: star transform + weights)
+  double fallback_s = 0.0;   ///< the coverage fallback (include/discoverage/explore/coverage_fallback.hpp)
+};
+
 /// What every strategy may look at in one iteration. All references stay valid for the call.
 struct TeamView {
   const GridGeometry& geometry;
@@ -35,6 +42,7 @@ struct TeamView {
   std::span<const double> headings;    ///< previous commanded headings [rad]
   double speed = 0.0;                  ///< nominal travel per iteration v [m/iteration]
   double sensor_range = 0.0;           ///< sensing radius r [m] of every robot (> 0 in a run)
+  DecideTimes* times = nullptr;        ///< optional timing; null = no clock is read
 
   int robotCount() const { return static_cast<int>(positions.size()); }
   /// True when frontier cell q is the cell robot i stands in. Strategies leave such cells out as

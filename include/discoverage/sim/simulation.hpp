@@ -12,6 +12,7 @@
 //  4. moves every robot (collision-safe dynamics), then every robot senses (ideal communication:
 //     one shared belief map).
 
+#include <chrono>
 #include <memory>
 #include <random>
 #include <span>
@@ -28,6 +29,7 @@
 #include "discoverage/explore/strategy.hpp"
 #include "discoverage/sim/config.hpp"
 #include "discoverage/sim/motion.hpp"
+#include "discoverage/sim/profile.hpp"
 
 namespace dc {
 
@@ -69,6 +71,10 @@ class Simulation {
   bool step();
   /// Steps until the run ends.
   void run();
+  /// With a non-null `times`, every following step() overwrites it with the durations of its
+  /// phases (include/discoverage/sim/profile.hpp); null (the default) reads no clock at all.
+  /// `times` must outlive its use.
+  void setProfiler(PhaseTimes* times) { profile_ = times; }
 
   RunStatus status() const { return status_; }
   int iteration() const { return iteration_; }
@@ -99,6 +105,8 @@ class Simulation {
   void computeFields();
   void senseAll();
   void record();
+  void startPhases();
+  void endPhase(Phase phase);
 
   TruthMap truth_;
   SimConfig config_;
@@ -119,6 +127,9 @@ class Simulation {
   FrontierPartition partition_;
   SensorScratch sensor_scratch_;
   std::vector<Decision> decisions_;
+  PhaseTimes* profile_ = nullptr;
+  DecideTimes decide_times_;
+  std::chrono::steady_clock::time_point phase_start_;
 
   RunStatus status_ = RunStatus::Running;
   int iteration_ = 0;

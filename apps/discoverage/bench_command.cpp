@@ -1,0 +1,93 @@
+// `discoverage bench`: per-phase timing of complete runs without output files.
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "discoverage/io/errors.hpp"
+#include "discoverage/io/map_loader.hpp"
+#include "discoverage/io/scenario.hpp"
+#include "discoverage/sim/profile.hpp"
+#include "discoverage/sim/simulation.hpp"
+
+namespace dc::app {
+namespace {
+
+struct BenchCliOptions {
+  std::string scenario, map, strategy;
+  int robots = 0, iterations = 0, repeat = 1;
+  std::uint64_t seed = 0;
+  bool json = false;
+};
+
+int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
+  io::Scenario scenario;
+  std::filesystem::path scenario_path = o.scenario;
+  if (o.scenario.empty() && o.map.empty()) scenario_path = dataDirectory() / "scenarios" / "office.yaml";
+  if (!scenario_path.empty()) scenario = io::loadScenario(scenario_path);
+  SimConfig& c = scenario.config;
+  if (!o.map.empty()) scenario.map_path = o.map;
+  if (scenario.map_path.empty())
+    throw io::InputError(scenario_path.string(), "no map given (add 'map:' to the scenario or pass --map)");
+  if (cmd->count("--strategy")) {
+    if (o.strategy != c.strategy) c.strategy_parameters.clear();
+    c.strategy = o.strategy;
+  }
+  // A map without a scenario, or an explicit team size, uses seeded random starts.
+  if (cmd->count("--robots") || (o.scenario.empty() && !o.map.empty())) {
+    c.robot_count = o.robots > 0 ? o.robots : 1;
+    c.starts.clear();
+    c.start_headings.clear();
+  }
+  if (cmd->count("--seed")) c.seed = o.seed;
+  const std::string config_error = validateConfig(c);
+  if (!config_error.empty()) throw io::InputError("configuration", config_error);
+  const StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters);
+  if (!build.strategy) throw io::InputError("strategy", build.error);
+
+  const TruthMap truth = io::loadMap(scenario.map_path);
+  std::vector<Vec2> starts = c.starts;
+  if (starts.empty()) {
+    std::mt19937_64 start_rng(c.seed ^ 0x5bd1e995ULL);  // as `run` does
+    starts = randomStarts(truth, c.robot_count, c.robot_radius, start_rng);
+    if (static_cast<int>(starts.size()) != c.robot_count) {
+      std::ostringstream m;
+      m << "not enough free cells for " << c.robot_count << " robots of radius " << c.robot_radius << " m";
+      throw io::InputError(scenario.map_path.string(), m.str());
+    }
+  }
+  const std::string start_error = checkStarts(truth, starts, c.robot_radius);
+  if (!start_error.empty()) throw io::InputError(scenario.map_path.string(), start_error);
+
+  const BenchReport report = benchmarkRuns(truth, c, starts, {o.repeat, o.iterations});
+  if (o.json) {
+    std::fputs(formatBenchJson(report).c_str(), stdout);
+  } else {
+    std::printf("%s, %s\n", scenario.map_path.string().c_str(), c.strategy.c_str());
+    std::fputs(formatBenchTable(report).c_str(), stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addBenchCommand(CLI::App& app) {
+  auto opts = std::make_shared<BenchCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Time complete runs per phase without writing any file (default: the bundled office scenario).");
+  cmd->add_option("scenario", opts->scenario, "Scenario file (YAML)")->check(CLI::ExistingFile);
+  cmd->add_option("--map", opts->map, "Map: ROS map_server YAML, or a text map (.txt)")->check(CLI::ExistingFile);
+  std::vector<std::string> names;
+  for (const auto& s : strategies()) names.emplace_back(s.name);
+  cmd->add_option("--strategy", opts->strategy, "Exploration strategy")->check(CLI::IsMember(names));
+  cmd->add_option("--robots", opts->robots, "Number of robots at random seeded starts")->check(CLI::PositiveNumber);
+  cmd->add_option("--iterations", opts->iterations, "Iteration cap per run (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--repeat", opts->repeat, "Complete runs (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", opts->seed, "Seed for random starts and noise");
+  cmd->add_flag("--json", opts->json, "Print one JSON object instead of the table");
+  return [cmd, opts] { return executeBench(cmd, *opts); };
+}
+
+}  // namespace dc::app
