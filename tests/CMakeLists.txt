@@ -56,6 +56,8 @@ dc_add_test(sim_tests
 
 dc_add_test(golden_tests SOURCES sim/golden_test.cpp LIBS discoverage::io discoverage::sim)  # pinned seeded runs
 
+dc_add_test(allocation_tests SOURCES sim/allocation_test.cpp LIBS discoverage::sim)  # counting operator new
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)  # the render tests decode PNGs with Cairo
 dc_add_test(render_tests

@@ -195,14 +195,47 @@ void Simulation::senseAll() {
     sense(truth_, truth_blocking_, r.position, config_.sensor_range, belief_, sensor_scratch_);
 }
 
-void Simulation::computeFields() {
+void Simulation::updateMasks() {
   const GridGeometry& geo = truth_.geometry;
   const Grid<std::uint8_t>& known = belief_.traversable();
-  traversable_ = known;
+  auto set = [&](int i, std::uint8_t traversable) {
+    traversable_[i] = traversable;
+    blocking_[i] = traversable ? 0 : 1;
+  };
+  if (!masks_valid_) {
+    traversable_ = known;
+    blocking_.reset(geo.width, geo.height);
+    for (int i = 0; i < blocking_.size(); ++i) blocking_[i] = traversable_[i] ? 0 : 1;
+    masks_valid_ = true;
+  } else {
+    // The belief's traversability changes only at newly known cells and, for a new obstacle,
+    // within its inflation disk; the change list covers everything since the last sensing, which
+    // is all that happened since the previous call. Re-applying it (currentView() twice) is
+    // harmless.
+    for (const int i : own_cells_) set(i, known[i]);
+    const bool inflating = !belief_.inflationOffsets().empty() && belief_.inflationRadius() > 0.0;
+    for (const int i : belief_.changedCells()) {
+      set(i, known[i]);
+      if (!inflating || belief_.at(i) != Knowledge::Obstacle) continue;
+      const Cell c = geo.cellOf(i);
+      for (const Cell d : belief_.inflationOffsets()) {
+        const Cell n{c.x + d.x, c.y + d.y};
+        if (geo.contains(n)) set(geo.index(n), known.at(n));
+      }
+    }
+  }
   // A robot's own cell is always usable as a source, even if a newly sensed obstacle inflated it.
-  for (const RobotState& r : robots_) traversable_.at(geo.cellAt(r.position)) = 1;
-  blocking_.reset(geo.width, geo.height);
-  for (int i = 0; i < blocking_.size(); ++i) blocking_[i] = traversable_[i] ? 0 : 1;
+  own_cells_.clear();
+  for (const RobotState& r : robots_) {
+    const int i = geo.index(geo.cellAt(r.position));
+    own_cells_.push_back(i);
+    set(i, 1);
+  }
+}
+
+void Simulation::computeFields() {
+  const GridGeometry& geo = truth_.geometry;
+  updateMasks();
   endPhase(Phase::Masks);
   positions_.clear();
   headings_.clear();
@@ -279,6 +312,12 @@ bool Simulation::step() {
   record();
   endPhase(Phase::Record);
   return true;
+}
+
+void Simulation::revealAll() {
+  for (int i = 0; i < truth_.cells.size(); ++i)
+    belief_.observe(i, truth_.cells[i] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle);
+  last_known_free_ = belief_.knownFreeCount();
 }
 
 void Simulation::run() {

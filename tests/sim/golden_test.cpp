@@ -12,11 +12,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -192,6 +195,52 @@ TEST(Golden, TwoRoomsCoordinatedAndMinDistFourRobots) {
     } else {
       expectGolden("two_rooms mindist 4", o, {0xff521222ecb716dcULL, 0x65f4675541954073ULL, 32, RunStatus::Complete, {{0x1.399999999999ap+1, 0x1.199999999999ap-1}, {0x1.ccccccccccccdp-2, 0x1.199999999999ap-1}, {0x1.2666666666667p+0, 0x1.b333333333334p-1}, {0x1.a666666666667p+0, 0x1.199999999999ap-1}}});
     }
+  }
+}
+
+// The simulator keeps its traversable/blocking masks incrementally; they must always equal the
+// belief's traversable cells plus the robots' own cells (and the inverse).
+TEST(Golden, IncrementalMasksEqualAFullRecompute) {
+  const TruthMap truth = io::loadMap(testData() / "maps" / "two_rooms.txt");
+  for (const double radius : {0.0, 0.05, 0.12}) {
+    SimConfig c;
+    c.sensor_range = 0.5;
+    c.robot_radius = radius;
+    c.max_iterations = 400;
+    c.coverage_iterations = 5;
+    const std::vector<Vec2> starts{{0.45, 0.45}, {2.55, 0.65}};
+    ASSERT_EQ(checkStarts(truth, starts, radius), "");
+    Simulation sim(truth, c, starts, makeStrategy("discoverage", {}).strategy);
+    int steps = 0;
+    do {
+      const TeamView view = sim.currentView();
+      Grid<std::uint8_t> want = sim.belief().traversable();
+      for (const RobotState& r : sim.robots()) want.at(truth.geometry.cellAt(r.position)) = 1;
+      for (int i = 0; i < want.size(); ++i) {
+        ASSERT_EQ(view.traversable[i], want[i]) << "radius " << radius << " step " << steps << " cell " << i;
+        ASSERT_EQ(view.blocking[i], want[i] ? 0 : 1) << "radius " << radius << " step " << steps;
+      }
+      ++steps;
+    } while (sim.step());
+    EXPECT_GT(steps, 5);
+  }
+}
+
+TEST(Golden, WrapAngleFastPathsMatchFmod) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  auto reference = [&](double a) {
+    a = std::fmod(a + std::numbers::pi, two_pi);
+    if (a < 0.0) a += two_pi;
+    return a - std::numbers::pi;
+  };
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-20.0, 20.0);
+  std::vector<double> xs{0.0, -0.0, std::numbers::pi, -std::numbers::pi, two_pi, -two_pi, 3 * std::numbers::pi,
+                         -3 * std::numbers::pi, std::nextafter(std::numbers::pi, 0.0), 1e-300, -1e-300};
+  for (int i = 0; i < 100000; ++i) xs.push_back(u(rng));
+  for (const double x : xs) {
+    const double got = wrapAngle(x), want = reference(x);
+    ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << std::hexfloat << x;
   }
 }
 

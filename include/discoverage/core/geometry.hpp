@@ -44,7 +44,14 @@ inline Vec2 unitVector(double heading) { return {std::cos(heading), std::sin(hea
 /// Wraps an angle [rad] into [-pi, pi).
 inline double wrapAngle(double a) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  a = std::fmod(a + std::numbers::pi, kTwoPi);
+  a += std::numbers::pi;
+  // Fast paths giving exactly what fmod gives: fmod(a, 2pi) is a itself for |a| < 2pi, and
+  // a - 2pi for a in [2pi, 4pi), where the subtraction is exact (Sterbenz lemma).
+  if (a >= kTwoPi && a < 2.0 * kTwoPi) {
+    a -= kTwoPi;
+  } else if (!(a > -kTwoPi && a < kTwoPi)) {
+    a = std::fmod(a, kTwoPi);
+  }
   if (a < 0.0) a += kTwoPi;
   return a - std::numbers::pi;
 }

@@ -71,6 +71,10 @@ class Simulation {
   bool step();
   /// Steps until the run ends.
   void run();
+  /// Marks every cell of the truth as known (Void and Obstacle as obstacle), as if the team had
+  /// explored everything; for benchmarks and tests of the explored steady state (coverage).
+  /// Cost O(cells).
+  void revealAll();
   /// With a non-null `times`, every following step() overwrites it with the durations of its
   /// phases (include/discoverage/sim/profile.hpp); null (the default) reads no clock at all.
   /// `times` must outlive its use.
@@ -103,6 +107,7 @@ class Simulation {
 
  private:
   void computeFields();
+  void updateMasks();
   void senseAll();
   void record();
   void startPhases();
@@ -117,7 +122,11 @@ class Simulation {
   std::mt19937_64 rng_;
 
   // Per-iteration buffers, reused.
+  // traversable_ = belief traversable + the robots' own cells (own_cells_), blocking_ its inverse;
+  // maintained incrementally from the belief's change list after the first full copy.
   Grid<std::uint8_t> traversable_, blocking_;
+  std::vector<int> own_cells_;
+  bool masks_valid_ = false;
   std::vector<Vec2> positions_;
   std::vector<double> headings_;
   GeodesicField field_;
