@@ -20,7 +20,8 @@
 namespace {
 
 dc::TruthMap emptyRoom(int w, int h) {
-  dc::TruthMap t{dc::GridGeometry{w, h, 0.1, {0.0, 0.0}}, dc::Grid<dc::Truth>(w, h, dc::Truth::Free)};
+  dc::TruthMap t{dc::GridGeometry{w, h, 0.1, {0.0, 0.0}},
+                 dc::Grid<dc::Truth>(w, h, dc::Truth::Free)};
   for (int x = 0; x < w; ++x) t.cells.at(x, 0) = t.cells.at(x, h - 1) = dc::Truth::Obstacle;
   for (int y = 0; y < h; ++y) t.cells.at(0, y) = t.cells.at(w - 1, y) = dc::Truth::Obstacle;
   return t;
@@ -28,7 +29,8 @@ dc::TruthMap emptyRoom(int w, int h) {
 
 // Perfect maze on a grid of `pitch`-cell rooms with 2-cell walls (iterative backtracker).
 dc::TruthMap maze(int size, int pitch, std::uint64_t seed) {
-  dc::TruthMap t{dc::GridGeometry{size, size, 0.1, {0.0, 0.0}}, dc::Grid<dc::Truth>(size, size, dc::Truth::Obstacle)};
+  dc::TruthMap t{dc::GridGeometry{size, size, 0.1, {0.0, 0.0}},
+                 dc::Grid<dc::Truth>(size, size, dc::Truth::Obstacle)};
   const int n = size / pitch;
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(n * n), 0);
   std::vector<int> stack{0};
@@ -45,7 +47,8 @@ dc::TruthMap maze(int size, int pitch, std::uint64_t seed) {
     const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
     for (int k = 0; k < 4; ++k) {
       const int nx = cx + dx[k], ny = cy + dy[k];
-      if (nx >= 0 && ny >= 0 && nx < n && ny < n && !seen[static_cast<std::size_t>(ny * n + nx)]) options[count++] = k;
+      if (nx >= 0 && ny >= 0 && nx < n && ny < n && !seen[static_cast<std::size_t>(ny * n + nx)])
+        options[count++] = k;
     }
     if (count == 0) {
       stack.pop_back();
@@ -58,8 +61,10 @@ dc::TruthMap maze(int size, int pitch, std::uint64_t seed) {
     carve(nx * pitch + 2, ny * pitch + 2, nx * pitch + pitch, ny * pitch + pitch);
     // Open the wall between the two rooms.
     const int lx = std::min(cx, nx) * pitch + 2, ly = std::min(cy, ny) * pitch + 2;
-    if (dx[k] != 0) carve(lx, ly, lx + 2 * pitch - 2, ly + pitch - 2);
-    else carve(lx, ly, lx + pitch - 2, ly + 2 * pitch - 2);
+    if (dx[k] != 0)
+      carve(lx, ly, lx + 2 * pitch - 2, ly + pitch - 2);
+    else
+      carve(lx, ly, lx + pitch - 2, ly + 2 * pitch - 2);
   }
   return t;
 }
@@ -90,10 +95,14 @@ const dc::TruthMap& cachedMap(int which) {
   static const dc::TruthMap big_maze = maze(1024, 16, 11);
   static const dc::TruthMap blocks = randomBlocks(2048, 0.15, 12);
   switch (which) {
-    case 0: return room;
-    case 1: return office;
-    case 2: return big_maze;
-    default: return blocks;
+    case 0:
+      return room;
+    case 1:
+      return office;
+    case 2:
+      return big_maze;
+    default:
+      return blocks;
   }
 }
 
@@ -106,7 +115,8 @@ std::unique_ptr<dc::Simulation> makeSim(const dc::TruthMap& truth, int robots, b
   if (explored) c.coverage_iterations = 1 << 30;
   std::mt19937_64 rng(static_cast<std::uint64_t>(robots) * 7919u);
   std::vector<dc::Vec2> starts = dc::randomStarts(truth, robots, 0.0, rng);
-  auto sim = std::make_unique<dc::Simulation>(truth, c, std::move(starts), dc::makeStrategy("discoverage", {}).strategy);
+  auto sim = std::make_unique<dc::Simulation>(truth, c, std::move(starts),
+                                              dc::makeStrategy("discoverage", {}).strategy);
   if (explored) sim->revealAll();
   return sim;
 }
@@ -128,10 +138,18 @@ void iteration(benchmark::State& state, int which, bool explored) {
   state.counters["known_free"] = sim->belief().knownFreeCount();
 }
 
-void BM_IterationRoom64(benchmark::State& s) { iteration(s, 0, false); }
-void BM_IterationOffice(benchmark::State& s) { iteration(s, 1, false); }
-void BM_IterationMaze1024Explored(benchmark::State& s) { iteration(s, 2, true); }
-void BM_IterationBlocks2048Explored(benchmark::State& s) { iteration(s, 3, true); }
+void BM_IterationRoom64(benchmark::State& s) {
+  iteration(s, 0, false);
+}
+void BM_IterationOffice(benchmark::State& s) {
+  iteration(s, 1, false);
+}
+void BM_IterationMaze1024Explored(benchmark::State& s) {
+  iteration(s, 2, true);
+}
+void BM_IterationBlocks2048Explored(benchmark::State& s) {
+  iteration(s, 3, true);
+}
 
 void plainBfs(benchmark::State& state, int which) {
   const dc::TruthMap& truth = cachedMap(which);
@@ -147,7 +165,9 @@ void plainBfs(benchmark::State& state, int which) {
     while (head < tail) {
       const int c = queue[static_cast<std::size_t>(head++)];
       for (const int nb : {c + 1, c - 1, c + w, c - w}) {
-        if (nb < 0 || nb >= n || truth.cells[nb] != dc::Truth::Free || dist[static_cast<std::size_t>(nb)] >= 0) continue;
+        if (nb < 0 || nb >= n || truth.cells[nb] != dc::Truth::Free ||
+            dist[static_cast<std::size_t>(nb)] >= 0)
+          continue;
         dist[static_cast<std::size_t>(nb)] = dist[static_cast<std::size_t>(c)] + 1;
         queue[static_cast<std::size_t>(tail++)] = nb;
       }
@@ -155,14 +175,30 @@ void plainBfs(benchmark::State& state, int which) {
     benchmark::DoNotOptimize(tail);
   }
 }
-void BM_PlainBfsMaze1024(benchmark::State& s) { plainBfs(s, 2); }
-void BM_PlainBfsBlocks2048(benchmark::State& s) { plainBfs(s, 3); }
+void BM_PlainBfsMaze1024(benchmark::State& s) {
+  plainBfs(s, 2);
+}
+void BM_PlainBfsBlocks2048(benchmark::State& s) {
+  plainBfs(s, 3);
+}
 
 }  // namespace
 
 BENCHMARK(BM_IterationRoom64)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IterationOffice)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_IterationMaze1024Explored)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond)->Iterations(20);
-BENCHMARK(BM_IterationBlocks2048Explored)->Arg(1)->Arg(4)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_IterationMaze1024Explored)
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(16)
+    ->Arg(64)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
+BENCHMARK(BM_IterationBlocks2048Explored)
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(16)
+    ->Arg(64)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10);
 BENCHMARK(BM_PlainBfsMaze1024)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_PlainBfsBlocks2048)->Unit(benchmark::kMillisecond)->Iterations(10);

@@ -24,12 +24,14 @@ struct BenchCliOptions {
 int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
   io::Scenario scenario;
   std::filesystem::path scenario_path = o.scenario;
-  if (o.scenario.empty() && o.map.empty()) scenario_path = dataDirectory() / "scenarios" / "office.yaml";
+  if (o.scenario.empty() && o.map.empty())
+    scenario_path = dataDirectory() / "scenarios" / "office.yaml";
   if (!scenario_path.empty()) scenario = io::loadScenario(scenario_path);
   SimConfig& c = scenario.config;
   if (!o.map.empty()) scenario.map_path = o.map;
   if (scenario.map_path.empty())
-    throw io::InputError(scenario_path.string(), "no map given (add 'map:' to the scenario or pass --map)");
+    throw io::InputError(scenario_path.string(),
+                         "no map given (add 'map:' to the scenario or pass --map)");
   if (cmd->count("--strategy")) {
     if (o.strategy != c.strategy) c.strategy_parameters.clear();
     c.strategy = o.strategy;
@@ -53,7 +55,8 @@ int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
     starts = randomStarts(truth, c.robot_count, c.robot_radius, start_rng);
     if (static_cast<int>(starts.size()) != c.robot_count) {
       std::ostringstream m;
-      m << "not enough free cells for " << c.robot_count << " robots of radius " << c.robot_radius << " m";
+      m << "not enough free cells for " << c.robot_count << " robots of radius " << c.robot_radius
+        << " m";
       throw io::InputError(scenario.map_path.string(), m.str());
     }
   }
@@ -74,17 +77,23 @@ int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
 
 std::function<int()> addBenchCommand(CLI::App& app) {
   auto opts = std::make_shared<BenchCliOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "bench", "Time complete runs per phase without writing any file (default: the bundled office scenario).");
+  CLI::App* cmd = app.add_subcommand("bench",
+                                     "Time complete runs per phase without writing any file "
+                                     "(default: the bundled office scenario).");
   cmd->add_option("scenario", opts->scenario, "Scenario file (YAML)")->check(CLI::ExistingFile);
-  cmd->add_option("--map", opts->map, "Map: ROS map_server YAML, or a text map (.txt)")->check(CLI::ExistingFile);
+  cmd->add_option("--map", opts->map, "Map: ROS map_server YAML, or a text map (.txt)")
+      ->check(CLI::ExistingFile);
   std::vector<std::string> names;
   for (const auto& s : strategies()) names.emplace_back(s.name);
-  cmd->add_option("--strategy", opts->strategy, "Exploration strategy")->check(CLI::IsMember(names));
-  cmd->add_option("--robots", opts->robots, "Number of robots at random seeded starts")->check(CLI::PositiveNumber);
-  cmd->add_option("--iterations", opts->iterations, "Iteration cap per run (default: the scenario's)")
+  cmd->add_option("--strategy", opts->strategy, "Exploration strategy")
+      ->check(CLI::IsMember(names));
+  cmd->add_option("--robots", opts->robots, "Number of robots at random seeded starts")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--repeat", opts->repeat, "Complete runs (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--iterations", opts->iterations,
+                  "Iteration cap per run (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--repeat", opts->repeat, "Complete runs (default 1)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opts->seed, "Seed for random starts and noise");
   cmd->add_flag("--json", opts->json, "Print one JSON object instead of the table");
   return [cmd, opts] { return executeBench(cmd, *opts); };

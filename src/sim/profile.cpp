@@ -14,31 +14,46 @@ namespace dc {
 
 std::string_view toString(Phase phase) {
   switch (phase) {
-    case Phase::Masks: return "masks";
-    case Phase::Geodesic: return "geodesic";
-    case Phase::Directions: return "directions";
-    case Phase::Partition: return "partition";
-    case Phase::Objective: return "objective";
-    case Phase::Heading: return "heading";
-    case Phase::Fallback: return "fallback";
-    case Phase::Motion: return "motion";
-    case Phase::Sensing: return "sensing";
-    case Phase::Record: return "record";
+    case Phase::Masks:
+      return "masks";
+    case Phase::Geodesic:
+      return "geodesic";
+    case Phase::Directions:
+      return "directions";
+    case Phase::Partition:
+      return "partition";
+    case Phase::Objective:
+      return "objective";
+    case Phase::Heading:
+      return "heading";
+    case Phase::Fallback:
+      return "fallback";
+    case Phase::Motion:
+      return "motion";
+    case Phase::Sensing:
+      return "sensing";
+    case Phase::Record:
+      return "record";
   }
   return "unknown";
 }
 
-double PhaseTimes::total() const { return std::accumulate(seconds.begin(), seconds.end(), 0.0); }
+double PhaseTimes::total() const {
+  return std::accumulate(seconds.begin(), seconds.end(), 0.0);
+}
 
 TimeStats timeStats(std::vector<double>& samples) {
   if (samples.empty()) return {};
   TimeStats s;
-  s.mean_s = std::accumulate(samples.begin(), samples.end(), 0.0) / static_cast<double>(samples.size());
+  s.mean_s =
+      std::accumulate(samples.begin(), samples.end(), 0.0) / static_cast<double>(samples.size());
   const std::size_t mid = samples.size() / 2;
-  std::nth_element(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(mid), samples.end());
+  std::nth_element(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(mid),
+                   samples.end());
   s.median_s = samples[mid];
   if (samples.size() % 2 == 0) {
-    const double lower = *std::max_element(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(mid));
+    const double lower =
+        *std::max_element(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(mid));
     s.median_s = 0.5 * (s.median_s + lower);
   }
   return s;
@@ -77,7 +92,8 @@ BenchReport benchmarkRuns(const TruthMap& truth, SimConfig config, const std::ve
     }
     run_samples.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     report.iterations += sim.iteration();
-    report.reachable_cells = static_cast<int>(sim.reachableFreeArea() / truth.geometry.cellArea() + 0.5);
+    report.reachable_cells =
+        static_cast<int>(sim.reachableFreeArea() / truth.geometry.cellArea() + 0.5);
     report.status = std::string(toString(sim.status()));
     report.explored_fraction = sim.history().back().explored_fraction;
   }
@@ -87,7 +103,8 @@ BenchReport benchmarkRuns(const TruthMap& truth, SimConfig config, const std::ve
   const double total_run_s = std::accumulate(run_samples.begin(), run_samples.end(), 0.0);
   report.run = timeStats(run_samples);
   report.runs_per_second = total_run_s > 0.0 ? report.runs / total_run_s : 0.0;
-  report.cells_per_second = report.iteration.mean_s > 0.0 ? report.cells / report.iteration.mean_s : 0.0;
+  report.cells_per_second =
+      report.iteration.mean_s > 0.0 ? report.cells / report.iteration.mean_s : 0.0;
   report.peak_rss_bytes = peakResidentBytes();
   return report;
 }
@@ -95,19 +112,22 @@ BenchReport benchmarkRuns(const TruthMap& truth, SimConfig config, const std::ve
 std::string formatBenchTable(const BenchReport& r) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%d run(s), %lld iterations, %d robots, %d cells (%d reachable free), last run %s at %.2f %%\n",
+  std::snprintf(line, sizeof line,
+                "%d run(s), %lld iterations, %d robots, %d cells (%d reachable free), last run %s "
+                "at %.2f %%\n",
                 r.runs, static_cast<long long>(r.iterations), r.robots, r.cells, r.reachable_cells,
                 r.status.c_str(), 100.0 * r.explored_fraction);
   out += line;
-  std::snprintf(line, sizeof line, "%-12s %12s %12s %7s\n", "phase", "mean [us]", "median [us]", "share");
+  std::snprintf(line, sizeof line, "%-12s %12s %12s %7s\n", "phase", "mean [us]", "median [us]",
+                "share");
   out += line;
   double sum_mean = 0.0;
   for (const TimeStats& s : r.phase) sum_mean += s.mean_s;
   for (std::size_t p = 0; p < kPhaseCount; ++p) {
     const TimeStats& s = r.phase[p];
     std::snprintf(line, sizeof line, "%-12s %12.3f %12.3f %6.1f%%\n",
-                  std::string(toString(static_cast<Phase>(p))).c_str(), 1e6 * s.mean_s, 1e6 * s.median_s,
-                  sum_mean > 0.0 ? 100.0 * s.mean_s / sum_mean : 0.0);
+                  std::string(toString(static_cast<Phase>(p))).c_str(), 1e6 * s.mean_s,
+                  1e6 * s.median_s, sum_mean > 0.0 ? 100.0 * s.mean_s / sum_mean : 0.0);
     out += line;
   }
   std::snprintf(line, sizeof line, "%-12s %12.3f %12.3f\n", "iteration", 1e6 * r.iteration.mean_s,
@@ -124,24 +144,27 @@ std::string formatBenchTable(const BenchReport& r) {
 std::string formatBenchJson(const BenchReport& r) {
   std::string out = "{";
   char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "\"runs\": %d, \"iterations\": %lld, \"robots\": %d, \"cells\": %d, \"reachable_cells\": %d, "
-                "\"status\": \"%s\", \"explored_fraction\": %.6g, ",
-                r.runs, static_cast<long long>(r.iterations), r.robots, r.cells, r.reachable_cells,
-                r.status.c_str(), r.explored_fraction);
+  std::snprintf(
+      buf, sizeof buf,
+      "\"runs\": %d, \"iterations\": %lld, \"robots\": %d, \"cells\": %d, \"reachable_cells\": %d, "
+      "\"status\": \"%s\", \"explored_fraction\": %.6g, ",
+      r.runs, static_cast<long long>(r.iterations), r.robots, r.cells, r.reachable_cells,
+      r.status.c_str(), r.explored_fraction);
   out += buf;
   out += "\"phases\": {";
   for (std::size_t p = 0; p < kPhaseCount; ++p) {
-    std::snprintf(buf, sizeof buf, "%s\"%s\": {\"mean_s\": %.9g, \"median_s\": %.9g}", p ? ", " : "",
-                  std::string(toString(static_cast<Phase>(p))).c_str(), r.phase[p].mean_s, r.phase[p].median_s);
+    std::snprintf(buf, sizeof buf, "%s\"%s\": {\"mean_s\": %.9g, \"median_s\": %.9g}",
+                  p ? ", " : "", std::string(toString(static_cast<Phase>(p))).c_str(),
+                  r.phase[p].mean_s, r.phase[p].median_s);
     out += buf;
   }
-  std::snprintf(buf, sizeof buf,
-                "}, \"iteration\": {\"mean_s\": %.9g, \"median_s\": %.9g}, \"run\": {\"mean_s\": %.9g, "
-                "\"median_s\": %.9g}, \"runs_per_second\": %.6g, \"cells_per_second\": %.6g, "
-                "\"peak_rss_bytes\": %lld}\n",
-                r.iteration.mean_s, r.iteration.median_s, r.run.mean_s, r.run.median_s, r.runs_per_second,
-                r.cells_per_second, static_cast<long long>(r.peak_rss_bytes));
+  std::snprintf(
+      buf, sizeof buf,
+      "}, \"iteration\": {\"mean_s\": %.9g, \"median_s\": %.9g}, \"run\": {\"mean_s\": %.9g, "
+      "\"median_s\": %.9g}, \"runs_per_second\": %.6g, \"cells_per_second\": %.6g, "
+      "\"peak_rss_bytes\": %lld}\n",
+      r.iteration.mean_s, r.iteration.median_s, r.run.mean_s, r.run.median_s, r.runs_per_second,
+      r.cells_per_second, static_cast<long long>(r.peak_rss_bytes));
   out += buf;
   return out;
 }

@@ -51,7 +51,9 @@ std::filesystem::path testData() {
 }
 
 // The bundled maps sit next to the test data: <source>/tests/data -> <source>/data/maps.
-std::filesystem::path bundledMap(const char* name) { return testData() / ".." / ".." / "data" / "maps" / name; }
+std::filesystem::path bundledMap(const char* name) {
+  return testData() / ".." / ".." / "data" / "maps" / name;
+}
 
 struct Golden {
   std::uint64_t belief_hash;
@@ -141,23 +143,45 @@ SimConfig officeConfig(const char* strategy, int robots) {
 }
 
 TEST(Golden, OfficeDisCoverageOneRobot) {
-  expectGolden("office discoverage 1", runCase(bundledMap("office.txt"), officeConfig("discoverage", 1)),
-               {0xb7393dcf37f9ed69ULL, 0x861825548030764cULL, 300, RunStatus::MaxIterations, {{0x1.a60f3faa3196fp+3, 0x1.e2160d2b2d242p+2}}});
+  expectGolden("office discoverage 1",
+               runCase(bundledMap("office.txt"), officeConfig("discoverage", 1)),
+               {0xb7393dcf37f9ed69ULL,
+                0x861825548030764cULL,
+                300,
+                RunStatus::MaxIterations,
+                {{0x1.a60f3faa3196fp+3, 0x1.e2160d2b2d242p+2}}});
 }
 
 TEST(Golden, OfficeDisCoverageThreeRobots) {
-  expectGolden("office discoverage 3", runCase(bundledMap("office.txt"), officeConfig("discoverage", 3)),
-               {0x9808e4743b2b6e6dULL, 0xcc3437425e5f192bULL, 300, RunStatus::MaxIterations, {{0x1.b0b9cf203d1e4p+3, 0x1.c245b7655d747p+1}, {0x1.9ecf37f8d99eep+1, 0x1.8d4cce68a146fp+1}, {0x1.8eb417d85f9bdp+3, 0x1.a4492ac1d39f6p+1}}});
+  expectGolden("office discoverage 3",
+               runCase(bundledMap("office.txt"), officeConfig("discoverage", 3)),
+               {0x9808e4743b2b6e6dULL,
+                0xcc3437425e5f192bULL,
+                300,
+                RunStatus::MaxIterations,
+                {{0x1.b0b9cf203d1e4p+3, 0x1.c245b7655d747p+1},
+                 {0x1.9ecf37f8d99eep+1, 0x1.8d4cce68a146fp+1},
+                 {0x1.8eb417d85f9bdp+3, 0x1.a4492ac1d39f6p+1}}});
 }
 
 TEST(Golden, OfficeMinDistOneRobot) {
   expectGolden("office mindist 1", runCase(bundledMap("office.txt"), officeConfig("mindist", 1)),
-               {0x8c112b2e265d6de8ULL, 0x1e3a3669c2222236ULL, 300, RunStatus::MaxIterations, {{0x1.2e7ab373b443ep+3, 0x1.8e6d1adc650b8p+0}}});
+               {0x8c112b2e265d6de8ULL,
+                0x1e3a3669c2222236ULL,
+                300,
+                RunStatus::MaxIterations,
+                {{0x1.2e7ab373b443ep+3, 0x1.8e6d1adc650b8p+0}}});
 }
 
 TEST(Golden, OfficeMinDistThreeRobots) {
   expectGolden("office mindist 3", runCase(bundledMap("office.txt"), officeConfig("mindist", 3)),
-               {0x2353d45f1224a1d8ULL, 0x6a68b7123f5c8da3ULL, 300, RunStatus::MaxIterations, {{0x1.b04e9c5b89bbfp+3, 0x1.14fa697349528p+2}, {0x1.6cccccccd0f2bp+1, 0x1.233332fded1b5p+2}, {0x1.c4b5dacfbfca5p+2, 0x1.61ef1da9bd7c8p+2}}});
+               {0x2353d45f1224a1d8ULL,
+                0x6a68b7123f5c8da3ULL,
+                300,
+                RunStatus::MaxIterations,
+                {{0x1.b04e9c5b89bbfp+3, 0x1.14fa697349528p+2},
+                 {0x1.6cccccccd0f2bp+1, 0x1.233332fded1b5p+2},
+                 {0x1.c4b5dacfbfca5p+2, 0x1.61ef1da9bd7c8p+2}}});
 }
 
 // Unicycle with heading and position noise, inflated obstacles, run to completion plus coverage.
@@ -175,7 +199,12 @@ TEST(Golden, TwoRoomsUnicycleWithNoise) {
   c.max_iterations = 3000;
   c.coverage_iterations = 20;
   expectGolden("two_rooms unicycle", runCase(testData() / "maps" / "two_rooms.txt", c),
-               {0xff521222ecb716dcULL, 0x6859f7563c4408ddULL, 133, RunStatus::Complete, {{0x1.108586c0c45c4p+0, 0x1.539cd5cd18766p-1}, {0x1.3710bf383ef9cp+1, 0x1.13d5678eaff8bp-1}}});
+               {0xff521222ecb716dcULL,
+                0x6859f7563c4408ddULL,
+                133,
+                RunStatus::Complete,
+                {{0x1.108586c0c45c4p+0, 0x1.539cd5cd18766p-1},
+                 {0x1.3710bf383ef9cp+1, 0x1.13d5678eaff8bp-1}}});
 }
 
 // The coordinated baseline and MinDist with many robots on the small map, run to completion.
@@ -191,9 +220,25 @@ TEST(Golden, TwoRoomsCoordinatedAndMinDistFourRobots) {
     c.coverage_iterations = 10;
     const Outcome o = runCase(testData() / "maps" / "two_rooms.txt", c);
     if (std::string(strategy) == "coordinated") {
-      expectGolden("two_rooms coordinated 4", o, {0xff521222ecb716dcULL, 0xb1372c739cc2043eULL, 30, RunStatus::Complete, {{0x1.399999999999ap+1, 0x1.199999999999ap-1}, {0x1.1999999999999p-1, 0x1p-2}, {0x1.199999999999ap-1, 0x1.b333333333334p-1}, {0x1.7333333333334p+0, 0x1.4cccccccccccdp-1}}});
+      expectGolden("two_rooms coordinated 4", o,
+                   {0xff521222ecb716dcULL,
+                    0xb1372c739cc2043eULL,
+                    30,
+                    RunStatus::Complete,
+                    {{0x1.399999999999ap+1, 0x1.199999999999ap-1},
+                     {0x1.1999999999999p-1, 0x1p-2},
+                     {0x1.199999999999ap-1, 0x1.b333333333334p-1},
+                     {0x1.7333333333334p+0, 0x1.4cccccccccccdp-1}}});
     } else {
-      expectGolden("two_rooms mindist 4", o, {0xff521222ecb716dcULL, 0x65f4675541954073ULL, 32, RunStatus::Complete, {{0x1.399999999999ap+1, 0x1.199999999999ap-1}, {0x1.ccccccccccccdp-2, 0x1.199999999999ap-1}, {0x1.2666666666667p+0, 0x1.b333333333334p-1}, {0x1.a666666666667p+0, 0x1.199999999999ap-1}}});
+      expectGolden("two_rooms mindist 4", o,
+                   {0xff521222ecb716dcULL,
+                    0x65f4675541954073ULL,
+                    32,
+                    RunStatus::Complete,
+                    {{0x1.399999999999ap+1, 0x1.199999999999ap-1},
+                     {0x1.ccccccccccccdp-2, 0x1.199999999999ap-1},
+                     {0x1.2666666666667p+0, 0x1.b333333333334p-1},
+                     {0x1.a666666666667p+0, 0x1.199999999999ap-1}}});
     }
   }
 }
@@ -217,7 +262,8 @@ TEST(Golden, IncrementalMasksEqualAFullRecompute) {
       Grid<std::uint8_t> want = sim.belief().traversable();
       for (const RobotState& r : sim.robots()) want.at(truth.geometry.cellAt(r.position)) = 1;
       for (int i = 0; i < want.size(); ++i) {
-        ASSERT_EQ(view.traversable[i], want[i]) << "radius " << radius << " step " << steps << " cell " << i;
+        ASSERT_EQ(view.traversable[i], want[i])
+            << "radius " << radius << " step " << steps << " cell " << i;
         ASSERT_EQ(view.blocking[i], want[i] ? 0 : 1) << "radius " << radius << " step " << steps;
       }
       ++steps;
@@ -235,8 +281,17 @@ TEST(Golden, WrapAngleFastPathsMatchFmod) {
   };
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-20.0, 20.0);
-  std::vector<double> xs{0.0, -0.0, std::numbers::pi, -std::numbers::pi, two_pi, -two_pi, 3 * std::numbers::pi,
-                         -3 * std::numbers::pi, std::nextafter(std::numbers::pi, 0.0), 1e-300, -1e-300};
+  std::vector<double> xs{0.0,
+                         -0.0,
+                         std::numbers::pi,
+                         -std::numbers::pi,
+                         two_pi,
+                         -two_pi,
+                         3 * std::numbers::pi,
+                         -3 * std::numbers::pi,
+                         std::nextafter(std::numbers::pi, 0.0),
+                         1e-300,
+                         -1e-300};
   for (int i = 0; i < 100000; ++i) xs.push_back(u(rng));
   for (const double x : xs) {
     const double got = wrapAngle(x), want = reference(x);

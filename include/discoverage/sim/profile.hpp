@@ -52,8 +52,8 @@ TimeStats timeStats(std::vector<double>& samples);
 
 /// What `discoverage bench` measures.
 struct BenchOptions {
-  int repeat = 1;          ///< complete runs, > 0
-  int iterations = 0;      ///< iteration cap per run; 0 = the configuration's max_iterations
+  int repeat = 1;      ///< complete runs, > 0
+  int iterations = 0;  ///< iteration cap per run; 0 = the configuration's max_iterations
 };
 
 struct BenchReport {
@@ -65,11 +65,11 @@ struct BenchReport {
   int cells = 0;            ///< grid cells of the map
   int reachable_cells = 0;  ///< free cells reachable from the starts
   int robots = 0;
-  std::string status;         ///< status of the last run (complete, max_iterations, stalled)
+  std::string status;              ///< status of the last run (complete, max_iterations, stalled)
   double explored_fraction = 0.0;  ///< at the end of the last run
   double runs_per_second = 0.0;
-  double cells_per_second = 0.0;   ///< grid cells / mean iteration time
-  std::int64_t peak_rss_bytes = 0; ///< process peak resident set size after the runs
+  double cells_per_second = 0.0;    ///< grid cells / mean iteration time
+  std::int64_t peak_rss_bytes = 0;  ///< process peak resident set size after the runs
 };
 
 /// Runs `options.repeat` complete simulations of (truth, config, starts) with per-phase timing
