@@ -253,9 +253,10 @@ void Simulation::computeFields() {
 
 TeamView Simulation::currentView() {
   computeFields();
-  return TeamView{truth_.geometry, belief_,  traversable_, blocking_,
-                  field_,          directions_, partition_,  positions_,
-                  headings_,       config_.speed, config_.sensor_range, profile_ ? &decide_times_ : nullptr};
+  return TeamView{truth_.geometry, belief_,       traversable_,
+                  blocking_,       field_,        directions_,
+                  partition_,      positions_,    headings_,
+                  config_.speed,   config_.sensor_range, profile_ ? &decide_times_ : nullptr};
 }
 
 void Simulation::startPhases() {
