@@ -18,6 +18,8 @@ std::function<int()> addBatchCommands(CLI::App& app);
 
 /// Registers `demo` (demo_command.cpp): the paper's figures from the bundled scenarios.
 std::function<int()> addDemoCommand(CLI::App& app);
+/// Registers `bench` (bench_command.cpp): per-phase timing without output files.
+std::function<int()> addBenchCommand(CLI::App& app);
 
 /// Directory of the bundled maps and scenarios.
 std::filesystem::path dataDirectory();

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   const auto render = dc::app::addRenderCommand(app);
   const auto batch = dc::app::addBatchCommands(app);
   const auto demo = dc::app::addDemoCommand(app);
+  const auto bench = dc::app::addBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("strategies")) return strategies();
     if (app.got_subcommand("render")) return render();
+    if (app.got_subcommand("bench")) return bench();
     if (const int rc = batch(); rc >= 0) return rc;
     if (app.got_subcommand("demo")) return demo();
   } catch (const dc::io::InputError& e) {

@@ -6,6 +6,7 @@ add_library(discoverage_sim
   stages.cpp
   statistics.cpp
   motion.cpp
+  profile.cpp
   replay.cpp
   simulation.cpp
 )

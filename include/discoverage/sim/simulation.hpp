@@ -12,6 +12,7 @@
 //  4. moves every robot (collision-safe dynamics), then every robot senses (ideal communication:
 //     one shared belief map).
 
+#include <chrono>
 #include <memory>
 #include <random>
 #include <span>
@@ -28,6 +29,7 @@
 #include "discoverage/explore/strategy.hpp"
 #include "discoverage/sim/config.hpp"
 #include "discoverage/sim/motion.hpp"
+#include "discoverage/sim/profile.hpp"
 
 namespace dc {
 
@@ -69,6 +71,14 @@ class Simulation {
   bool step();
   /// Steps until the run ends.
   void run();
+  /// Marks every cell of the truth as known (Void and Obstacle as obstacle), as if the team had
+  /// explored everything; for benchmarks and tests of the explored steady state (coverage).
+  /// Cost O(cells).
+  void revealAll();
+  /// With a non-null `times`, every following step() overwrites it with the durations of its
+  /// phases (include/discoverage/sim/profile.hpp); null (the default) reads no clock at all.
+  /// `times` must outlive its use.
+  void setProfiler(PhaseTimes* times) { profile_ = times; }
 
   RunStatus status() const { return status_; }
   int iteration() const { return iteration_; }
@@ -97,8 +107,11 @@ class Simulation {
 
  private:
   void computeFields();
+  void updateMasks();
   void senseAll();
   void record();
+  void startPhases();
+  void endPhase(Phase phase);
 
   TruthMap truth_;
   SimConfig config_;
@@ -109,7 +122,11 @@ class Simulation {
   std::mt19937_64 rng_;
 
   // Per-iteration buffers, reused.
+  // traversable_ = belief traversable + the robots' own cells (own_cells_), blocking_ its inverse;
+  // maintained incrementally from the belief's change list after the first full copy.
   Grid<std::uint8_t> traversable_, blocking_;
+  std::vector<int> own_cells_;
+  bool masks_valid_ = false;
   std::vector<Vec2> positions_;
   std::vector<double> headings_;
   GeodesicField field_;
@@ -119,6 +136,9 @@ class Simulation {
   FrontierPartition partition_;
   SensorScratch sensor_scratch_;
   std::vector<Decision> decisions_;
+  PhaseTimes* profile_ = nullptr;
+  DecideTimes decide_times_;
+  std::chrono::steady_clock::time_point phase_start_;
 
   RunStatus status_ = RunStatus::Running;
   int iteration_ = 0;

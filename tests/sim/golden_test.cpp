@@ -1,0 +1,303 @@
+// Golden runs: the exact outcome of several seeded simulations, pinned so that performance work
+// cannot change results unnoticed. Each case pins an FNV-1a hash of the final belief map, the
+// iteration count and status, a hash of the whole trajectory (positions, headings and modes of
+// every robot at every iteration, bit for bit) and the final positions as exact hex floats.
+//
+// Runs are capped (300 iterations on the office map) to stay fast under ASan; the state at the cap
+// is pinned. Floating-point results do not depend on the build type (no -ffast-math, and the x86-64
+// baseline has no FMA to contract into), so the same values hold in the release and asan presets.
+//
+// If a change is *meant* to alter results, re-pin with DISCOVERAGE_GOLDEN_PRINT=1 (prints the
+// actual values) and say why in the commit message.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "discoverage/io/map_loader.hpp"
+#include "discoverage/sim/simulation.hpp"
+
+namespace dc {
+namespace {
+
+struct Fnv1a {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= p[i];
+      h *= 0x100000001b3ULL;
+    }
+  }
+  void real(double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    bytes(&bits, sizeof bits);
+  }
+};
+
+std::filesystem::path testData() {
+  const char* dir = std::getenv("DISCOVERAGE_TEST_DATA");
+  return dir ? dir : "tests/data";
+}
+
+// The bundled maps sit next to the test data: <source>/tests/data -> <source>/data/maps.
+std::filesystem::path bundledMap(const char* name) {
+  return testData() / ".." / ".." / "data" / "maps" / name;
+}
+
+struct Golden {
+  std::uint64_t belief_hash;
+  std::uint64_t trajectory_hash;
+  int iterations;
+  RunStatus status;
+  std::vector<Vec2> final_positions;
+};
+
+struct Outcome {
+  std::uint64_t belief_hash = 0;
+  std::uint64_t trajectory_hash = 0;
+  int iterations = 0;
+  RunStatus status = RunStatus::Running;
+  std::vector<Vec2> final_positions;
+};
+
+Outcome runCase(const std::filesystem::path& map, SimConfig c) {
+  const TruthMap truth = io::loadMap(map);
+  std::vector<Vec2> starts = c.starts;
+  if (starts.empty()) {
+    std::mt19937_64 rng(c.seed ^ 0x5bd1e995ULL);  // as the command line does
+    starts = randomStarts(truth, c.robot_count, c.robot_radius, rng);
+  }
+  EXPECT_EQ(checkStarts(truth, starts, c.robot_radius), "");
+  StrategyBuild b = makeStrategy(c.strategy, c.strategy_parameters);
+  EXPECT_TRUE(b.strategy) << b.error;
+  Simulation sim(truth, c, starts, std::move(b.strategy));
+  sim.run();
+  Outcome o;
+  Fnv1a belief;
+  const Grid<Knowledge>& k = sim.belief().knowledge();
+  for (int i = 0; i < k.size(); ++i) {
+    const auto v = static_cast<std::uint8_t>(k[i]);
+    belief.bytes(&v, 1);
+  }
+  o.belief_hash = belief.h;
+  Fnv1a traj;
+  for (const RobotState& r : sim.trajectory()) {
+    traj.real(r.position.x);
+    traj.real(r.position.y);
+    traj.real(r.heading);
+    traj.real(r.path_length);
+    const auto mode = static_cast<std::uint8_t>(r.mode);
+    traj.bytes(&mode, 1);
+  }
+  o.trajectory_hash = traj.h;
+  o.iterations = sim.iteration();
+  o.status = sim.status();
+  for (const RobotState& r : sim.robots()) o.final_positions.push_back(r.position);
+  return o;
+}
+
+void expectGolden(const char* name, const Outcome& o, const Golden& g) {
+  if (std::getenv("DISCOVERAGE_GOLDEN_PRINT")) {
+    std::printf("%s: {0x%016llxULL, 0x%016llxULL, %d, RunStatus::%s, {", name,
+                static_cast<unsigned long long>(o.belief_hash),
+                static_cast<unsigned long long>(o.trajectory_hash), o.iterations,
+                std::string(toString(o.status)).c_str());
+    for (const Vec2 p : o.final_positions) std::printf("{%a, %a}, ", p.x, p.y);
+    std::printf("}}\n");
+  }
+  EXPECT_EQ(o.belief_hash, g.belief_hash) << name;
+  EXPECT_EQ(o.trajectory_hash, g.trajectory_hash) << name;
+  EXPECT_EQ(o.iterations, g.iterations) << name;
+  EXPECT_EQ(o.status, g.status) << name;
+  ASSERT_EQ(o.final_positions.size(), g.final_positions.size()) << name;
+  for (std::size_t r = 0; r < g.final_positions.size(); ++r) {
+    EXPECT_EQ(o.final_positions[r].x, g.final_positions[r].x) << name << " robot " << r;
+    EXPECT_EQ(o.final_positions[r].y, g.final_positions[r].y) << name << " robot " << r;
+  }
+}
+
+SimConfig officeConfig(const char* strategy, int robots) {
+  SimConfig c;  // data/scenarios/office.yaml
+  c.strategy = strategy;
+  c.sensor_range = 2.0;
+  c.speed = 0.1;
+  c.seed = 1;
+  c.max_iterations = 300;
+  if (robots == 1) {
+    c.starts = {{1.0, 5.0}};
+  } else {
+    c.robot_count = robots;
+  }
+  return c;
+}
+
+TEST(Golden, OfficeDisCoverageOneRobot) {
+  expectGolden("office discoverage 1",
+               runCase(bundledMap("office.txt"), officeConfig("discoverage", 1)),
+               {0x8ce2746b36f20f9bULL,
+                0x3b7b80a8f22c0ce8ULL,
+                300,
+                RunStatus::MaxIterations,
+                {{0x1.63f37236a636dp+2, 0x1.d0389bec5b5ebp+2}}});
+}
+
+TEST(Golden, OfficeDisCoverageThreeRobots) {
+  expectGolden("office discoverage 3",
+               runCase(bundledMap("office.txt"), officeConfig("discoverage", 3)),
+               {0xc21fda58e8072a8dULL,
+                0x450057bfb7cd9193ULL,
+                300,
+                RunStatus::MaxIterations,
+                {{0x1.2266666666667p+4, 0x1.e99999999999ap+2},
+                 {0x1.1769f8dd142a1p+4, 0x1.8f94a6c24d785p+1},
+                 {0x1.6bffb5569112fp+2, 0x1.25f6d63439fe5p+3}}});
+}
+
+TEST(Golden, OfficeMinDistOneRobot) {
+  expectGolden("office mindist 1", runCase(bundledMap("office.txt"), officeConfig("mindist", 1)),
+               {0x8c112b2e265d6de8ULL,
+                0x1e3a3669c2222236ULL,
+                300,
+                RunStatus::MaxIterations,
+                {{0x1.2e7ab373b443ep+3, 0x1.8e6d1adc650b8p+0}}});
+}
+
+TEST(Golden, OfficeMinDistThreeRobots) {
+  expectGolden("office mindist 3", runCase(bundledMap("office.txt"), officeConfig("mindist", 3)),
+               {0x2353d45f1224a1d8ULL,
+                0x6a68b7123f5c8da3ULL,
+                300,
+                RunStatus::MaxIterations,
+                {{0x1.b04e9c5b89bbfp+3, 0x1.14fa697349528p+2},
+                 {0x1.6cccccccd0f2bp+1, 0x1.233332fded1b5p+2},
+                 {0x1.c4b5dacfbfca5p+2, 0x1.61ef1da9bd7c8p+2}}});
+}
+
+// Unicycle with heading and position noise, inflated obstacles, run to completion plus coverage.
+TEST(Golden, TwoRoomsUnicycleWithNoise) {
+  SimConfig c;
+  c.strategy = "discoverage";
+  c.sensor_range = 0.4;
+  c.speed = 0.1;
+  c.robot_radius = 0.05;
+  c.dynamics = DynamicsKind::Unicycle;
+  c.unicycle.heading_noise = 0.05;
+  c.unicycle.position_noise = 0.005;
+  c.seed = 7;
+  c.starts = {{0.55, 0.25}, {2.55, 0.95}};
+  c.max_iterations = 3000;
+  c.coverage_iterations = 20;
+  expectGolden("two_rooms unicycle", runCase(testData() / "maps" / "two_rooms.txt", c),
+               {0xff521222ecb716dcULL,
+                0x4896de11788a15c0ULL,
+                125,
+                RunStatus::Complete,
+                {{0x1.124581898fb5ap+0, 0x1.52b10f61d9722p-1},
+                 {0x1.35653a788215bp+1, 0x1.12c8b7e7814d5p-1}}});
+}
+
+// The coordinated baseline and MinDist with many robots on the small map, run to completion.
+TEST(Golden, TwoRoomsCoordinatedAndMinDistFourRobots) {
+  for (const char* strategy : {"coordinated", "mindist"}) {
+    SimConfig c;
+    c.strategy = strategy;
+    c.sensor_range = 0.4;
+    c.speed = 0.1;
+    c.robot_count = 4;
+    c.seed = 3;
+    c.max_iterations = 3000;
+    c.coverage_iterations = 10;
+    const Outcome o = runCase(testData() / "maps" / "two_rooms.txt", c);
+    if (std::string(strategy) == "coordinated") {
+      expectGolden("two_rooms coordinated 4", o,
+                   {0xff521222ecb716dcULL,
+                    0xb1372c739cc2043eULL,
+                    30,
+                    RunStatus::Complete,
+                    {{0x1.399999999999ap+1, 0x1.199999999999ap-1},
+                     {0x1.1999999999999p-1, 0x1p-2},
+                     {0x1.199999999999ap-1, 0x1.b333333333334p-1},
+                     {0x1.7333333333334p+0, 0x1.4cccccccccccdp-1}}});
+    } else {
+      expectGolden("two_rooms mindist 4", o,
+                   {0xff521222ecb716dcULL,
+                    0x65f4675541954073ULL,
+                    32,
+                    RunStatus::Complete,
+                    {{0x1.399999999999ap+1, 0x1.199999999999ap-1},
+                     {0x1.ccccccccccccdp-2, 0x1.199999999999ap-1},
+                     {0x1.2666666666667p+0, 0x1.b333333333334p-1},
+                     {0x1.a666666666667p+0, 0x1.199999999999ap-1}}});
+    }
+  }
+}
+
+// The simulator keeps its traversable/blocking masks incrementally; they must always equal the
+// belief's traversable cells plus the robots' own cells (and the inverse).
+TEST(Golden, IncrementalMasksEqualAFullRecompute) {
+  const TruthMap truth = io::loadMap(testData() / "maps" / "two_rooms.txt");
+  for (const double radius : {0.0, 0.05, 0.12}) {
+    SimConfig c;
+    c.sensor_range = 0.5;
+    c.robot_radius = radius;
+    c.max_iterations = 400;
+    c.coverage_iterations = 5;
+    const std::vector<Vec2> starts{{0.45, 0.45}, {2.55, 0.65}};
+    ASSERT_EQ(checkStarts(truth, starts, radius), "");
+    Simulation sim(truth, c, starts, makeStrategy("discoverage", {}).strategy);
+    int steps = 0;
+    do {
+      const TeamView view = sim.currentView();
+      Grid<std::uint8_t> want = sim.belief().traversable();
+      for (const RobotState& r : sim.robots()) want.at(truth.geometry.cellAt(r.position)) = 1;
+      for (int i = 0; i < want.size(); ++i) {
+        ASSERT_EQ(view.traversable[i], want[i])
+            << "radius " << radius << " step " << steps << " cell " << i;
+        ASSERT_EQ(view.blocking[i], want[i] ? 0 : 1) << "radius " << radius << " step " << steps;
+      }
+      ++steps;
+    } while (sim.step());
+    EXPECT_GT(steps, 5);
+  }
+}
+
+TEST(Golden, WrapAngleFastPathsMatchFmod) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  auto reference = [&](double a) {
+    a = std::fmod(a + std::numbers::pi, two_pi);
+    if (a < 0.0) a += two_pi;
+    return a - std::numbers::pi;
+  };
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-20.0, 20.0);
+  std::vector<double> xs{0.0,
+                         -0.0,
+                         std::numbers::pi,
+                         -std::numbers::pi,
+                         two_pi,
+                         -two_pi,
+                         3 * std::numbers::pi,
+                         -3 * std::numbers::pi,
+                         std::nextafter(std::numbers::pi, 0.0),
+                         1e-300,
+                         -1e-300};
+  for (int i = 0; i < 100000; ++i) xs.push_back(u(rng));
+  for (const double x : xs) {
+    const double got = wrapAngle(x), want = reference(x);
+    ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << std::hexfloat << x;
+  }
+}
+
+}  // namespace
+}  // namespace dc
