@@ -3,21 +3,7 @@
 set -uo pipefail
 bin="$1"
 data="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-check() {  # check NAME COMMAND...
-  local name="$1"; shift
-  if "$@"; then passed=$((passed + 1)); else echo "FAILED: $name"; failed=$((failed + 1)); fi
-}
-expect_exit() {  # expect_exit CODE PATTERN ARGS...
-  local code="$1" pattern="$2"; shift 2
-  local out rc
-  out="$("$bin" "$@" 2>&1)"; rc=$?
-  if [ "$rc" -ne "$code" ]; then echo "exit $rc, expected $code: $*"; echo "$out"; return 1; fi
-  if ! grep -q -- "$pattern" <<<"$out"; then echo "missing '$pattern' in: $out"; return 1; fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/harness.sh"
 map="$data/maps/two_rooms.txt"
 
 check "run writes outputs" "$bin" run --map "$map" --range 0.4 --start "0.55,0.25" --out "$tmp/a" -q

@@ -4,14 +4,7 @@
 # under the sanitizers; the e-puck run is complete either way.
 set -uo pipefail
 bin="$1"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-check() {  # check NAME COMMAND...
-  local name="$1"; shift
-  if "$@"; then passed=$((passed + 1)); else echo "FAILED: $name"; failed=$((failed + 1)); fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/harness.sh"
 png_size() {  # png_size FILE -> "WIDTHxHEIGHT" from the signature and IHDR chunk
   local sig
   sig="$(head -c 16 "$1" | od -An -tx1 | tr -d ' \n')"
