@@ -8,17 +8,13 @@
 #include <vector>
 
 #include "discoverage/io/errors.hpp"
+#include "yaml_strict.hpp"
 #include "discoverage/io/read_file.hpp"
 
 namespace dc::io {
 namespace {
 
-// Errors carry "file:line: key: what is wrong" (1-based line as editors show it).
-[[noreturn]] void fail(std::string_view file, const YAML::Node& node, std::string_view key,
-                       std::string_view what) {
-  const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-  throw InputError(std::string(file), std::string(key) + ": " + std::string(what), line);
-}
+using yaml::fail;
 
 class Reader {
  public:
@@ -46,12 +42,7 @@ class Reader {
   std::optional<T> get(std::string_view key, std::string_view expected) const {
     const YAML::Node n = node(key);
     if (!n) return std::nullopt;
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(file_, n, qualified(key), "expected " + std::string(expected));
-    }
+    return yaml::scalar<T>(file_, n, qualified(key), expected);
   }
   const std::string_view file_;
   const YAML::Node map_;
@@ -59,11 +50,8 @@ class Reader {
 };
 
 double positive(const Reader& r, std::string_view key, double fallback, bool allow_zero) {
-  const auto v = r.get<double>(key, "a number");
-  if (!v) return fallback;
-  if (!std::isfinite(*v) || *v < 0.0 || (!allow_zero && *v == 0.0))
-    fail(r.file_, r.node(key), r.qualified(key), allow_zero ? "must be >= 0" : "must be > 0");
-  return *v;
+  if (!r.has(key)) return fallback;
+  return yaml::number(r.file_, r.node(key), r.qualified(key), allow_zero);
 }
 
 int count(const Reader& r, std::string_view key, int fallback) {
