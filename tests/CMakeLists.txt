@@ -18,6 +18,7 @@ dc_add_test(core_tests
     core/belief_map_test.cpp
     core/sensor_test.cpp
     core/geodesic_test.cpp
+    core/geodesic_stop_test.cpp
     core/direction_field_test.cpp
   LIBS discoverage::core)
 

@@ -45,4 +45,23 @@ inline Grid<std::uint8_t> randomMask(int w, int h, double density, std::uint32_t
   return g;
 }
 
+/// 1 where `mask` is 0 and the other way round (blocking <-> traversable).
+inline Grid<std::uint8_t> invertMask(const Grid<std::uint8_t>& mask) {
+  Grid<std::uint8_t> out(mask.width(), mask.height(), 0);
+  for (int i = 0; i < mask.size(); ++i) out[i] = mask[i] ? 0 : 1;
+  return out;
+}
+
+/// `count` uniformly random points [m] on cells with traversable != 0 (at least one must exist).
+inline std::vector<Vec2> randomFreePoints(const Grid<std::uint8_t>& traversable,
+                                          const GridGeometry& geo, int count, std::mt19937& rng) {
+  std::uniform_real_distribution<double> ux(0.0, geo.widthMetres()), uy(0.0, geo.heightMetres());
+  std::vector<Vec2> out;
+  while (static_cast<int>(out.size()) < count) {
+    const Vec2 p{geo.origin.x + ux(rng), geo.origin.y + uy(rng)};
+    if (geo.containsPoint(p) && traversable.at(geo.cellAt(p))) out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace dc::test

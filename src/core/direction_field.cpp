@@ -181,6 +181,18 @@ void resolveFirstCorners(const GeodesicField& field, const Grid<std::uint8_t>& v
   }
 }
 
+// The same result in the field's settle order, where every parent comes before its children.
+void resolveInSettleOrder(const GeodesicField& field, const Grid<std::uint8_t>& visible,
+                          Grid<std::int32_t>& first_corner) {
+  const std::int32_t* parent = field.parent.data();
+  const std::uint8_t* vis = visible.data();
+  std::int32_t* fc = first_corner.data();
+  for (const int q : field.order) {
+    const std::int32_t p = parent[q];
+    fc[q] = vis[q] != 0 || p < 0 ? q : fc[p];
+  }
+}
+
 }  // namespace
 
 void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry,
@@ -191,9 +203,23 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   assert(field.owner.width() == geometry.width && field.owner.height() == geometry.height);
   const int w = geometry.width;
   const int h = geometry.height;
-  // first_corner is overwritten everywhere by resolveFirstCorners.
-  if (out.first_corner.width() != w || out.first_corner.height() != h) out.first_corner.reset(w, h);
-  out.visible.reset(w, h, 0);
+  // Both grids must be -1 / 0 outside the reached cells. Few cells from the last call are cleared
+  // one by one, many by a fill.
+  const std::size_t sparse_limit = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) / 4;
+  const bool sized = out.first_corner.width() == w && out.first_corner.height() == h &&
+                     out.visible.width() == w && out.visible.height() == h;
+  if (!sized) {
+    out.first_corner.reset(w, h, -1);
+    out.visible.reset(w, h, 0);
+  } else if (out.reached.size() < sparse_limit) {
+    for (const int q : out.reached) {
+      out.first_corner[q] = -1;
+      out.visible[q] = 0;
+    }
+  } else {
+    std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
+    std::fill(out.visible.begin(), out.visible.end(), std::uint8_t{0});
+  }
 
   SweepContext ctx{blocking, field.owner, out.visible, scratch, options.ownership_margin};
   constexpr Octant kOctants[8] = {{1, 1, false}, {1, -1, false}, {-1, 1, false}, {-1, -1, false},
@@ -217,7 +243,13 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     for (const Octant& oct : kOctants) sweepOctant(ctx, p, static_cast<std::int32_t>(s), oct);
   }
 
-  resolveFirstCorners(field, out.visible, out.first_corner, scratch.chain);
+  if (field.order.size() < sparse_limit) {
+    resolveInSettleOrder(field, out.visible, out.first_corner);
+  } else {
+    resolveFirstCorners(field, out.visible, out.first_corner, scratch.chain);
+  }
+  out.reached.reserve(field.order.capacity());  // assign() would allocate the exact size each time
+  out.reached.assign(field.order.begin(), field.order.end());
 }
 
 Vec2 firstSegmentDirection(const GridGeometry& geometry, Vec2 p, const DirectionField& directions,

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "discoverage/core/line_of_sight.hpp"
@@ -187,12 +188,50 @@ void seed(std::uint64_t* keys, Queue& q, const Padding& pad, const GridGeometry&
   }
 }
 
-// Returns the number of settled cells, written to `order` as unpadded indices.
-std::size_t search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order) {
+// GeodesicStop in grid units over padded indices. A source's nearest target is known exactly once
+// the bucket holding it is finished: every cell below the bucket's upper edge is settled then.
+struct StopRule {
+  const std::uint8_t* flags = nullptr;  // padded target flags; null = never stop
+  float* nearest = nullptr;             // per source [grid units], +inf until found
+  const int* source_cells = nullptr;    // per source, padded index of its own cell
+  std::size_t source_count = 0;
+  std::size_t missing = 0;              // sources without a target so far
+  double factor = 1.0;
+  double margin = 0.0;                                     // [grid units]
+  double limit = std::numeric_limits<double>::infinity();  // [grid units], once missing == 0
+
+  // Called with the cells of a finished bucket while some source still lacks a target.
+  void scan(const std::uint64_t* keys, const int* order, std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+      const int u = order[i];
+      if (flags[u] == 0) continue;
+      const auto own = static_cast<std::size_t>((keys[u] >> 8) & 0xFFFFFFu);
+      if (u == source_cells[own]) continue;
+      const float d = std::bit_cast<float>(distanceBits(keys[u]));
+      if (nearest[own] == kInf) --missing;
+      nearest[own] = std::min(nearest[own], d);
+    }
+    if (missing > 0) return;
+    limit = 0.0;
+    for (std::size_t i = 0; i < source_count; ++i)
+      limit = std::max(limit, factor * static_cast<double>(nearest[i]) + margin);
+  }
+};
+
+struct SearchResult {
+  std::size_t settled = 0;
+  std::int64_t stop_bucket = -1;  // first bucket left unsettled; -1 = ran to the end
+};
+
+// Settles cells bucket by bucket, writing them to `order` as padded indices.
+SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order, StopRule& stop) {
   const std::ptrdiff_t W = pad.W;
   std::size_t settled = 0;
   for (std::int64_t cur = 0; q.tail(cur) + q.tail(cur + 1) + q.tail(cur + 2) > 0; ++cur) {
     assert(cur < kMaxBucket && "geodesic distance too long for float grid units");
+    // Every cell at distance <= limit lies in a bucket below cur.
+    if (static_cast<double>(cur) > stop.limit) return {settled, cur};
+    const std::size_t bucket_first = settled;
     const std::uint32_t cur_bits = bitsOf(static_cast<float>(cur));
     // Keys at or above these have their distance in bucket cur + 2 / cur + 3 or later.
     const std::uint64_t b2_key = std::uint64_t{bitsOf(static_cast<float>(cur + 2))} << 32;
@@ -212,7 +251,7 @@ std::size_t search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order
       const std::ptrdiff_t u = bucket[i];
       const std::uint64_t ku = keys[u];
       if (distanceBits(ku) < cur_bits) continue;  // stale: settled in an earlier bucket
-      order[settled++] = static_cast<int>(u);  // padded; unpadded after the search
+      order[settled++] = static_cast<int>(u);
 
       const float du = std::bit_cast<float>(distanceBits(ku));
       const std::uint64_t owner = ku & kOwnerMask;
@@ -264,60 +303,179 @@ std::size_t search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order
     q.tail(cur + 1) = t1;
     q.tail(cur + 2) = t2;
     q.tail(cur) = 0;
+    if (stop.flags != nullptr && stop.missing > 0) stop.scan(keys, order, bucket_first, settled);
   }
-  return settled;
+  return {settled, -1};
 }
 
-// Writes distance [m], owner and parent of every cell from the keys, one sequential pass.
-void unpack(const std::uint64_t* keys, const Padding& pad, int h, float res, GeodesicField& out) {
-  const int w = pad.w;
-  // Parent offset (unpadded) per code; codes 0 (blocked), 1 (seed) and 255 (unreached) have none.
-  const int step[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
+// Field values of one key; `reached_below` = distance bits of the first unsettled bucket (a stopped
+// search leaves tentative keys behind) or all ones.
+struct Unpacker {
+  int step[8];  // unpadded parent offset per move code - 2
+  float res;
+  std::uint32_t reached_below;
+
+  Unpacker(int w, float resolution, std::uint32_t below)
+      : step{1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1}, res(resolution), reached_below(below) {}
+  void write(std::uint64_t k, int q, float* dist, std::int32_t* owner, std::int32_t* parent) const {
+    const bool reached = k + 1 > 1 && distanceBits(k) < reached_below;  // not blocked/unreached
+    const auto move = static_cast<unsigned>(k & 0xFFu) - 2u;
+    dist[q] = reached ? std::bit_cast<float>(distanceBits(k)) * res : kInf;
+    owner[q] = reached ? static_cast<std::int32_t>((k >> 8) & 0xFFFFFFu) : -1;
+    parent[q] = reached && move < 8u ? q - step[move] : -1;
+  }
+};
+
+// Every cell from the keys, one sequential pass.
+void unpackAll(const std::uint64_t* keys, const Padding& pad, int h, const Unpacker& u,
+               GeodesicField& out) {
   float* dist = out.distance.data();
   std::int32_t* owner = out.owner.data();
   std::int32_t* parent = out.parent.data();
   for (int y = 0; y < h; ++y) {
     const std::uint64_t* row = keys + pad.at(0, y);
-    const int base = y * w;
-    for (int x = 0; x < w; ++x) {
-      const std::uint64_t k = row[x];
-      const bool reached = k + 1 > 1;  // neither kBlocked nor kUnreached
-      const auto move = static_cast<unsigned>(k & 0xFFu) - 2u;
-      const int q = base + x;
-      dist[q] = reached ? std::bit_cast<float>(distanceBits(k)) * res : kInf;
-      owner[q] = reached ? static_cast<std::int32_t>((k >> 8) & 0xFFFFFFu) : -1;
-      parent[q] = reached && move < 8u ? q - step[move] : -1;
+    const int base = y * pad.w;
+    for (int x = 0; x < pad.w; ++x) u.write(row[x], base + x, dist, owner, parent);
+  }
+}
+
+// Makes keys encode `trav` (blocked / unreached) again. The previous call restored every key it
+// touched, so only cells whose mask byte changed since then need rewriting; 8 bytes are compared
+// at a time because on a running exploration almost nothing changes between calls.
+void syncKeys(const Grid<std::uint8_t>& trav, const Padding& pad, GeodesicScratch& s) {
+  const int w = trav.width();
+  const int h = trav.height();
+  const auto n = static_cast<std::size_t>(trav.size());
+  const std::size_t padded = static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2);
+  if (s.keys_width != w || s.keys_height != h || s.keys.size() < padded || s.keys_mask.size() != n) {
+    if (s.keys.size() < padded) s.keys.resize(padded);
+    fillKeys(trav, pad, s.keys.data());
+    s.keys_mask.assign(trav.data(), trav.data() + n);
+    s.keys_width = w;
+    s.keys_height = h;
+    return;
+  }
+  const std::uint8_t* now = trav.data();
+  std::uint8_t* before = s.keys_mask.data();
+  std::uint64_t* keys = s.keys.data();
+  for (std::size_t i = 0; i < n; i += 8) {
+    const std::size_t end = std::min(n, i + 8);
+    if (end - i == 8) {
+      std::uint64_t a;
+      std::uint64_t b;
+      std::memcpy(&a, now + i, 8);
+      std::memcpy(&b, before + i, 8);
+      if (a == b) continue;
+    }
+    for (std::size_t j = i; j < end; ++j) {
+      if (now[j] == before[j]) continue;
+      before[j] = now[j];
+      const auto q = static_cast<std::ptrdiff_t>(j);
+      keys[q + pad.W + 1 + 2 * (q / w)] = now[j] != 0 ? kUnreached : kBlocked;
     }
   }
 }
 
+// Cells touched by a search are traversable: their keys go back to "unreached".
+void restoreKeys(std::uint64_t* keys, std::span<const int> cells) {
+  for (const int u : cells) keys[u] = kUnreached;
+}
+
 void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
-         std::span<const Vec2> sources, GeodesicField& out, GeodesicScratch& scratch) {
+         std::span<const Vec2> sources, const GeodesicStop& stop, GeodesicField& out,
+         GeodesicScratch& scratch) {
   assert(sources.size() < static_cast<std::size_t>(kMaxSources) && "too many sources");
   const int w = geometry.width;
   const int h = geometry.height;
   const Padding pad{w + 2, w, 1.0 / static_cast<double>(w + 2)};
-  const std::size_t padded = static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2);
-  if (scratch.keys.size() < padded) scratch.keys.resize(padded);
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  syncKeys(traversable, pad, scratch);
   std::uint64_t* keys = scratch.keys.data();
-  fillKeys(traversable, pad, keys);
+
+  // Small fields are cleared and written cell by cell, large ones by one sequential pass over the
+  // grid; both give the same grids. The previous order says which cells hold values.
+  const bool sized = out.distance.width() == w && out.distance.height() == h &&
+                     out.owner.width() == w && out.owner.height() == h &&
+                     out.parent.width() == w && out.parent.height() == h;
+  const std::size_t sparse_limit = n / 4;
+  const bool was_sparse = sized && out.order.size() < sparse_limit;
+  if (!sized) {
+    out.distance.reset(w, h, kInf);
+    out.owner.reset(w, h, -1);
+    out.parent.reset(w, h, -1);
+  } else if (was_sparse) {
+    for (const int q : out.order) {
+      out.distance[q] = kInf;
+      out.owner[q] = -1;
+      out.parent[q] = -1;
+    }
+  }
+
+  StopRule rule;
+  if (!stop.targets.empty() && !sources.empty()) {
+    assert(stop.factor >= 1.0 && stop.margin >= 0.0);
+    const std::size_t padded = static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2);
+    if (scratch.target_flags.size() < padded) scratch.target_flags.resize(padded, 0);
+    for (const int t : stop.targets) {
+      assert(t >= 0 && static_cast<std::size_t>(t) < n);
+      scratch.target_flags[static_cast<std::size_t>(pad.at(t % w, t / w))] = 1;
+    }
+    scratch.nearest_target.assign(sources.size(), kInf);
+    scratch.source_cells.resize(sources.size());
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+      const Cell c = geometry.cellAt(sources[i]);
+      scratch.source_cells[i] = static_cast<int>(pad.at(c.x, c.y));
+    }
+    rule.flags = scratch.target_flags.data();
+    rule.nearest = scratch.nearest_target.data();
+    rule.source_cells = scratch.source_cells.data();
+    rule.source_count = sources.size();
+    rule.missing = sources.size();
+    rule.factor = stop.factor;
+    rule.margin = stop.margin / geometry.resolution;
+  }
 
   Queue q{scratch.buckets, {0, 0, 0, 0}};
   seed(keys, q, pad, geometry, sources);
-  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  // Only the cells beyond the previous call's count are value-initialised here.
-  out.order.resize(n);
-  out.order.resize(search(keys, q, pad, out.order.data()));
-  for (int& u : out.order) u = pad.unpad(u);
-  unpack(keys, pad, h, static_cast<float>(geometry.resolution), out);
+  if (scratch.settle_order.size() < n) scratch.settle_order.resize(n);
+  int* order = scratch.settle_order.data();
+  const SearchResult found = search(keys, q, pad, order, rule);
+  const std::span<const int> settled(order, found.settled);
+
+  const auto res = static_cast<float>(geometry.resolution);
+  const std::uint32_t below =
+      found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
+  const Unpacker unpacker(w, res, below);
+  if (was_sparse && found.settled < sparse_limit) {
+    for (const int u : settled)
+      unpacker.write(keys[u], pad.unpad(u), out.distance.data(), out.owner.data(), out.parent.data());
+  } else {
+    unpackAll(keys, pad, h, unpacker, out);
+  }
+
+  restoreKeys(keys, settled);
+  if (found.stop_bucket >= 0) {
+    for (std::int64_t b = found.stop_bucket; b < found.stop_bucket + 3; ++b)
+      restoreKeys(keys, std::span<const int>(q.data(b), q.tail(b)));
+  }
+  if (rule.flags != nullptr) {
+    for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(pad.at(t % w, t / w))] = 0;
+  }
+  out.order.reserve(n);  // once: the order never needs more, and never reallocates again
+  out.order.resize(found.settled);
+  for (std::size_t i = 0; i < found.settled; ++i) out.order[i] = pad.unpad(settled[i]);
+  out.complete = found.stop_bucket < 0;
+  out.reach = out.complete ? kInf : static_cast<float>(found.stop_bucket) * res;
 }
 
 }  // namespace octile
 
 // Any-angle search (Theta*-style, multi-source): a binary heap because the straight-segment
 // candidates have arbitrary lengths.
-void runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
-                 const GridGeometry& geometry, std::span<const Vec2> sources) {
+// Returns the distance [grid units] of the first cell left unsettled by `stop`, or +inf.
+float runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
+                  const GridGeometry& geometry, std::span<const Vec2> sources,
+                  const GeodesicStop& stop) {
   auto& heap = scratch.heap;
   heap.clear();
   auto later = [](const GeodesicScratch::HeapEntry& a, const GeodesicScratch::HeapEntry& b) {
@@ -332,14 +490,48 @@ void runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
   const Grid<std::uint8_t>& blocking = scratch.blocking;
   std::uint8_t* settled = scratch.settled.data();
   const int w = s.w;
+  // Heap order is exact, so the first target popped for a source is its nearest one.
+  const bool stopping = !stop.targets.empty() && !sources.empty();
+  std::size_t missing = sources.size();
+  double limit = std::numeric_limits<double>::infinity();
+  if (stopping) {
+    scratch.nearest_target.assign(sources.size(), kInf);
+    scratch.source_cells.resize(sources.size());
+    for (std::size_t i = 0; i < sources.size(); ++i)
+      scratch.source_cells[i] = geometry.index(geometry.cellAt(sources[i]));
+  }
+  const double margin = stop.margin / geometry.resolution;
   while (!heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), later);
     const auto top = heap.back();
     heap.pop_back();
     const int u = top.cell;
     if (settled[u] || top.distance != s.dist[u]) continue;
+    if (static_cast<double>(top.distance) > limit) {
+      // Everything still queued is tentative: report it unreached.
+      heap.push_back(top);
+      for (const auto& e : heap) {
+        if (settled[e.cell]) continue;
+        s.dist[e.cell] = kInf;
+        s.owner[e.cell] = -1;
+        s.parent[e.cell] = -1;
+      }
+      heap.clear();
+      return top.distance;
+    }
     settled[u] = 1;
     out.order.push_back(u);
+    if (stopping && missing > 0 && scratch.target_flags[static_cast<std::size_t>(u)] != 0) {
+      const auto own = static_cast<std::size_t>(s.owner[u]);
+      if (u != scratch.source_cells[own] && scratch.nearest_target[own] == kInf) {
+        scratch.nearest_target[own] = top.distance;
+        if (--missing == 0) {
+          limit = 0.0;
+          for (const float d : scratch.nearest_target)
+            limit = std::max(limit, stop.factor * static_cast<double>(d) + margin);
+        }
+      }
+    }
     const int x = u % w;
     const int y = u / w;
     const std::int32_t own = s.owner[u];
@@ -366,13 +558,14 @@ void runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
       }
     }
   }
+  return kInf;
 }
 
 }  // namespace
 
 void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
                           std::span<const Vec2> sources, DistanceMode mode, GeodesicField& out,
-                          GeodesicScratch& scratch) {
+                          GeodesicScratch& scratch, const GeodesicStop& stop) {
   assert(traversable.width() == geometry.width && traversable.height() == geometry.height);
   const int w = geometry.width;
   const int h = geometry.height;
@@ -380,12 +573,7 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
   out.mode = mode;
   out.geometry = geometry;
   if (mode == DistanceMode::Octile) {
-    // Every cell is overwritten by the search, so the grids are only reshaped when their size
-    // changes.
-    if (out.distance.width() != w || out.distance.height() != h) out.distance.reset(w, h);
-    if (out.owner.width() != w || out.owner.height() != h) out.owner.reset(w, h);
-    if (out.parent.width() != w || out.parent.height() != h) out.parent.reset(w, h);
-    octile::run(traversable, geometry, sources, out, scratch);
+    octile::run(traversable, geometry, sources, stop, out, scratch);
     return;
   }
 
@@ -399,13 +587,18 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
   for (std::size_t i = 0; i < n; ++i)
     scratch.blocking.data()[i] = traversable.data()[i] != 0 ? 0 : 1;
   scratch.heap.reserve(n);
+  if (scratch.target_flags.size() < n) scratch.target_flags.resize(n, 0);
+  for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(t)] = 1;
   Search s{traversable, w, h, out.distance.data(), out.owner.data(), out.parent.data()};
-  runAnyAngle(s, out, scratch, geometry, sources);
+  const float unsettled = runAnyAngle(s, out, scratch, geometry, sources, stop);
+  for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(t)] = 0;
 
   // One sequential (vectorisable) pass; infinity stays infinity.
   const float res = static_cast<float>(geometry.resolution);
   float* dist = out.distance.data();
   for (std::size_t i = 0; i < n; ++i) dist[i] *= res;
+  out.complete = unsettled == kInf;
+  out.reach = unsettled * res;
 }
 
 }  // namespace dc

@@ -12,12 +12,7 @@
 namespace dc {
 namespace {
 
-Grid<std::uint8_t> invert(const Grid<std::uint8_t>& m) {
-  Grid<std::uint8_t> out(m.width(), m.height(), 0);
-  for (int i = 0; i < m.size(); ++i) out[i] = m[i] ? 0 : 1;
-  return out;
-}
-
+Grid<std::uint8_t> invert(const Grid<std::uint8_t>& m) { return test::invertMask(m); }
 // A free continuous point; `kind` 0 = generic, 1 = cell centre, 2 = grid vertex, 3 = on a grid line.
 Vec2 randomFreePoint(const Grid<std::uint8_t>& blocking, std::mt19937& rng, int kind) {
   std::uniform_real_distribution<double> ux(0.0, blocking.width()), uy(0.0, blocking.height());

@@ -18,11 +18,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Grid<std::uint8_t> invert(const Grid<std::uint8_t>& m) {
-  Grid<std::uint8_t> out(m.width(), m.height(), 0);
-  for (int i = 0; i < m.size(); ++i) out[i] = m[i] ? 0 : 1;
-  return out;
-}
+Grid<std::uint8_t> invert(const Grid<std::uint8_t>& m) { return test::invertMask(m); }
 
 bool freeAt(const Grid<std::uint8_t>& trav, int x, int y) {
   return trav.contains(x, y) && trav.at(x, y) != 0;
@@ -73,15 +69,8 @@ std::vector<double> referenceDijkstra(const Grid<std::uint8_t>& trav, const Grid
 
 std::vector<Vec2> randomFreeSources(const Grid<std::uint8_t>& trav, const GridGeometry& geo,
                                     int count, std::mt19937& rng) {
-  std::uniform_real_distribution<double> ux(0.0, geo.widthMetres()), uy(0.0, geo.heightMetres());
-  std::vector<Vec2> out;
-  while (static_cast<int>(out.size()) < count) {
-    const Vec2 p{geo.origin.x + ux(rng), geo.origin.y + uy(rng)};
-    if (geo.containsPoint(p) && trav.at(geo.cellAt(p))) out.push_back(p);
-  }
-  return out;
+  return test::randomFreePoints(trav, geo, count, rng);
 }
-
 TEST(Geodesic, OctileMatchesPerSourceReferenceOnRandomMaps) {
   std::mt19937 rng(7);
   GeodesicField field;

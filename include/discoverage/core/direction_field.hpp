@@ -36,6 +36,9 @@ struct DirectionField {
   Grid<std::int32_t> first_corner;
   /// 1 where the reached cell is visible from its owner source (the sweep's result), else 0.
   Grid<std::uint8_t> visible;
+  /// The reached cells of the field this was computed from (its `order`): the cells holding
+  /// values, which the next call clears one by one when they are few.
+  std::vector<int> reached;
 };
 
 /// Tuning of computeDirectionField.
@@ -64,9 +67,14 @@ struct DirectionScratch {
 /// Computes first corners for every cell reached by `field` (computed on the same geometry from the
 /// same `sources` [m]). `blocking` is the line-of-sight mask (1 = blocks; normally the inverse of the
 /// traversable mask given to computeGeodesicField; reached cells must not block).
-/// Cost: O(cells) plus the segmentClear fallbacks at exact shadow-edge ties. First corners of
-/// hidden cells are resolved along parent chains (each cell once), not in settle order, so the
-/// field's `order` is not read. No heap allocation once `out` and `scratch` have grown.
+/// `out` must be default-constructed or the result of an earlier call.
+/// Cost: O(cells swept) plus the segmentClear fallbacks at exact shadow-edge ties, plus resolving
+/// first corners: when the field reaches under a quarter of the grid (a bounded search, or an early
+/// exploration) they are resolved in the field's settle order, which lists parents before children,
+/// O(cells reached now and before); otherwise by sequential passes over the grid that follow parent
+/// chains (each cell once). Both give the same result. A bounded field (GeodesicField::complete
+/// false) works like any other: cells beyond its reach count as owned by no source, also for the
+/// ownership pruning. No heap allocation once `out` and `scratch` have grown.
 void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry,
                            std::span<const Vec2> sources, const GeodesicField& field,
                            DirectionField& out, DirectionScratch& scratch,

@@ -24,6 +24,7 @@
 // length), much slower on large open maps; it exists for accuracy, Octile for speed.
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -51,6 +52,27 @@ struct GeodesicField {
   std::vector<int> order;
   DistanceMode mode = DistanceMode::Octile;  ///< the mode that produced the field
   GridGeometry geometry;                     ///< the geometry it was computed on
+  /// False when a GeodesicStop ended the search early: then only the cells at distance < `reach`
+  /// are guaranteed reached, and reachable cells beyond it may be reported unreachable.
+  bool complete = true;
+  /// [m] every reachable cell at a geodesic distance below this is reached; +infinity when complete.
+  float reach = std::numeric_limits<float>::infinity();
+};
+
+/// Optional early end of a search (bounded computation), for users that only need the field out to
+/// a multiple of the distance to the nearest target of each source, e.g. a strategy whose frontier
+/// weights exp(-d^2 / 2 sigma^2) are negligible beyond a few sigma.
+///
+/// For source i let d_i [m] be the distance of the nearest target cell that source i owns, not
+/// counting the cell containing source i. Once every source has such a d_i, the search ends as soon
+/// as every cell at distance <= max_i (factor * d_i + margin) is settled; the cells left in the queue
+/// are reported unreached. When some source owns no such target, the search runs to the end and the
+/// field is complete: a source without targets gets no bound (its user may need its whole region).
+/// An empty `targets` never stops the search.
+struct GeodesicStop {
+  std::span<const int> targets;  ///< target cell indices (e.g. frontier cells), no duplicates needed
+  double factor = 1.0;           ///< [-] multiple of the nearest-target distance, >= 1
+  double margin = 0.0;           ///< [m] added to the bound, >= 0
 };
 
 /// Reusable buffers for computeGeodesicField. Keep one per thread and pass it to every call.
@@ -59,6 +81,16 @@ struct GeodesicScratch {
   /// Octile: per cell of the grid padded by a blocked 1-cell border, distance | owner | parent move
   std::vector<std::uint64_t> keys;
   std::vector<std::int32_t> buckets[4];  ///< Octile: circular bucket queue, bucket width = 1 grid unit (res)
+  /// Octile: the traversable mask `keys` currently encodes (between calls every key is the blocked
+  /// or unreached key of this mask, so a call only rewrites the cells whose traversability changed
+  /// and the cells the previous search touched)
+  std::vector<std::uint8_t> keys_mask;
+  int keys_width = 0;   ///< Octile: grid size `keys` was built for
+  int keys_height = 0;
+  std::vector<int> settle_order;  ///< Octile: settle order being built (padded indices), grid-sized
+  std::vector<std::uint8_t> target_flags;  ///< GeodesicStop targets, padded layout (Octile) or plain
+  std::vector<float> nearest_target;       ///< GeodesicStop: per source, nearest target so far
+  std::vector<int> source_cells;           ///< GeodesicStop: per source, the cell containing it
   struct HeapEntry {
     float distance;
     int cell;
@@ -90,9 +122,15 @@ struct GeodesicScratch {
 /// traversable cell; Octile: fewer than 2^24 sources and geodesic distances below 2^24 - 4 cells
 /// (float grid units stop resolving a step beyond that). An empty `sources` yields an
 /// all-unreachable field.
+/// `stop` may end the search early (see GeodesicStop); the field then has complete == false and
+/// every cell it reports reached has exactly the distance, owner and parent of the complete search.
+///
+/// `out` must be default-constructed or the result of an earlier call (its `order` tells which
+/// cells hold values to clear; Octile then costs O(cells reached now and before) plus one fast
+/// pass comparing the mask with the previous call's, instead of O(grid)).
 /// No heap allocation once `out` and `scratch` have grown to the map size.
 void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
                           std::span<const Vec2> sources, DistanceMode mode, GeodesicField& out,
-                          GeodesicScratch& scratch);
+                          GeodesicScratch& scratch, const GeodesicStop& stop = {});
 
 }  // namespace dc
