@@ -12,8 +12,27 @@ DisCoverageStrategy::DisCoverageStrategy(const ParameterValues& v)
       sigma_(v.at(1)),
       follow_local_(v.at(2) != 0.0),
       nearest_only_(v.at(3) != 0.0),
-      bins_(static_cast<int>(v.at(4))) {
+      bins_(static_cast<int>(v.at(4))),
+      cutoff_(v.at(5)) {
   assert(v.size() == kParameters.size());
+}
+
+namespace {
+// Octile geodesic distances overestimate straight ones by at most this factor (geodesic.hpp),
+// plus at most kSeedSlack cells from the source's seed hop.
+constexpr double kOctileOverestimate = 1.0825;
+constexpr double kSeedSlack = 4.0;
+}  // namespace
+
+FieldDemand DisCoverageStrategy::fieldDemand(const GridGeometry& geometry) const {
+  if (nearest_only_) return {1.0, 0.0};
+  if (cutoff_ <= 0.0) return {};
+  // Weight exp(-d^2 / 2 sigma^2) < cutoff beyond d = k sigma (see the header).
+  const double k = std::sqrt(2.0 * std::log(1.0 / cutoff_));
+  const double res = geometry.resolution;
+  if (sigma_ > 0.0) return {1.0, kOctileOverestimate * k * sigma_ + kSeedSlack * res};
+  // Adaptive sigma = max(d_nearest, res) <= d_nearest + res.
+  return {kOctileOverestimate * k, (kOctileOverestimate * k + kSeedSlack) * res};
 }
 
 double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
@@ -37,13 +56,18 @@ double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
   // cell does not divide by zero (the reference simulator produced NaN there).
   const double sigma = sigma_ > 0.0 ? sigma_ : std::max(nearest, geo.resolution);
   const double inv = 1.0 / (2.0 * sigma * sigma);
+  // Terms below the cutoff are left out whether or not the field reached them, so the result does
+  // not depend on how far the field went.
+  const double min_weight = nearest_only_ ? 0.0 : cutoff_;
   auto addTerm = [&](int q) {
     if (view.isOwnCell(robot, q)) return;
     // q* = T_p(q): visible cells stay where they are, hidden ones are moved onto the ray of the
     // first path segment at geodesic distance (paper Def. 3).
     const Vec2 offset = starTransform(geo, p, view.field, view.directions, q) - p;
     const double d2 = squaredNorm(offset);
-    out.push_back({angleOf(offset), std::exp(-d2 * inv)});
+    const double weight = std::exp(-d2 * inv);
+    if (weight < min_weight) return;
+    out.push_back({angleOf(offset), weight});
   };
   if (nearest_only_) {
     addTerm(nearest_cell);

@@ -233,7 +233,7 @@ void Simulation::updateMasks() {
   }
 }
 
-void Simulation::computeFields() {
+void Simulation::computeFields(bool bounded) {
   const GridGeometry& geo = truth_.geometry;
   updateMasks();
   endPhase(Phase::Masks);
@@ -243,7 +243,13 @@ void Simulation::computeFields() {
     positions_.push_back(r.position);
     headings_.push_back(r.heading);
   }
-  computeGeodesicField(traversable_, geo, positions_, config_.distance_mode, field_, geodesic_scratch_);
+  GeodesicStop stop;
+  if (bounded) {
+    const FieldDemand demand = strategy_->fieldDemand(geo);
+    if (demand.factor > 0.0) stop = {belief_.frontierCells(), demand.factor, demand.margin};
+  }
+  computeGeodesicField(traversable_, geo, positions_, config_.distance_mode, field_, geodesic_scratch_,
+                       stop);
   endPhase(Phase::Geodesic);
   computeDirectionField(blocking_, geo, positions_, field_, directions_, direction_scratch_);
   endPhase(Phase::Directions);
@@ -252,7 +258,11 @@ void Simulation::computeFields() {
 }
 
 TeamView Simulation::currentView() {
-  computeFields();
+  computeFields(false);
+  return view();
+}
+
+TeamView Simulation::view() {
   return TeamView{truth_.geometry, belief_,       traversable_,
                   blocking_,       field_,        directions_,
                   partition_,      positions_,    headings_,
@@ -276,22 +286,28 @@ void Simulation::endPhase(Phase phase) {
 bool Simulation::step() {
   if (status_ != RunStatus::Running) return false;
   startPhases();
-  const TeamView view = currentView();
+  computeFields(true);
+  // A finished run leaves complete fields behind, for pictures of its last state.
+  auto finish = [this](RunStatus status) {
+    status_ = status;
+    if (!field_.complete) computeFields(false);
+    return false;
+  };
   if (partition_.total() == 0) {
     if (completed_at_ < 0) completed_at_ = iteration_;
-    if (iteration_ - completed_at_ >= config_.coverage_iterations) {
-      status_ = RunStatus::Complete;
-      return false;
-    }
+    if (iteration_ - completed_at_ >= config_.coverage_iterations) return finish(RunStatus::Complete);
   } else if (iteration_ - last_growth_iteration_ >= stall_limit_) {
-    status_ = RunStatus::Stalled;
-    return false;
+    return finish(RunStatus::Stalled);
   }
-  if (iteration_ >= config_.max_iterations) {
-    status_ = RunStatus::MaxIterations;
-    return false;
+  if (iteration_ >= config_.max_iterations) return finish(RunStatus::MaxIterations);
+  strategy_->decide(view(), decisions_);
+  if (!field_.complete &&
+      std::any_of(decisions_.begin(), decisions_.end(),
+                  [](const Decision& d) { return d.mode != RobotMode::Explore; })) {
+    // The coverage fallback needs whole Voronoi cells.
+    computeFields(false);
+    strategy_->decide(view(), decisions_);
   }
-  strategy_->decide(view, decisions_);
   if (profile_) {
     // decide() as a whole lands in Heading; its timed parts are moved to their own phases.
     endPhase(Phase::Heading);

@@ -8,7 +8,8 @@
 // baseline has no FMA to contract into), so the same values hold in the release and asan presets.
 //
 // If a change is *meant* to alter results, re-pin with DISCOVERAGE_GOLDEN_PRINT=1 (prints the
-// actual values) and say why in the commit message.
+// actual values) and say why in the commit message. DisCoverage's default weight_cutoff (1e-9,
+// bounded computation) changed two cases; the "WithoutCutoff" cases keep the earlier values.
 
 #include <gtest/gtest.h>
 
@@ -156,6 +157,21 @@ TEST(Golden, OfficeDisCoverageThreeRobots) {
   expectGolden("office discoverage 3",
                runCase(bundledMap("office.txt"), officeConfig("discoverage", 3)),
                {0xc21fda58e8072a8dULL,
+                0x0f0b908874d152ddULL,
+                300,
+                RunStatus::MaxIterations,
+                {{0x1.2266666666667p+4, 0x1.e99999999999ap+2},
+                 {0x1.1764fe3b7dfa5p+4, 0x1.8f7f10de04c8dp+1},
+                 {0x1.6bffb5569112fp+2, 0x1.25f6d63439fe5p+3}}});
+}
+
+// weight_cutoff = 0: every frontier cell counts and the field is complete; these values predate the
+// bounded computation and must never change with it.
+TEST(Golden, OfficeDisCoverageThreeRobotsWithoutCutoff) {
+  SimConfig c = officeConfig("discoverage", 3);
+  c.strategy_parameters = {{"weight_cutoff", 0.0}};
+  expectGolden("office discoverage 3 no cutoff", runCase(bundledMap("office.txt"), c),
+               {0xc21fda58e8072a8dULL,
                 0x450057bfb7cd9193ULL,
                 300,
                 RunStatus::MaxIterations,
@@ -199,6 +215,29 @@ TEST(Golden, TwoRoomsUnicycleWithNoise) {
   c.max_iterations = 3000;
   c.coverage_iterations = 20;
   expectGolden("two_rooms unicycle", runCase(testData() / "maps" / "two_rooms.txt", c),
+               {0xff521222ecb716dcULL,
+                0xa13d75801b6e296cULL,
+                132,
+                RunStatus::Complete,
+                {{0x1.1614beb369f44p+0, 0x1.5da2474a284bbp-1},
+                 {0x1.352d79b9b91a3p+1, 0x1.169ccf623c592p-1}}});
+}
+
+TEST(Golden, TwoRoomsUnicycleWithNoiseWithoutCutoff) {
+  SimConfig c;
+  c.strategy = "discoverage";
+  c.strategy_parameters = {{"weight_cutoff", 0.0}};
+  c.sensor_range = 0.4;
+  c.speed = 0.1;
+  c.robot_radius = 0.05;
+  c.dynamics = DynamicsKind::Unicycle;
+  c.unicycle.heading_noise = 0.05;
+  c.unicycle.position_noise = 0.005;
+  c.seed = 7;
+  c.starts = {{0.55, 0.25}, {2.55, 0.95}};
+  c.max_iterations = 3000;
+  c.coverage_iterations = 20;
+  expectGolden("two_rooms unicycle no cutoff", runCase(testData() / "maps" / "two_rooms.txt", c),
                {0xff521222ecb716dcULL,
                 0x4896de11788a15c0ULL,
                 125,

@@ -10,6 +10,15 @@
 //   exp(-alpha^2 / 2 theta^2) * exp(-|q* - p_i|^2 / 2 sigma^2),   q* = T_p(q) (star transform),
 // with alpha = wrap(delta - angle(q* - p_i)) and phi = 1. Since |q* - p| = d_g(p, q), the distance
 // weight is the geodesic one. Robots without frontier cells fall back to geodesic coverage.
+//
+// Bounded computation (tunable weight_cutoff = eps > 0): frontier cells whose distance weight
+// exp(-|q* - p|^2 / 2 sigma^2) is below eps are left out, and the shared field is only computed
+// out to where such cells begin (fieldDemand). With k = sqrt(2 ln(1/eps)), a cell is left out only
+// when d_g(p, q) > 1.0825 k sigma + 4 res; for a hidden cell |q* - p| = d_g, and for a visible one
+// d_g <= 1.0825 |q - p| + 4 res (octile paths along the segment, geodesic.hpp), so every cell left
+// out has weight <= eps. H*(delta) therefore drops by at most eps per cell left out, everywhere;
+// the nearest frontier alone contributes >= exp(-1/2) at its own heading. Measured effect on the
+// chosen heading: tests/explore/discoverage_strategy_test.cpp (BoundedFieldKeepsTheHeading).
 
 #include <array>
 #include <vector>
@@ -22,7 +31,7 @@ namespace dc {
 
 class DisCoverageStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 5> kParameters{{
+  static constexpr std::array<ParameterSpec, 6> kParameters{{
       {"theta", 0.5, 1e-3, 3.14159265358979, "rad",
        "standard deviation of the angular component exp(-alpha^2/2theta^2)"},
       {"sigma", 0.0, 0.0, 1e6, "m",
@@ -35,11 +44,15 @@ class DisCoverageStrategy final : public Strategy {
        "1 = use only the nearest frontier cell (then DisCoverage reduces to MinDist, paper IV-C)"},
       {"heading_bins", 180.0, 16.0, 4096.0, "-",
        "coarse heading samples before the exact refinement of the best peaks"},
+      {"weight_cutoff", 1e-9, 0.0, 1e-3, "-",
+       "frontier cells with distance weight below this are left out and the geodesic field is "
+       "computed only out to where they begin (bounded computation); 0 = every cell, complete field"},
   }};
 
   explicit DisCoverageStrategy(const ParameterValues& values);
   std::string_view name() const override { return "discoverage"; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
+  FieldDemand fieldDemand(const GridGeometry& geometry) const override;
 
   /// The objective terms of one robot (for plots and tests): one per frontier cell of robot i.
   /// Returns the sigma [m] used.
@@ -53,6 +66,7 @@ class DisCoverageStrategy final : public Strategy {
   bool follow_local_;
   bool nearest_only_;
   int bins_;
+  double cutoff_;  // 0 = no cutoff
   std::vector<HeadingTerm> terms_;
   HeadingSearchScratch search_;
   CoverageScratch coverage_;

@@ -20,6 +20,8 @@ class MinDistStrategy final : public Strategy {
   explicit MinDistStrategy(const ParameterValues& /*values*/) {}
   std::string_view name() const override { return "mindist"; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
+  /// Only the nearest frontier matters: the field is needed out to it (exact, no approximation).
+  FieldDemand fieldDemand(const GridGeometry& /*geometry*/) const override { return {1.0, 0.0}; }
 
   /// The nearest frontier cell of robot i by geodesic distance (ties: lowest cell index), leaving
   /// out the robot's own cell (TeamView::isOwnCell); -1 when there is none.

@@ -81,9 +81,27 @@ struct ParameterSpec {
 /// Values of a strategy's tunables, in the order of its ParameterSpec list.
 using ParameterValues = std::vector<double>;
 
+/// How much of the shared geodesic field a strategy reads (bounded computation, see GeodesicStop in
+/// include/discoverage/core/geodesic.hpp).
+struct FieldDemand {
+  /// 0: the complete field. Otherwise the simulator may end the search once, for every robot i,
+  /// its nearest frontier cell (not the cell it stands in) at distance d_i and every cell within
+  /// factor * d_i + margin are settled; cells beyond are then unreached (no owner) in the view.
+  double factor = 0.0;  ///< [-], 0 or >= 1
+  double margin = 0.0;  ///< [m], >= 0
+};
+
 class Strategy {
  public:
   virtual ~Strategy() = default;
+  /// The part of the shared field decide() reads; by default all of it. A strategy asking for less
+  /// must decide as it would on the complete field, exactly or within a tolerance it documents.
+  /// Whenever some robot is not exploring (coverage fallback, idle) after a decision on a bounded
+  /// field, the simulator recomputes the complete field and asks again.
+  virtual FieldDemand fieldDemand(const GridGeometry& geometry) const {
+    (void)geometry;
+    return {};
+  }
   /// Registry name, e.g. "discoverage".
   virtual std::string_view name() const = 0;
   /// Fills decisions[i] for every robot i (decisions.size() == view.robotCount()).

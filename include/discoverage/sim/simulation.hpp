@@ -97,16 +97,20 @@ class Simulation {
   /// Robot states of every iteration so far: robot r at iteration k is [k * robots + r].
   const std::vector<RobotState>& trajectory() const { return trajectory_; }
 
-  /// Fields of the most recent step (for pictures and tests).
+  /// Fields of the most recent step or currentView() (for pictures and tests). A step computes only
+  /// as much of the field as the strategy asks for (Strategy::fieldDemand), so after a step the
+  /// field may be bounded (GeodesicField::complete false); a finished run leaves a complete one.
   const GeodesicField& field() const { return field_; }
   const DirectionField& directions() const { return directions_; }
   const FrontierPartition& frontierPartition() const { return partition_; }
-  /// Recomputes the fields for the current positions without stepping, and returns the view a
-  /// strategy would get now.
+  /// Recomputes the complete fields for the current positions without stepping, and returns the
+  /// view a strategy would get on them.
   TeamView currentView();
 
  private:
-  void computeFields();
+  /// bounded: as far as the strategy's FieldDemand asks; else complete.
+  void computeFields(bool bounded);
+  TeamView view();
   void updateMasks();
   void senseAll();
   void record();
