@@ -4,6 +4,7 @@ add_executable(discoverage
   discoverage/run_command.cpp
   discoverage/render_command.cpp
   discoverage/batch_command.cpp
+  discoverage/report_plots.cpp
   discoverage/demo_command.cpp
   discoverage/bench_command.cpp
 )

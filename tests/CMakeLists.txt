@@ -53,6 +53,7 @@ dc_add_test(sim_tests
     sim/replay_test.cpp
     sim/batch_test.cpp
     sim/statistics_test.cpp
+    sim/plot_statistics_test.cpp
     sim/stages_test.cpp
   LIBS discoverage::sim)
 
@@ -66,6 +67,7 @@ dc_add_test(render_tests
   SOURCES
     render/map_picture_test.cpp
     render/plot_test.cpp
+    render/report_figures_test.cpp
     render/figures_test.cpp
     render/demo_pictures_test.cpp
   LIBS discoverage::render PkgConfig::TEST_CAIRO)

@@ -11,6 +11,7 @@
 #include <unordered_set>
 
 #include "commands.hpp"
+#include "report_plots.hpp"
 #include "discoverage/io/batch_output.hpp"
 #include "discoverage/io/batch_report.hpp"
 #include "discoverage/io/errors.hpp"
@@ -37,7 +38,8 @@ struct ReportOptions {
   bool quiet = false;
 };
 
-// Writes report.md / report.csv of `dir` from its runs.csv; returns the number of runs reported.
+// Writes report.md / report.csv and the plots of `dir` from its runs.csv and curves; returns the
+// number of runs reported.
 std::size_t writeDirectoryReport(const std::filesystem::path& dir) {
   const io::RunsTable table = io::readRunsCsv(io::runsCsvPath(dir));
   io::ReportContext context;
@@ -47,7 +49,8 @@ std::size_t writeDirectoryReport(const std::filesystem::path& dir) {
   if (std::filesystem::exists(sweep))
     context.expected_runs =
         sweepSize(io::parseSweep(io::readFileText(sweep), sweep.string(), dir).spec);
-  io::writeReport(dir, summarizeBatch(table.records), context);
+  const std::vector<io::ReportPlotLinks> plots = writeReportPlots(dir, table.records);
+  io::writeReport(dir, summarizeBatch(table.records), context, plots);
   return table.records.size();
 }
 
@@ -199,7 +202,7 @@ std::function<int()> addBatchCommands(CLI::App& app) {
       "batch",
       "Run a sweep (maps x strategies x team sizes x ranges x speeds x seeded starts) on worker "
       "threads;\n"
-      "writes DIR/runs.csv, DIR/curves/ and DIR/report.{md,csv}. See docs/batch.md.");
+      "writes DIR/runs.csv, DIR/curves/, DIR/report.{md,csv} and DIR/plots/. See docs/batch.md.");
   batch->add_option("sweep", b->sweep, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
   batch->add_option("--out", b->out, "Output directory (must be new or empty unless --resume)")
       ->required();
@@ -223,7 +226,12 @@ std::function<int()> addBatchCommands(CLI::App& app) {
 
   auto r = std::make_shared<ReportOptions>();
   CLI::App* report =
-      app.add_subcommand("report", "(Re)write DIR/report.md and DIR/report.csv from DIR/runs.csv.");
+      app.add_subcommand("report",
+                         "(Re)write DIR/report.md, DIR/report.csv and the plots DIR/plots/*.png\n"
+                         "(coverage_<group>.png: mean explored fraction with min-max band per "
+                         "strategy;\n"
+                         "box99_<group>.png: iterations to 99 %) from DIR/runs.csv and "
+                         "DIR/curves/.");
   report->add_option("dir", r->dir, "Batch output directory")
       ->required()
       ->check(CLI::ExistingDirectory);
@@ -235,7 +243,8 @@ std::function<int()> addBatchCommands(CLI::App& app) {
     if (report->parsed()) {
       const std::size_t n = writeDirectoryReport(r->dir);
       if (!r->quiet)
-        std::printf("report: %zu runs, wrote %s/report.md and report.csv\n", n, r->dir.c_str());
+        std::printf("report: %zu runs, wrote %s/report.md, report.csv and plots/\n", n,
+                    r->dir.c_str());
       return 0;
     }
     return -1;

@@ -290,6 +290,37 @@ std::string curveCsv(std::span<const double> curve) {
   return out;
 }
 
+std::vector<double> readCurveCsv(const std::filesystem::path& path) {
+  const std::string text = readFileText(path);
+  constexpr std::string_view kCurveHeader = "explored_fraction";
+  std::vector<double> out;
+  std::size_t pos = 0;
+  int line_no = 0;
+  while (pos < text.size()) {
+    const std::size_t nl = std::min(text.find('\n', pos), text.size());
+    const std::string_view line(text.data() + pos, nl - pos);
+    pos = nl + 1;
+    ++line_no;
+    if (line_no == 1) {
+      if (line != kCurveHeader)
+        throw InputError(path.string(),
+                         "not a curve file: expected the header 'explored_fraction'", 1, 1);
+      continue;
+    }
+    const auto v = detail::parseFiniteDouble(line);
+    if (!v || *v < 0.0 || *v > 1.0)
+      throw InputError(path.string(),
+                       "expected the explored fraction of iteration " +
+                           std::to_string(line_no - 2) + " (a number in [0, 1]), got '" +
+                           std::string(line.substr(0, 40)) + "'",
+                       line_no, 1);
+    out.push_back(*v);
+  }
+  if (line_no == 0)
+    throw InputError(path.string(), "empty curve file: expected the header 'explored_fraction'");
+  return out;
+}
+
 std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir,
                                           std::string_view sweep_text, bool resume, int* repaired) {
   if (repaired) *repaired = 0;

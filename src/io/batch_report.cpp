@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <system_error>
+#include <unordered_set>
 
 #include "discoverage/io/atomic_file.hpp"
+#include "discoverage/io/errors.hpp"
 #include "number_text.hpp"
 
 namespace dc::io {
@@ -51,9 +54,58 @@ std::string csvField(std::string_view s) {
   return out + "\"";
 }
 
+std::string safeSlug(std::string_view text) {
+  std::string out;
+  for (const char ch : text) {
+    const bool keep = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+                      ch == '.' || ch == '=' || ch == '-';
+    out += keep ? ch : '-';
+  }
+  if (!out.empty() && out[0] == '.') out[0] = '-';
+  return out;
+}
+
+std::string plotsSection(std::span<const ReportPlotLinks> plots) {
+  std::string out =
+      "\n## Plots\n\n"
+      "Per map x team size x range x speed. **Coverage**: mean explored fraction per iteration of "
+      "each strategy's runs\n"
+      "(line) and the min-max band over those runs (shaded); a run that ended early keeps its final "
+      "value. **Iterations to\n"
+      "99 %**: box = quartiles (type-7 quantiles), thick line = median, whiskers = most extreme "
+      "values within 1.5 IQR\n"
+      "of the box, circles = outliers; runs that never reached 99 % are left out (`n = k of runs` "
+      "under each box).\n";
+  for (const ReportPlotLinks& p : plots)
+    out += "\n### " + p.heading + "\n\n![coverage: " + p.heading + "](" + p.coverage +
+           ")\n![iterations to 99 %: " + p.heading + "](" + p.box99 + ")\n";
+  return out;
+}
+
 }  // namespace
 
-std::string reportMarkdown(const BatchSummary& s, const ReportContext& c) {
+std::vector<ReportPlotLinks> reportPlotLinks(std::span<const PlotGroup> groups) {
+  std::vector<ReportPlotLinks> out;
+  std::unordered_set<std::string> taken;
+  for (const PlotGroup& g : groups) {
+    const std::string base = safeSlug(g.map) + "_n" + std::to_string(g.team_size) + "_r" +
+                             detail::formatDouble(g.range) + "_v" + detail::formatDouble(g.speed);
+    std::string slug = base;
+    for (int k = 2; !taken.insert(slug).second; ++k) slug = base + "-" + std::to_string(k);
+    ReportPlotLinks l;
+    l.heading = g.map + ", " + std::to_string(g.team_size) +
+                (g.team_size == 1 ? " robot" : " robots") + ", r = " +
+                detail::formatDouble(g.range) + " m, v = " + detail::formatDouble(g.speed) +
+                " m/iteration";
+    l.coverage = "plots/coverage_" + slug + ".png";
+    l.box99 = "plots/box99_" + slug + ".png";
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+std::string reportMarkdown(const BatchSummary& s, const ReportContext& c,
+                           std::span<const ReportPlotLinks> plots) {
   std::string out = "# Batch report: " + c.title + "\n\n";
   out += std::to_string(c.recorded_runs) + " runs recorded";
   if (c.expected_runs > 0) {
@@ -118,6 +170,7 @@ std::string reportMarkdown(const BatchSummary& s, const ReportContext& c) {
              std::to_string(pc.losses) + " |\n";
     }
   }
+  if (!plots.empty()) out += plotsSection(plots);
   return out;
 }
 
@@ -153,9 +206,18 @@ std::string reportCsv(const BatchSummary& s) {
 }
 
 void writeReport(const std::filesystem::path& dir, const BatchSummary& summary,
-                 const ReportContext& context) {
-  writeFileAtomic(dir / "report.md", reportMarkdown(summary, context));
+                 const ReportContext& context, std::span<const ReportPlotLinks> plots) {
+  writeFileAtomic(dir / "report.md", reportMarkdown(summary, context, plots));
   writeFileAtomic(dir / "report.csv", reportCsv(summary));
+}
+
+void writeReportFile(const std::filesystem::path& dir, const std::string& relative,
+                     std::span<const std::uint8_t> bytes) {
+  const std::filesystem::path path = dir / relative;
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  if (ec) throw OutputError(path.parent_path().string() + ": cannot create: " + ec.message());
+  writeFileAtomic(path, bytes);
 }
 
 }  // namespace dc::io

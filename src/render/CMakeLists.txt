@@ -12,6 +12,7 @@ add_library(discoverage_render
   nice_number.cpp
   map_picture.cpp
   plot.cpp
+  report_figures.cpp
   scenes.cpp
   star_picture.cpp
 )

@@ -75,6 +75,52 @@ void setDash(cairo_t* cr, LineDash dash, double width) {
   }
 }
 
+std::vector<std::string_view> lines(std::string_view text) {
+  std::vector<std::string_view> out;
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t nl = text.find('\n', pos);
+    out.push_back(text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos));
+    if (nl == std::string_view::npos) return out;
+    pos = nl + 1;
+  }
+}
+
+void drawBox(cairo_t* cr, const Box& b, const auto& px, const auto& py) {
+  if (!std::isfinite(b.median)) return;
+  const Rgb c = robotColour(b.colour);
+  const double x0 = px(b.x - b.width / 2), x1 = px(b.x + b.width / 2), xm = px(b.x);
+  const double cap = (x1 - x0) / 4;
+  // Whiskers first, so that the box covers their ends.
+  setColour(cr, c);
+  cairo_set_line_width(cr, 1.5);
+  cairo_move_to(cr, xm, py(b.q3));
+  cairo_line_to(cr, xm, py(b.whisker_high));
+  cairo_move_to(cr, xm - cap, py(b.whisker_high));
+  cairo_line_to(cr, xm + cap, py(b.whisker_high));
+  cairo_move_to(cr, xm, py(b.q1));
+  cairo_line_to(cr, xm, py(b.whisker_low));
+  cairo_move_to(cr, xm - cap, py(b.whisker_low));
+  cairo_line_to(cr, xm + cap, py(b.whisker_low));
+  cairo_stroke(cr);
+  const double top = py(b.q3), bottom = py(b.q1);
+  cairo_rectangle(cr, x0, top, x1 - x0, std::max(bottom - top, 1.0));
+  setColour(cr, boxFill(b.colour));
+  cairo_fill_preserve(cr);
+  setColour(cr, c);
+  cairo_stroke(cr);
+  cairo_set_line_width(cr, 3.0);
+  cairo_move_to(cr, x0, py(b.median));
+  cairo_line_to(cr, x1, py(b.median));
+  cairo_stroke(cr);
+  cairo_set_line_width(cr, 1.5);
+  for (const double o : b.outliers) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, xm, py(o), 3.0, 0.0, 6.283185307179586);
+  }
+  cairo_stroke(cr);
+}
+
 void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
   const double font = style.font_px;
   const double pad = 0.8 * font;
@@ -91,6 +137,21 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
     for (double v : b.upper) yr.add(v);
   }
   for (const Marker& m : plot.markers) xr.add(m.x);
+  Range box_y;
+  for (const Box& b : plot.boxes) {
+    if (!std::isfinite(b.median)) continue;
+    xr.add(b.x - b.width / 2);
+    xr.add(b.x + b.width / 2);
+    for (double v : {b.whisker_low, b.whisker_high, b.q1, b.q3}) box_y.add(v);
+    for (double v : b.outliers) box_y.add(v);
+  }
+  if (box_y.valid()) {
+    // A little headroom, so that a whisker cap or outlier circle at the extreme is not cut in
+    // half by the axes box when the extreme is a round number.
+    const double margin = 0.03 * std::max(box_y.hi - box_y.lo, std::abs(box_y.hi) * 0.1);
+    yr.add(box_y.hi + margin);
+    yr.add(box_y.lo >= 0.0 ? std::max(0.0, box_y.lo - margin) : box_y.lo - margin);
+  }
   const Range x = axisRange(xr, plot.x_min, plot.x_max, false, !plot.x_ticks.empty());
   const Range y = axisRange(yr, plot.y_min, plot.y_max, true, !plot.y_ticks.empty());
   const std::vector<Tick> xt = makeTicks(plot.x_ticks, x);
@@ -101,14 +162,25 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
   double ytick_w = 0.0;
   for (const Tick& t : yt) ytick_w = std::max(ytick_w, detail::measure(cr, t.label).width);
   const double tick_h = detail::measure(cr, "0").ascent;
+  const double tick_line = tick_h * 1.5;
   double last_xtick_half = 0.0;
-  if (!xt.empty()) last_xtick_half = detail::measure(cr, xt.back().label).width / 2.0;
+  std::size_t xtick_lines = 1;
+  for (const Tick& t : xt) xtick_lines = std::max(xtick_lines, lines(t.label).size());
+  if (!xt.empty()) {
+    for (std::string_view l : lines(xt.back().label))
+      last_xtick_half = std::max(last_xtick_half, detail::measure(cr, l).width / 2.0);
+    // A last tick inside the axis (categories) only needs the part of its label that overhangs.
+    const double inside = (x.hi - xt.back().value) / (x.hi - x.lo);
+    if (inside > 0.0)
+      last_xtick_half -= 0.9 * inside * (style.width - 2.0 * pad - ytick_w - font * 2.0);
+  }
   const double title_h = plot.title.empty() ? 0.0 : font * 1.2 + pad;
   const double left = pad + (plot.y_label.empty() ? 0.0 : font * 1.3) + ytick_w + 8.0;
   const double right = style.width - pad - std::max(8.0, last_xtick_half);
   const double top = pad + title_h + 0.4 * font;
   const double bottom =
-      style.height - pad - (plot.x_label.empty() ? 0.0 : font * 1.4) - tick_h - 10.0;
+      style.height - pad - (plot.x_label.empty() ? 0.0 : font * 1.4) - tick_h - 10.0 -
+      tick_line * static_cast<double>(xtick_lines - 1);
   assert(right > left && bottom > top);
   auto px = [&](double v) { return left + (v - x.lo) / (x.hi - x.lo) * (right - left); };
   auto py = [&](double v) { return bottom - (v - y.lo) / (y.hi - y.lo) * (bottom - top); };
@@ -133,7 +205,11 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
     cairo_move_to(cr, X, bottom);
     cairo_line_to(cr, X, bottom + 5.0);
     cairo_stroke(cr);
-    detail::drawText(cr, t.label, X, bottom + 7.0, 0.5, 0.0);
+    double line_y = bottom + 7.0;
+    for (std::string_view l : lines(t.label)) {
+      detail::drawText(cr, l, X, line_y, 0.5, 0.0);
+      line_y += tick_line;
+    }
   }
   for (const Tick& t : yt) {
     const double Y = std::round(py(t.value)) + 0.5;
@@ -156,6 +232,7 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
     setColour(cr, robotColour(b.colour), b.opacity);
     cairo_fill(cr);
   }
+  for (const Box& b : plot.boxes) drawBox(cr, b, px, py);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   int next_auto = 0;
   std::vector<Rgb> series_rgb;
@@ -301,6 +378,10 @@ std::string tickLabel(double value, double step) {
   const std::string_view s = buf;
   if (s.find_first_not_of("-0.") == std::string_view::npos) return "0";  // no "-0"
   return std::string(s);
+}
+
+Rgb boxFill(int colour) {
+  return mix(robotColour(colour), hexColour(colours::kBackground), 0.65);
 }
 
 EncodedImage renderLinePlot(const LinePlot& plot, ImageFormat format, const PlotStyle& style) {

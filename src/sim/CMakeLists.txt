@@ -5,6 +5,7 @@ add_library(discoverage_sim
   experiment.cpp
   stages.cpp
   statistics.cpp
+  plot_statistics.cpp
   motion.cpp
   profile.cpp
   replay.cpp

@@ -29,6 +29,20 @@ check "one curve per run" test "$(ls "$tmp/full/curves" | wc -l)" -eq 24
 check "sweep copied" cmp -s "$tmp/sweep.yaml" "$tmp/full/sweep.yaml"
 check "report written" grep -q "Paired against mindist" "$tmp/full/report.md"
 check "report csv written" grep -q "^paired,two-rooms,discoverage(theta=0.3),mindist,1," "$tmp/full/report.csv"
+is_png() { cmp -s -n 8 <(printf '\211PNG\r\n\032\n') "$1"; }
+links_resolve() {  # every image link of DIR/report.md names a PNG in DIR
+  local n=0 f
+  for f in $(grep -o '](plots/[^)]*)' "$1/report.md" | sed 's/^](//; s/)$//'); do
+    is_png "$1/$f" || { echo "not a PNG: $1/$f"; return 1; }
+    n=$((n + 1))
+  done
+  [ "$n" -eq "$2" ]
+}
+check "plots heading" grep -q "^## Plots" "$tmp/full/report.md"
+check "one coverage and one box plot per map x team size" test "$(ls "$tmp/full/plots" | wc -l)" -eq 4
+check "coverage plot linked" grep -q "](plots/coverage_two-rooms_n2_r0.4_v0.1.png)" "$tmp/full/report.md"
+check "box plot linked" grep -q "](plots/box99_two-rooms_n1_r0.4_v0.1.png)" "$tmp/full/report.md"
+check "linked plots are PNGs" links_resolve "$tmp/full" 4
 check "no progress noise when not a terminal" test ! -s "$tmp/err.txt"
 check "summary line" grep -q "24 run(s) done" "$tmp/out.txt"
 check "variant label" grep -q "two-rooms_n2_s3_discoverage-theta=0.5_r0.4_v0.1,.*,discoverage(theta=0.5),discoverage,2," "$tmp/full/runs.csv"
@@ -69,6 +83,11 @@ check "merge refuses other sweeps" expect_exit 2 "different sweeps" merge "$tmp/
 check "nothing written by failed merges" test ! -e "$tmp/m2" -a ! -e "$tmp/m3" -a ! -e "$tmp/m4"
 
 check "report command" expect_exit 0 "24 runs" report "$tmp/merged"
+check "report plots are deterministic" diff -r "$tmp/full/plots" "$tmp/merged/plots"
+check "report --help names the plots" expect_exit 0 "box99_<group>.png" report --help
+cp -r "$tmp/merged" "$tmp/bad_curve"
+printf 'explored_fraction\n0.1\nabc\n' >"$tmp/bad_curve/curves/two-rooms_n1_s0_mindist_r0.4_v0.1.csv"
+check "malformed curve names file and line" expect_exit 2 "two-rooms_n1_s0_mindist_r0.4_v0.1.csv:3:1" report "$tmp/bad_curve"
 check "bad shard" expect_exit 2 "K/N" batch "$tmp/sweep.yaml" --out "$tmp/x" --shard 3/2
 printf 'maps: [two_rooms.txt]\nstrategies: [mindist]\nteam_sizes: [1]\nrange: 2\n' >"$tmp/bad.yaml"
 check "bad sweep names line and key" expect_exit 2 "bad.yaml:4: range: unknown key" batch "$tmp/bad.yaml" --out "$tmp/x"

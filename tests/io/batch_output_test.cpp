@@ -10,6 +10,7 @@
 #include "discoverage/io/batch_report.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/read_file.hpp"
+#include "io_test_util.hpp"
 #include "test_maps.hpp"
 
 namespace dc::io {
@@ -188,6 +189,72 @@ TEST(BatchOutput, ResumeAfterACrashGivesTheSameRunsAsAnUninterruptedBatch) {
 
 TEST(BatchOutput, CurveFilesHoldOneFractionPerIteration) {
   EXPECT_EQ(curveCsv(std::vector<double>{0.25, 0.5, 1.0}), "explored_fraction\n0.25\n0.5\n1\n");
+}
+
+TEST(BatchOutput, CurveFilesReadBack) {
+  test::ScratchDir dir;
+  const std::vector<double> curve = {0.0, 0.1 + 0.2, 1.0 / 3.0, 1.0};
+  writeFileAtomic(dir / "c.csv", curveCsv(curve));
+  EXPECT_EQ(readCurveCsv(dir / "c.csv"), curve);
+  test::writeFile(dir / "empty.csv", "explored_fraction\n");
+  EXPECT_TRUE(readCurveCsv(dir / "empty.csv").empty());
+  test::writeFile(dir / "no_newline.csv", "explored_fraction\n0.5\n0.75");
+  EXPECT_EQ(readCurveCsv(dir / "no_newline.csv"), (std::vector<double>{0.5, 0.75}));
+}
+
+TEST(BatchOutput, MalformedCurvesNameFileAndLine) {
+  test::ScratchDir dir;
+  test::writeFile(dir / "text.csv", "explored_fraction\n0.5\nabc\n");
+  test::expectInputError([&] { readCurveCsv(dir / "text.csv"); },
+                         {"text.csv:3:1:", "iteration 1", "'abc'"});
+  test::writeFile(dir / "range.csv", "explored_fraction\n1.5\n");
+  test::expectInputError([&] { readCurveCsv(dir / "range.csv"); }, {"range.csv:2:1:", "[0, 1]"});
+  test::writeFile(dir / "blank.csv", "explored_fraction\n0.5\n\n0.6\n");
+  test::expectInputError([&] { readCurveCsv(dir / "blank.csv"); }, {"blank.csv:3:1:"});
+  test::writeFile(dir / "header.csv", "fraction\n0.5\n");
+  test::expectInputError([&] { readCurveCsv(dir / "header.csv"); }, {"header.csv:1:1:", "header"});
+  test::writeFile(dir / "zero.csv", "");
+  test::expectInputError([&] { readCurveCsv(dir / "zero.csv"); }, {"zero.csv", "empty"});
+  test::expectInputError([&] { readCurveCsv(dir / "missing.csv"); }, {"missing.csv"});
+}
+
+TEST(BatchReport, PlotFileNamesAreSafeAndUnique) {
+  std::vector<PlotGroup> groups(4);
+  groups[0].map = "two-rooms";
+  groups[0].team_size = 2;
+  groups[0].range = 0.4;
+  groups[0].speed = 0.1;
+  groups[1] = groups[0];
+  groups[1].team_size = 1;
+  groups[2] = groups[0];
+  groups[2].map = "../evil/map";  // not from the sweep parser, but runs.csv can hold anything
+  groups[3] = groups[2];
+  groups[3].map = ".._evil_map";  // the same slug after replacing
+  const std::vector<ReportPlotLinks> l = reportPlotLinks(groups);
+  ASSERT_EQ(l.size(), 4u);
+  EXPECT_EQ(l[0].coverage, "plots/coverage_two-rooms_n2_r0.4_v0.1.png");
+  EXPECT_EQ(l[0].box99, "plots/box99_two-rooms_n2_r0.4_v0.1.png");
+  EXPECT_EQ(l[0].heading, "two-rooms, 2 robots, r = 0.4 m, v = 0.1 m/iteration");
+  EXPECT_EQ(l[1].heading, "two-rooms, 1 robot, r = 0.4 m, v = 0.1 m/iteration");
+  EXPECT_EQ(l[2].coverage, "plots/coverage_-.-evil-map_n2_r0.4_v0.1.png");
+  EXPECT_EQ(l[3].coverage, "plots/coverage_-.-evil-map_n2_r0.4_v0.1-2.png");
+  const std::string md = reportMarkdown(summarizeBatch(std::vector<RunRecord>{}), {"t", 0, 0}, l);
+  EXPECT_NE(md.find("\n## Plots\n"), std::string::npos);
+  EXPECT_NE(md.find("### two-rooms, 1 robot, r = 0.4 m, v = 0.1 m/iteration\n\n"
+                    "![coverage: two-rooms, 1 robot, r = 0.4 m, v = 0.1 m/iteration]"
+                    "(plots/coverage_two-rooms_n1_r0.4_v0.1.png)\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("1.5 IQR"), std::string::npos);
+  EXPECT_EQ(reportMarkdown(summarizeBatch(std::vector<RunRecord>{}), {"t", 0, 0}).find("Plots"),
+            std::string::npos);
+}
+
+TEST(BatchReport, ReportFilesGoBelowTheDirectory) {
+  test::ScratchDir dir;
+  const std::vector<std::uint8_t> bytes = {1, 2, 3};
+  writeReportFile(dir.path(), "plots/a.png", bytes);
+  EXPECT_EQ(readFileBytes(dir / "plots/a.png"), bytes);
 }
 
 TEST(BatchReport, MarkdownAndCsvShowTheStatistics) {

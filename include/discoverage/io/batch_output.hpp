@@ -51,6 +51,10 @@ RunsTable readRunsCsv(const std::filesystem::path& path);
 
 /// Text of a curve file (see the file comment).
 std::string curveCsv(std::span<const double> curve);
+/// Reads a curve file written by curveCsv(): one explored fraction per iteration. Throws
+/// InputError naming the file (and the line) when it is missing, does not start with the header
+/// line, or a line is not a number in [0, 1]. A last line without newline is accepted.
+std::vector<double> readCurveCsv(const std::filesystem::path& path);
 
 /// Opens `dir` for a batch of the sweep whose file text is `sweep_text` and returns the runs
 /// already done there (see the file comment; first occurrence kept when an id appears twice).

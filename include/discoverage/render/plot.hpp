@@ -1,8 +1,8 @@
 #pragma once
 // Line plots with axes, "nice" ticks, labels and a legend, from plain data: named series of
 // (x, y) points. Meant to be shared by every picture that is a chart (progress curves, objective
-// curves, and later reports); new element kinds (e.g. box plots) are added as further vectors of
-// LinePlot without changing the existing ones.
+// curves, batch reports); element kinds are vectors of LinePlot (bands, boxes, series, markers),
+// new kinds are added as further vectors without changing the existing ones.
 
 #include <optional>
 #include <string>
@@ -34,6 +34,20 @@ struct Band {
   double opacity = 0.25;
 };
 
+/// One box of a box plot, centred at x (data units), values in y data units: a box from q1 to q3
+/// filled with a light tint of the colour, the median as a thick line in the colour, whiskers
+/// (lines with caps) from the box to whisker_low and whisker_high, and each outlier as a circle.
+/// The statistics are the caller's (e.g. dc::boxStatistics); a box whose median is NaN is not
+/// drawn (a category without data). Label the categories with LinePlot::x_ticks.
+struct Box {
+  double x = 0.0;
+  double q1 = 0.0, median = 0.0, q3 = 0.0;
+  double whisker_low = 0.0, whisker_high = 0.0;
+  std::vector<double> outliers;
+  int colour = 0;        ///< robotColour index
+  double width = 0.5;    ///< box width [x data units]
+};
+
 /// A vertical line at x with an optional label (e.g. the chosen heading).
 struct Marker {
   double x = 0.0;
@@ -54,10 +68,11 @@ struct LinePlot {
   std::string x_label;
   std::string y_label;
   std::vector<Band> bands;      ///< drawn first
+  std::vector<Box> boxes;       ///< drawn over the bands, under the series
   std::vector<Series> series;   ///< drawn over the bands, in order
   std::vector<Marker> markers;  ///< drawn last
   std::optional<double> x_min, x_max, y_min, y_max;  ///< fixed axis ends; default: data range (y from 0 when all y >= 0)
-  std::vector<Tick> x_ticks;    ///< custom ticks; empty = nice ticks
+  std::vector<Tick> x_ticks;    ///< custom ticks; empty = nice ticks. '\n' in a label starts a new line
   std::vector<Tick> y_ticks;
   LegendPlace legend = LegendPlace::BottomRight;
 };
@@ -76,6 +91,9 @@ std::vector<double> niceTicks(double lo, double hi, int target = 6);
 double niceStep(double lo, double hi, int target = 6);
 /// Shortest label of a tick value at the given step (e.g. 0.25 at step 0.05 -> "0.25", 2000 -> "2000").
 std::string tickLabel(double value, double step);
+
+/// Fill colour of a Box in robot colour `colour`: robotColour(colour) tinted toward the background.
+Rgb boxFill(int colour);
 
 /// Renders the plot to PNG, SVG or PDF bytes of style.width x style.height px.
 /// Same input, same bytes (no time stamps).
