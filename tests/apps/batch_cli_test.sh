@@ -5,6 +5,9 @@ set -uo pipefail
 bin="$1"
 data="$2"
 source "$(dirname "${BASH_SOURCE[0]}")/harness.sh"
+# The report draws text (fontconfig, whose suppressed leaks LSan would list on stderr under the
+# asan preset): keep stderr for the program's own output.
+export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0"
 rows() {  # rows DIR: runs.csv without header and wall time, sorted
   tail -n +2 "$1/runs.csv" | sed 's/,[^,]*$//' | sort
 }
