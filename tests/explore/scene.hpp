@@ -47,12 +47,13 @@ struct Scene {
       }
     compute();
   }
-  void compute() {
+  /// The fields as the simulator computes them; `stop` bounds the search (complete by default).
+  void compute(const GeodesicStop& stop = {}) {
     headings.assign(robots.size(), 0.0);
     traversable = belief.traversable();
     blocking.reset(geo.width, geo.height);
     for (int i = 0; i < blocking.size(); ++i) blocking[i] = traversable[i] ? 0 : 1;
-    computeGeodesicField(traversable, geo, robots, DistanceMode::Octile, field, gs);
+    computeGeodesicField(traversable, geo, robots, DistanceMode::Octile, field, gs, stop);
     computeDirectionField(blocking, geo, robots, field, dirs, ds);
     partitionFrontiers(belief.frontierCells(), field.owner, static_cast<int>(robots.size()), part);
   }
@@ -74,10 +75,11 @@ inline std::unique_ptr<Strategy> make(std::string_view name, const ParameterOver
   return std::move(b.strategy);
 }
 
-/// A scene on a seeded random 24 x 18 map at 0.1 m cells (18 % obstacles): `robots` robots on
-/// random free cell centres, each having sensed once with range 0.6 m.
-inline Scene randomSensedScene(unsigned map_seed, std::mt19937& rng, int robots) {
-  const int w = 24, h = 18;
+/// A scene on a seeded random w x h map at 0.1 m cells (18 % obstacles): `robots` robots on
+/// random free cell centres, each having sensed once with range `range` [m], followed by
+/// `extra_looks` looks from random known free cells (an exploration in progress).
+inline Scene randomSensedScene(unsigned map_seed, std::mt19937& rng, int robots, int w = 24,
+                               int h = 18, double range = 0.6, int extra_looks = 0) {
   TruthMap truth{GridGeometry{w, h, 0.1, {0.0, 0.0}}, Grid<Truth>(w, h, Truth::Free)};
   const auto mask = randomMask(w, h, 0.18, map_seed);
   for (int i = 0; i < mask.size(); ++i) truth.cells[i] = mask[i] ? Truth::Obstacle : Truth::Free;
@@ -91,7 +93,12 @@ inline Scene randomSensedScene(unsigned map_seed, std::mt19937& rng, int robots)
     int c = cell(rng);
     while (mask[c]) c = cell(rng);
     scene.robots.push_back(truth.geometry.cellCentre(c));
-    sense(truth, truth_blocking, scene.robots.back(), 0.6, scene.belief, ss);
+    sense(truth, truth_blocking, scene.robots.back(), range, scene.belief, ss);
+  }
+  for (int k = 0; k < extra_looks; ++k) {
+    int c = cell(rng);
+    while (scene.belief.at(c) != Knowledge::Free) c = cell(rng);
+    sense(truth, truth_blocking, truth.geometry.cellCentre(c), range, scene.belief, ss);
   }
   scene.compute();
   return scene;

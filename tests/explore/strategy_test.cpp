@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -98,6 +100,71 @@ TEST(DisCoverage, NearestOnlyEqualsMinDistOnRandomBeliefs) {
     }
   }
   EXPECT_GT(compared, 20);
+}
+
+// A strategy's FieldDemand must not change its decisions: on the bounded field it decides bit for
+// bit as on the complete one (whenever every robot explores; otherwise the simulator recomputes).
+TEST(FieldDemand, BoundedFieldsGiveTheSameDecisionsAsCompleteOnes) {
+  const std::vector<std::pair<const char*, ParameterOverrides>> configs{
+      {"discoverage", {}},
+      {"discoverage", {{"follow_local_optimum", 0.0}}},
+      {"discoverage", {{"sigma", 0.3}}},
+      {"discoverage", {{"weight_cutoff", 1e-3}}},
+      {"mindist", {}}};
+  for (const auto& [name, overrides] : configs) {
+    std::mt19937 rng(19);
+    auto strategy = make(name, overrides);
+    int bounded = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+      Scene scene =
+          test::randomSensedScene(700u + static_cast<unsigned>(trial), rng, 1 + trial % 3, 120, 90, 1.0, 12);
+      const auto complete = decide(*strategy, scene);
+      const FieldDemand demand = strategy->fieldDemand(scene.geo);
+      ASSERT_GT(demand.factor, 0.0) << name;
+      scene.compute({scene.belief.frontierCells(), demand.factor, demand.margin});
+      if (scene.field.complete) continue;
+      const auto partial = decide(*strategy, scene);
+      if (std::any_of(partial.begin(), partial.end(),
+                      [](const Decision& d) { return d.mode != RobotMode::Explore; }))
+        continue;
+      ++bounded;
+      for (std::size_t i = 0; i < complete.size(); ++i) {
+        ASSERT_EQ(partial[i].mode, complete[i].mode) << name << " trial " << trial;
+        ASSERT_EQ(partial[i].heading, complete[i].heading) << name << " trial " << trial << " robot " << i;
+        ASSERT_EQ(partial[i].goal_distance, complete[i].goal_distance) << name << " trial " << trial;
+      }
+    }
+    EXPECT_GT(bounded, 15) << name;  // the comparison is about fields that really were bounded
+  }
+}
+
+// The approximation itself: leaving out frontier cells of weight below 1e-9 (the default) moves
+// the chosen heading by less than kTolerance on these scenes.
+TEST(DisCoverage, WeightCutoffKeepsTheHeading) {
+  constexpr double kTolerance = 1e-5;  // [rad]; observed 1.0e-6 (local climb), 5.6e-8 (global)
+  for (const double local : {1.0, 0.0}) {
+    std::mt19937 rng(23);
+    auto exact = make("discoverage", {{"weight_cutoff", 0.0}, {"follow_local_optimum", local}});
+    auto cut = make("discoverage", {{"follow_local_optimum", local}});
+    int compared = 0;
+    double worst = 0.0;
+    for (int trial = 0; trial < 80; ++trial) {
+      Scene scene =
+          test::randomSensedScene(900u + static_cast<unsigned>(trial), rng, 1 + trial % 3, 120, 90, 1.0, 12);
+      const auto a = decide(*exact, scene);
+      const auto b = decide(*cut, scene);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].mode, b[i].mode);
+        if (a[i].mode != RobotMode::Explore) continue;
+        ++compared;
+        worst = std::max(worst, std::abs(wrapAngle(a[i].heading - b[i].heading)));
+      }
+    }
+    EXPECT_LE(worst, kTolerance) << "local " << local;
+    EXPECT_GT(compared, 60);
+    std::printf("weight cutoff 1e-9, local %g: worst heading change %.3g rad over %d decisions\n",
+                local, worst, compared);
+  }
 }
 
 TEST(DisCoverage, TurnsIntoTheSideRoomWithMoreFrontier) {

@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
@@ -72,7 +73,41 @@ struct Outcome {
   std::vector<Vec2> final_positions;
 };
 
-Outcome runCase(const std::filesystem::path& map, SimConfig c) {
+// Hides the wrapped strategy's FieldDemand: the simulator then always computes complete fields.
+class CompleteFields final : public Strategy {
+ public:
+  explicit CompleteFields(std::unique_ptr<Strategy> inner) : inner_(std::move(inner)) {}
+  std::string_view name() const override { return inner_->name(); }
+  void decide(const TeamView& view, std::span<Decision> decisions) override {
+    EXPECT_TRUE(view.field.complete);
+    inner_->decide(view, decisions);
+  }
+
+ private:
+  std::unique_ptr<Strategy> inner_;
+};
+
+// Passes everything through and counts the decisions made on bounded fields.
+class CountBounded final : public Strategy {
+ public:
+  CountBounded(std::unique_ptr<Strategy> inner, int& count) : inner_(std::move(inner)), count_(count) {}
+  std::string_view name() const override { return inner_->name(); }
+  FieldDemand fieldDemand(const GridGeometry& geometry) const override {
+    return inner_->fieldDemand(geometry);
+  }
+  void decide(const TeamView& view, std::span<Decision> decisions) override {
+    if (!view.field.complete) ++count_;
+    inner_->decide(view, decisions);
+  }
+
+ private:
+  std::unique_ptr<Strategy> inner_;
+  int& count_;
+};
+
+int g_bounded_decisions = 0;
+
+Outcome runCase(const std::filesystem::path& map, SimConfig c, bool complete_fields = false) {
   const TruthMap truth = io::loadMap(map);
   std::vector<Vec2> starts = c.starts;
   if (starts.empty()) {
@@ -82,6 +117,11 @@ Outcome runCase(const std::filesystem::path& map, SimConfig c) {
   EXPECT_EQ(checkStarts(truth, starts, c.robot_radius), "");
   StrategyBuild b = makeStrategy(c.strategy, c.strategy_parameters);
   EXPECT_TRUE(b.strategy) << b.error;
+  if (complete_fields) {
+    b.strategy = std::make_unique<CompleteFields>(std::move(b.strategy));
+  } else {
+    b.strategy = std::make_unique<CountBounded>(std::move(b.strategy), g_bounded_decisions);
+  }
   Simulation sim(truth, c, starts, std::move(b.strategy));
   sim.run();
   Outcome o;
@@ -336,6 +376,42 @@ TEST(Golden, WrapAngleFastPathsMatchFmod) {
     const double got = wrapAngle(x), want = reference(x);
     ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << std::hexfloat << x;
   }
+}
+
+// Bounded computation is exact given the strategy's tunables: whole runs (exploration, the
+// fallback once frontiers run out, noise) are the same bit for bit with complete fields.
+TEST(Golden, BoundedFieldsChangeNoRun) {
+  for (const char* strategy : {"discoverage", "mindist"}) {
+    SimConfig c;
+    c.strategy = strategy;
+    c.sensor_range = 0.4;
+    c.speed = 0.1;
+    c.robot_count = 3;
+    c.seed = 5;
+    c.dynamics = DynamicsKind::Unicycle;
+    c.unicycle.heading_noise = 0.05;
+    c.max_iterations = 3000;
+    c.coverage_iterations = 15;
+    const auto map = testData() / "maps" / "two_rooms.txt";
+    g_bounded_decisions = 0;
+    const Outcome bounded = runCase(map, c);
+    const Outcome complete = runCase(map, c, true);
+    // The comparison must cover bounded fields; DisCoverage's bound spans this small map.
+    if (std::string(strategy) == "mindist") {
+      EXPECT_GT(g_bounded_decisions, 20);
+    }
+    EXPECT_EQ(bounded.status, RunStatus::Complete) << strategy;
+    EXPECT_EQ(bounded.trajectory_hash, complete.trajectory_hash) << strategy;
+    EXPECT_EQ(bounded.belief_hash, complete.belief_hash) << strategy;
+    EXPECT_EQ(bounded.iterations, complete.iterations) << strategy;
+  }
+  // A short sensing range keeps sigma small, so DisCoverage's fields are bounded on the office map.
+  SimConfig office = officeConfig("discoverage", 2);
+  office.sensor_range = 0.6;
+  g_bounded_decisions = 0;
+  EXPECT_EQ(runCase(bundledMap("office.txt"), office).trajectory_hash,
+            runCase(bundledMap("office.txt"), office, true).trajectory_hash);
+  EXPECT_GT(g_bounded_decisions, 20);
 }
 
 }  // namespace
