@@ -453,7 +453,12 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
     unpackAll(keys, pad, h, unpacker, out);
   }
 
-  restoreKeys(keys, settled);
+  // Many touched cells: one sequential refill beats restoring them in settle order.
+  if (found.settled < sparse_limit) {
+    restoreKeys(keys, settled);
+  } else {
+    fillKeys(traversable, pad, keys);
+  }
   if (found.stop_bucket >= 0) {
     for (std::int64_t b = found.stop_bucket; b < found.stop_bucket + 3; ++b)
       restoreKeys(keys, std::span<const int>(q.data(b), q.tail(b)));
