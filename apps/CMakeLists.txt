@@ -7,6 +7,7 @@ add_executable(discoverage
   discoverage/report_plots.cpp
   discoverage/demo_command.cpp
   discoverage/bench_command.cpp
+  discoverage/plot_command.cpp
 )
 target_compile_definitions(discoverage PRIVATE DISCOVERAGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                DISCOVERAGE_VERSION="${PROJECT_VERSION}")

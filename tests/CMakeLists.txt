@@ -38,6 +38,8 @@ dc_add_test(io_tests
     io/sweep_test.cpp
     io/batch_output_test.cpp
     io/comparison_table_test.cpp
+    io/csv_table_test.cpp
+    io/table_series_test.cpp
   LIBS discoverage::io PNG::PNG)
 
 dc_add_test(explore_tests
@@ -71,6 +73,7 @@ dc_add_test(render_tests
     render/report_figures_test.cpp
     render/figures_test.cpp
     render/demo_pictures_test.cpp
+    render/chart_test.cpp
   LIBS discoverage::render PkgConfig::TEST_CAIRO)
 
 add_test(NAME cli_end_to_end
@@ -81,3 +84,5 @@ add_test(NAME cli_batch_end_to_end
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli_demo_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/demo_cli_test.sh $<TARGET_FILE:discoverage>)
+add_test(NAME cli_plot_end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/plot_cli_test.sh $<TARGET_FILE:discoverage>)

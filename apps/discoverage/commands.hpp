@@ -21,6 +21,9 @@ std::function<int()> addDemoCommand(CLI::App& app);
 /// Registers `bench` (bench_command.cpp): per-phase timing without output files.
 std::function<int()> addBenchCommand(CLI::App& app);
 
+/// Registers `plot` (plot_command.cpp): a chart of two columns of a CSV file.
+std::function<int()> addPlotCommand(CLI::App& app);
+
 /// Directory of the bundled maps and scenarios.
 std::filesystem::path dataDirectory();
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   const auto batch = dc::app::addBatchCommands(app);
   const auto demo = dc::app::addDemoCommand(app);
   const auto bench = dc::app::addBenchCommand(app);
+  const auto plot = dc::app::addPlotCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("strategies")) return strategies();
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("bench")) return bench();
+    if (app.got_subcommand("plot")) return plot();
     if (const int rc = batch(); rc >= 0) return rc;
     if (app.got_subcommand("demo")) return demo();
   } catch (const dc::io::InputError& e) {

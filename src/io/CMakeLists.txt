@@ -8,6 +8,9 @@ add_library(discoverage_io
   batch_output.cpp
   batch_report.cpp
   comparison_table.cpp
+  csv_line.cpp
+  csv_table.cpp
+  table_series.cpp
   sweep.cpp
   errors.cpp
   file_stream.cpp

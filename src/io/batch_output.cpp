@@ -14,6 +14,7 @@
 #include "discoverage/io/atomic_file.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/read_file.hpp"
+#include "csv_line.hpp"
 #include "number_text.hpp"
 
 namespace dc::io {
@@ -38,31 +39,6 @@ void appendField(std::string& out, std::string_view field) {
     out += ch;
   }
   out += '"';
-}
-
-// RFC 4180 fields of one line; nullopt on an unterminated quote.
-std::optional<std::vector<std::string>> splitCsv(std::string_view line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted) {
-      if (ch != '"')
-        fields.back() += ch;
-      else if (i + 1 < line.size() && line[i + 1] == '"')
-        fields.back() += line[++i];
-      else
-        quoted = false;
-    } else if (ch == '"') {
-      quoted = true;
-    } else if (ch == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += ch;
-    }
-  }
-  if (quoted) return std::nullopt;
-  return fields;
 }
 
 template <class T>
@@ -201,7 +177,7 @@ std::string runsCsvRow(const RunRecord& r) {
 }
 
 std::optional<RunRecord> parseRunsCsvRow(std::string_view line) {
-  const auto fields = splitCsv(line);
+  const auto fields = detail::splitCsvLine(line);
   if (!fields || fields->size() != kColumns) return std::nullopt;
   const std::vector<std::string>& f = *fields;
   RunRecord r;

@@ -5,6 +5,7 @@ find_package(GIF REQUIRED)
 
 add_library(discoverage_render
   canvas.cpp
+  chart.cpp
   colours.cpp
   figures.cpp
   gif_encoder.cpp

@@ -86,6 +86,29 @@ std::vector<std::string_view> lines(std::string_view text) {
   }
 }
 
+// Adds a closed marker outline centred at (X, Y) [px] to the current path.
+void markerPath(cairo_t* cr, PointMarker m, double X, double Y, double size) {
+  switch (m) {
+    case PointMarker::None: return;
+    case PointMarker::Circle:
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, X, Y, size, 0.0, 6.283185307179586);
+      return;
+    case PointMarker::Square:
+      cairo_rectangle(cr, X - size, Y - size, 2 * size, 2 * size);
+      return;
+    case PointMarker::Triangle: {
+      // A triangle with the circle's radius looks smaller than the circle; 1.3 evens them out.
+      const double r = 1.3 * size;
+      cairo_move_to(cr, X, Y - r);
+      cairo_line_to(cr, X + 0.866 * r, Y + 0.5 * r);
+      cairo_line_to(cr, X - 0.866 * r, Y + 0.5 * r);
+      cairo_close_path(cr);
+      return;
+    }
+  }
+}
+
 void drawBox(cairo_t* cr, const Box& b, const auto& px, const auto& py) {
   if (!std::isfinite(b.median)) return;
   const Rgb c = robotColour(b.colour);
@@ -255,7 +278,15 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
     setColour(cr, c);
     cairo_set_line_width(cr, s.width_px);
     setDash(cr, s.dash, s.width_px);
-    cairo_stroke(cr);
+    if (s.line)
+      cairo_stroke(cr);
+    else
+      cairo_new_path(cr);
+    if (s.marker != PointMarker::None) {
+      for (Vec2 p : s.points)
+        if (std::isfinite(p.x) && std::isfinite(p.y)) markerPath(cr, s.marker, px(p.x), py(p.y), s.marker_px);
+      cairo_fill(cr);
+    }
   }
   cairo_set_dash(cr, nullptr, 0, 0.0);
   detail::setFont(cr, font * 0.85);
@@ -301,13 +332,17 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
     double width;
     bool band;
     double opacity;
+    PointMarker marker = PointMarker::None;
+    double marker_px = 0.0;
+    bool line = true;
   };
   std::vector<Entry> entries;
   for (const Band& b : plot.bands)
     if (!b.name.empty()) entries.push_back({b.name, robotColour(b.colour), LineDash::Solid, 0.0, true, b.opacity});
   for (std::size_t i = 0; i < plot.series.size(); ++i)
     if (!plot.series[i].name.empty())
-      entries.push_back({plot.series[i].name, series_rgb[i], plot.series[i].dash, plot.series[i].width_px, false, 1.0});
+      entries.push_back({plot.series[i].name, series_rgb[i], plot.series[i].dash, plot.series[i].width_px, false, 1.0,
+                         plot.series[i].marker, plot.series[i].marker_px, plot.series[i].line});
   if (entries.empty()) return;
   detail::setFont(cr, font * 0.9);
   const double row = font * 1.4, sample = font * 2.2, inner = font * 0.6;
@@ -334,13 +369,19 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
       setColour(cr, e.rgb, e.opacity);
       cairo_fill(cr);
     } else {
-      cairo_move_to(cr, sx, cy);
-      cairo_line_to(cr, sx + sample, cy);
       setColour(cr, e.rgb);
-      cairo_set_line_width(cr, e.width);
-      setDash(cr, e.dash, e.width);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0.0);
+      if (e.line) {
+        cairo_move_to(cr, sx, cy);
+        cairo_line_to(cr, sx + sample, cy);
+        cairo_set_line_width(cr, e.width);
+        setDash(cr, e.dash, e.width);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0.0);
+      }
+      if (e.marker != PointMarker::None) {
+        markerPath(cr, e.marker, sx + sample / 2, cy, e.marker_px);
+        cairo_fill(cr);
+      }
     }
     setColour(cr, colours::kInk);
     detail::drawText(cr, e.name, sx + sample + 8.0, cy, 0.0, 0.5);

@@ -16,7 +16,11 @@ namespace dc::render {
 
 enum class LineDash : std::uint8_t { Solid, Dashed, Dotted };
 
+/// Shape drawn at each point of a Series (filled, in the series colour).
+enum class PointMarker : std::uint8_t { None, Circle, Square, Triangle };
+
 /// A polyline through `points` (in data units), drawn in order. NaN y values break the line.
+/// Optionally a marker at every finite point (and in its legend sample), with or without the line.
 struct Series {
   std::string name;  ///< legend entry; empty = not in the legend
   std::vector<Vec2> points;
@@ -24,6 +28,9 @@ struct Series {
   std::optional<Rgb> rgb;  ///< explicit colour, wins over `colour`
   LineDash dash = LineDash::Solid;
   double width_px = 2.0;
+  PointMarker marker = PointMarker::None;
+  double marker_px = 3.5;  ///< marker size: circle radius, half the square's side [px]
+  bool line = true;        ///< false: markers only (no polyline; the legend shows the marker)
 };
 
 /// A shaded band between lower[i] and upper[i] at x[i] (e.g. min/max or quantiles of several runs).
