@@ -84,7 +84,7 @@ std::function<int()> addPlotCommand(CLI::App& app) {
       "Chart two columns of a CSV file (e.g. a batch's runs.csv): one series per distinct value of the\n"
       "--series columns, points sorted by x. The first line must be a header naming the columns;\n"
       "fields may be quoted (\"a,b\"). Rows whose x or y is empty or NaN are skipped (and counted on\n"
-      "stderr); any other non-number is an error naming the line.");
+      "stderr); any other non-number, or a value <= 0 on a log axis, is an error naming the line.");
   cmd->add_option("data", o->data, "CSV file with a header row")->required();
   cmd->add_option("--x", o->x, "Column of the x values (numbers)")->required();
   cmd->add_option("--y", o->y, "Column of the y values (numbers)")->required();
@@ -101,8 +101,9 @@ std::function<int()> addPlotCommand(CLI::App& app) {
       ->allow_extra_args(false)
       ->take_all();
   cmd->add_flag("--log-x", o->log_x,
-                "Logarithmic x axis (ticks at powers of ten: 0.01, 0.1, 1, 10, 100, 1k, 10k, 1M, ...); values must be > 0");
-  cmd->add_flag("--log-y", o->log_y, "Logarithmic y axis (as --log-x)");
+                "Logarithmic x axis: ticks at powers of ten (0.01, 0.1, 1, 10, 100, 1k, 10k, 1M, ...; over at most\n"
+                "2 decades also at 2 and 5 times them); every x must be > 0");
+  cmd->add_flag("--log-y", o->log_y, "Logarithmic y axis (as --log-x); every y must be > 0");
   cmd->add_option("--title", o->title, "Title above the chart (default: none)");
   cmd->add_option("--x-label", o->x_label, "x axis label (default: the --x column name)");
   cmd->add_option("--y-label", o->y_label, "y axis label (default: the --y column name)");

@@ -4,6 +4,9 @@
 set -uo pipefail
 bin="$1"
 source "$(dirname "${BASH_SOURCE[0]}")/harness.sh"
+# Charts draw text (fontconfig, whose suppressed leaks LSan would list on stderr under the asan
+# preset): keep stderr for the program's own output.
+export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0"
 
 png_size() {  # png_size FILE: "WIDTH HEIGHT" from the IHDR chunk
   od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}'
