@@ -60,6 +60,10 @@ double coordinate(const CsvTable& table, std::size_t row, std::size_t col, bool 
   const std::string where = axis + std::string(" column '") + table.columns[col] + "'";
   if (!v)
     throw InputError(table.name, where + ": expected a number, got '" + std::string(field) + "'", table.lines[row]);
+  // Beyond this, axis spans and margins would overflow to infinity.
+  if (std::abs(*v) > kMaxTableValue)
+    throw InputError(table.name, where + ": " + std::string(field) + " is too large to plot (at most 1e300 in magnitude)",
+                     table.lines[row]);
   if (!log) return *v;
   if (*v <= 0.0)
     throw InputError(table.name, where + ": " + std::string(field) + " cannot be shown on a log axis (values must be > 0)",

@@ -410,6 +410,23 @@ std::vector<double> niceTicks(double lo, double hi, int target) {
 }
 
 std::string tickLabel(double value, double step) {
+  if (std::abs(value) < step * 1e-9) return "0";
+  if (step < 1e-6 || std::abs(value) >= 1e12) {
+    // Fixed notation would need more than 9 decimals or a dozen digits: mantissa and exponent,
+    // with as many mantissa digits as the step needs ("1.5e45", "2e-9").
+    const int exponent = static_cast<int>(std::floor(std::log10(std::abs(value))));
+    const int digits = std::clamp(exponent - static_cast<int>(std::floor(std::log10(step) + 1e-9)), 0, 15);
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*e", digits, value);
+    std::string text = buf;
+    const std::size_t e = text.find('e');
+    std::string mantissa = text.substr(0, e);
+    if (mantissa.find('.') != std::string::npos) {
+      while (mantissa.back() == '0') mantissa.pop_back();
+      if (mantissa.back() == '.') mantissa.pop_back();
+    }
+    return mantissa + "e" + std::to_string(std::stoi(text.substr(e + 1)));
+  }
   int decimals = 0;
   while (decimals < 9 && std::abs(step * std::pow(10.0, decimals) - std::round(step * std::pow(10.0, decimals))) >
                              1e-6 * std::pow(10.0, decimals))

@@ -103,6 +103,8 @@ TEST(TableSeries, ErrorsNameTheFileLineAndColumn) {
                    {"t.csv: no rows to plot", "2 fail the filters"});
   const CsvTable inf = parseCsvTable("x,y\n1,inf\n", "t.csv");
   expectInputError([&] { tableSeries(inf, {"x", "y", {}, {}, false, false}); }, {"t.csv:2:", "'inf'"});
+  const CsvTable huge = parseCsvTable("x,y\n1,1e300\n2,-1e301\n", "t.csv");
+  expectInputError([&] { tableSeries(huge, {"x", "y", {}, {}, false, false}); }, {"t.csv:3:", "too large"});
   const CsvTable empty = parseCsvTable("x,y\n,1\n2,NaN\n", "t.csv");
   expectInputError([&] { tableSeries(empty, {"x", "y", {}, {}, false, false}); }, {"no rows to plot", "2 have no x or y"});
 }

@@ -32,6 +32,23 @@ TEST(DecadeLabel, PlainDecimalsThenSiSuffixesThenExponents) {
   EXPECT_EQ(decadeLabel(std::pow(10.0, 7)), "10M");  // pow's rounding does not matter
 }
 
+TEST(TickLabel, ExtremeMagnitudesUseAnExponent) {
+  EXPECT_EQ(tickLabel(1.5e45, 5e44), "1.5e45");
+  EXPECT_EQ(tickLabel(2e45, 5e44), "2e45");
+  EXPECT_EQ(tickLabel(-3e12, 1e12), "-3e12");
+  EXPECT_EQ(tickLabel(2.5e-9, 5e-10), "2.5e-9");
+  EXPECT_EQ(tickLabel(0.0, 5e-10), "0");
+  EXPECT_EQ(tickLabel(1e-46, 5e44), "0");
+  EXPECT_EQ(tickLabel(999999999999.0, 1.0), "999999999999");  // below 1e12: fixed as before
+  // Extreme data still lay out in a small picture (long fixed labels would not fit).
+  for (const double scale : {1e45, 1e-45}) {
+    Series s;
+    s.points = {{1, scale}, {2, 3 * scale}};
+    const EncodedImage png = renderLinePlot(chartPlot({s}, {}), ImageFormat::Png, {200, 200, 15.0});
+    EXPECT_EQ(test::pngSize(png.bytes), std::make_pair(200, 200));
+  }
+}
+
 TEST(DecadeAxis, WholeDecadesWithATickAtEachPower) {
   const DecadeAxis a = decadeAxis(std::log10(3.0), std::log10(4000.0));
   EXPECT_EQ(a.lo, 0.0);

@@ -16,6 +16,9 @@ namespace dc::io {
 /// chart tells apart by dash and marker shape.
 inline constexpr std::size_t kMaxTableSeries = 18;
 
+/// Largest magnitude of an x or y value (larger ones are an error: axis spans would overflow).
+inline constexpr double kMaxTableValue = 1e300;
+
 /// Keep only rows whose `column` equals `value`: as numbers when both parse as numbers
 /// ("2" matches "2.0"), otherwise as text after trimming spaces and tabs.
 struct ColumnEquals {
@@ -51,8 +54,8 @@ struct TableSeries {
 /// "nan" (any case) after trimming. Throws InputError naming table.name and:
 /// - line 1 (the header) when a column of `spec` is not in the header (the message lists the
 ///   header), or the series columns give more than kMaxTableSeries series;
-/// - the row's line when x or y is not a finite number, or not > 0 on a log axis (the message
-///   names the column and the field);
+/// - the row's line when x or y is not a finite number, larger than kMaxTableValue in
+///   magnitude, or not > 0 on a log axis (the message names the column and the field);
 /// - no line when no row is left to plot (the message says how many were filtered or missing).
 TableSeries tableSeries(const CsvTable& table, const TableSeriesSpec& spec);
 

@@ -97,6 +97,8 @@ std::vector<double> niceTicks(double lo, double hi, int target = 6);
 /// The step niceTicks uses.
 double niceStep(double lo, double hi, int target = 6);
 /// Shortest label of a tick value at the given step (e.g. 0.25 at step 0.05 -> "0.25", 2000 -> "2000").
+/// Steps below 1e-6 and values of 1e12 or more are written as mantissa and exponent ("1.5e45",
+/// "2e-9"), with as many mantissa digits as the step needs. step > 0.
 std::string tickLabel(double value, double step);
 
 /// Fill colour of a Box in robot colour `colour`: robotColour(colour) tinted toward the background.
