@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 struct PlotOptions {
   std::string data, x, y, title, x_label, y_label, out;
   std::vector<std::string> series, where;
-  bool log_x = false, log_y = false, lines = false, points = false, lines_points = false, quiet = false;
+  bool log_x = false, log_y = false, lines = false, points = false, lines_points = false,
+       quiet = false;
   int width = 800, height = 500;
 };
 
@@ -28,7 +29,9 @@ render::ImageFormat outputFormat(const fs::path& out) {
   std::string ext = out.extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   const auto f = ext.empty() ? std::nullopt : render::parseImageFormat(ext.substr(1));
-  if (!f) throw io::InputError("--out", "expected a file name ending in .png, .svg or .pdf, got '" + out.string() + "'");
+  if (!f)
+    throw io::InputError(
+        "--out", "expected a file name ending in .png, .svg or .pdf, got '" + out.string() + "'");
   return *f;
 }
 
@@ -65,13 +68,17 @@ int executePlot(const PlotOptions& o) {
   chart.y_label = o.y_label.empty() ? o.y : o.y_label;
   chart.log_x = o.log_x;
   chart.log_y = o.log_y;
-  chart.marks = o.lines ? render::ChartMarks::Lines : o.points ? render::ChartMarks::Points : render::ChartMarks::LinesPoints;
+  chart.marks = o.lines    ? render::ChartMarks::Lines
+                : o.points ? render::ChartMarks::Points
+                           : render::ChartMarks::LinesPoints;
   const render::PlotStyle style{o.width, o.height, 15.0};
-  const render::EncodedImage image = render::renderLinePlot(render::chartPlot(std::move(series), chart), format, style);
+  const render::EncodedImage image =
+      render::renderLinePlot(render::chartPlot(std::move(series), chart), format, style);
   if (out.has_parent_path()) io::createDirectories(out.parent_path());
   io::writeFileAtomic(out, image.bytes);
   if (!o.quiet)
-    std::printf("wrote %s (%zu series, %zu points)\n", out.string().c_str(), data.series.size(), points);
+    std::printf("wrote %s (%zu series, %zu points)\n", out.string().c_str(), data.series.size(),
+                points);
   return 0;
 }
 
@@ -81,27 +88,32 @@ std::function<int()> addPlotCommand(CLI::App& app) {
   auto o = std::make_shared<PlotOptions>();
   CLI::App* cmd = app.add_subcommand(
       "plot",
-      "Chart two columns of a CSV file (e.g. a batch's runs.csv): one series per distinct value of the\n"
+      "Chart two columns of a CSV file (e.g. a batch's runs.csv): one series per distinct value of "
+      "the\n"
       "--series columns, points sorted by x. The first line must be a header naming the columns;\n"
-      "fields may be quoted (\"a,b\"). Rows whose x or y is empty or NaN are skipped (and counted on\n"
+      "fields may be quoted (\"a,b\"). Rows whose x or y is empty or NaN are skipped (and counted "
+      "on\n"
       "stderr); any other non-number, or a value <= 0 on a log axis, is an error naming the line.");
   cmd->add_option("data", o->data, "CSV file with a header row")->required();
   cmd->add_option("--x", o->x, "Column of the x values (numbers)")->required();
   cmd->add_option("--y", o->y, "Column of the y values (numbers)")->required();
   cmd->add_option("--series", o->series,
-                  "Column whose values split the rows into series (repeatable: one series per distinct tuple,\n"
+                  "Column whose values split the rows into series (repeatable: one series per "
+                  "distinct tuple,\n"
                   "legend 'col=value, col=value'; at most 18 series)")
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
   cmd->add_option("--where", o->where,
-                  "Keep only rows whose COLUMN equals VALUE (COLUMN=VALUE; repeatable, a row must pass all;\n"
+                  "Keep only rows whose COLUMN equals VALUE (COLUMN=VALUE; repeatable, a row must "
+                  "pass all;\n"
                   "numbers compare by value, so 2 matches 2.0)")
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
   cmd->add_flag("--log-x", o->log_x,
-                "Logarithmic x axis: ticks at powers of ten (0.01, 0.1, 1, 10, 100, 1k, 10k, 1M, ...; over at most\n"
+                "Logarithmic x axis: ticks at powers of ten (0.01, 0.1, 1, 10, 100, 1k, 10k, 1M, "
+                "...; over at most\n"
                 "2 decades also at 2 and 5 times them); every x must be > 0");
   cmd->add_flag("--log-y", o->log_y, "Logarithmic y axis (as --log-x); every y must be > 0");
   cmd->add_option("--title", o->title, "Title above the chart (default: none)");
@@ -112,14 +124,18 @@ std::function<int()> addPlotCommand(CLI::App& app) {
   auto* both = cmd->add_flag("--lines-points", o->lines_points, "Lines and markers (the default)");
   lines->excludes(points)->excludes(both);
   points->excludes(both);
-  cmd->add_option("--width", o->width, "Image width [px] (default 800; 200..8000; a pdf page is measured in pt)")
+  cmd->add_option("--width", o->width,
+                  "Image width [px] (default 800; 200..8000; a pdf page is measured in pt)")
       ->check(CLI::Range(200, 8000));
-  cmd->add_option("--height", o->height, "Image height [px] (default 500; 200..8000)")->check(CLI::Range(200, 8000));
+  cmd->add_option("--height", o->height, "Image height [px] (default 500; 200..8000)")
+      ->check(CLI::Range(200, 8000));
   cmd->add_option("--out", o->out,
-                  "Output file; its extension picks the format: .png, .svg or .pdf (missing directories are\n"
+                  "Output file; its extension picks the format: .png, .svg or .pdf (missing "
+                  "directories are\n"
                   "created; the file is replaced atomically)")
       ->required();
-  cmd->add_flag("--quiet,-q", o->quiet, "Print nothing on success (skipped rows are still reported)");
+  cmd->add_flag("--quiet,-q", o->quiet,
+                "Print nothing on success (skipped rows are still reported)");
   return [o] { return executePlot(*o); };
 }
 

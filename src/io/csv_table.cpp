@@ -39,28 +39,38 @@ CsvTable parseCsvTable(std::string_view text, std::string name) {
     if (row.empty() && !header) continue;
     auto fields = detail::splitCsvLine(row);
     if (!fields)
-      throw InputError(table.name, "unterminated quoted field (a quoted field cannot span lines)", line);
+      throw InputError(table.name, "unterminated quoted field (a quoted field cannot span lines)",
+                       line);
     if (header) {
-      if (row.empty()) throw InputError(table.name, "empty first line: expected a header row naming the columns", line);
+      if (row.empty())
+        throw InputError(table.name, "empty first line: expected a header row naming the columns",
+                         line);
       bool all_numbers = true;
       std::unordered_set<std::string> seen;
       for (std::size_t c = 0; c < fields->size(); ++c) {
         std::string n(trimField((*fields)[c]));
         if (n.empty())
-          throw InputError(table.name, "header field " + std::to_string(c + 1) + " is empty: every column needs a name",
-                           line);
-        if (!seen.insert(n).second) throw InputError(table.name, "column '" + n + "' appears twice in the header", line);
+          throw InputError(
+              table.name,
+              "header field " + std::to_string(c + 1) + " is empty: every column needs a name",
+              line);
+        if (!seen.insert(n).second)
+          throw InputError(table.name, "column '" + n + "' appears twice in the header", line);
         all_numbers = all_numbers && detail::parseFiniteDouble(n).has_value();
         table.columns.push_back(std::move(n));
       }
       if (all_numbers)
-        throw InputError(table.name, "the first line holds only numbers: expected a header row naming the columns", line);
+        throw InputError(
+            table.name,
+            "the first line holds only numbers: expected a header row naming the columns", line);
       header = false;
       continue;
     }
     if (fields->size() != table.columns.size())
-      throw InputError(table.name, "expected " + std::to_string(table.columns.size()) + " fields (as in the header), got " +
-                                       std::to_string(fields->size()), line);
+      throw InputError(table.name,
+                       "expected " + std::to_string(table.columns.size()) +
+                           " fields (as in the header), got " + std::to_string(fields->size()),
+                       line);
     table.rows.push_back(std::move(*fields));
     table.lines.push_back(line);
   }

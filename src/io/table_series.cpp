@@ -16,8 +16,10 @@ std::size_t columnOf(const CsvTable& table, const std::string& column, const cha
   if (const auto c = table.find(column)) return *c;
   std::string names;
   for (const std::string& n : table.columns) names += (names.empty() ? "" : ", ") + n;
-  throw InputError(table.name, std::string(role) + " column '" + column + "' is not in the header (columns: " + names + ")",
-                   1);
+  throw InputError(
+      table.name,
+      std::string(role) + " column '" + column + "' is not in the header (columns: " + names + ")",
+      1);
 }
 
 bool isMissing(std::string_view field) {
@@ -54,20 +56,26 @@ struct TupleLess {
   }
 };
 
-double coordinate(const CsvTable& table, std::size_t row, std::size_t col, bool log, const char* axis) {
+double coordinate(const CsvTable& table, std::size_t row, std::size_t col, bool log,
+                  const char* axis) {
   const std::string_view field = trimField(table.rows[row][col]);
   const auto v = detail::parseFiniteDouble(field);
   const std::string where = axis + std::string(" column '") + table.columns[col] + "'";
   if (!v)
-    throw InputError(table.name, where + ": expected a number, got '" + std::string(field) + "'", table.lines[row]);
+    throw InputError(table.name, where + ": expected a number, got '" + std::string(field) + "'",
+                     table.lines[row]);
   // Beyond this, axis spans and margins would overflow to infinity.
   if (std::abs(*v) > kMaxTableValue)
-    throw InputError(table.name, where + ": " + std::string(field) + " is too large to plot (at most 1e300 in magnitude)",
-                     table.lines[row]);
+    throw InputError(
+        table.name,
+        where + ": " + std::string(field) + " is too large to plot (at most 1e300 in magnitude)",
+        table.lines[row]);
   if (!log) return *v;
   if (*v <= 0.0)
-    throw InputError(table.name, where + ": " + std::string(field) + " cannot be shown on a log axis (values must be > 0)",
-                     table.lines[row]);
+    throw InputError(
+        table.name,
+        where + ": " + std::string(field) + " cannot be shown on a log axis (values must be > 0)",
+        table.lines[row]);
   return std::log10(*v);
 }
 
@@ -79,13 +87,15 @@ TableSeries tableSeries(const CsvTable& table, const TableSeriesSpec& spec) {
   std::vector<std::size_t> group;
   for (const std::string& s : spec.series) group.push_back(columnOf(table, s, "series"));
   std::vector<std::pair<std::size_t, std::string>> filters;
-  for (const ColumnEquals& w : spec.where) filters.emplace_back(columnOf(table, w.column, "filter"), w.value);
+  for (const ColumnEquals& w : spec.where)
+    filters.emplace_back(columnOf(table, w.column, "filter"), w.value);
 
   TableSeries out;
   std::map<std::vector<std::string>, std::vector<Vec2>, TupleLess> groups;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const std::vector<std::string>& row = table.rows[r];
-    if (!std::all_of(filters.begin(), filters.end(), [&](const auto& f) { return matches(row[f.first], f.second); })) {
+    if (!std::all_of(filters.begin(), filters.end(),
+                     [&](const auto& f) { return matches(row[f.first], f.second); })) {
       ++out.filtered_rows;
       continue;
     }
@@ -93,19 +103,22 @@ TableSeries tableSeries(const CsvTable& table, const TableSeriesSpec& spec) {
       ++out.missing_rows;
       continue;
     }
-    const Vec2 p{coordinate(table, r, x, spec.log_x, "x"), coordinate(table, r, y, spec.log_y, "y")};
+    const Vec2 p{coordinate(table, r, x, spec.log_x, "x"),
+                 coordinate(table, r, y, spec.log_y, "y")};
     std::vector<std::string> key;
     for (const std::size_t c : group) key.emplace_back(trimField(row[c]));
     groups[std::move(key)].push_back(p);
     if (groups.size() > kMaxTableSeries)
-      throw InputError(table.name, "the series columns give more than " + std::to_string(kMaxTableSeries) +
-                                       " series: too many to tell apart in one chart; keep fewer with filters",
+      throw InputError(table.name,
+                       "the series columns give more than " + std::to_string(kMaxTableSeries) +
+                           " series: too many to tell apart in one chart; keep fewer with filters",
                        1);
   }
   if (groups.empty())
-    throw InputError(table.name, "no rows to plot: of " + std::to_string(table.rows.size()) + " data rows, " +
-                                     std::to_string(out.filtered_rows) + " fail the filters and " +
-                                     std::to_string(out.missing_rows) + " have no x or y value");
+    throw InputError(table.name, "no rows to plot: of " + std::to_string(table.rows.size()) +
+                                     " data rows, " + std::to_string(out.filtered_rows) +
+                                     " fail the filters and " + std::to_string(out.missing_rows) +
+                                     " have no x or y value");
   for (auto& [key, points] : groups) {
     NamedPoints s;
     for (std::size_t i = 0; i < key.size(); ++i)

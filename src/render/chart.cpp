@@ -18,9 +18,10 @@ int decadeStride(int decades) {
 
 // The corner whose quarter-ish region (40 % x 40 % of the data range) holds the fewest points,
 // so that the legend hides as little as possible; ties go to the earlier corner of the list.
-LegendPlace emptiestCorner(const std::vector<Series>& series, double x_lo, double x_hi, double y_lo, double y_hi) {
-  static constexpr LegendPlace kCorners[] = {LegendPlace::TopLeft, LegendPlace::TopRight, LegendPlace::BottomRight,
-                                             LegendPlace::BottomLeft};
+LegendPlace emptiestCorner(const std::vector<Series>& series, double x_lo, double x_hi, double y_lo,
+                           double y_hi) {
+  static constexpr LegendPlace kCorners[] = {LegendPlace::TopLeft, LegendPlace::TopRight,
+                                             LegendPlace::BottomRight, LegendPlace::BottomLeft};
   int count[4] = {0, 0, 0, 0};
   const double w = x_hi > x_lo ? x_hi - x_lo : 1.0, h = y_hi > y_lo ? y_hi - y_lo : 1.0;
   for (const Series& s : series)
@@ -51,7 +52,8 @@ std::string decadeLabel(double value) {
   } else if (e >= 3 && e < 15) {
     static constexpr const char* kSuffix[] = {"k", "M", "G", "T"};
     const int group = e / 3;
-    std::snprintf(buf, sizeof buf, "%d%s", m * static_cast<int>(std::lround(std::pow(10.0, e - 3 * group))),
+    std::snprintf(buf, sizeof buf, "%d%s",
+                  m * static_cast<int>(std::lround(std::pow(10.0, e - 3 * group))),
                   kSuffix[group - 1]);
   } else {
     std::snprintf(buf, sizeof buf, "%de%d", m, e);
@@ -84,7 +86,8 @@ DecadeAxis decadeAxis(double lo, double hi) {
     while (last > first + 1 && steps[last - 1] >= hi - kEps) --last;
     axis.lo = steps[first];
     axis.hi = steps[last];
-    for (std::size_t i = first; i <= last; ++i) axis.ticks.push_back({steps[i], decadeLabel(std::pow(10.0, steps[i]))});
+    for (std::size_t i = first; i <= last; ++i)
+      axis.ticks.push_back({steps[i], decadeLabel(std::pow(10.0, steps[i]))});
     return axis;
   }
   const int stride = decadeStride(b - a);
@@ -93,12 +96,14 @@ DecadeAxis decadeAxis(double lo, double hi) {
   b = static_cast<int>(std::ceil(static_cast<double>(b) / stride)) * stride;
   axis.lo = a;
   axis.hi = b;
-  for (int e = a; e <= b; e += stride) axis.ticks.push_back({static_cast<double>(e), decadeLabel(std::pow(10.0, e))});
+  for (int e = a; e <= b; e += stride)
+    axis.ticks.push_back({static_cast<double>(e), decadeLabel(std::pow(10.0, e))});
   return axis;
 }
 
 LinePlot chartPlot(std::vector<Series> series, const ChartOptions& options) {
-  static constexpr PointMarker kMarkers[] = {PointMarker::Circle, PointMarker::Square, PointMarker::Triangle};
+  static constexpr PointMarker kMarkers[] = {PointMarker::Circle, PointMarker::Square,
+                                             PointMarker::Triangle};
   static constexpr LineDash kDashes[] = {LineDash::Solid, LineDash::Dashed, LineDash::Dotted};
   LinePlot plot;
   plot.title = options.title;
@@ -126,7 +131,8 @@ LinePlot chartPlot(std::vector<Series> series, const ChartOptions& options) {
     // A margin of kPad of the data span beyond the extreme points, so that their markers are
     // not cut in half by the axes box; a linear y axis of data >= 0 still starts at 0.
     constexpr double kPad = 0.03;
-    const double px = kPad * (x_hi > x_lo ? x_hi - x_lo : 1.0), py = kPad * (y_hi > y_lo ? y_hi - y_lo : 1.0);
+    const double px = kPad * (x_hi > x_lo ? x_hi - x_lo : 1.0),
+                 py = kPad * (y_hi > y_lo ? y_hi - y_lo : 1.0);
     if (options.log_x) {
       DecadeAxis a = decadeAxis(x_lo, x_hi);
       plot.x_min = std::min(a.lo, x_lo - px);

@@ -21,7 +21,8 @@ TEST(CsvTable, ReadsHeaderRowsAndLineNumbers) {
 }
 
 TEST(CsvTable, UnquotesFieldsAndIgnoresAByteOrderMark) {
-  const CsvTable t = parseCsvTable("\xEF\xBB\xBFname,\"x,y\"\n\"a, \"\"quoted\"\" b\",1\n", "t.csv");
+  const CsvTable t =
+      parseCsvTable("\xEF\xBB\xBFname,\"x,y\"\n\"a, \"\"quoted\"\" b\",1\n", "t.csv");
   EXPECT_EQ(t.columns, (std::vector<std::string>{"name", "x,y"}));
   ASSERT_EQ(t.rows.size(), 1u);
   EXPECT_EQ(t.rows[0][0], "a, \"quoted\" b");
@@ -37,11 +38,15 @@ TEST(CsvTable, AHeaderWithoutRowsIsAnEmptyTable) {
 TEST(CsvTable, ErrorsNameTheFileAndLine) {
   expectInputError([] { parseCsvTable("", "t.csv"); }, {"t.csv: empty file", "header"});
   expectInputError([] { parseCsvTable("\nx,y\n", "t.csv"); }, {"t.csv:1:", "header"});
-  expectInputError([] { parseCsvTable("1,2\n3,4\n", "t.csv"); }, {"t.csv:1:", "only numbers", "header"});
-  expectInputError([] { parseCsvTable("x,,y\n", "t.csv"); }, {"t.csv:1:", "header field 2 is empty"});
+  expectInputError([] { parseCsvTable("1,2\n3,4\n", "t.csv"); },
+                   {"t.csv:1:", "only numbers", "header"});
+  expectInputError([] { parseCsvTable("x,,y\n", "t.csv"); },
+                   {"t.csv:1:", "header field 2 is empty"});
   expectInputError([] { parseCsvTable("x,y,x\n", "t.csv"); }, {"t.csv:1:", "'x' appears twice"});
-  expectInputError([] { parseCsvTable("x,y\n1,2\n3\n", "t.csv"); }, {"t.csv:3:", "expected 2 fields", "got 1"});
-  expectInputError([] { parseCsvTable("x,y\n1,2\n\"3,4\n", "t.csv"); }, {"t.csv:3:", "unterminated"});
+  expectInputError([] { parseCsvTable("x,y\n1,2\n3\n", "t.csv"); },
+                   {"t.csv:3:", "expected 2 fields", "got 1"});
+  expectInputError([] { parseCsvTable("x,y\n1,2\n\"3,4\n", "t.csv"); },
+                   {"t.csv:3:", "unterminated"});
 }
 
 TEST(CsvTable, ReadsAFileAndNamesAMissingOne) {

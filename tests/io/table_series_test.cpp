@@ -48,12 +48,14 @@ TEST(TableSeries, GroupsByTheSeriesColumnsInNaturalOrder) {
   EXPECT_EQ(s.missing_rows, 1);  // the empty time
 
   // Numbers by value (2 < 4 < 16, not "16" < "2"), tuples column by column.
-  const TableSeries by_team = tableSeries(t, {"it99", "time", {"team", "strategy"}, {}, false, false});
+  const TableSeries by_team =
+      tableSeries(t, {"it99", "time", {"team", "strategy"}, {}, false, false});
   std::vector<std::string> names;
   for (const NamedPoints& p : by_team.series) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"team=2, strategy=discoverage", "team=2, strategy=mindist",
-                                             "team=4, strategy=discoverage", "team=4, strategy=mindist",
-                                             "team=16, strategy=discoverage"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"team=2, strategy=discoverage", "team=2, strategy=mindist",
+                                      "team=4, strategy=discoverage", "team=4, strategy=mindist",
+                                      "team=16, strategy=discoverage"}));
 }
 
 TEST(TableSeries, NumbersBeforeText) {
@@ -68,9 +70,11 @@ TEST(TableSeries, NumbersBeforeText) {
 
 TEST(TableSeries, WhereFiltersAllMustPassNumbersByValue) {
   const CsvTable t = runsTable();
-  const TableSeries s = tableSeries(t, {"team", "it99", {}, {{"strategy", "discoverage"}, {"range", "2.0"}}, false, false});
+  const TableSeries s = tableSeries(
+      t, {"team", "it99", {}, {{"strategy", "discoverage"}, {"range", "2.0"}}, false, false});
   ASSERT_EQ(s.series.size(), 1u);
-  EXPECT_EQ(s.series[0].points, (std::vector<Vec2>{{2, 500}, {4, 280}, {16, 90}}));  // "2" and "2.0" match
+  EXPECT_EQ(s.series[0].points,
+            (std::vector<Vec2>{{2, 500}, {4, 280}, {16, 90}}));  // "2" and "2.0" match
   EXPECT_EQ(s.filtered_rows, 3);
   EXPECT_EQ(s.missing_rows, 1);  // the discoverage row with it99 nan; filters come first
 }
@@ -86,34 +90,70 @@ TEST(TableSeries, LogAxesTransformAndRejectNonPositiveValues) {
   EXPECT_DOUBLE_EQ(s.series[0].points[1].y, -2.0);
 
   const CsvTable bad = parseCsvTable("x,y\n1,1\n2,0\n3,-1\n", "t.csv");
-  expectInputError([&] { tableSeries(bad, {"x", "y", {}, {}, false, true}); },
-                   {"t.csv:3:", "y column 'y'", "log axis", "> 0"});
+  expectInputError(
+      [&] {
+        tableSeries(bad, {"x", "y", {}, {}, false, true});
+      },
+      {"t.csv:3:", "y column 'y'", "log axis", "> 0"});
   EXPECT_NO_THROW(tableSeries(bad, {"x", "y", {}, {}, true, false}));
 }
 
 TEST(TableSeries, ErrorsNameTheFileLineAndColumn) {
   const CsvTable t = parseCsvTable("x,y,k\n1,2,a\n2,two,b\n", "t.csv");
-  expectInputError([&] { tableSeries(t, {"x", "y", {}, {}, false, false}); },
-                   {"t.csv:3:", "y column 'y'", "expected a number", "'two'"});
-  expectInputError([&] { tableSeries(t, {"z", "y", {}, {}, false, false}); },
-                   {"t.csv:1:", "x column 'z' is not in the header", "x, y, k"});
-  expectInputError([&] { tableSeries(t, {"x", "y", {"q"}, {}, false, false}); }, {"t.csv:1:", "series column 'q'"});
-  expectInputError([&] { tableSeries(t, {"x", "y", {}, {{"q", "1"}}, false, false}); }, {"t.csv:1:", "filter column 'q'"});
-  expectInputError([&] { tableSeries(t, {"x", "y", {}, {{"k", "c"}}, false, false}); },
-                   {"t.csv: no rows to plot", "2 fail the filters"});
+  expectInputError(
+      [&] {
+        tableSeries(t, {"x", "y", {}, {}, false, false});
+      },
+      {"t.csv:3:", "y column 'y'", "expected a number", "'two'"});
+  expectInputError(
+      [&] {
+        tableSeries(t, {"z", "y", {}, {}, false, false});
+      },
+      {"t.csv:1:", "x column 'z' is not in the header", "x, y, k"});
+  expectInputError(
+      [&] {
+        tableSeries(t, {"x", "y", {"q"}, {}, false, false});
+      },
+      {"t.csv:1:", "series column 'q'"});
+  expectInputError(
+      [&] {
+        tableSeries(t, {"x", "y", {}, {{"q", "1"}}, false, false});
+      },
+      {"t.csv:1:", "filter column 'q'"});
+  expectInputError(
+      [&] {
+        tableSeries(t, {"x", "y", {}, {{"k", "c"}}, false, false});
+      },
+      {"t.csv: no rows to plot", "2 fail the filters"});
   const CsvTable inf = parseCsvTable("x,y\n1,inf\n", "t.csv");
-  expectInputError([&] { tableSeries(inf, {"x", "y", {}, {}, false, false}); }, {"t.csv:2:", "'inf'"});
+  expectInputError(
+      [&] {
+        tableSeries(inf, {"x", "y", {}, {}, false, false});
+      },
+      {"t.csv:2:", "'inf'"});
   const CsvTable huge = parseCsvTable("x,y\n1,1e300\n2,-1e301\n", "t.csv");
-  expectInputError([&] { tableSeries(huge, {"x", "y", {}, {}, false, false}); }, {"t.csv:3:", "too large"});
+  expectInputError(
+      [&] {
+        tableSeries(huge, {"x", "y", {}, {}, false, false});
+      },
+      {"t.csv:3:", "too large"});
   const CsvTable empty = parseCsvTable("x,y\n,1\n2,NaN\n", "t.csv");
-  expectInputError([&] { tableSeries(empty, {"x", "y", {}, {}, false, false}); }, {"no rows to plot", "2 have no x or y"});
+  expectInputError(
+      [&] {
+        tableSeries(empty, {"x", "y", {}, {}, false, false});
+      },
+      {"no rows to plot", "2 have no x or y"});
 }
 
 TEST(TableSeries, TooManySeriesIsAnError) {
   std::string text = "k,x,y\n";
   for (std::size_t i = 0; i <= kMaxTableSeries; ++i) text += std::to_string(i) + ",1,1\n";
   const CsvTable t = parseCsvTable(text, "t.csv");
-  expectInputError([&] { tableSeries(t, {"x", "y", {"k"}, {}, false, false}); }, {"t.csv:1:", "more than 18 series"});
+  expectInputError(
+      [&] {
+        tableSeries(t, {"x", "y", {"k"}, {}, false, false});
+      },
+      {"t.csv:1:", "more than 18 series"});
   EXPECT_NO_THROW(tableSeries(t, {"x", "y", {"k"}, {{"k", "0"}}, false, false}));
 }
 
@@ -131,17 +171,22 @@ TEST(TableSeries, MatchesANaiveGroupingOnRandomTables) {
     };
     std::vector<Row> rows;
     for (int r = 0; r < 40; ++r) {
-      Row row{std::to_string(small(rng)), small(rng) == 0 ? "a" : "b", value(rng), value(rng), kind(rng) == 0};
+      Row row{std::to_string(small(rng)), small(rng) == 0 ? "a" : "b", value(rng), value(rng),
+              kind(rng) == 0};
       rows.push_back(row);
-      text += row.g + "," + row.h + "," + std::to_string(row.x) + "," + (row.missing ? "" : std::to_string(row.y)) + "\n";
+      text += row.g + "," + row.h + "," + std::to_string(row.x) + "," +
+              (row.missing ? "" : std::to_string(row.y)) + "\n";
     }
-    const TableSeries s = tableSeries(parseCsvTable(text, "r.csv"), {"x", "y", {"g", "h"}, {{"h", "b"}}, false, false});
+    const TableSeries s = tableSeries(parseCsvTable(text, "r.csv"),
+                                      {"x", "y", {"g", "h"}, {{"h", "b"}}, false, false});
     int kept = 0;
     for (const NamedPoints& p : s.series) {
-      EXPECT_TRUE(std::is_sorted(p.points.begin(), p.points.end(), [](Vec2 a, Vec2 b) { return a.x < b.x; }));
+      EXPECT_TRUE(std::is_sorted(p.points.begin(), p.points.end(),
+                                 [](Vec2 a, Vec2 b) { return a.x < b.x; }));
       std::vector<Vec2> want;
       for (const Row& row : rows)
-        if (!row.missing && row.h == "b" && p.name == "g=" + row.g + ", h=b") want.push_back({double(row.x), double(row.y)});
+        if (!row.missing && row.h == "b" && p.name == "g=" + row.g + ", h=b")
+          want.push_back({double(row.x), double(row.y)});
       std::stable_sort(want.begin(), want.end(), [](Vec2 a, Vec2 b) { return a.x < b.x; });
       EXPECT_EQ(p.points, want) << p.name;
       kept += static_cast<int>(p.points.size());

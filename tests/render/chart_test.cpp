@@ -54,7 +54,8 @@ TEST(DecadeAxis, WholeDecadesWithATickAtEachPower) {
   EXPECT_EQ(a.lo, 0.0);
   EXPECT_EQ(a.hi, 4.0);
   EXPECT_EQ(labels(a.ticks), (std::vector<std::string>{"1", "10", "100", "1k", "10k"}));
-  for (std::size_t i = 0; i < a.ticks.size(); ++i) EXPECT_DOUBLE_EQ(a.ticks[i].value, static_cast<double>(i));
+  for (std::size_t i = 0; i < a.ticks.size(); ++i)
+    EXPECT_DOUBLE_EQ(a.ticks[i].value, static_cast<double>(i));
   // Exact powers of ten stay on their decade.
   const DecadeAxis b = decadeAxis(std::log10(10.0), std::log10(10000.0));
   EXPECT_EQ(b.lo, 1.0);
@@ -77,21 +78,24 @@ TEST(DecadeAxis, FewDecadesStepOneTwoFiveWithEndsAroundTheData) {
   EXPECT_EQ(labels(d.ticks).front(), "10");
   EXPECT_EQ(labels(d.ticks).back(), "1k");
   for (const DecadeAxis& x : {a, b, c, d})
-    for (std::size_t i = 1; i < x.ticks.size(); ++i) EXPECT_LT(x.ticks[i - 1].value, x.ticks[i].value);
+    for (std::size_t i = 1; i < x.ticks.size(); ++i)
+      EXPECT_LT(x.ticks[i - 1].value, x.ticks[i].value);
 }
 
 TEST(DecadeAxis, ManyDecadesTickEveryFewPowers) {
   const DecadeAxis a = decadeAxis(-3.0, 14.0);  // 17 decades: every 3rd power, ends aligned
   EXPECT_EQ(a.lo, -3.0);
   EXPECT_EQ(a.hi, 15.0);
-  EXPECT_EQ(labels(a.ticks), (std::vector<std::string>{"0.001", "1", "1k", "1M", "1G", "1T", "1e15"}));
+  EXPECT_EQ(labels(a.ticks),
+            (std::vector<std::string>{"0.001", "1", "1k", "1M", "1G", "1T", "1e15"}));
   const DecadeAxis b = decadeAxis(0.0, 100.0);
   EXPECT_LE(b.ticks.size(), 9u);
 }
 
 TEST(ChartPlot, StylesDifferForEighteenSeries) {
   std::vector<Series> series(18);
-  for (std::size_t i = 0; i < series.size(); ++i) series[i].points = {{0, double(i)}, {1, double(i) + 1}};
+  for (std::size_t i = 0; i < series.size(); ++i)
+    series[i].points = {{0, double(i)}, {1, double(i) + 1}};
   const LinePlot p = chartPlot(series, {});
   ASSERT_EQ(p.series.size(), 18u);
   for (std::size_t i = 0; i < 18; ++i)
@@ -122,7 +126,8 @@ TEST(ChartPlot, MarksAndLogAxes) {
   EXPECT_DOUBLE_EQ(*p.x_min, -0.06);  // 3 % margin beyond the points at exact powers
   EXPECT_DOUBLE_EQ(*p.x_max, 2.06);
   EXPECT_EQ(labels(p.x_ticks), (std::vector<std::string>{"1", "2", "5", "10", "20", "50", "100"}));
-  EXPECT_EQ(labels(p.y_ticks), (std::vector<std::string>{"10", "20", "50", "100", "200", "500", "1k"}));
+  EXPECT_EQ(labels(p.y_ticks),
+            (std::vector<std::string>{"10", "20", "50", "100", "200", "500", "1k"}));
   EXPECT_EQ(p.title, "t");
   EXPECT_EQ(p.x_label, "x");
   o.marks = ChartMarks::Lines;

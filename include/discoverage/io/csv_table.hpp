@@ -14,10 +14,11 @@ namespace dc::io {
 
 /// A CSV table as text: the header's column names and every data row's fields.
 struct CsvTable {
-  std::string name;                           ///< display name of the input (usually its path)
-  std::vector<std::string> columns;           ///< header names, trimmed of spaces and tabs
-  std::vector<std::vector<std::string>> rows; ///< each has columns.size() fields, unquoted, untrimmed
-  std::vector<int> lines;                     ///< 1-based line in the file of rows[i]
+  std::string name;                  ///< display name of the input (usually its path)
+  std::vector<std::string> columns;  ///< header names, trimmed of spaces and tabs
+  /// Data rows, each of columns.size() fields (unquoted, untrimmed).
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;  ///< 1-based line in the file of rows[i]
 
   /// Index of the column named `column` (exact match after trimming), nullopt when none.
   std::optional<std::size_t> find(std::string_view column) const;

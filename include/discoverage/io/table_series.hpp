@@ -27,12 +27,12 @@ struct ColumnEquals {
 };
 
 struct TableSeriesSpec {
-  std::string x;                     ///< column of the x values (numbers)
-  std::string y;                     ///< column of the y values (numbers)
-  std::vector<std::string> series;   ///< one series per distinct tuple of these columns' values
-  std::vector<ColumnEquals> where;   ///< a row must pass all of them
-  bool log_x = false;                ///< x values become log10(x); x <= 0 is an error
-  bool log_y = false;                ///< y values become log10(y); y <= 0 is an error
+  std::string x;                    ///< column of the x values (numbers)
+  std::string y;                    ///< column of the y values (numbers)
+  std::vector<std::string> series;  ///< one series per distinct tuple of these columns' values
+  std::vector<ColumnEquals> where;  ///< a row must pass all of them
+  bool log_x = false;               ///< x values become log10(x); x <= 0 is an error
+  bool log_y = false;               ///< y values become log10(y); y <= 0 is an error
 };
 
 /// One series: its legend name and its points (data units, log10 on log axes), sorted by x

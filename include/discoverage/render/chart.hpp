@@ -15,15 +15,15 @@ struct ChartOptions {
   std::string title;    ///< empty = no title
   std::string x_label;  ///< empty = no axis label
   std::string y_label;
-  bool log_x = false;   ///< the series' x values are log10 of the data (see decadeAxis)
-  bool log_y = false;   ///< the series' y values are log10 of the data
+  bool log_x = false;  ///< the series' x values are log10 of the data (see decadeAxis)
+  bool log_y = false;  ///< the series' y values are log10 of the data
   ChartMarks marks = ChartMarks::LinesPoints;
 };
 
 /// The ends and ticks of a logarithmic axis whose data (log10 values) span [lo, hi].
 struct DecadeAxis {
-  double lo = 0.0;  ///< axis end (log10 of a tick value)
-  double hi = 1.0;  ///< axis end (log10 of a tick value), > lo
+  double lo = 0.0;          ///< axis end (log10 of a tick value)
+  double hi = 1.0;          ///< axis end (log10 of a tick value), > lo
   std::vector<Tick> ticks;  ///< values are exponents (log10 of the labelled number)
 };
 
