@@ -28,8 +28,9 @@ check "PNG signature" bash -c "head -c 8 '$tmp/a.png' | od -An -tx1 | grep -q '8
 check "PNG of the requested size" test "$(png_size "$tmp/a.png")" = "640 360"
 check "no temporary files" bash -c "! ls -a '$tmp' | grep -q tmp"
 check "same input same bytes" bash -c "'$bin' plot '$tmp/runs.csv' --x team --y it99 --series strategy --out '$tmp/b.png' --width 640 --height 360 --title 'iterations to 99 %' -q && cmp -s '$tmp/a.png' '$tmp/b.png'"
-check "skipped rows on stderr" expect_exit 0 "skipped 1 row without a value" plot "$tmp/runs.csv" --x team --y it99 --out "$tmp/c.png"
-check "wrote line" expect_exit 0 "wrote .*c.png (1 series, 5 points)" plot "$tmp/runs.csv" --x team --y it99 --out "$tmp/c.png"
+"$bin" plot "$tmp/runs.csv" --x team --y it99 --out "$tmp/c.png" >"$tmp/c.out" 2>"$tmp/c.err"
+check "skipped rows on stderr" grep -q "^discoverage: skipped 1 row without a value$" "$tmp/c.err"
+check "wrote line on stdout" grep -q "^wrote .*c.png (1 series, 5 points)$" "$tmp/c.out"
 check "where, log axes, points, svg" bash -c "'$bin' plot '$tmp/runs.csv' --x team --y wall_time_s --where 'range m=2' --series strategy --log-x --log-y --points --out '$tmp/sub/d.svg' -q 2>/dev/null && grep -q '<svg' '$tmp/sub/d.svg'"
 check "pdf" bash -c "'$bin' plot '$tmp/runs.csv' --x team --y it99 --lines --out '$tmp/e.pdf' -q && head -c 4 '$tmp/e.pdf' | grep -q '%PDF'"
 check "help" expect_exit 0 "--series" plot --help
