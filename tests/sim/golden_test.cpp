@@ -241,7 +241,7 @@ TEST(Golden, OfficeMinDistThreeRobots) {
 }
 
 // Unicycle with heading and position noise, inflated obstacles, run to completion plus coverage.
-TEST(Golden, TwoRoomsUnicycleWithNoise) {
+SimConfig twoRoomsUnicycleConfig() {
   SimConfig c;
   c.strategy = "discoverage";
   c.sensor_range = 0.4;
@@ -254,6 +254,11 @@ TEST(Golden, TwoRoomsUnicycleWithNoise) {
   c.starts = {{0.55, 0.25}, {2.55, 0.95}};
   c.max_iterations = 3000;
   c.coverage_iterations = 20;
+  return c;
+}
+
+TEST(Golden, TwoRoomsUnicycleWithNoise) {
+  const SimConfig c = twoRoomsUnicycleConfig();
   expectGolden("two_rooms unicycle", runCase(testData() / "maps" / "two_rooms.txt", c),
                {0xff521222ecb716dcULL,
                 0xa13d75801b6e296cULL,
@@ -264,19 +269,8 @@ TEST(Golden, TwoRoomsUnicycleWithNoise) {
 }
 
 TEST(Golden, TwoRoomsUnicycleWithNoiseWithoutCutoff) {
-  SimConfig c;
-  c.strategy = "discoverage";
+  SimConfig c = twoRoomsUnicycleConfig();
   c.strategy_parameters = {{"weight_cutoff", 0.0}};
-  c.sensor_range = 0.4;
-  c.speed = 0.1;
-  c.robot_radius = 0.05;
-  c.dynamics = DynamicsKind::Unicycle;
-  c.unicycle.heading_noise = 0.05;
-  c.unicycle.position_noise = 0.005;
-  c.seed = 7;
-  c.starts = {{0.55, 0.25}, {2.55, 0.95}};
-  c.max_iterations = 3000;
-  c.coverage_iterations = 20;
   expectGolden("two_rooms unicycle no cutoff", runCase(testData() / "maps" / "two_rooms.txt", c),
                {0xff521222ecb716dcULL,
                 0x4896de11788a15c0ULL,
