@@ -76,6 +76,13 @@ void seedSources(Search& s, const GridGeometry& geometry, std::span<const Vec2> 
   }
 }
 
+// GeodesicStop's bound once every source has its nearest target distance (any unit).
+double stopLimit(std::span<const float> nearest, double factor, double margin) {
+  double limit = 0.0;
+  for (const float d : nearest) limit = std::max(limit, factor * static_cast<double>(d) + margin);
+  return limit;
+}
+
 // Octile search on a padded working grid of 64-bit keys, one per cell, with a 1-cell border:
 //   key = float bits of the distance [grid units] << 32 | owner << 8 | code,
 //   code 1 = seed (parent -1), 2 + k = reached by move kNeighbours[k], kBlocked = 0 for blocked and
@@ -211,10 +218,7 @@ struct StopRule {
       if (nearest[own] == kInf) --missing;
       nearest[own] = std::min(nearest[own], d);
     }
-    if (missing > 0) return;
-    limit = 0.0;
-    for (std::size_t i = 0; i < source_count; ++i)
-      limit = std::max(limit, factor * static_cast<double>(nearest[i]) + margin);
+    if (missing == 0) limit = stopLimit({nearest, source_count}, factor, margin);
   }
 };
 
@@ -530,11 +534,7 @@ float runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
       const auto own = static_cast<std::size_t>(s.owner[u]);
       if (u != scratch.source_cells[own] && scratch.nearest_target[own] == kInf) {
         scratch.nearest_target[own] = top.distance;
-        if (--missing == 0) {
-          limit = 0.0;
-          for (const float d : scratch.nearest_target)
-            limit = std::max(limit, stop.factor * static_cast<double>(d) + margin);
-        }
+        if (--missing == 0) limit = stopLimit(scratch.nearest_target, stop.factor, margin);
       }
     }
     const int x = u % w;

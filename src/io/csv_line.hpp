@@ -13,4 +13,13 @@ namespace dc::io::detail {
 /// field cannot span lines. nullopt on an unterminated quote. An empty line is one empty field.
 std::optional<std::vector<std::string>> splitCsvLine(std::string_view line);
 
+/// Removes the first line from `rest` and returns it without its '\n' (and a '\r' before it).
+inline std::string_view takeLine(std::string_view& rest) {
+  const auto nl = rest.find('\n');
+  std::string_view row = rest.substr(0, nl);
+  rest = nl == std::string_view::npos ? std::string_view{} : rest.substr(nl + 1);
+  if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
+  return row;
+}
+
 }  // namespace dc::io::detail

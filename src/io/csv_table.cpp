@@ -31,11 +31,8 @@ CsvTable parseCsvTable(std::string_view text, std::string name) {
   int line = 0;
   bool header = true;
   while (!text.empty()) {
-    const auto nl = text.find('\n');
-    std::string_view row = text.substr(0, nl);
-    text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
+    const std::string_view row = detail::takeLine(text);
     ++line;
-    if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
     if (row.empty() && !header) continue;
     auto fields = detail::splitCsvLine(row);
     if (!fields)

@@ -8,6 +8,7 @@
 
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/read_file.hpp"
+#include "csv_line.hpp"
 
 namespace dc::io {
 namespace {
@@ -25,11 +26,8 @@ Csv readCsv(const std::filesystem::path& path, std::string_view header) {
   int line = 0;
   bool first = true;
   while (!rest.empty()) {
-    const auto nl = rest.find('\n');
-    std::string_view row = rest.substr(0, nl);
-    rest = nl == std::string_view::npos ? std::string_view{} : rest.substr(nl + 1);
+    const std::string_view row = detail::takeLine(rest);
     ++line;
-    if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
     if (first) {
       if (row != header) throw InputError(csv.name, "expected the header '" + std::string(header) + "'", line);
       first = false;

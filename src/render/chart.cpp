@@ -1,5 +1,6 @@
 #include "discoverage/render/chart.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +39,21 @@ LegendPlace emptiestCorner(const std::vector<Series>& series, double x_lo, doubl
   for (int i = 1; i < 4; ++i)
     if (count[i] < count[best]) best = i;
   return kCorners[best];
+}
+
+// Axis ends [lo - pad, hi + pad] in data units; a log axis also spans its decade ticks, a linear
+// one of data >= 0 starts at 0 when `zero_floor` (LinePlot's y rule).
+void setAxis(double lo, double hi, double pad, bool log, bool zero_floor, std::optional<double>& min,
+             std::optional<double>& max, std::vector<Tick>& ticks) {
+  if (log) {
+    DecadeAxis a = decadeAxis(lo, hi);
+    min = std::min(a.lo, lo - pad);
+    max = std::max(a.hi, hi + pad);
+    ticks = std::move(a.ticks);
+  } else {
+    min = zero_floor && lo >= 0.0 ? 0.0 : lo - pad;
+    max = hi + pad;
+  }
 }
 
 }  // namespace
@@ -133,24 +149,8 @@ LinePlot chartPlot(std::vector<Series> series, const ChartOptions& options) {
     constexpr double kPad = 0.03;
     const double px = kPad * (x_hi > x_lo ? x_hi - x_lo : 1.0),
                  py = kPad * (y_hi > y_lo ? y_hi - y_lo : 1.0);
-    if (options.log_x) {
-      DecadeAxis a = decadeAxis(x_lo, x_hi);
-      plot.x_min = std::min(a.lo, x_lo - px);
-      plot.x_max = std::max(a.hi, x_hi + px);
-      plot.x_ticks = std::move(a.ticks);
-    } else {
-      plot.x_min = x_lo - px;
-      plot.x_max = x_hi + px;
-    }
-    if (options.log_y) {
-      DecadeAxis a = decadeAxis(y_lo, y_hi);
-      plot.y_min = std::min(a.lo, y_lo - py);
-      plot.y_max = std::max(a.hi, y_hi + py);
-      plot.y_ticks = std::move(a.ticks);
-    } else {
-      plot.y_min = y_lo >= 0.0 ? 0.0 : y_lo - py;
-      plot.y_max = y_hi + py;
-    }
+    setAxis(x_lo, x_hi, px, options.log_x, false, plot.x_min, plot.x_max, plot.x_ticks);
+    setAxis(y_lo, y_hi, py, options.log_y, true, plot.y_min, plot.y_max, plot.y_ticks);
   }
   if (has_data) {
     // The legend's corner in the frame of the drawn axes: a linear y axis starts at 0 when all
