@@ -243,7 +243,10 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     for (const Octant& oct : kOctants) sweepOctant(ctx, p, static_cast<std::int32_t>(s), oct);
   }
 
-  if (field.order.size() < sparse_limit) {
+  // The settle order reads parents at scattered places, cheap while the grid stays in cache
+  // (kCachedCells) or when few cells are reached; sequential passes win on large fields.
+  constexpr std::size_t kCachedCells = std::size_t{1} << 16;
+  if (field.order.size() < sparse_limit || static_cast<std::size_t>(w) * h <= kCachedCells) {
     resolveInSettleOrder(field, out.visible, out.first_corner);
   } else {
     resolveFirstCorners(field, out.visible, out.first_corner, scratch.chain);

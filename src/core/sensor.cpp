@@ -119,18 +119,29 @@ void stampBlocker(int sx, int sy, Vec2 pg, double rg, double bin_width, int bins
 
 }  // namespace
 
-bool blockerSurfaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b) {
-  // Midpoints of the faces turned toward the sensor, moved inside the cell by kFaceInset so that
-  // the blocker itself is the segment's end cell (excluded from the test). A sight line then
-  // reaches the face without touching the neighbouring squares down to grazing angles of
-  // atan(2 * kFaceInset).
+namespace {
+
+// Midpoints of the faces turned toward the sensor, moved inside the cell by kFaceInset so that the
+// blocker itself is the segment's end cell (excluded from the test). A sight line then reaches the
+// face without touching the neighbouring squares down to grazing angles of atan(2 * kFaceInset).
+// `shadowed(m)` may report a midpoint m whose segment provably crosses another blocker; such a face
+// is not traced.
+template <class Shadowed>
+bool anyFaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b, Shadowed&& shadowed) {
   constexpr double kFaceInset = 1e-3;
   const double cx = b.x + 0.5, cy = b.y + 0.5;
-  if (pg.x < b.x && segmentClear(truth_blocking, pg, {b.x + kFaceInset, cy})) return true;
-  if (pg.x > b.x + 1 && segmentClear(truth_blocking, pg, {b.x + 1 - kFaceInset, cy})) return true;
-  if (pg.y < b.y && segmentClear(truth_blocking, pg, {cx, b.y + kFaceInset})) return true;
-  if (pg.y > b.y + 1 && segmentClear(truth_blocking, pg, {cx, b.y + 1 - kFaceInset})) return true;
+  auto visible = [&](Vec2 m) { return !shadowed(m) && segmentClear(truth_blocking, pg, m); };
+  if (pg.x < b.x && visible({b.x + kFaceInset, cy})) return true;
+  if (pg.x > b.x + 1 && visible({b.x + 1 - kFaceInset, cy})) return true;
+  if (pg.y < b.y && visible({cx, b.y + kFaceInset})) return true;
+  if (pg.y > b.y + 1 && visible({cx, b.y + 1 - kFaceInset})) return true;
   return false;
+}
+
+}  // namespace
+
+bool blockerSurfaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b) {
+  return anyFaceVisible(truth_blocking, pg, b, [](Vec2) { return false; });
 }
 
 Grid<std::uint8_t> blockingMask(const TruthMap& truth) {
@@ -195,9 +206,10 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
       hidden(i);
     }
   };
-  auto faces = [&] {
+  // `shadowed` decides face midpoints from the angular tables when they exist (see faceShadowed).
+  auto faces = [&](auto&& shadowed) {
     for (int i : scratch.hidden_blockers)
-      if (blockerSurfaceVisible(truth_blocking, pg, g.cellOf(i))) changed += observeSeen(truth, i, belief);
+      if (anyFaceVisible(truth_blocking, pg, g.cellOf(i), shadowed)) changed += observeSeen(truth, i, belief);
   };
 
   const double fx = pg.x - own.x;
@@ -205,7 +217,7 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
   if (fx < kGridLineMargin || fx > 1.0 - kGridLineMargin || fy < kGridLineMargin ||
       fy > 1.0 - kGridLineMargin) {
     for (int i : scratch.targets) trace(i);
-    faces();
+    faces([](Vec2) { return false; });
     return changed;
   }
 
@@ -242,7 +254,15 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
       trace(i);
     }
   }
-  faces();
+  // A face midpoint m lies inside its own blocker b, so a bin's shadow distance can only come from b
+  // when it exceeds |m - p|; beyond the shadow distance (the farthest corner of a square S whose
+  // span strictly contains the bin) the ray has crossed S's interior, S != b: the face is hidden.
+  faces([&](Vec2 m) {
+    const double dx = m.x - pg.x;
+    const double dy = m.y - pg.y;
+    const int b = std::min(bins - 1, static_cast<int>(pseudoAngle(dx, dy) * inv_bin_width));
+    return std::sqrt(dx * dx + dy * dy) > scratch.shadow_dist[static_cast<std::size_t>(b)] + kEps;
+  });
   return changed;
 }
 

@@ -145,9 +145,10 @@ TEST(DirectionField, FirstCornersFollowTheSettleOrderRecursionAndBuffersAreReusa
   DirectionField reused;
   DirectionScratch reused_scratch;
   for (DistanceMode mode : {DistanceMode::Octile, DistanceMode::AnyAngle}) {
-    for (int map = 0; map < 10; ++map) {
+    // The last map has more than 2^16 cells, where dense fields resolve corners by chain passes.
+    for (int map = 0; map < 11; ++map) {
       Scene s;
-      const int w = 20 + 3 * map, h = 35 - 2 * map;
+      const int w = map < 10 ? 20 + 3 * map : 300, h = map < 10 ? 35 - 2 * map : 240;
       s.blocking = test::randomMask(w, h, 0.2, 60u + map);
       s.geo = GridGeometry{w, h, 0.1, {0.0, 0.0}};
       for (int i = 0; i < 1 + map % 4; ++i)

@@ -70,9 +70,9 @@ struct DirectionScratch {
 /// `out` must be default-constructed or the result of an earlier call.
 /// Cost: O(cells swept) plus the segmentClear fallbacks at exact shadow-edge ties, plus resolving
 /// first corners: when the field reaches under a quarter of the grid (a bounded search, or an early
-/// exploration) they are resolved in the field's settle order, which lists parents before children,
-/// O(cells reached now and before); otherwise by sequential passes over the grid that follow parent
-/// chains (each cell once). Both give the same result. A bounded field (GeodesicField::complete
+/// exploration) or the grid has at most 2^16 cells, they are resolved in the field's settle order,
+/// which lists parents before children, O(cells reached now and before); otherwise by sequential
+/// passes over the grid that follow parent chains (each cell once). Both give the same result. A bounded field (GeodesicField::complete
 /// false) works like any other: cells beyond its reach count as owned by no source, also for the
 /// ownership pruning. No heap allocation once `out` and `scratch` have grown.
 void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry,
