@@ -17,31 +17,49 @@ void coverageDecisions(const TeamView& view, std::span<const std::uint8_t> needs
   if (!any) return;
   const auto t0 = view.times ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
 
-  s.sum_x.assign(n, 0.0);
-  s.sum_y.assign(n, 0.0);
-  s.count.assign(n, 0.0);
+  s.sum_x.assign(n, 0);
+  s.sum_y.assign(n, 0);
+  s.count.assign(n, 0);
   s.best_d2.assign(n, std::numeric_limits<double>::infinity());
   s.target.assign(n, -1);
   const GridGeometry& geo = view.geometry;
-  const auto& owner = view.field.owner;
-  // Uniform density (phi = 1) over the known traversable part of each cell.
-  for (int cell : view.field.order) {
-    const int o = owner[cell];
-    if (!needs_coverage[o]) continue;
-    const Vec2 c = geo.cellCentre(cell);
-    s.sum_x[o] += c.x;
-    s.sum_y[o] += c.y;
-    s.count[o] += 1.0;
+  const int w = geo.width;
+  const int h = geo.height;
+  const std::int32_t* owner = view.field.owner.data();
+  // Uniform density (phi = 1) over the known traversable part of each cell. Row-major passes over
+  // the owner grid read memory in order (the settle order jumps between the robots' wavefronts),
+  // and integer sums of cell indices make the centroid exact, independent of the visiting order.
+  for (int y = 0; y < h; ++y) {
+    const std::int32_t* row = owner + static_cast<std::ptrdiff_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
+      const int o = row[x];
+      if (o < 0 || !needs_coverage[static_cast<std::size_t>(o)]) continue;
+      s.sum_x[static_cast<std::size_t>(o)] += x;
+      s.sum_y[static_cast<std::size_t>(o)] += y;
+      ++s.count[static_cast<std::size_t>(o)];
+    }
   }
-  for (int cell : view.field.order) {
-    const int o = owner[cell];
-    if (!needs_coverage[o] || s.count[o] == 0.0) continue;
-    const Vec2 centroid{s.sum_x[o] / s.count[o], s.sum_y[o] / s.count[o]};
-    const double d2 = squaredNorm(geo.cellCentre(cell) - centroid);
-    // Strict < keeps the first cell in settle order on ties: deterministic.
-    if (d2 < s.best_d2[o]) {
-      s.best_d2[o] = d2;
-      s.target[o] = cell;
+  // Centroids in grid units (cell centres at index + 0.5).
+  s.centroid.resize(static_cast<std::size_t>(n));
+  for (std::size_t o = 0; o < static_cast<std::size_t>(n); ++o) {
+    if (s.count[o] == 0) continue;
+    const auto c = static_cast<double>(s.count[o]);
+    s.centroid[o] = {static_cast<double>(s.sum_x[o]) / c + 0.5, static_cast<double>(s.sum_y[o]) / c + 0.5};
+  }
+  for (int y = 0; y < h; ++y) {
+    const std::int32_t* row = owner + static_cast<std::ptrdiff_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
+      const int o = row[x];
+      if (o < 0 || !needs_coverage[static_cast<std::size_t>(o)]) continue;
+      const Vec2 c = s.centroid[static_cast<std::size_t>(o)];
+      const double dx = x + 0.5 - c.x;
+      const double dy = y + 0.5 - c.y;
+      const double d2 = dx * dx + dy * dy;
+      // Strict < keeps the lowest cell index on ties: deterministic.
+      if (d2 < s.best_d2[static_cast<std::size_t>(o)]) {
+        s.best_d2[static_cast<std::size_t>(o)] = d2;
+        s.target[static_cast<std::size_t>(o)] = y * w + x;
+      }
     }
   }
   for (int i = 0; i < n; ++i) {

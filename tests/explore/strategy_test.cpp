@@ -229,6 +229,78 @@ TEST(CoverageFallback, MovesTowardTheCentroidOfItsCell) {
   EXPECT_NEAR(wrapAngle(d[0].heading - angleOf(centroid - scene.robots[0])), 0.0, 1e-9);
 }
 
+TEST(CoverageFallback, ExactTiesGoToTheLowestCellIndex) {
+  // Four free cells in a row: the centroid lies exactly between the second and the third.
+  const Scene scene({
+      "######",
+      "#R...#",
+      "######",
+  });
+  std::vector<std::uint8_t> needs{1};
+  std::vector<Decision> d(1);
+  CoverageScratch cs;
+  coverageDecisions(scene.view(), needs, 1e-9, d, cs);
+  EXPECT_EQ(cs.target[0], scene.geo.index({2, 1}));
+  EXPECT_EQ(d[0].mode, RobotMode::Cover);
+}
+
+// Brute force: the owned cell whose world centre is nearest to the centroid of the owned world
+// centres (long double sums), the lowest index among cells within a rounding tolerance of the best.
+TEST(CoverageFallback, TargetIsTheOwnedCellNearestTheCentroidOnRandomScenes) {
+  std::mt19937 rng(77);
+  int targets = 0;
+  for (int map = 0; map < 40; ++map) {
+    Scene scene = test::randomSensedScene(500u + map, rng, 1 + map % 5, 30, 22, 0.7, map % 7);
+    const int n = static_cast<int>(scene.robots.size());
+    std::vector<std::uint8_t> needs(static_cast<std::size_t>(n), 1);
+    if (n > 1) needs[static_cast<std::size_t>(map % n)] = 0;  // left untouched
+    std::vector<Decision> d(static_cast<std::size_t>(n));
+    for (Decision& x : d) x.mode = RobotMode::Explore;
+    CoverageScratch cs;
+    coverageDecisions(scene.view(), needs, 1e-9, d, cs);
+    for (int i = 0; i < n; ++i) {
+      if (!needs[static_cast<std::size_t>(i)]) {
+        EXPECT_EQ(d[static_cast<std::size_t>(i)].mode, RobotMode::Explore);
+        continue;
+      }
+      long double sx = 0, sy = 0;
+      long long count = 0;
+      for (int q = 0; q < scene.geo.width * scene.geo.height; ++q) {
+        if (scene.field.owner[q] != i) continue;
+        const Vec2 c = scene.geo.cellCentre(q);
+        sx += c.x;
+        sy += c.y;
+        ++count;
+      }
+      ASSERT_GT(count, 0);
+      const long double cx = sx / count, cy = sy / count;
+      long double best = 1e30L;
+      for (int q = 0; q < scene.geo.width * scene.geo.height; ++q) {
+        if (scene.field.owner[q] != i) continue;
+        const Vec2 c = scene.geo.cellCentre(q);
+        best = std::min(best, (c.x - cx) * (c.x - cx) + (c.y - cy) * (c.y - cy));
+      }
+      int expected = -1;
+      for (int q = 0; q < scene.geo.width * scene.geo.height && expected < 0; ++q) {
+        if (scene.field.owner[q] != i) continue;
+        const Vec2 c = scene.geo.cellCentre(q);
+        if ((c.x - cx) * (c.x - cx) + (c.y - cy) * (c.y - cy) <= best + 1e-9L) expected = q;
+      }
+      EXPECT_EQ(cs.target[static_cast<std::size_t>(i)], expected) << "map " << map << " robot " << i;
+      ++targets;
+      const Decision& di = d[static_cast<std::size_t>(i)];
+      if (di.mode == RobotMode::Cover) {
+        const Vec2 e = firstSegmentDirection(scene.geo, scene.robots[static_cast<std::size_t>(i)],
+                                             scene.dirs, expected);
+        EXPECT_EQ(di.heading, angleOf(e));
+      } else {
+        EXPECT_EQ(di.mode, RobotMode::Idle);
+      }
+    }
+  }
+  EXPECT_GT(targets, 60);
+}
+
 TEST(CoverageFallback, RobotWithoutFrontierCoversWhileTheOtherExplores) {
   const Scene scene({
       "##############",

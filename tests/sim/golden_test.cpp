@@ -9,7 +9,9 @@
 //
 // If a change is *meant* to alter results, re-pin with DISCOVERAGE_GOLDEN_PRINT=1 (prints the
 // actual values) and say why in the commit message. DisCoverage's default weight_cutoff (1e-9,
-// bounded computation) changed two cases; the "WithoutCutoff" cases keep the earlier values.
+// bounded computation) changed two cases; the "WithoutCutoff" cases keep the earlier values. The
+// coverage fallback's exact centroid (integer sums, ties to the lowest cell index) moved one robot
+// of "two_rooms coordinated 4" in the last coverage iterations (its belief and iterations held).
 
 #include <gtest/gtest.h>
 
@@ -295,12 +297,12 @@ TEST(Golden, TwoRoomsCoordinatedAndMinDistFourRobots) {
     if (std::string(strategy) == "coordinated") {
       expectGolden("two_rooms coordinated 4", o,
                    {0xff521222ecb716dcULL,
-                    0xb1372c739cc2043eULL,
+                    0xb7251a05a0d2e8aaULL,
                     30,
                     RunStatus::Complete,
                     {{0x1.399999999999ap+1, 0x1.199999999999ap-1},
                      {0x1.1999999999999p-1, 0x1p-2},
-                     {0x1.199999999999ap-1, 0x1.b333333333334p-1},
+                     {0x1.1431d60933163p-1, 0x1.a863ac12662c5p-1},
                      {0x1.7333333333334p+0, 0x1.4cccccccccccdp-1}}});
     } else {
       expectGolden("two_rooms mindist 4", o,

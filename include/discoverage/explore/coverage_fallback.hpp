@@ -5,6 +5,7 @@
 // geodesic path toward the centroid of its geodesic Voronoi cell (one Lloyd step per iteration).
 // A centroid outside the cell (non-convex cells) is replaced by the owned cell nearest to it.
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -13,14 +14,17 @@
 namespace dc {
 
 struct CoverageScratch {
-  std::vector<double> sum_x, sum_y, count;
-  std::vector<double> best_d2;
+  std::vector<std::int64_t> sum_x, sum_y, count;  ///< per robot: sums of owned cell indices, cells
+  std::vector<Vec2> centroid;                     ///< per robot [grid units]
+  std::vector<double> best_d2;                    ///< per robot [grid units²]
   std::vector<int> target;
   std::vector<std::uint8_t> wanted;
 };
 
 /// Writes a Cover (or Idle) decision for every robot i with needs_coverage[i] != 0, leaving the
-/// others untouched. Cost: one pass over the reached cells, shared by all such robots.
+/// others untouched. The target of robot i is its owned cell whose centre is nearest to the exact
+/// centroid of its owned cells (the lowest cell index on ties). Cost: two sequential passes over
+/// the owner grid, shared by all such robots.
 /// `arrive_tolerance` [m]: a robot closer than this to its target cell centre is Idle.
 void coverageDecisions(const TeamView& view, std::span<const std::uint8_t> needs_coverage,
                        double arrive_tolerance, std::span<Decision> decisions,
