@@ -41,6 +41,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kBinsPerRangeCell = 12.0;
 constexpr int kMinBins = 64;
 constexpr int kMaxBins = 1 << 16;
+// Cost model of the choice between tracing every target and building the tables, in units of one
+// cell stepped by segmentClear: a trace costs its length plus this overhead, stamping a blocker
+// this much (bench/sensing_bench.cpp, Sense/fast/walk, where late walks have few targets).
+constexpr double kTraceOverheadCells = 4.0;
+constexpr double kStampCostInTraceCells = 8.0;
 
 double pseudoAngle(double dx, double dy) {
   if (dy >= 0.0) {
@@ -73,7 +78,7 @@ bool observeSeen(const TruthMap& truth, int index, BeliefMap& belief) {
   return belief.observe(index, truth.cells[index] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle);
 }
 
-void stampBlocker(int sx, int sy, Vec2 pg, double rg, double bin_width, int bins,
+void stampBlocker(int sx, int sy, Vec2 pg, double rg, double inv_bin_width, int bins,
                   SensorScratch& scratch) {
   const double x0 = sx - pg.x;
   const double x1 = x0 + 1.0;
@@ -103,14 +108,14 @@ void stampBlocker(int sx, int sy, Vec2 pg, double rg, double bin_width, int bins
       hi = std::max(hi, a);
     }
 
-  const int touch_lo = static_cast<int>(std::floor((lo - kEps) / bin_width));
-  const int touch_hi = static_cast<int>(std::floor((hi + kEps) / bin_width));
+  const int touch_lo = static_cast<int>(std::floor((lo - kEps) * inv_bin_width));
+  const int touch_hi = static_cast<int>(std::floor((hi + kEps) * inv_bin_width));
   for (int b = touch_lo; b <= touch_hi; ++b) {
     double& v = scratch.clear_dist[static_cast<std::size_t>(wrapBin(b, bins))];
     v = std::min(v, dmin);
   }
-  const int shade_lo = static_cast<int>(std::ceil((lo + kEps) / bin_width));
-  const int shade_hi = static_cast<int>(std::floor((hi - kEps) / bin_width)) - 1;
+  const int shade_lo = static_cast<int>(std::ceil((lo + kEps) * inv_bin_width));
+  const int shade_hi = static_cast<int>(std::floor((hi - kEps) * inv_bin_width)) - 1;
   for (int b = shade_lo; b <= shade_hi; ++b) {
     double& v = scratch.shadow_dist[static_cast<std::size_t>(wrapBin(b, bins))];
     v = std::min(v, dmax);
@@ -221,19 +226,31 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
     return changed;
   }
 
-  const int bins = std::clamp(static_cast<int>(std::ceil(kBinsPerRangeCell * rg)), kMinBins, kMaxBins);
-  const double bin_width = 4.0 / bins;
-  scratch.clear_dist.assign(static_cast<std::size_t>(bins), kInf);
-  scratch.shadow_dist.assign(static_cast<std::size_t>(bins), kInf);
+  // The blockers the angular tables would stamp: every one in the window but p's own cell.
+  scratch.blockers.clear();
   for (int y = win.y0; y <= win.y1; ++y) {
     const std::uint8_t* row = truth_blocking.data() + static_cast<std::ptrdiff_t>(y) * w;
-    for (int x = win.x0; x <= win.x1; ++x) {
-      if (!row[x] || (x == own.x && y == own.y)) continue;
-      stampBlocker(x, y, pg, rg, bin_width, bins, scratch);
-    }
+    for (int x = win.x0; x <= win.x1; ++x)
+      if (row[x] && !(x == own.x && y == own.y)) scratch.blockers.push_back(y * w + x);
   }
+  // Few targets (late in a run, most of the disk is known) are cheaper to trace one by one than
+  // stamping every blocker of the window; both decide exactly as the reference does.
+  if (static_cast<double>(scratch.targets.size()) * (rg + kTraceOverheadCells) <
+      kStampCostInTraceCells * static_cast<double>(scratch.blockers.size())) {
+    ++scratch.traced_calls;
+    for (int i : scratch.targets) trace(i);
+    faces([](Vec2) { return false; });
+    return changed;
+  }
+  ++scratch.table_calls;
 
+  const int bins = std::clamp(static_cast<int>(std::ceil(kBinsPerRangeCell * rg)), kMinBins, kMaxBins);
+  // The margins kEps dwarf the rounding of a product by the inverse instead of a division.
   const double inv_bin_width = bins / 4.0;
+  scratch.clear_dist.assign(static_cast<std::size_t>(bins), kInf);
+  scratch.shadow_dist.assign(static_cast<std::size_t>(bins), kInf);
+  for (const int i : scratch.blockers) stampBlocker(i % w, i / w, pg, rg, inv_bin_width, bins, scratch);
+
   for (int i : scratch.targets) {
     const Cell c = g.cellOf(i);
     if (c == own) {

@@ -104,8 +104,11 @@ TEST(Sensor, MatchesBruteForceOnRandomMaps) {
     }
   }
   EXPECT_EQ(checked_positions, 36 * 12);
-  // The angular tables decide most cells; the rest are traced.
+  // The angular tables decide most cells; the rest are traced. Both ways of deciding a call occur
+  // (later calls find most of the disk known and trace their few targets).
   EXPECT_GT(scratch.cells_decided, scratch.rays_traced);
+  EXPECT_GT(scratch.table_calls, 36u);
+  EXPECT_GT(scratch.traced_calls, 36u);
 }
 
 TEST(Sensor, MatchesReferenceOnLargerMapsFromFreshBeliefs) {

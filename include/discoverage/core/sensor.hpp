@@ -40,17 +40,23 @@ struct SensorScratch {
   std::vector<double> clear_dist;    ///< per angular bin: nearest blocker touching the bin [cells]
   std::vector<double> shadow_dist;   ///< per angular bin: nearest full shadow start [cells]
   std::vector<int> hidden_blockers;  ///< blocking targets whose centre is hidden
+  std::vector<int> blockers;         ///< blocking cells of the window, but the sensor's own cell
   /// Statistics, accumulated over calls (reset them freely): rays traced with segmentClear and
   /// cells decided by the angular tables.
   std::uint64_t rays_traced = 0;
   std::uint64_t cells_decided = 0;
+  /// Calls that built the angular tables, and calls that traced every target instead because the
+  /// targets were few against the blockers to stamp (positions on grid lines count in neither).
+  std::uint64_t table_calls = 0;
+  std::uint64_t traced_calls = 0;
 };
 
 /// Senses from world position `position` [m] with range `range` [m] > 0 and records the result in
 /// `belief` (see the definition at the top of this file). `truth_blocking` is
 /// blockingMask(truth); belief, truth and truth_blocking must have the same geometry. Cells already
 /// known in `belief` are skipped (they cannot change). Returns the number of cells that changed.
-/// Cost: O((r/res)²) plus one ray per cell the angular tables cannot decide (near shadow edges).
+/// Cost: O((r/res)²) plus one ray per cell the angular tables cannot decide (near shadow edges);
+/// when the unknown cells in range are few, one ray each, O(targets · r/res) instead.
 int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position, double range,
           BeliefMap& belief, SensorScratch& scratch);
 
