@@ -228,7 +228,31 @@ struct SearchResult {
 };
 
 // Settles cells bucket by bucket, writing them to `order` as padded indices.
-SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order, StopRule& stop) {
+// Field values written as cells settle (their keys are final then), so unreached and unsettled
+// cells keep the cleared values.
+struct FieldWriter {
+  float* dist;
+  std::int32_t* owner;
+  std::int32_t* parent;
+  int* order;   // unpadded settle order
+  float res;
+  int step[8];  // unpadded parent offset per move code - 2
+
+  FieldWriter(GeodesicField& f, int* unpadded_order, int w, float resolution)
+      : dist(f.distance.data()), owner(f.owner.data()), parent(f.parent.data()),
+        order(unpadded_order), res(resolution), step{1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1} {}
+  void write(std::size_t i, int q, std::uint64_t k) const {
+    const auto move = static_cast<unsigned>(k & 0xFFu) - 2u;
+    order[i] = q;
+    dist[q] = std::bit_cast<float>(distanceBits(k)) * res;
+    owner[q] = static_cast<std::int32_t>((k >> 8) & 0xFFFFFFu);
+    parent[q] = move < 8u ? q - step[move] : -1;
+  }
+};
+
+template <bool kWriteAsSettled>
+SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order,
+                    const FieldWriter& out, StopRule& stop) {
   const std::ptrdiff_t W = pad.W;
   std::size_t settled = 0;
   for (std::int64_t cur = 0; q.tail(cur) + q.tail(cur + 1) + q.tail(cur + 2) > 0; ++cur) {
@@ -255,6 +279,7 @@ SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* orde
       const std::ptrdiff_t u = bucket[i];
       const std::uint64_t ku = keys[u];
       if (distanceBits(ku) < cur_bits) continue;  // stale: settled in an earlier bucket
+      if constexpr (kWriteAsSettled) out.write(settled, pad.unpad(u), ku);
       order[settled++] = static_cast<int>(u);
 
       const float du = std::bit_cast<float>(distanceBits(ku));
@@ -396,13 +421,18 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   syncKeys(traversable, pad, scratch);
   std::uint64_t* keys = scratch.keys.data();
 
-  // Small fields are cleared and written cell by cell, large ones by one sequential pass over the
-  // grid; both give the same grids. The previous order says which cells hold values.
+  // Fields on grids that stay in cache, and fields following a small one (likely small again), are
+  // written cell by cell as cells settle; every other cell must hold the unreached values first,
+  // and after a small field the previous order says which cells those are. Large fields are
+  // written by one sequential pass over the keys after the search instead, which beats scattered
+  // writes along the wavefront. Both give the same grids.
   const bool sized = out.distance.width() == w && out.distance.height() == h &&
                      out.owner.width() == w && out.owner.height() == h &&
                      out.parent.width() == w && out.parent.height() == h;
   const std::size_t sparse_limit = n / 4;
   const bool was_sparse = sized && out.order.size() < sparse_limit;
+  constexpr std::size_t kCachedCells = std::size_t{1} << 16;
+  const bool write_as_settled = n <= kCachedCells || was_sparse;
   if (!sized) {
     out.distance.reset(w, h, kInf);
     out.owner.reset(w, h, -1);
@@ -413,6 +443,10 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
       out.owner[q] = -1;
       out.parent[q] = -1;
     }
+  } else if (write_as_settled) {
+    std::fill(out.distance.begin(), out.distance.end(), kInf);
+    std::fill(out.owner.begin(), out.owner.end(), -1);
+    std::fill(out.parent.begin(), out.parent.end(), -1);
   }
 
   StopRule rule;
@@ -442,19 +476,17 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   Queue q{scratch.buckets, {0, 0, 0, 0}};
   seed(keys, q, pad, geometry, sources);
   if (scratch.settle_order.size() < n) scratch.settle_order.resize(n);
+  if (scratch.unpadded_order.size() < n) scratch.unpadded_order.resize(n);
   int* order = scratch.settle_order.data();
-  const SearchResult found = search(keys, q, pad, order, rule);
-  const std::span<const int> settled(order, found.settled);
-
   const auto res = static_cast<float>(geometry.resolution);
-  const std::uint32_t below =
-      found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
-  const Unpacker unpacker(w, res, below);
-  if (was_sparse && found.settled < sparse_limit) {
-    for (const int u : settled)
-      unpacker.write(keys[u], pad.unpad(u), out.distance.data(), out.owner.data(), out.parent.data());
-  } else {
-    unpackAll(keys, pad, h, unpacker, out);
+  const FieldWriter writer(out, scratch.unpadded_order.data(), w, res);
+  const SearchResult found = write_as_settled ? search<true>(keys, q, pad, order, writer, rule)
+                                              : search<false>(keys, q, pad, order, writer, rule);
+  const std::span<const int> settled(order, found.settled);
+  if (!write_as_settled) {
+    const std::uint32_t below =
+        found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
+    unpackAll(keys, pad, h, Unpacker(w, res, below), out);
   }
 
   // Many touched cells: one sequential refill beats restoring them in settle order.
@@ -471,8 +503,13 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
     for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(pad.at(t % w, t / w))] = 0;
   }
   out.order.reserve(n);  // once: the order never needs more, and never reallocates again
-  out.order.resize(found.settled);
-  for (std::size_t i = 0; i < found.settled; ++i) out.order[i] = pad.unpad(settled[i]);
+  if (write_as_settled) {
+    out.order.assign(scratch.unpadded_order.begin(),
+                     scratch.unpadded_order.begin() + static_cast<std::ptrdiff_t>(found.settled));
+  } else {
+    out.order.resize(found.settled);
+    for (std::size_t i = 0; i < found.settled; ++i) out.order[i] = pad.unpad(settled[i]);
+  }
   out.complete = found.stop_bucket < 0;
   out.reach = out.complete ? kInf : static_cast<float>(found.stop_bucket) * res;
 }

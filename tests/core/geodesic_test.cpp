@@ -179,8 +179,10 @@ TEST(Geodesic, OctileEqualsFloatReferenceBitForBit) {
   std::mt19937 rng(17);
   GeodesicField field;
   GeodesicScratch scratch;
-  for (int map = 0; map < 24; ++map) {
-    const int w = 25 + map % 9, h = 18 + map % 5;
+  // The last two maps have more than 2^16 cells, where dense fields are unpacked after the search
+  // instead of written as cells settle; the last one is computed twice to reuse its buffers.
+  for (int map = 0; map < 26; ++map) {
+    const int w = map < 24 ? 25 + map % 9 : 300, h = map < 24 ? 18 + map % 5 : 240;
     const auto trav = invert(test::randomMask(w, h, 0.1 + 0.02 * (map % 10), 40u + map));
     const GridGeometry geo{w, h, 0.07 + 0.01 * map, {0.2 * map, -0.5}};
     auto sources = randomFreeSources(trav, geo, 1 + map % 8, rng);
@@ -194,6 +196,7 @@ TEST(Geodesic, OctileEqualsFloatReferenceBitForBit) {
       if (geo.cellAt(p) == c) sources[i] = p;  // rounding may leave the cell: keep the original
     }
     computeGeodesicField(trav, geo, sources, DistanceMode::Octile, field, scratch);
+    if (map == 25) computeGeodesicField(trav, geo, sources, DistanceMode::Octile, field, scratch);
     const auto ref = floatReference(trav, geo, sources);
     std::vector<int> seen(static_cast<std::size_t>(trav.size()), 0);
     for (int v : field.order) ++seen[v];

@@ -88,6 +88,7 @@ struct GeodesicScratch {
   int keys_width = 0;   ///< Octile: grid size `keys` was built for
   int keys_height = 0;
   std::vector<int> settle_order;  ///< Octile: settle order being built (padded indices), grid-sized
+  std::vector<int> unpadded_order;  ///< Octile: the same order in grid indices, grid-sized
   std::vector<std::uint8_t> target_flags;  ///< GeodesicStop targets, padded layout (Octile) or plain
   std::vector<float> nearest_target;       ///< GeodesicStop: per source, nearest target so far
   std::vector<int> source_cells;           ///< GeodesicStop: per source, the cell containing it
@@ -126,8 +127,10 @@ struct GeodesicScratch {
 /// every cell it reports reached has exactly the distance, owner and parent of the complete search.
 ///
 /// `out` must be default-constructed or the result of an earlier call (its `order` tells which
-/// cells hold values to clear; Octile then costs O(cells reached now and before) plus one fast
-/// pass comparing the mask with the previous call's, instead of O(grid)).
+/// cells hold values to clear; after a field that reached under a quarter of the grid, Octile then
+/// costs O(cells reached now and before) plus one fast pass comparing the mask with the previous
+/// call's, instead of O(grid)). Octile writes the field as cells settle on grids of up to 2^16
+/// cells and after such small fields, otherwise by one sequential pass after the search.
 /// No heap allocation once `out` and `scratch` have grown to the map size.
 void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
                           std::span<const Vec2> sources, DistanceMode mode, GeodesicField& out,
