@@ -206,6 +206,11 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   // Both grids must be -1 / 0 outside the reached cells. Few cells from the last call are cleared
   // one by one, many by a fill.
   const std::size_t sparse_limit = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) / 4;
+  // The settle order reads parents at scattered places, cheap while the grid stays in cache
+  // (kCachedCells) or when few cells are reached; sequential passes win on large fields.
+  constexpr std::size_t kCachedCells = std::size_t{1} << 16;
+  const bool settle_order = field.order.size() < sparse_limit ||
+                            static_cast<std::size_t>(w) * static_cast<std::size_t>(h) <= kCachedCells;
   const bool sized = out.first_corner.width() == w && out.first_corner.height() == h &&
                      out.visible.width() == w && out.visible.height() == h;
   if (!sized) {
@@ -217,7 +222,8 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
       out.visible[q] = 0;
     }
   } else {
-    std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
+    // Resolving by chain passes writes every first corner itself.
+    if (settle_order) std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
     std::fill(out.visible.begin(), out.visible.end(), std::uint8_t{0});
   }
 
@@ -243,10 +249,7 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     for (const Octant& oct : kOctants) sweepOctant(ctx, p, static_cast<std::int32_t>(s), oct);
   }
 
-  // The settle order reads parents at scattered places, cheap while the grid stays in cache
-  // (kCachedCells) or when few cells are reached; sequential passes win on large fields.
-  constexpr std::size_t kCachedCells = std::size_t{1} << 16;
-  if (field.order.size() < sparse_limit || static_cast<std::size_t>(w) * h <= kCachedCells) {
+  if (settle_order) {
     resolveInSettleOrder(field, out.visible, out.first_corner);
   } else {
     resolveFirstCorners(field, out.visible, out.first_corner, scratch.chain);
