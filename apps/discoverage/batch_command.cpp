@@ -84,6 +84,7 @@ int executeBatch(const BatchOptions& o) {
   const std::vector<RunSpec> all = expandSweep(sweep.spec);
   const std::vector<RunSpec> mine = shardRuns(all, shard);
 
+  const io::BatchLock lock(o.out);  // held until the batch and its report are written
   int repaired = 0;
   const std::vector<RunRecord> done =
       io::openBatchDirectory(o.out, sweep_text, o.resume, &repaired);

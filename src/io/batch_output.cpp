@@ -1,6 +1,7 @@
 #include "discoverage/io/batch_output.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -340,6 +341,28 @@ std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir,
   if (dropped > 0 || missing_file) writeRuns(runsCsvPath(dir), kept);
   if (repaired) *repaired = dropped;
   return kept;
+}
+
+BatchLock::BatchLock(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw OutputError(dir.string() + ": cannot create the output directory: " + ec.message());
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) systemFail(dir, "cannot open the output directory", errno);
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw InputError(dir.string(),
+                       "another batch is writing this directory; wait for it to finish (then "
+                       "--resume if needed) or choose another --out");
+    systemFail(dir, "cannot lock the output directory", err);
+  }
+}
+
+BatchLock::~BatchLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the lock
 }
 
 void appendLineDurably(const std::filesystem::path& path, std::string_view line) {

@@ -96,6 +96,24 @@ TEST(BatchOutput, NewDirectoriesOnlyResumeWithTheSameSweep) {
   fs::remove_all(other);
 }
 
+TEST(BatchOutput, OneWriterAtATimeHoldsADirectory) {
+  const fs::path dir = freshDir("lock");
+  {
+    const BatchLock first(dir);  // creates the directory
+    EXPECT_TRUE(fs::is_directory(dir));
+    EXPECT_TRUE(openBatchDirectory(dir, "sweep: 1\n", false).empty());  // the lock leaves it empty
+    try {
+      const BatchLock second(dir);
+      ADD_FAILURE() << "a second writer got the lock";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("another batch is writing"), std::string::npos) << e.what();
+    }
+  }
+  const BatchLock again(dir);  // released with the first holder
+  EXPECT_TRUE(openBatchDirectory(dir, "sweep: 1\n", true).empty());
+  fs::remove_all(dir);
+}
+
 TEST(BatchOutput, ReadingDropsPartialAndMalformedLines) {
   const fs::path dir = freshDir("read");
   fs::create_directories(dir);

@@ -66,6 +66,22 @@ std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir,
                                           std::string_view sweep_text, bool resume,
                                           int* repaired = nullptr);
 
+/// Exclusive hold of a batch directory by one writer, so that two batches (say a --resume started
+/// while the first still runs) cannot both append to it: flock(2) on the directory itself, which
+/// the kernel releases when the holder exits in any way, kill -9 included (nothing stale to clean
+/// up). Creates `dir` when missing. Throws InputError when another holder has it, OutputError when
+/// the directory cannot be created or opened.
+class BatchLock {
+ public:
+  explicit BatchLock(const std::filesystem::path& dir);
+  ~BatchLock();
+  BatchLock(const BatchLock&) = delete;
+  BatchLock& operator=(const BatchLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 /// Records a finished run durably: curve file, then its runs.csv row. Throws OutputError.
 void appendRun(const std::filesystem::path& dir, const RunResult& result);
 
