@@ -173,10 +173,10 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
     // half by the axes box when the extreme is a round number.
     const double margin = 0.03 * std::max(box_y.hi - box_y.lo, std::abs(box_y.hi) * 0.1);
     yr.add(box_y.hi + margin);
-    yr.add(box_y.lo >= 0.0 ? std::max(0.0, box_y.lo - margin) : box_y.lo - margin);
+    yr.add(box_y.lo >= 0.0 && plot.y_from_zero ? std::max(0.0, box_y.lo - margin) : box_y.lo - margin);
   }
   const Range x = axisRange(xr, plot.x_min, plot.x_max, false, !plot.x_ticks.empty());
-  const Range y = axisRange(yr, plot.y_min, plot.y_max, true, !plot.y_ticks.empty());
+  const Range y = axisRange(yr, plot.y_min, plot.y_max, plot.y_from_zero, !plot.y_ticks.empty());
   const std::vector<Tick> xt = makeTicks(plot.x_ticks, x);
   const std::vector<Tick> yt = makeTicks(plot.y_ticks, y);
 

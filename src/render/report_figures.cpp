@@ -73,6 +73,9 @@ LinePlot boxPlot(std::span<const StrategyBox> boxes, const std::string& title,
   plot.x_label = "n = " + counted + " of all runs; whiskers: 1.5 IQR; circles: outliers";
   plot.x_min = 0.5;
   plot.x_max = static_cast<double>(boxes.size()) + 0.5;
+  // Iterations to 99 % on a large map vary by a few percent around tens of thousands: an axis
+  // from 0 would squeeze every box into a sliver at the top.
+  plot.y_from_zero = false;
   for (std::size_t s = 0; s < boxes.size(); ++s) {
     const BoxStats& b = boxes[s].stats;
     const auto x = static_cast<double>(s + 1);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -68,6 +69,23 @@ TEST(BoxPlot, BoxesLandWhereTheirDataIsInTheirColours) {
   EXPECT_GT(low_line.count, 50);
   EXPECT_LT(low_line.mean_x, r.width / 2.0);
   EXPECT_GT(find(r, toHex(robotColour(1))).count, 50);
+}
+
+TEST(BoxPlot, TheYAxisFollowsTheDataNotZero) {
+  // Values a few percent apart around 20 000: the box must fill a good part of the height.
+  const std::vector<StrategyBox> boxes = {box("one", {20000, 20200, 20400, 20600, 20800})};
+  const LinePlot p = boxPlot(boxes, "title", "iterations");
+  const Raster r = test::decodePng(renderLinePlot(p, ImageFormat::Png, {600, 400, 12}).bytes);
+  const Where fill = find(r, toHex(boxFill(0)));
+  int top = r.height, bottom = -1;
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x)
+      if (near(r.at(x, y), toHex(boxFill(0)))) {
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+      }
+  ASSERT_GT(fill.count, 0);
+  EXPECT_GT(bottom - top, r.height / 5) << "box rows " << top << ".." << bottom;
 }
 
 TEST(BoxPlot, TicksCountTheRunsWithAValueAndEmptyCategoriesHaveNoBox) {

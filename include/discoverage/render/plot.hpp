@@ -78,7 +78,8 @@ struct LinePlot {
   std::vector<Box> boxes;       ///< drawn over the bands, under the series
   std::vector<Series> series;   ///< drawn over the bands, in order
   std::vector<Marker> markers;  ///< drawn last
-  std::optional<double> x_min, x_max, y_min, y_max;  ///< fixed axis ends; default: data range (y from 0 when all y >= 0)
+  std::optional<double> x_min, x_max, y_min, y_max;  ///< fixed axis ends; default: data range (y from 0 when all y >= 0 and y_from_zero)
+  bool y_from_zero = true;      ///< without a fixed y_min, start the y axis at 0 when all y >= 0
   std::vector<Tick> x_ticks;    ///< custom ticks; empty = nice ticks. '\n' in a label starts a new line
   std::vector<Tick> y_ticks;
   LegendPlace legend = LegendPlace::BottomRight;
