@@ -85,6 +85,10 @@ int executeBatch(const BatchOptions& o) {
   const std::vector<RunSpec> mine = shardRuns(all, shard);
 
   const io::BatchLock lock(o.out);  // held until the batch and its report are written
+  if (!lock.held())
+    std::fprintf(stderr,
+                 "discoverage: warning: cannot lock %s (%s); make sure no other batch writes it\n",
+                 o.out.c_str(), lock.unavailable().c_str());
   int repaired = 0;
   const std::vector<RunRecord> done =
       io::openBatchDirectory(o.out, sweep_text, o.resume, &repaired);

@@ -357,7 +357,7 @@ BatchLock::BatchLock(const std::filesystem::path& dir) {
       throw InputError(dir.string(),
                        "another batch is writing this directory; wait for it to finish (then "
                        "--resume if needed) or choose another --out");
-    systemFail(dir, "cannot lock the output directory", err);
+    unavailable_ = std::strerror(err);  // e.g. a network file system without flock
   }
 }
 

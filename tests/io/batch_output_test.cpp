@@ -101,6 +101,7 @@ TEST(BatchOutput, OneWriterAtATimeHoldsADirectory) {
   {
     const BatchLock first(dir);  // creates the directory
     EXPECT_TRUE(fs::is_directory(dir));
+    EXPECT_TRUE(first.held()) << first.unavailable();
     EXPECT_TRUE(openBatchDirectory(dir, "sweep: 1\n", false).empty());  // the lock leaves it empty
     try {
       const BatchLock second(dir);

@@ -70,16 +70,20 @@ std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir,
 /// while the first still runs) cannot both append to it: flock(2) on the directory itself, which
 /// the kernel releases when the holder exits in any way, kill -9 included (nothing stale to clean
 /// up). Creates `dir` when missing. Throws InputError when another holder has it, OutputError when
-/// the directory cannot be created or opened.
+/// the directory cannot be created or opened. On a file system without flock support the batch
+/// still runs: held() is false and unavailable() says why, for a warning.
 class BatchLock {
  public:
   explicit BatchLock(const std::filesystem::path& dir);
   ~BatchLock();
   BatchLock(const BatchLock&) = delete;
   BatchLock& operator=(const BatchLock&) = delete;
+  bool held() const { return fd_ >= 0; }
+  const std::string& unavailable() const { return unavailable_; }
 
  private:
   int fd_ = -1;
+  std::string unavailable_;
 };
 
 /// Records a finished run durably: curve file, then its runs.csv row. Throws OutputError.
