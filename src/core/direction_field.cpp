@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cached_grid.hpp"
 #include "discoverage/core/line_of_sight.hpp"
 
 namespace dc {
@@ -206,11 +207,11 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   // Both grids must be -1 / 0 outside the reached cells. Few cells from the last call are cleared
   // one by one, many by a fill.
   const std::size_t sparse_limit = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) / 4;
-  // The settle order reads parents at scattered places, cheap while the grid stays in cache
-  // (kCachedCells) or when few cells are reached; sequential passes win on large fields.
-  constexpr std::size_t kCachedCells = std::size_t{1} << 16;
-  const bool settle_order = field.order.size() < sparse_limit ||
-                            static_cast<std::size_t>(w) * static_cast<std::size_t>(h) <= kCachedCells;
+  // The settle order reads parents at scattered places, cheap while the grid stays in cache or
+  // when few cells are reached; sequential passes win on large fields.
+  const bool settle_order =
+      field.order.size() < sparse_limit ||
+      static_cast<std::size_t>(w) * static_cast<std::size_t>(h) <= detail::kCachedGridCells;
   const bool sized = out.first_corner.width() == w && out.first_corner.height() == h &&
                      out.visible.width() == w && out.visible.height() == h;
   if (!sized) {

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 
+#include "cached_grid.hpp"
 #include "discoverage/core/line_of_sight.hpp"
 
 namespace dc {
@@ -227,29 +228,44 @@ struct SearchResult {
   std::int64_t stop_bucket = -1;  // first bucket left unsettled; -1 = ran to the end
 };
 
-// Settles cells bucket by bucket, writing them to `order` as padded indices.
-// Field values written as cells settle (their keys are final then), so unreached and unsettled
-// cells keep the cleared values.
-struct FieldWriter {
-  float* dist;
-  std::int32_t* owner;
-  std::int32_t* parent;
-  int* order;   // unpadded settle order
-  float res;
+// Field values of one key; `reached_below` = distance bits of the first unsettled bucket (a stopped
+// search leaves tentative keys behind) or all ones.
+struct Unpacker {
   int step[8];  // unpadded parent offset per move code - 2
+  float res;
+  std::uint32_t reached_below;
 
-  FieldWriter(GeodesicField& f, int* unpadded_order, int w, float resolution)
-      : dist(f.distance.data()), owner(f.owner.data()), parent(f.parent.data()),
-        order(unpadded_order), res(resolution), step{1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1} {}
-  void write(std::size_t i, int q, std::uint64_t k) const {
+  Unpacker(int w, float resolution, std::uint32_t below)
+      : step{1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1}, res(resolution), reached_below(below) {}
+  void write(std::uint64_t k, int q, float* dist, std::int32_t* owner, std::int32_t* parent) const {
+    const bool reached = k + 1 > 1 && distanceBits(k) < reached_below;  // not blocked/unreached
     const auto move = static_cast<unsigned>(k & 0xFFu) - 2u;
-    order[i] = q;
-    dist[q] = std::bit_cast<float>(distanceBits(k)) * res;
-    owner[q] = static_cast<std::int32_t>((k >> 8) & 0xFFFFFFu);
-    parent[q] = move < 8u ? q - step[move] : -1;
+    dist[q] = reached ? std::bit_cast<float>(distanceBits(k)) * res : kInf;
+    owner[q] = reached ? static_cast<std::int32_t>((k >> 8) & 0xFFFFFFu) : -1;
+    parent[q] = reached && move < 8u ? q - step[move] : -1;
   }
 };
 
+// Field values written as cells settle (their keys are final then), so unreached and unsettled
+// cells keep the cleared values.
+struct FieldWriter {
+  Unpacker unpack;
+  float* dist;
+  std::int32_t* owner;
+  std::int32_t* parent;
+  int* order;  // unpadded settle order
+
+  FieldWriter(GeodesicField& f, int* unpadded_order, int w, float resolution)
+      : unpack(w, resolution, ~std::uint32_t{0}), dist(f.distance.data()), owner(f.owner.data()),
+        parent(f.parent.data()), order(unpadded_order) {}
+  void write(std::size_t i, int q, std::uint64_t k) const {
+    order[i] = q;
+    unpack.write(k, q, dist, owner, parent);
+  }
+};
+
+// Settles cells bucket by bucket, writing them to `order` as padded indices (and, with
+// kWriteAsSettled, their field values through `out`).
 template <bool kWriteAsSettled>
 SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order,
                     const FieldWriter& out, StopRule& stop) {
@@ -337,24 +353,6 @@ SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* orde
   return {settled, -1};
 }
 
-// Field values of one key; `reached_below` = distance bits of the first unsettled bucket (a stopped
-// search leaves tentative keys behind) or all ones.
-struct Unpacker {
-  int step[8];  // unpadded parent offset per move code - 2
-  float res;
-  std::uint32_t reached_below;
-
-  Unpacker(int w, float resolution, std::uint32_t below)
-      : step{1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1}, res(resolution), reached_below(below) {}
-  void write(std::uint64_t k, int q, float* dist, std::int32_t* owner, std::int32_t* parent) const {
-    const bool reached = k + 1 > 1 && distanceBits(k) < reached_below;  // not blocked/unreached
-    const auto move = static_cast<unsigned>(k & 0xFFu) - 2u;
-    dist[q] = reached ? std::bit_cast<float>(distanceBits(k)) * res : kInf;
-    owner[q] = reached ? static_cast<std::int32_t>((k >> 8) & 0xFFFFFFu) : -1;
-    parent[q] = reached && move < 8u ? q - step[move] : -1;
-  }
-};
-
 // Every cell from the keys, one sequential pass.
 void unpackAll(const std::uint64_t* keys, const Padding& pad, int h, const Unpacker& u,
                GeodesicField& out) {
@@ -431,8 +429,7 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
                      out.parent.width() == w && out.parent.height() == h;
   const std::size_t sparse_limit = n / 4;
   const bool was_sparse = sized && out.order.size() < sparse_limit;
-  constexpr std::size_t kCachedCells = std::size_t{1} << 16;
-  const bool write_as_settled = n <= kCachedCells || was_sparse;
+  const bool write_as_settled = n <= detail::kCachedGridCells || was_sparse;
   if (!sized) {
     out.distance.reset(w, h, kInf);
     out.owner.reset(w, h, -1);
@@ -476,7 +473,7 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   Queue q{scratch.buckets, {0, 0, 0, 0}};
   seed(keys, q, pad, geometry, sources);
   if (scratch.settle_order.size() < n) scratch.settle_order.resize(n);
-  if (scratch.unpadded_order.size() < n) scratch.unpadded_order.resize(n);
+  if (write_as_settled && scratch.unpadded_order.size() < n) scratch.unpadded_order.resize(n);
   int* order = scratch.settle_order.data();
   const auto res = static_cast<float>(geometry.resolution);
   const FieldWriter writer(out, scratch.unpadded_order.data(), w, res);

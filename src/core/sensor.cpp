@@ -143,10 +143,13 @@ bool anyFaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b, S
   return false;
 }
 
+// Without angular tables every face is traced.
+constexpr auto kNoShadowTable = [](Vec2) { return false; };
+
 }  // namespace
 
 bool blockerSurfaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b) {
-  return anyFaceVisible(truth_blocking, pg, b, [](Vec2) { return false; });
+  return anyFaceVisible(truth_blocking, pg, b, kNoShadowTable);
 }
 
 Grid<std::uint8_t> blockingMask(const TruthMap& truth) {
@@ -211,20 +214,22 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
       hidden(i);
     }
   };
-  // `shadowed` decides face midpoints from the angular tables when they exist (see faceShadowed).
+  // `shadowed` decides face midpoints from the angular tables when they exist (the last call).
   auto faces = [&](auto&& shadowed) {
     for (int i : scratch.hidden_blockers)
       if (anyFaceVisible(truth_blocking, pg, g.cellOf(i), shadowed)) changed += observeSeen(truth, i, belief);
+  };
+  auto traceAll = [&] {
+    for (int i : scratch.targets) trace(i);
+    faces(kNoShadowTable);
+    return changed;
   };
 
   const double fx = pg.x - own.x;
   const double fy = pg.y - own.y;
   if (fx < kGridLineMargin || fx > 1.0 - kGridLineMargin || fy < kGridLineMargin ||
-      fy > 1.0 - kGridLineMargin) {
-    for (int i : scratch.targets) trace(i);
-    faces([](Vec2) { return false; });
-    return changed;
-  }
+      fy > 1.0 - kGridLineMargin)
+    return traceAll();
 
   // The blockers the angular tables would stamp: every one in the window but p's own cell.
   scratch.blockers.clear();
@@ -238,9 +243,7 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
   if (static_cast<double>(scratch.targets.size()) * (rg + kTraceOverheadCells) <
       kStampCostInTraceCells * static_cast<double>(scratch.blockers.size())) {
     ++scratch.traced_calls;
-    for (int i : scratch.targets) trace(i);
-    faces([](Vec2) { return false; });
-    return changed;
+    return traceAll();
   }
   ++scratch.table_calls;
 

@@ -23,22 +23,25 @@ void coverageDecisions(const TeamView& view, std::span<const std::uint8_t> needs
   s.best_d2.assign(n, std::numeric_limits<double>::infinity());
   s.target.assign(n, -1);
   const GridGeometry& geo = view.geometry;
-  const int w = geo.width;
-  const int h = geo.height;
-  const std::int32_t* owner = view.field.owner.data();
-  // Uniform density (phi = 1) over the known traversable part of each cell. Row-major passes over
-  // the owner grid read memory in order (the settle order jumps between the robots' wavefronts),
-  // and integer sums of cell indices make the centroid exact, independent of the visiting order.
-  for (int y = 0; y < h; ++y) {
-    const std::int32_t* row = owner + static_cast<std::ptrdiff_t>(y) * w;
-    for (int x = 0; x < w; ++x) {
-      const int o = row[x];
-      if (o < 0 || !needs_coverage[static_cast<std::size_t>(o)]) continue;
-      s.sum_x[static_cast<std::size_t>(o)] += x;
-      s.sum_y[static_cast<std::size_t>(o)] += y;
-      ++s.count[static_cast<std::size_t>(o)];
+  // Row-major passes over the owner grid read memory in order (the settle order jumps between the
+  // robots' wavefronts); f(x, y, o) for every cell owned by a robot o that needs coverage.
+  auto forEachCoveredCell = [&](auto&& f) {
+    const std::int32_t* owner = view.field.owner.data();
+    for (int y = 0; y < geo.height; ++y) {
+      const std::int32_t* row = owner + static_cast<std::ptrdiff_t>(y) * geo.width;
+      for (int x = 0; x < geo.width; ++x) {
+        const int o = row[x];
+        if (o >= 0 && needs_coverage[static_cast<std::size_t>(o)]) f(x, y, static_cast<std::size_t>(o));
+      }
     }
-  }
+  };
+  // Uniform density (phi = 1) over the known traversable part of each cell. Integer sums of cell
+  // indices make the centroid exact, independent of the visiting order.
+  forEachCoveredCell([&](int x, int y, std::size_t o) {
+    s.sum_x[o] += x;
+    s.sum_y[o] += y;
+    ++s.count[o];
+  });
   // Centroids in grid units (cell centres at index + 0.5).
   s.centroid.resize(static_cast<std::size_t>(n));
   for (std::size_t o = 0; o < static_cast<std::size_t>(n); ++o) {
@@ -46,22 +49,16 @@ void coverageDecisions(const TeamView& view, std::span<const std::uint8_t> needs
     const auto c = static_cast<double>(s.count[o]);
     s.centroid[o] = {static_cast<double>(s.sum_x[o]) / c + 0.5, static_cast<double>(s.sum_y[o]) / c + 0.5};
   }
-  for (int y = 0; y < h; ++y) {
-    const std::int32_t* row = owner + static_cast<std::ptrdiff_t>(y) * w;
-    for (int x = 0; x < w; ++x) {
-      const int o = row[x];
-      if (o < 0 || !needs_coverage[static_cast<std::size_t>(o)]) continue;
-      const Vec2 c = s.centroid[static_cast<std::size_t>(o)];
-      const double dx = x + 0.5 - c.x;
-      const double dy = y + 0.5 - c.y;
-      const double d2 = dx * dx + dy * dy;
-      // Strict < keeps the lowest cell index on ties: deterministic.
-      if (d2 < s.best_d2[static_cast<std::size_t>(o)]) {
-        s.best_d2[static_cast<std::size_t>(o)] = d2;
-        s.target[static_cast<std::size_t>(o)] = y * w + x;
-      }
+  forEachCoveredCell([&](int x, int y, std::size_t o) {
+    const double dx = x + 0.5 - s.centroid[o].x;
+    const double dy = y + 0.5 - s.centroid[o].y;
+    const double d2 = dx * dx + dy * dy;
+    // Strict < keeps the lowest cell index on ties: deterministic.
+    if (d2 < s.best_d2[o]) {
+      s.best_d2[o] = d2;
+      s.target[o] = y * geo.width + x;
     }
-  }
+  });
   for (int i = 0; i < n; ++i) {
     if (!needs_coverage[i]) continue;
     Decision& d = decisions[i];

@@ -14,6 +14,7 @@
 
 #include "discoverage/io/atomic_file.hpp"
 #include "discoverage/io/errors.hpp"
+#include "discoverage/io/file_stream.hpp"
 #include "discoverage/io/read_file.hpp"
 #include "csv_line.hpp"
 #include "number_text.hpp"
@@ -344,9 +345,7 @@ std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir,
 }
 
 BatchLock::BatchLock(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw OutputError(dir.string() + ": cannot create the output directory: " + ec.message());
+  createDirectories(dir);
   fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd_ < 0) systemFail(dir, "cannot open the output directory", errno);
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
