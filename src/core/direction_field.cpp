@@ -19,6 +19,10 @@ constexpr double kTieEps = 1e-9;
 // 1) are not mistaken for shadow-edge ties.
 constexpr double kWedgeMargin = 1e-6;
 constexpr double kInfD = std::numeric_limits<double>::infinity();
+// Hidden cells resolve along the settle order once they are at least 1 / kSettleWalkShare of the
+// reached cells (bench/geodesic_bench.cpp BM_DirectionField at 1024^2: 10.5 -> 4.1 ms on the maze,
+// while random blocks, about 10 % hidden, stay faster with chains: 3.0 against 5.8 ms).
+constexpr std::size_t kSettleWalkShare = 4;
 
 // One octant in a frame (u, v) relative to the source point: u >= 0 is the depth along the primary
 // axis, v the offset along the secondary axis, and the octant holds the cells whose centre slope
@@ -156,9 +160,12 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
 }
 
 // First corners from visibility and parents: visible cells and seeds are their own first corner,
-// every other reached cell inherits its parent's. One sequential pass settles the first group; the
-// rest follow their parent chains up to a settled cell, writing the result along the chain, so
-// each cell is resolved once and the memory traffic stays sequential where it can.
+// every other reached cell inherits its parent's. One sequential pass settles the first group and
+// counts the rest (none in open rooms). When the rest is a large share of the field (hidden cells
+// behind walls, as in mazes and offices), one walk along the settle order resolves them: parents
+// come first, and a parent lies next to its child, so the scattered reads stay near the wavefront.
+// A small rest is cheaper to reach by its parent chains, each walked up to a resolved cell and
+// written back, so every cell is resolved once.
 void resolveFirstCorners(const GeodesicField& field, const Grid<std::uint8_t>& visible,
                          Grid<std::int32_t>& first_corner, std::vector<std::int32_t>& chain) {
   constexpr std::int32_t kPending = -2;
@@ -167,8 +174,17 @@ void resolveFirstCorners(const GeodesicField& field, const Grid<std::uint8_t>& v
   const std::int32_t* parent = field.parent.data();
   const std::uint8_t* vis = visible.data();
   std::int32_t* fc = first_corner.data();
-  for (int q = 0; q < n; ++q)
+  std::size_t pending = 0;
+  for (int q = 0; q < n; ++q) {
     fc[q] = owner[q] < 0 ? -1 : (vis[q] != 0 || parent[q] < 0 ? q : kPending);
+    pending += fc[q] == kPending;
+  }
+  if (pending == 0) return;
+  if (pending * kSettleWalkShare >= field.order.size()) {
+    for (const int q : field.order)
+      if (fc[q] == kPending) fc[q] = fc[parent[q]];
+    return;
+  }
   for (int q = 0; q < n; ++q) {
     if (fc[q] != kPending) continue;
     chain.clear();

@@ -145,26 +145,50 @@ TEST(DirectionField, FirstCornersFollowTheSettleOrderRecursionAndBuffersAreReusa
   DirectionField reused;
   DirectionScratch reused_scratch;
   for (DistanceMode mode : {DistanceMode::Octile, DistanceMode::AnyAngle}) {
-    // The last map has more than 2^16 cells, where dense fields resolve corners by chain passes.
-    for (int map = 0; map < 11; ++map) {
+    // Maps 10-13 have more than 2^16 cells, where dense fields resolve hidden cells after one
+    // sequential pass: not at all when none is hidden (11), by parent chains when few are (12),
+    // along the settle order when many are (10, 13). The hidden shares are checked below.
+    bool none_hidden = false, few_hidden = false, many_hidden = false;
+    for (int map = 0; map < 14; ++map) {
       Scene s;
-      const int w = map < 10 ? 20 + 3 * map : 300, h = map < 10 ? 35 - 2 * map : 240;
-      s.blocking = test::randomMask(w, h, 0.2, 60u + map);
+      const bool large = map >= 10;
+      const int w = large ? 300 : 20 + 3 * map, h = large ? 240 : 35 - 2 * map;
+      if (map == 11 || map == 12) {
+        s.blocking = Grid<std::uint8_t>(w, h, 0);
+        if (map == 12)
+          for (int y = 90; y < 150; ++y) s.blocking.at(200, y) = s.blocking.at(201, y) = 1;
+      } else {
+        s.blocking = test::randomMask(w, h, map == 13 ? 0.3 : 0.2, 60u + map);
+      }
       s.geo = GridGeometry{w, h, 0.1, {0.0, 0.0}};
-      for (int i = 0; i < 1 + map % 4; ++i)
-        s.src.push_back(s.geo.resolution * randomFreePoint(s.blocking, rng, i % 4));
+      const int sources = large ? (map == 13 ? 3 : 1) : 1 + map % 4;
+      for (int i = 0; i < sources; ++i)
+        s.src.push_back(large && map != 13 && map != 10
+                            ? Vec2{5.03, 12.01}
+                            : s.geo.resolution * randomFreePoint(s.blocking, rng, i % 4));
       compute(s, mode);
       // Reference: parents come before children in `order`.
       std::vector<int> ref(static_cast<std::size_t>(w * h), -1);
+      std::size_t hidden = 0;
       for (int q : s.field.order) {
         const int par = s.field.parent[q];
         ref[q] = (s.dir.visible[q] || par < 0) ? q : ref[par];
+        hidden += !s.dir.visible[q] && par >= 0;
       }
       for (int i = 0; i < w * h; ++i) ASSERT_EQ(s.dir.first_corner[i], ref[i]) << "map " << map;
+      if (large) {
+        const double share = static_cast<double>(hidden) / static_cast<double>(s.field.order.size());
+        std::printf("mode %d map %d: %zu of %zu reached cells hidden (%.3f)\n", int(mode), map,
+                    hidden, s.field.order.size(), share);
+        none_hidden |= hidden == 0;
+        few_hidden |= hidden > 0 && share < 0.2;
+        many_hidden |= share > 0.3;
+      }
       computeDirectionField(s.blocking, s.geo, s.src, s.field, reused, reused_scratch);
       EXPECT_EQ(reused.first_corner, s.dir.first_corner);
       EXPECT_EQ(reused.visible, s.dir.visible);
     }
+    EXPECT_TRUE(none_hidden && few_hidden && many_hidden) << "a resolution path went untested";
   }
 }
 
