@@ -365,16 +365,21 @@ SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* orde
   return {settled, -1};
 }
 
-// Every cell from the keys, one sequential pass.
-void unpackAll(const std::uint64_t* keys, const Padding& pad, int h, const Unpacker& u,
+// Every cell from the keys, one sequential pass, which also turns every traversable cell's key
+// back into "unreached" for the next call.
+void unpackAll(std::uint64_t* keys, const Padding& pad, int h, const Unpacker& u,
                GeodesicField& out) {
   float* dist = out.distance.data();
   std::int32_t* owner = out.owner.data();
   std::int32_t* parent = out.parent.data();
   for (int y = 0; y < h; ++y) {
-    const std::uint64_t* row = keys + pad.at(0, y);
+    std::uint64_t* row = keys + pad.at(0, y);
     const int base = y * pad.w;
-    for (int x = 0; x < pad.w; ++x) u.write(row[x], base + x, dist, owner, parent);
+    for (int x = 0; x < pad.w; ++x) {
+      const std::uint64_t k = row[x];
+      u.write(k, base + x, dist, owner, parent);
+      row[x] = k == kBlocked ? kBlocked : kUnreached;
+    }
   }
 }
 
@@ -502,15 +507,18 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
     unpackAll(keys, pad, h, Unpacker(w, res, below), out);
   }
 
-  // Many touched cells: one sequential refill beats restoring them in settle order.
-  if (found.settled < sparse_limit) {
-    restoreKeys(keys, settled);
-  } else {
-    fillKeys(traversable, pad, keys);
-  }
-  if (found.stop_bucket >= 0) {
-    for (std::int64_t b = found.stop_bucket; b < found.stop_bucket + 3; ++b)
-      restoreKeys(keys, std::span<const int>(q.data(b), q.tail(b)));
+  // unpackAll has restored every key already. Otherwise: many touched cells are restored by one
+  // sequential refill, which beats restoring them in settle order.
+  if (write_as_settled) {
+    if (found.settled < sparse_limit) {
+      restoreKeys(keys, settled);
+    } else {
+      fillKeys(traversable, pad, keys);
+    }
+    if (found.stop_bucket >= 0) {
+      for (std::int64_t b = found.stop_bucket; b < found.stop_bucket + 3; ++b)
+        restoreKeys(keys, std::span<const int>(q.data(b), q.tail(b)));
+    }
   }
   if (rule.flags != nullptr) {
     for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(pad.at(t % w, t / w))] = 0;
