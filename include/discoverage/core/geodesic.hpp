@@ -19,8 +19,9 @@
 //              from the source only through a gap its grid neighbours do not see; such a cell gets
 //              a slightly longer pivot path (the direction field still marks it visible).
 //
-// Cost: Octile O(cells) (bucket queue, branch-free relaxation; about 3-4x a plain 4-neighbour BFS
-// over the same cells, bench/geodesic_bench.cpp BM_GoalRatio). AnyAngle O(cells * line-of-sight
+// Cost: Octile O(cells) (bucket queue, branch-free relaxation; 2-4.5x a plain 4-neighbour BFS
+// over the same cells at 1024^2, maze to empty room: BM_Dijkstra against BM_Bfs in
+// bench/geodesic_bench.cpp, docs/performance.md). AnyAngle O(cells * line-of-sight
 // length), much slower on large open maps; it exists for accuracy, Octile for speed.
 
 #include <cstdint>
