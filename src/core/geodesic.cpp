@@ -501,15 +501,10 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
                                    : search<true, false>(keys, q, pad, order, writer, rule))
                        : search<false, true>(keys, q, pad, order, writer, rule);
   const std::span<const int> settled(order, found.settled);
-  if (!write_as_settled) {
-    const std::uint32_t below =
-        found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
-    unpackAll(keys, pad, h, Unpacker(w, res, below), out);
-  }
-
-  // unpackAll has restored every key already. Otherwise: many touched cells are restored by one
-  // sequential refill, which beats restoring them in settle order.
+  out.order.reserve(n);  // once: the order never needs more, and never reallocates again
   if (write_as_settled) {
+    // The field is written; the keys go back to "unreached": many touched cells by one sequential
+    // refill, which beats restoring them in settle order.
     if (found.settled < sparse_limit) {
       restoreKeys(keys, settled);
     } else {
@@ -519,17 +514,18 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
       for (std::int64_t b = found.stop_bucket; b < found.stop_bucket + 3; ++b)
         restoreKeys(keys, std::span<const int>(q.data(b), q.tail(b)));
     }
-  }
-  if (rule.flags != nullptr) {
-    for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(pad.at(t % w, t / w))] = 0;
-  }
-  out.order.reserve(n);  // once: the order never needs more, and never reallocates again
-  if (write_as_settled) {
     out.order.assign(scratch.unpadded_order.begin(),
                      scratch.unpadded_order.begin() + static_cast<std::ptrdiff_t>(found.settled));
   } else {
+    // One pass writes the field and restores every key.
+    const std::uint32_t below =
+        found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
+    unpackAll(keys, pad, h, Unpacker(w, res, below), out);
     out.order.resize(found.settled);
     for (std::size_t i = 0; i < found.settled; ++i) out.order[i] = pad.unpad(settled[i]);
+  }
+  if (rule.flags != nullptr) {
+    for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(pad.at(t % w, t / w))] = 0;
   }
   out.complete = found.stop_bucket < 0;
   out.reach = out.complete ? kInf : static_cast<float>(found.stop_bucket) * res;
