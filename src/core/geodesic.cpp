@@ -8,6 +8,13 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define DC_AVX512_KERNEL 1
+#include <immintrin.h>
+#else
+#define DC_AVX512_KERNEL 0
+#endif
+
 #include "cached_grid.hpp"
 #include "discoverage/core/line_of_sight.hpp"
 
@@ -268,101 +275,182 @@ struct FieldWriter {
 // (BM_Dijkstra at 1024^2, 10-25 % faster than without).
 constexpr std::size_t kPrefetchAhead = 8;
 
-// Settles cells bucket by bucket, writing them to `order` as padded indices (and, with
-// kWriteAsSettled, their field values through `out`).
-template <bool kWriteAsSettled, bool kPrefetch>
-SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* order,
-                    const FieldWriter& out, StopRule& stop) {
-  const std::ptrdiff_t W = pad.W;
-  std::size_t settled = 0;
-  for (std::int64_t cur = 0; q.tail(cur) + q.tail(cur + 1) + q.tail(cur + 2) > 0; ++cur) {
-    assert(cur < kMaxBucket && "geodesic distance too long for float grid units");
-    // Every cell at distance <= limit lies in a bucket below cur.
-    if (static_cast<double>(cur) > stop.limit) return {settled, cur};
-    const std::size_t bucket_first = settled;
-    const std::uint32_t cur_bits = bitsOf(static_cast<float>(cur));
-    // Keys at or above these have their distance in bucket cur + 2 / cur + 3 or later.
-    const std::uint64_t b2_key = std::uint64_t{bitsOf(static_cast<float>(cur + 2))} << 32;
-    const std::uint64_t b3_key = std::uint64_t{bitsOf(static_cast<float>(cur + 3))} << 32;
-    const float two = static_cast<float>(cur + 2);
-    const std::size_t count = q.tail(cur);
-    // Worst case per settled cell: 4 orthogonal writes to cur + 1, 4 diagonal writes to either.
-    q.reserve(cur + 1, 8 * count);
-    q.reserve(cur + 2, 4 * count);
-    // Relaxations from this bucket go to the next two slots only, so this one is stable.
-    const std::int32_t* bucket = q.data(cur);
-    std::int32_t* const q1 = q.data(cur + 1);
-    std::int32_t* const q2 = q.data(cur + 2);
-    std::size_t t1 = q.tail(cur + 1);
-    std::size_t t2 = q.tail(cur + 2);
-    for (std::size_t i = 0; i < count; ++i) {
-      const std::ptrdiff_t u = bucket[i];
-      if constexpr (kPrefetch) {
-        // The keys of the cell settled kPrefetchAhead cells later and of its neighbours: on grids
-        // beyond the cache their loads would otherwise stall the relaxation chain.
-        const std::ptrdiff_t ahead = bucket[std::min(i + kPrefetchAhead, count - 1)];
-        __builtin_prefetch(keys + ahead - W, 1);
-        __builtin_prefetch(keys + ahead, 1);
-        __builtin_prefetch(keys + ahead + W, 1);
-      }
-      const std::uint64_t ku = keys[u];
-      if (distanceBits(ku) < cur_bits) continue;  // stale: settled in an earlier bucket
-      if constexpr (kWriteAsSettled) out.write(settled, pad.unpad(u), ku);
-      order[settled++] = static_cast<int>(u);
+// Per-bucket constants of the relaxations from bucket `cur`.
+struct BucketLimits {
+  std::uint32_t cur_bits;  // distance bits of the bucket's lower edge
+  // Keys at or above these have their distance in bucket cur + 2 / cur + 3 or later.
+  std::uint64_t b2_key;
+  std::uint64_t b3_key;
+  float two;  // cur + 2: diagonal offers below it land in cur + 1
 
-      const float du = std::bit_cast<float>(distanceBits(ku));
-      const std::uint64_t owner = ku & kOwnerMask;
-      const std::uint64_t kE = keys[u + 1];
-      const std::uint64_t kW = keys[u - 1];
-      const std::uint64_t kN = keys[u + W];
-      const std::uint64_t kS = keys[u - W];
-      const std::uint64_t ko = keyOf(du + 1.0f, owner);
-      // A real push needs the old distance to lie in a later bucket than the offer's: cur + 1
-      // for orthogonal offers, cur + 1 or cur + 2 for diagonal ones.
-      auto ortho = [&](std::ptrdiff_t v, std::uint64_t kv, std::uint64_t code) {
-        keys[v] = std::min(ko | code, kv);
-        q1[t1] = static_cast<std::int32_t>(v);
-        t1 += kv >= b2_key;  // blocked (key 0) never qualifies
-      };
-      ortho(u + 1, kE, 2);
-      ortho(u - 1, kW, 3);
-      ortho(u + W, kN, 4);
-      ortho(u - W, kS, 5);
-
-      const float dd = du + kSqrt2;
-      const bool near = dd < two;
-      std::int32_t* const qd = near ? q1 : q2;
-      std::size_t td = near ? t1 : t2;
-      // A push needs kv > limit; a diagonal whose corner is blocked offers all ones and may not
-      // push, so its limit is all ones too.
-      const std::uint64_t limit = (near ? b2_key : b3_key) - 1;
-      const std::uint64_t kd = keyOf(dd, owner);
-      const std::uint64_t cE = std::uint64_t{kE == kBlocked};
-      const std::uint64_t cW = std::uint64_t{kW == kBlocked};
-      const std::uint64_t cN = std::uint64_t{kN == kBlocked};
-      const std::uint64_t cS = std::uint64_t{kS == kBlocked};
-      auto diag = [&](std::ptrdiff_t v, std::uint64_t closed, std::uint64_t code) {
-        const std::uint64_t kv = keys[v];
-        keys[v] = std::min((kd | code) | (std::uint64_t{0} - closed), kv);
-        qd[td] = static_cast<std::int32_t>(v);
-        td += kv > (limit | (std::uint64_t{0} - closed));
-      };
-      diag(u + W + 1, cE | cN, 6);
-      diag(u + W - 1, cW | cN, 7);
-      diag(u - W + 1, cE | cS, 8);
-      diag(u - W - 1, cW | cS, 9);
-      if (near) {
-        t1 = td;
-      } else {
-        t2 = td;
-      }
-    }
-    q.tail(cur + 1) = t1;
-    q.tail(cur + 2) = t2;
-    q.tail(cur) = 0;
-    if (stop.flags != nullptr && stop.missing > 0) stop.scan(keys, order, bucket_first, settled);
+  static BucketLimits of(std::int64_t cur) {
+    return {bitsOf(static_cast<float>(cur)), std::uint64_t{bitsOf(static_cast<float>(cur + 2))} << 32,
+            std::uint64_t{bitsOf(static_cast<float>(cur + 3))} << 32, static_cast<float>(cur + 2)};
   }
-  return {settled, -1};
+};
+
+// The two queues relaxations push to (buckets cur + 1 and cur + 2) and their tails.
+struct Tails {
+  std::int32_t* q1;
+  std::int32_t* q2;
+  std::size_t t1;
+  std::size_t t2;
+};
+
+// Queue entries a kernel may write beyond a tail (unused ones are overwritten by later pushes).
+constexpr std::size_t kQueueSlack = 8;
+
+// A real push needs the old distance to lie in a later bucket than the offer's: cur + 1 for
+// orthogonal offers, cur + 1 or cur + 2 for diagonal ones. Pushes are branchless: the cell is
+// always written at the tail, and the tail advances only when the push is real.
+namespace portable {
+
+struct Relax {
+  std::uint64_t* keys;
+  std::ptrdiff_t W;
+
+  Relax(std::uint64_t* k, std::ptrdiff_t padded_width) : keys(k), W(padded_width) {}
+  [[gnu::always_inline]] void cell(std::ptrdiff_t u, std::uint64_t ku, const BucketLimits& b,
+                                   Tails& t) const {
+    const float du = std::bit_cast<float>(distanceBits(ku));
+    const std::uint64_t owner = ku & kOwnerMask;
+    const std::uint64_t kE = keys[u + 1];
+    const std::uint64_t kW = keys[u - 1];
+    const std::uint64_t kN = keys[u + W];
+    const std::uint64_t kS = keys[u - W];
+    const std::uint64_t ko = keyOf(du + 1.0f, owner);
+    std::int32_t* const q1 = t.q1;
+    std::size_t t1 = t.t1;
+    auto ortho = [&](std::ptrdiff_t v, std::uint64_t kv, std::uint64_t code) {
+      keys[v] = std::min(ko | code, kv);
+      q1[t1] = static_cast<std::int32_t>(v);
+      t1 += kv >= b.b2_key;  // blocked (key 0) never qualifies
+    };
+    ortho(u + 1, kE, 2);
+    ortho(u - 1, kW, 3);
+    ortho(u + W, kN, 4);
+    ortho(u - W, kS, 5);
+
+    const float dd = du + kSqrt2;
+    const bool near = dd < b.two;
+    std::int32_t* const qd = near ? q1 : t.q2;
+    std::size_t td = near ? t1 : t.t2;
+    // A push needs kv > limit; a diagonal whose corner is blocked offers all ones and may not
+    // push, so its limit is all ones too.
+    const std::uint64_t limit = (near ? b.b2_key : b.b3_key) - 1;
+    const std::uint64_t kd = keyOf(dd, owner);
+    const std::uint64_t cE = std::uint64_t{kE == kBlocked};
+    const std::uint64_t cW = std::uint64_t{kW == kBlocked};
+    const std::uint64_t cN = std::uint64_t{kN == kBlocked};
+    const std::uint64_t cS = std::uint64_t{kS == kBlocked};
+    auto diag = [&](std::ptrdiff_t v, std::uint64_t closed, std::uint64_t code) {
+      const std::uint64_t kv = keys[v];
+      keys[v] = std::min((kd | code) | (std::uint64_t{0} - closed), kv);
+      qd[td] = static_cast<std::int32_t>(v);
+      td += kv > (limit | (std::uint64_t{0} - closed));
+    };
+    diag(u + W + 1, cE | cN, 6);
+    diag(u + W - 1, cW | cN, 7);
+    diag(u - W + 1, cE | cS, 8);
+    diag(u - W - 1, cW | cS, 9);
+    if (near) {
+      t.t1 = td;
+    } else {
+      t.t1 = t1;
+      t.t2 = td;
+    }
+  }
+};
+
+#include "octile_search.inl"
+
+}  // namespace portable
+
+#if DC_AVX512_KERNEL
+// The same relaxation on one 8-lane vector: the eight neighbour keys in the portable order
+// (E, W, N, S, NE, NW, SE, SW) are loaded and stored one by one, but offers, minima, corner rules
+// and push decisions take one instruction each for all lanes, and the pushed cells are compressed
+// into the queues in lane order, so queues, settle order and field equal the portable kernel's.
+// (Gathers and scatters measured slower than the scalar loads and stores here.)
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512vl,avx512bw,avx512dq")
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12 AVX-512 headers
+#pragma GCC diagnostic ignored "-Wuninitialized"
+namespace avx512 {
+
+// Lanes (bits 4-7: NE, NW, SE, SW) whose move cuts a blocked corner, for each mask of blocked
+// orthogonal lanes (bits 0-3: E, W, N, S).
+constexpr std::uint8_t kClosedDiagonals[16] = {0x00, 0x50, 0xA0, 0xF0, 0x30, 0x70, 0xB0, 0xF0,
+                                               0xC0, 0xD0, 0xE0, 0xF0, 0xF0, 0xF0, 0xF0, 0xF0};
+
+struct Relax {
+  std::uint64_t* keys;
+  std::ptrdiff_t W;
+  __m256i offsets;  // neighbour offsets per lane
+  __m512i codes;    // move code per lane
+
+  Relax(std::uint64_t* k, std::ptrdiff_t padded_width) : keys(k), W(padded_width) {
+    const auto w = static_cast<std::int32_t>(padded_width);
+    offsets = _mm256_setr_epi32(1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1);
+    codes = _mm512_setr_epi64(2, 3, 4, 5, 6, 7, 8, 9);
+  }
+  [[gnu::always_inline]] void cell(std::ptrdiff_t u, std::uint64_t ku, const BucketLimits& b,
+                                   Tails& t) const {
+    const float du = std::bit_cast<float>(distanceBits(ku));
+    const std::uint64_t owner = ku & kOwnerMask;
+    const float dd = du + kSqrt2;
+    const bool near = dd < b.two;
+    auto key = [&](std::ptrdiff_t v) { return static_cast<long long>(keys[v]); };
+    const __m512i kv = _mm512_setr_epi64(key(u + 1), key(u - 1), key(u + W), key(u - W),
+                                         key(u + W + 1), key(u + W - 1), key(u - W + 1),
+                                         key(u - W - 1));
+    const __mmask8 closed = kClosedDiagonals[_mm512_testn_epi64_mask(kv, kv) & 15u];
+    __m512i offer = _mm512_mask_blend_epi64(
+        0xF0, _mm512_set1_epi64(static_cast<long long>(keyOf(du + 1.0f, owner))),
+        _mm512_set1_epi64(static_cast<long long>(keyOf(dd, owner))));
+    offer = _mm512_mask_mov_epi64(_mm512_or_si512(offer, codes), closed, _mm512_set1_epi64(-1));
+    alignas(64) std::uint64_t relaxed[8];
+    _mm512_store_si512(relaxed, _mm512_min_epu64(offer, kv));
+    keys[u + 1] = relaxed[0];
+    keys[u - 1] = relaxed[1];
+    keys[u + W] = relaxed[2];
+    keys[u - W] = relaxed[3];
+    keys[u + W + 1] = relaxed[4];
+    keys[u + W - 1] = relaxed[5];
+    keys[u - W + 1] = relaxed[6];
+    keys[u - W - 1] = relaxed[7];
+    // Push limits: b2_key - 1 for the orthogonal lanes and near diagonals, b3_key - 1 for far
+    // ones; closed lanes never push.
+    const __m512i limit = _mm512_mask_blend_epi64(
+        near ? 0 : 0xF0, _mm512_set1_epi64(static_cast<long long>(b.b2_key - 1)),
+        _mm512_set1_epi64(static_cast<long long>(b.b3_key - 1)));
+    const auto push = static_cast<__mmask8>(_mm512_cmpgt_epu64_mask(kv, limit) & ~closed);
+    const auto m1 = static_cast<__mmask8>(near ? push : push & 0x0F);
+    const auto m2 = static_cast<__mmask8>(near ? 0 : push & 0xF0);
+    const __m256i cells = _mm256_add_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(u)), offsets);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.q1 + t.t1), _mm256_maskz_compress_epi32(m1, cells));
+    t.t1 += static_cast<std::size_t>(__builtin_popcount(m1));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.q2 + t.t2), _mm256_maskz_compress_epi32(m2, cells));
+    t.t2 += static_cast<std::size_t>(__builtin_popcount(m2));
+  }
+};
+
+#include "octile_search.inl"
+
+}  // namespace avx512
+#pragma GCC diagnostic pop
+#pragma GCC pop_options
+#endif
+
+template <bool kWriteAsSettled, bool kPrefetch>
+SearchResult searchWith(bool simd, std::uint64_t* keys, Queue& q, const Padding& pad, int* order,
+                        const FieldWriter& out, StopRule& stop) {
+#if DC_AVX512_KERNEL
+  if (simd) return avx512::search<kWriteAsSettled, kPrefetch>(keys, q, pad, order, out, stop);
+#endif
+  (void)simd;
+  return portable::search<kWriteAsSettled, kPrefetch>(keys, q, pad, order, out, stop);
 }
 
 // Every cell from the keys, one sequential pass, which also turns every traversable cell's key
@@ -496,10 +584,12 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   const FieldWriter writer(out, scratch.unpadded_order.data(), w, res);
   // Grids that stay in cache gain nothing from prefetching.
   const bool prefetch = n > detail::kCachedGridCells;
+  const bool simd = scratch.kernel == SearchKernel::Fastest && simdSearchAvailable();
   const SearchResult found =
-      write_as_settled ? (prefetch ? search<true, true>(keys, q, pad, order, writer, rule)
-                                   : search<true, false>(keys, q, pad, order, writer, rule))
-                       : search<false, true>(keys, q, pad, order, writer, rule);
+      write_as_settled
+          ? (prefetch ? searchWith<true, true>(simd, keys, q, pad, order, writer, rule)
+                      : searchWith<true, false>(simd, keys, q, pad, order, writer, rule))
+          : searchWith<false, true>(simd, keys, q, pad, order, writer, rule);
   const std::span<const int> settled(order, found.settled);
   out.order.reserve(n);  // once: the order never needs more, and never reallocates again
   if (write_as_settled) {
@@ -621,6 +711,18 @@ float runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
 }
 
 }  // namespace
+
+bool simdSearchAvailable() {
+#if DC_AVX512_KERNEL
+  static const bool available = __builtin_cpu_supports("avx512f") &&
+                                __builtin_cpu_supports("avx512vl") &&
+                                __builtin_cpu_supports("avx512bw") &&
+                                __builtin_cpu_supports("avx512dq");
+  return available;
+#else
+  return false;
+#endif
+}
 
 void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
                           std::span<const Vec2> sources, DistanceMode mode, GeodesicField& out,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -206,6 +207,46 @@ TEST(Geodesic, OctileEqualsFloatReferenceBitForBit) {
       EXPECT_EQ(seen[i], ref.owner[i] >= 0 ? 1 : 0) << "map " << map << " cell " << i;
     }
   }
+}
+
+TEST(Geodesic, SimdAndPortableSearchKernelsAgreeBitForBit) {
+  if (!simdSearchAvailable()) GTEST_SKIP() << "this CPU runs the portable search kernel only";
+  std::mt19937 rng(29);
+  GeodesicField simd, portable;
+  GeodesicScratch simd_scratch, portable_scratch;
+  portable_scratch.kernel = SearchKernel::Portable;
+  int stopped = 0;
+  // Small maps (fields written as cells settle), maps beyond 2^16 cells (unpacked after the
+  // search, with prefetching), open and cluttered, with and without a stop rule.
+  for (int map = 0; map < 16; ++map) {
+    const bool large = map >= 12;
+    const int w = large ? 300 + map : 20 + 3 * map, h = large ? 240 : 15 + 2 * map;
+    const auto trav = invert(test::randomMask(w, h, 0.04 * (map % 7), 900u + map));
+    const GridGeometry geo{w, h, 0.05 + 0.01 * (map % 5), {0.1 * map, -0.4}};
+    const auto sources = randomFreeSources(trav, geo, 1 + map % 9, rng);
+    std::vector<int> targets;
+    for (int i = 0; i < trav.size(); i += 97 + map) {
+      if (trav[i] != 0) targets.push_back(i);
+    }
+    const GeodesicStop stop = map % 2 == 0 ? GeodesicStop{} : GeodesicStop{targets, 1.5, 0.1};
+    computeGeodesicField(trav, geo, sources, DistanceMode::Octile, simd, simd_scratch, stop);
+    computeGeodesicField(trav, geo, sources, DistanceMode::Octile, portable, portable_scratch, stop);
+    for (int i = 0; i < trav.size(); ++i) {
+      // Bit patterns: +inf and every finite distance must match exactly.
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(simd.distance[i]),
+                std::bit_cast<std::uint32_t>(portable.distance[i]))
+          << "map " << map << " cell " << i;
+    }
+    EXPECT_EQ(simd.owner, portable.owner) << "map " << map;
+    EXPECT_EQ(simd.parent, portable.parent) << "map " << map;
+    EXPECT_EQ(simd.order, portable.order) << "map " << map;
+    EXPECT_EQ(simd.complete, portable.complete) << "map " << map;
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(simd.reach), std::bit_cast<std::uint32_t>(portable.reach))
+        << "map " << map;
+    EXPECT_GT(simd.order.size(), 0u);
+    stopped += simd.complete ? 0 : 1;
+  }
+  EXPECT_GE(stopped, 3);  // the stop rule cut several searches short
 }
 
 TEST(Geodesic, ReusedBuffersGiveTheSameFieldAsFreshOnes) {
