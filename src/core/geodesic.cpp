@@ -438,6 +438,58 @@ struct Relax {
 
 #include "octile_search.inl"
 
+// unpackAll's row pass, eight cells at a time; returns the cells done (a multiple of 8).
+inline int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u, float* dist,
+                     std::int32_t* owner, std::int32_t* parent) {
+  const __m256i steps = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(u.step));
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i below = _mm256_set1_epi32(static_cast<std::int32_t>(u.reached_below));
+  const __m256 res = _mm256_set1_ps(u.res);
+  const __m256 inf = _mm256_set1_ps(kInf);
+  const __m256i none = _mm256_set1_epi32(-1);
+  const __m512i zero = _mm512_setzero_si512();
+  const __m512i unreached = _mm512_set1_epi64(-1);
+  int x = 0;
+  for (; x + 8 <= count; x += 8) {
+    const __m512i k = _mm512_loadu_si512(row + x);
+    const __m256i bits = _mm512_cvtepi64_epi32(_mm512_srli_epi64(k, 32));
+    const __mmask8 live = _mm512_cmpneq_epu64_mask(k, zero) & _mm512_cmpneq_epu64_mask(k, unreached);
+    const auto reached = static_cast<__mmask8>(live & _mm256_cmplt_epu32_mask(bits, below));
+    _mm256_storeu_ps(dist + base + x,
+                     _mm256_mask_mul_ps(inf, reached, _mm256_castsi256_ps(bits), res));
+    const __m256i own = _mm512_cvtepi64_epi32(_mm512_srli_epi64(k, 8));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(owner + base + x),
+                        _mm256_mask_and_epi32(none, reached, own, _mm256_set1_epi32(0xFFFFFF)));
+    const __m256i move = _mm256_sub_epi32(
+        _mm256_and_si256(_mm512_cvtepi64_epi32(k), _mm256_set1_epi32(0xFF)), _mm256_set1_epi32(2));
+    const auto has_parent =
+        static_cast<__mmask8>(reached & _mm256_cmplt_epu32_mask(move, _mm256_set1_epi32(8)));
+    const __m256i q = _mm256_add_epi32(_mm256_set1_epi32(base + x), lanes);
+    _mm256_storeu_si256(
+        reinterpret_cast<__m256i*>(parent + base + x),
+        _mm256_mask_sub_epi32(none, has_parent, q, _mm256_permutevar8x32_epi32(steps, move)));
+    _mm512_storeu_si512(row + x, _mm512_mask_mov_epi64(zero, _mm512_cmpneq_epu64_mask(k, zero),
+                                                       unreached));
+  }
+  return x;
+}
+
+// Padded to grid indices (Padding::unpad), eight at a time; returns the entries done.
+inline std::size_t unpadAll(const Padding& pad, const int* padded, std::size_t count, int* out) {
+  const __m512d inv_w = _mm512_set1_pd(pad.inv_W);
+  const __m512d half = _mm512_set1_pd(0.5);
+  const __m256i row_skip = _mm256_set1_epi32(pad.w + 1);
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    const __m256i u = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(padded + i));
+    const __m512d ud = _mm512_cvtepi32_pd(u);
+    const __m256i yp = _mm512_cvttpd_epi32(_mm512_mul_pd(_mm512_add_pd(ud, half), inv_w));
+    const __m256i x = _mm256_sub_epi32(_mm256_sub_epi32(u, row_skip), _mm256_add_epi32(yp, yp));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + i), x);
+  }
+  return i;
+}
+
 }  // namespace avx512
 #pragma GCC diagnostic pop
 #pragma GCC pop_options
@@ -455,7 +507,7 @@ SearchResult searchWith(bool simd, std::uint64_t* keys, Queue& q, const Padding&
 
 // Every cell from the keys, one sequential pass, which also turns every traversable cell's key
 // back into "unreached" for the next call.
-void unpackAll(std::uint64_t* keys, const Padding& pad, int h, const Unpacker& u,
+void unpackAll(bool simd, std::uint64_t* keys, const Padding& pad, int h, const Unpacker& u,
                GeodesicField& out) {
   float* dist = out.distance.data();
   std::int32_t* owner = out.owner.data();
@@ -463,7 +515,12 @@ void unpackAll(std::uint64_t* keys, const Padding& pad, int h, const Unpacker& u
   for (int y = 0; y < h; ++y) {
     std::uint64_t* row = keys + pad.at(0, y);
     const int base = y * pad.w;
-    for (int x = 0; x < pad.w; ++x) {
+    int first = 0;
+#if DC_AVX512_KERNEL
+    if (simd) first = avx512::unpackRow(row, pad.w, base, u, dist, owner, parent);
+#endif
+    (void)simd;
+    for (int x = first; x < pad.w; ++x) {
       const std::uint64_t k = row[x];
       u.write(k, base + x, dist, owner, parent);
       row[x] = k == kBlocked ? kBlocked : kUnreached;
@@ -610,9 +667,13 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
     // One pass writes the field and restores every key.
     const std::uint32_t below =
         found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
-    unpackAll(keys, pad, h, Unpacker(w, res, below), out);
+    unpackAll(simd, keys, pad, h, Unpacker(w, res, below), out);
     out.order.resize(found.settled);
-    for (std::size_t i = 0; i < found.settled; ++i) out.order[i] = pad.unpad(settled[i]);
+    std::size_t first = 0;
+#if DC_AVX512_KERNEL
+    if (simd) first = avx512::unpadAll(pad, settled.data(), found.settled, out.order.data());
+#endif
+    for (std::size_t i = first; i < found.settled; ++i) out.order[i] = pad.unpad(settled[i]);
   }
   if (rule.flags != nullptr) {
     for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(pad.at(t % w, t / w))] = 0;

@@ -217,7 +217,8 @@ TEST(Geodesic, SimdAndPortableSearchKernelsAgreeBitForBit) {
   portable_scratch.kernel = SearchKernel::Portable;
   int stopped = 0;
   // Small maps (fields written as cells settle), maps beyond 2^16 cells (unpacked after the
-  // search, with prefetching), open and cluttered, with and without a stop rule.
+  // search by the vector unpack pass, widths not a multiple of 8), open and cluttered, with and
+  // without a stop rule (which leaves tentative keys for the unpack pass to skip).
   for (int map = 0; map < 16; ++map) {
     const bool large = map >= 12;
     const int w = large ? 300 + map : 20 + 3 * map, h = large ? 240 : 15 + 2 * map;

@@ -76,9 +76,10 @@ struct GeodesicStop {
   double margin = 0.0;           ///< [m] added to the bound, >= 0
 };
 
-/// Octile search loops. Both give identical fields and settle orders (bit for bit); Fastest runs
-/// the AVX-512 loop when the CPU has AVX-512 F, VL, BW and DQ (checked at run time, see
-/// simdSearchAvailable) and the portable loop otherwise.
+/// Octile search kernels (the search loop and the passes that unpack its result). Both give
+/// identical fields and settle orders, bit for bit; Fastest runs the AVX-512 kernel when the CPU
+/// has AVX-512 F, VL, BW and DQ (checked at run time, see simdSearchAvailable) and the portable
+/// kernel otherwise.
 enum class SearchKernel : std::uint8_t { Fastest, Portable };
 
 /// Whether SearchKernel::Fastest runs the AVX-512 search loop on this CPU.
@@ -86,7 +87,7 @@ bool simdSearchAvailable();
 
 /// Reusable buffers for computeGeodesicField. Keep one per thread and pass it to every call.
 struct GeodesicScratch {
-  /// Octile: which search loop runs; Portable is for tests and benchmarks that compare the two
+  /// Octile: which search kernel runs; Portable is for tests and benchmarks that compare the two
   SearchKernel kernel = SearchKernel::Fastest;
   std::vector<std::uint8_t> settled;  ///< AnyAngle: settled flags
   /// Octile: per cell of the grid padded by a blocked 1-cell border, distance | owner | parent move
