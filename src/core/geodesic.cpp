@@ -422,12 +422,15 @@ struct Relax {
     keys[u - W - 1] = relaxed[7];
     // Push limits: b2_key - 1 for the orthogonal lanes and near diagonals, b3_key - 1 for far
     // ones; closed lanes never push.
-    const __m512i limit = _mm512_mask_blend_epi64(
-        near ? 0 : 0xF0, _mm512_set1_epi64(static_cast<long long>(b.b2_key - 1)),
-        _mm512_set1_epi64(static_cast<long long>(b.b3_key - 1)));
-    const auto push = static_cast<__mmask8>(_mm512_cmpgt_epu64_mask(kv, limit) & ~closed);
-    const auto m1 = static_cast<__mmask8>(near ? push : push & 0x0F);
-    const auto m2 = static_cast<__mmask8>(near ? 0 : push & 0xF0);
+    // Masks, not branches: `near` is close to a coin toss from one cell to the next.
+    const auto far = static_cast<unsigned>(0xF0u & (0u - static_cast<unsigned>(!near)));
+    const __m512i limit =
+        _mm512_mask_blend_epi64(static_cast<__mmask8>(far),
+                                _mm512_set1_epi64(static_cast<long long>(b.b2_key - 1)),
+                                _mm512_set1_epi64(static_cast<long long>(b.b3_key - 1)));
+    const unsigned push = _mm512_cmpgt_epu64_mask(kv, limit) & ~closed & 0xFFu;
+    const auto m1 = static_cast<__mmask8>(push & ~far);
+    const auto m2 = static_cast<__mmask8>(push & far);
     const __m256i cells = _mm256_add_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(u)), offsets);
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.q1 + t.t1), _mm256_maskz_compress_epi32(m1, cells));
     t.t1 += static_cast<std::size_t>(__builtin_popcount(m1));
