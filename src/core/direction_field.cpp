@@ -98,10 +98,28 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
       const int kmin = static_cast<int>(std::ceil(vmin + fv - 1.0));
       const int kmax = static_cast<int>(std::floor(vmax + fv));
       const std::size_t first_child = next.size();
+      // Rows whose centre slope lies clear of both wedge edges, of the octant's edges and of slope
+      // 1 (by twice the tie margin, far beyond rounding): an unblocked one is visible without the
+      // slope tests below. Empty when the column needs the exact tests throughout.
+      int fast_lo = 1;
+      int fast_hi = 0;
+      const double s_lo = std::max(lo, 0.0) + 2.0 * kTieEps;
+      const double s_hi = std::min(hi, 1.0) - 2.0 * kTieEps;
+      if (!near_source && uc > 0.0 && s_lo < s_hi) {
+        fast_lo = std::max(k_in_lo, static_cast<int>(std::ceil(s_lo * uc + fv - 0.5)));
+        fast_hi = std::min(k_in_hi, static_cast<int>(std::floor(s_hi * uc + fv - 0.5)));
+      }
       double open_lo = lo;
       int last_owned = iv.last_owned;
       for (int k = kmin; k <= kmax; ++k) {
         const std::ptrdiff_t idx = column + k * step_b;
+        if (k >= fast_lo && k <= fast_hi && blk[idx] == 0) {
+          if (own[idx] == source) {
+            last_owned = j;
+            vis[idx] = 1;
+          }
+          continue;
+        }
         const bool inside = k >= k_in_lo && k <= k_in_hi;
         const bool is_source_cell = j == 0 && k == 0;  // never blocks (segmentClear's end cell)
         const bool blocks = !is_source_cell && (!inside || blk[idx] != 0);

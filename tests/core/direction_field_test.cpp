@@ -55,9 +55,12 @@ int visibilityMismatches(const Grid<std::uint8_t>& blocking, const GridGeometry&
 TEST(DirectionField, SweepVisibilityEqualsSegmentClearForSingleSources) {
   std::mt19937 rng(5);
   const DirectionOptions opt;
-  for (int map = 0; map < 40; ++map) {
-    const int w = 20 + map % 13, h = 15 + map % 7;
-    const auto blocking = test::randomMask(w, h, 0.05 + 0.01 * (map % 20), 300u + map);
+  // The last four maps are large and sparse: long unblocked rows in wide wedges.
+  for (int map = 0; map < 44; ++map) {
+    const bool large = map >= 40;
+    const int w = large ? 150 + map : 20 + map % 13, h = large ? 110 : 15 + map % 7;
+    const double density = large ? 0.005 * (map - 39) : 0.05 + 0.01 * (map % 20);
+    const auto blocking = test::randomMask(w, h, density, 300u + map);
     const GridGeometry geo{w, h, 1.0, {0.0, 0.0}};
     for (int kind = 0; kind < 4; ++kind)
       for (int k = 0; k < 3; ++k) {
