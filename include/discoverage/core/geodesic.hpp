@@ -19,10 +19,11 @@
 //              from the source only through a gap its grid neighbours do not see; such a cell gets
 //              a slightly longer pivot path (the direction field still marks it visible).
 //
-// Cost: Octile O(cells) (bucket queue, branch-free relaxation; 2-4.5x a plain 4-neighbour BFS
-// over the same cells at 1024^2, maze to empty room: BM_Dijkstra against BM_Bfs in
-// bench/geodesic_bench.cpp, docs/performance.md). AnyAngle O(cells * line-of-sight
-// length), much slower on large open maps; it exists for accuracy, Octile for speed.
+// Cost: Octile O(cells) (bucket queue, branch-free relaxation; at 1024^2, maze to empty room,
+// 1.2-2.7x a plain 4-neighbour BFS over the same cells with the AVX-512 kernel and 1.8-4.1x with
+// the portable one: BM_DijkstraKernel against BM_Bfs in bench/geodesic_bench.cpp,
+// docs/performance.md). AnyAngle O(cells * line-of-sight length), much slower on large open
+// maps; it exists for accuracy, Octile for speed.
 
 #include <cstdint>
 #include <limits>
