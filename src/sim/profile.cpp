@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numeric>
 
+#include "discoverage/core/geodesic.hpp"
 #include "discoverage/sim/simulation.hpp"
 
 namespace dc {
@@ -106,6 +107,7 @@ BenchReport benchmarkRuns(const TruthMap& truth, SimConfig config, const std::ve
   report.cells_per_second =
       report.iteration.mean_s > 0.0 ? report.cells / report.iteration.mean_s : 0.0;
   report.peak_rss_bytes = peakResidentBytes();
+  report.search_kernel = simdSearchAvailable() ? "avx512" : "portable";
   return report;
 }
 
@@ -134,16 +136,17 @@ std::string formatBenchTable(const BenchReport& r) {
                 1e6 * r.iteration.median_s);
   out += line;
   std::snprintf(line, sizeof line,
-                "run: mean %.4f s, median %.4f s, %.2f runs/s; %.3g cells/s; peak RSS %.1f MiB\n",
+                "run: mean %.4f s, median %.4f s, %.2f runs/s; %.3g cells/s; peak RSS %.1f MiB; "
+                "search kernel %s\n",
                 r.run.mean_s, r.run.median_s, r.runs_per_second, r.cells_per_second,
-                static_cast<double>(r.peak_rss_bytes) / (1024.0 * 1024.0));
+                static_cast<double>(r.peak_rss_bytes) / (1024.0 * 1024.0), r.search_kernel.c_str());
   out += line;
   return out;
 }
 
 std::string formatBenchJson(const BenchReport& r) {
   std::string out = "{";
-  char buf[256];
+  char buf[512];
   std::snprintf(
       buf, sizeof buf,
       "\"runs\": %d, \"iterations\": %lld, \"robots\": %d, \"cells\": %d, \"reachable_cells\": %d, "
@@ -162,9 +165,9 @@ std::string formatBenchJson(const BenchReport& r) {
       buf, sizeof buf,
       "}, \"iteration\": {\"mean_s\": %.9g, \"median_s\": %.9g}, \"run\": {\"mean_s\": %.9g, "
       "\"median_s\": %.9g}, \"runs_per_second\": %.6g, \"cells_per_second\": %.6g, "
-      "\"peak_rss_bytes\": %lld}\n",
+      "\"peak_rss_bytes\": %lld, \"search_kernel\": \"%s\"}\n",
       r.iteration.mean_s, r.iteration.median_s, r.run.mean_s, r.run.median_s, r.runs_per_second,
-      r.cells_per_second, static_cast<long long>(r.peak_rss_bytes));
+      r.cells_per_second, static_cast<long long>(r.peak_rss_bytes), r.search_kernel.c_str());
   out += buf;
   return out;
 }
