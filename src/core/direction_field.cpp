@@ -21,7 +21,9 @@ constexpr double kWedgeMargin = 1e-6;
 constexpr double kInfD = std::numeric_limits<double>::infinity();
 // Hidden cells resolve along the settle order once they are at least 1 / kSettleWalkShare of the
 // reached cells (bench/geodesic_bench.cpp BM_DirectionField at 1024^2: 10.5 -> 4.1 ms on the maze,
-// while random blocks, 6-25 % hidden, stay faster with chains: 3.0 against 5.8 ms).
+// where 99.99 % of the reached cells are hidden; that benchmark's random blocks are 98 % hidden
+// with 1 source and 73 % with 16, so they take the walk too). A few hidden cells are cheaper to
+// reach by their parent chains.
 constexpr std::size_t kSettleWalkShare = 4;
 
 // One octant in a frame (u, v) relative to the source point: u >= 0 is the depth along the primary
