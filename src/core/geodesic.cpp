@@ -284,7 +284,8 @@ struct BucketLimits {
   float two;  // cur + 2: diagonal offers below it land in cur + 1
 
   static BucketLimits of(std::int64_t cur) {
-    return {bitsOf(static_cast<float>(cur)), std::uint64_t{bitsOf(static_cast<float>(cur + 2))} << 32,
+    return {bitsOf(static_cast<float>(cur)),
+            std::uint64_t{bitsOf(static_cast<float>(cur + 2))} << 32,
             std::uint64_t{bitsOf(static_cast<float>(cur + 3))} << 32, static_cast<float>(cur + 2)};
   }
 };
@@ -402,9 +403,9 @@ struct Relax {
     const float dd = du + kSqrt2;
     const bool near = dd < b.two;
     auto key = [&](std::ptrdiff_t v) { return static_cast<long long>(keys[v]); };
-    const __m512i kv = _mm512_setr_epi64(key(u + 1), key(u - 1), key(u + W), key(u - W),
-                                         key(u + W + 1), key(u + W - 1), key(u - W + 1),
-                                         key(u - W - 1));
+    const __m512i kv =
+        _mm512_setr_epi64(key(u + 1), key(u - 1), key(u + W), key(u - W), key(u + W + 1),
+                          key(u + W - 1), key(u - W + 1), key(u - W - 1));
     const __mmask8 closed = kClosedDiagonals[_mm512_testn_epi64_mask(kv, kv) & 15u];
     __m512i offer = _mm512_mask_blend_epi64(
         0xF0, _mm512_set1_epi64(static_cast<long long>(keyOf(du + 1.0f, owner))),
@@ -424,17 +425,19 @@ struct Relax {
     // ones; closed lanes never push.
     // Masks, not branches: `near` is close to a coin toss from one cell to the next.
     const auto far = static_cast<unsigned>(0xF0u & (0u - static_cast<unsigned>(!near)));
-    const __m512i limit =
-        _mm512_mask_blend_epi64(static_cast<__mmask8>(far),
-                                _mm512_set1_epi64(static_cast<long long>(b.b2_key - 1)),
-                                _mm512_set1_epi64(static_cast<long long>(b.b3_key - 1)));
+    const __m512i limit = _mm512_mask_blend_epi64(
+        static_cast<__mmask8>(far), _mm512_set1_epi64(static_cast<long long>(b.b2_key - 1)),
+        _mm512_set1_epi64(static_cast<long long>(b.b3_key - 1)));
     const unsigned push = _mm512_cmpgt_epu64_mask(kv, limit) & ~closed & 0xFFu;
     const auto m1 = static_cast<__mmask8>(push & ~far);
     const auto m2 = static_cast<__mmask8>(push & far);
-    const __m256i cells = _mm256_add_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(u)), offsets);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.q1 + t.t1), _mm256_maskz_compress_epi32(m1, cells));
+    const __m256i cells =
+        _mm256_add_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(u)), offsets);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.q1 + t.t1),
+                        _mm256_maskz_compress_epi32(m1, cells));
     t.t1 += static_cast<std::size_t>(__builtin_popcount(m1));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.q2 + t.t2), _mm256_maskz_compress_epi32(m2, cells));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.q2 + t.t2),
+                        _mm256_maskz_compress_epi32(m2, cells));
     t.t2 += static_cast<std::size_t>(__builtin_popcount(m2));
   }
 };
@@ -456,7 +459,8 @@ inline int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u,
   for (; x + 8 <= count; x += 8) {
     const __m512i k = _mm512_loadu_si512(row + x);
     const __m256i bits = _mm512_cvtepi64_epi32(_mm512_srli_epi64(k, 32));
-    const __mmask8 live = _mm512_cmpneq_epu64_mask(k, zero) & _mm512_cmpneq_epu64_mask(k, unreached);
+    const __mmask8 live =
+        _mm512_cmpneq_epu64_mask(k, zero) & _mm512_cmpneq_epu64_mask(k, unreached);
     const auto reached = static_cast<__mmask8>(live & _mm256_cmplt_epu32_mask(bits, below));
     _mm256_storeu_ps(dist + base + x,
                      _mm256_mask_mul_ps(inf, reached, _mm256_castsi256_ps(bits), res));
@@ -471,8 +475,8 @@ inline int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u,
     _mm256_storeu_si256(
         reinterpret_cast<__m256i*>(parent + base + x),
         _mm256_mask_sub_epi32(none, has_parent, q, _mm256_permutevar8x32_epi32(steps, move)));
-    _mm512_storeu_si512(row + x, _mm512_mask_mov_epi64(zero, _mm512_cmpneq_epu64_mask(k, zero),
-                                                       unreached));
+    _mm512_storeu_si512(row + x,
+                        _mm512_mask_mov_epi64(zero, _mm512_cmpneq_epu64_mask(k, zero), unreached));
   }
   return x;
 }
@@ -778,10 +782,9 @@ float runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
 
 bool simdSearchAvailable() {
 #if DC_AVX512_KERNEL
-  static const bool available = __builtin_cpu_supports("avx512f") &&
-                                __builtin_cpu_supports("avx512vl") &&
-                                __builtin_cpu_supports("avx512bw") &&
-                                __builtin_cpu_supports("avx512dq");
+  static const bool available =
+      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
   return available;
 #else
   return false;

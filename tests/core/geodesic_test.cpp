@@ -231,7 +231,8 @@ TEST(Geodesic, SimdAndPortableSearchKernelsAgreeBitForBit) {
     }
     const GeodesicStop stop = map % 2 == 0 ? GeodesicStop{} : GeodesicStop{targets, 1.5, 0.1};
     computeGeodesicField(trav, geo, sources, DistanceMode::Octile, simd, simd_scratch, stop);
-    computeGeodesicField(trav, geo, sources, DistanceMode::Octile, portable, portable_scratch, stop);
+    computeGeodesicField(trav, geo, sources, DistanceMode::Octile, portable, portable_scratch,
+                         stop);
     for (int i = 0; i < trav.size(); ++i) {
       // Bit patterns: +inf and every finite distance must match exactly.
       ASSERT_EQ(std::bit_cast<std::uint32_t>(simd.distance[i]),
@@ -242,7 +243,8 @@ TEST(Geodesic, SimdAndPortableSearchKernelsAgreeBitForBit) {
     EXPECT_EQ(simd.parent, portable.parent) << "map " << map;
     EXPECT_EQ(simd.order, portable.order) << "map " << map;
     EXPECT_EQ(simd.complete, portable.complete) << "map " << map;
-    EXPECT_EQ(std::bit_cast<std::uint32_t>(simd.reach), std::bit_cast<std::uint32_t>(portable.reach))
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(simd.reach),
+              std::bit_cast<std::uint32_t>(portable.reach))
         << "map " << map;
     EXPECT_GT(simd.order.size(), 0u);
     stopped += simd.complete ? 0 : 1;
