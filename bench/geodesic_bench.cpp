@@ -1,7 +1,7 @@
 // Geodesic field, partition and direction field against a plain 4-neighbour BFS over the same
 // free cells (the yardstick: the goal is Dijkstra + direction field within 3x of it).
 // BM_GoalRatio runs both BFS variants and Dijkstra + direction field on the same map in one run.
-// BM_DijkstraKernel compares the AVX-512 and the portable Octile search loops.
+// BM_DijkstraKernel compares the AVX-512, AVX2 and portable Octile search kernels.
 // Maps: 0 = empty room, 1 = maze (3-cell corridors), 2 = random blocks (~20 % blocked).
 
 #include <benchmark/benchmark.h>
@@ -177,21 +177,26 @@ void BM_Dijkstra(benchmark::State& state) {
   setCounters(state, s);
 }
 
-// The Octile search with a chosen loop: 0 = the fastest this CPU runs (AVX-512 where available),
-// 1 = the portable one; the counter `simd` says whether the AVX-512 loop ran.
+// The Octile search with a chosen kernel: 0 = AVX-512, 1 = AVX2, 2 = portable. The counter
+// `ran` says which ran (0, 1, 2 as the argument): a vector kernel the CPU lacks runs as portable.
 void BM_DijkstraKernel(benchmark::State& state) {
   const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                             static_cast<int>(state.range(2)));
   dc::GeodesicField field;
   dc::GeodesicScratch scratch;
-  scratch.kernel = state.range(3) ? dc::SearchKernel::Portable : dc::SearchKernel::Fastest;
+  const dc::SearchKernel kernels[] = {dc::SearchKernel::Avx512, dc::SearchKernel::Avx2,
+                                      dc::SearchKernel::Portable};
+  scratch.kernel = kernels[state.range(3)];
   dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, scratch);
   for (auto _ : state) {
     dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, scratch);
     benchmark::DoNotOptimize(field.distance.data());
   }
   setCounters(state, s);
-  state.counters["simd"] = state.range(3) == 0 && dc::simdSearchAvailable() ? 1 : 0;
+  const dc::SearchKernel ran = dc::resolveSearchKernel(scratch.kernel);
+  state.counters["ran"] = ran == dc::SearchKernel::Avx512 ? 0
+                          : ran == dc::SearchKernel::Avx2 ? 1
+                                                          : 2;
 }
 
 // Partition = the owner grid of the multi-source field, plus counting each source's cells.
@@ -317,8 +322,8 @@ BENCHMARK(BM_DijkstraKernel)->Apply([](auto* b) {
   for (int n : {256, 1024, 2048})
     for (int kind : {0, 1, 2})
       for (int sources : {1, 16})
-        for (int kernel : {0, 1}) b->Args({n, kind, sources, kernel});
-  b->ArgNames({"n", "map", "sources", "portable"});
+        for (int kernel : {0, 1, 2}) b->Args({n, kind, sources, kernel});
+  b->ArgNames({"n", "map", "sources", "kernel"});
   b->Unit(benchmark::kMillisecond);
 });
 BENCHMARK(BM_Partition)->Apply([](auto* b) {

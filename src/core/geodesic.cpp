@@ -498,17 +498,135 @@ inline std::size_t unpadAll(const Padding& pad, const int* padded, std::size_t c
 }
 
 }  // namespace avx512
-#pragma GCC diagnostic pop
 #pragma GCC pop_options
+
+// The same relaxation with AVX2, which lacks unsigned 64-bit comparisons and compression: keys are
+// compared as signed after flipping their top bit, and the pushed cells are gathered in lane order
+// by a permutation from a table of all 256 push masks. Two 4-lane halves: orthogonal (E, W, N, S)
+// and diagonal (NE, NW, SE, SW).
+#pragma GCC push_options
+#pragma GCC target("avx2,popcnt")
+namespace avx2 {
+
+struct CompressTable {
+  alignas(32) std::int32_t lanes[256][8];
+  constexpr CompressTable() : lanes{} {
+    for (int m = 0; m < 256; ++m) {
+      int n = 0;
+      for (int b = 0; b < 8; ++b)
+        if ((m >> b) & 1) lanes[m][n++] = b;
+    }
+  }
+};
+constexpr CompressTable kCompress{};
+
+// Per mask of blocked orthogonal lanes (E, W, N, S), all ones in the closed diagonal lanes.
+struct ClosedTable {
+  alignas(32) std::int64_t lanes[16][4];
+  constexpr ClosedTable() : lanes{} {
+    for (int m = 0; m < 16; ++m)
+      for (int d = 0; d < 4; ++d)
+        lanes[m][d] = (avx512::kClosedDiagonals[m] >> (4 + d)) & 1 ? -1 : 0;
+  }
+};
+constexpr ClosedTable kClosed{};
+
+struct Relax {
+  std::uint64_t* keys;
+  std::ptrdiff_t W;
+  __m256i offsets;  // neighbour offsets per lane, both halves
+  __m256i codes_o;  // move codes of the orthogonal lanes
+  __m256i codes_d;  // and of the diagonal ones
+  __m256i flip;     // top bit: unsigned order as signed order
+
+  Relax(std::uint64_t* k, std::ptrdiff_t padded_width) : keys(k), W(padded_width) {
+    const auto w = static_cast<std::int32_t>(padded_width);
+    offsets = _mm256_setr_epi32(1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1);
+    codes_o = _mm256_setr_epi64x(2, 3, 4, 5);
+    codes_d = _mm256_setr_epi64x(6, 7, 8, 9);
+    flip = _mm256_set1_epi64x(std::numeric_limits<long long>::min());
+  }
+  // a > b as unsigned 64-bit, all ones per lane where true.
+  __m256i greater(__m256i a, __m256i b) const {
+    return _mm256_cmpgt_epi64(_mm256_xor_si256(a, flip), _mm256_xor_si256(b, flip));
+  }
+  [[gnu::always_inline]] void cell(std::ptrdiff_t u, std::uint64_t ku, const BucketLimits& b,
+                                   Tails& t) const {
+    const float du = std::bit_cast<float>(distanceBits(ku));
+    const std::uint64_t owner = ku & kOwnerMask;
+    const float dd = du + kSqrt2;
+    const bool near = dd < b.two;
+    auto key = [&](std::ptrdiff_t v) { return static_cast<long long>(keys[v]); };
+    const __m256i ko = _mm256_setr_epi64x(key(u + 1), key(u - 1), key(u + W), key(u - W));
+    const __m256i kd =
+        _mm256_setr_epi64x(key(u + W + 1), key(u + W - 1), key(u - W + 1), key(u - W - 1));
+    const int blocked =
+        _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_cmpeq_epi64(ko, _mm256_setzero_si256())));
+    const __m256i closed =
+        _mm256_load_si256(reinterpret_cast<const __m256i*>(kClosed.lanes[blocked]));
+    const __m256i offer_o = _mm256_or_si256(
+        _mm256_set1_epi64x(static_cast<long long>(keyOf(du + 1.0f, owner))), codes_o);
+    const __m256i offer_d = _mm256_or_si256(
+        _mm256_or_si256(_mm256_set1_epi64x(static_cast<long long>(keyOf(dd, owner))), codes_d),
+        closed);
+    auto relaxed = [&](__m256i offer, __m256i kv) {
+      return _mm256_castpd_si256(_mm256_blendv_pd(_mm256_castsi256_pd(kv),
+                                                  _mm256_castsi256_pd(offer),
+                                                  _mm256_castsi256_pd(greater(kv, offer))));
+    };
+    alignas(32) std::uint64_t out[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(out), relaxed(offer_o, ko));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(out + 4), relaxed(offer_d, kd));
+    keys[u + 1] = out[0];
+    keys[u - 1] = out[1];
+    keys[u + W] = out[2];
+    keys[u - W] = out[3];
+    keys[u + W + 1] = out[4];
+    keys[u + W - 1] = out[5];
+    keys[u - W + 1] = out[6];
+    keys[u - W - 1] = out[7];
+    // Push limits as in the AVX-512 kernel; closed lanes never push.
+    const __m256i limit_o = _mm256_set1_epi64x(static_cast<long long>(b.b2_key - 1));
+    const __m256i limit_d =
+        _mm256_set1_epi64x(static_cast<long long>((near ? b.b2_key : b.b3_key) - 1));
+    const auto push_o =
+        static_cast<unsigned>(_mm256_movemask_pd(_mm256_castsi256_pd(greater(ko, limit_o))));
+    const auto push_d = static_cast<unsigned>(
+        _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_andnot_si256(closed, greater(kd, limit_d)))));
+    const auto far = static_cast<unsigned>(0xF0u & (0u - static_cast<unsigned>(!near)));
+    const unsigned push = push_o | (push_d << 4);
+    const unsigned m1 = push & ~far;
+    const unsigned m2 = push & far;
+    const __m256i cells =
+        _mm256_add_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(u)), offsets);
+    auto compress = [&](unsigned m) {
+      return _mm256_permutevar8x32_epi32(
+          cells, _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress.lanes[m])));
+    };
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.q1 + t.t1), compress(m1));
+    t.t1 += static_cast<std::size_t>(__builtin_popcount(m1));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.q2 + t.t2), compress(m2));
+    t.t2 += static_cast<std::size_t>(__builtin_popcount(m2));
+  }
+};
+
+#include "octile_search.inl"
+
+}  // namespace avx2
+#pragma GCC pop_options
+#pragma GCC diagnostic pop
 #endif
 
 template <bool kWriteAsSettled, bool kPrefetch>
-SearchResult searchWith(bool simd, std::uint64_t* keys, Queue& q, const Padding& pad, int* order,
-                        const FieldWriter& out, StopRule& stop) {
+SearchResult searchWith(SearchKernel kernel, std::uint64_t* keys, Queue& q, const Padding& pad,
+                        int* order, const FieldWriter& out, StopRule& stop) {
 #if DC_AVX512_KERNEL
-  if (simd) return avx512::search<kWriteAsSettled, kPrefetch>(keys, q, pad, order, out, stop);
+  if (kernel == SearchKernel::Avx512)
+    return avx512::search<kWriteAsSettled, kPrefetch>(keys, q, pad, order, out, stop);
+  if (kernel == SearchKernel::Avx2)
+    return avx2::search<kWriteAsSettled, kPrefetch>(keys, q, pad, order, out, stop);
 #endif
-  (void)simd;
+  (void)kernel;
   return portable::search<kWriteAsSettled, kPrefetch>(keys, q, pad, order, out, stop);
 }
 
@@ -648,12 +766,14 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   const FieldWriter writer(out, scratch.unpadded_order.data(), w, res);
   // Grids that stay in cache gain nothing from prefetching.
   const bool prefetch = n > detail::kCachedGridCells;
-  const bool simd = scratch.kernel == SearchKernel::Fastest && simdSearchAvailable();
+  const SearchKernel kernel = resolveSearchKernel(scratch.kernel);
+  // The vector unpack passes need AVX-512.
+  const bool simd = kernel == SearchKernel::Avx512;
   const SearchResult found =
       write_as_settled
-          ? (prefetch ? searchWith<true, true>(simd, keys, q, pad, order, writer, rule)
-                      : searchWith<true, false>(simd, keys, q, pad, order, writer, rule))
-          : searchWith<false, true>(simd, keys, q, pad, order, writer, rule);
+          ? (prefetch ? searchWith<true, true>(kernel, keys, q, pad, order, writer, rule)
+                      : searchWith<true, false>(kernel, keys, q, pad, order, writer, rule))
+          : searchWith<false, true>(kernel, keys, q, pad, order, writer, rule);
   const std::span<const int> settled(order, found.settled);
   out.order.reserve(n);  // once: the order never needs more, and never reallocates again
   if (write_as_settled) {
@@ -780,15 +900,40 @@ float runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
 
 }  // namespace
 
-bool simdSearchAvailable() {
+SearchKernel resolveSearchKernel(SearchKernel requested) {
 #if DC_AVX512_KERNEL
-  static const bool available =
+  static const bool avx512 =
       __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
       __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
-  return available;
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
+  switch (requested) {
+    case SearchKernel::Fastest:
+      return avx512 ? SearchKernel::Avx512 : avx2 ? SearchKernel::Avx2 : SearchKernel::Portable;
+    case SearchKernel::Avx512:
+      return avx512 ? SearchKernel::Avx512 : SearchKernel::Portable;
+    case SearchKernel::Avx2:
+      return avx2 ? SearchKernel::Avx2 : SearchKernel::Portable;
+    case SearchKernel::Portable:
+      break;
+  }
 #else
-  return false;
+  (void)requested;
 #endif
+  return SearchKernel::Portable;
+}
+
+const char* toString(SearchKernel kernel) {
+  switch (kernel) {
+    case SearchKernel::Fastest:
+      return "fastest";
+    case SearchKernel::Avx512:
+      return "avx512";
+    case SearchKernel::Avx2:
+      return "avx2";
+    case SearchKernel::Portable:
+      break;
+  }
+  return "portable";
 }
 
 void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,

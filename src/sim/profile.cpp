@@ -107,7 +107,7 @@ BenchReport benchmarkRuns(const TruthMap& truth, SimConfig config, const std::ve
   report.cells_per_second =
       report.iteration.mean_s > 0.0 ? report.cells / report.iteration.mean_s : 0.0;
   report.peak_rss_bytes = peakResidentBytes();
-  report.search_kernel = simdSearchAvailable() ? "avx512" : "portable";
+  report.search_kernel = toString(resolveSearchKernel(SearchKernel::Fastest));
   return report;
 }
 

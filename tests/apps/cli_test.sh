@@ -48,7 +48,7 @@ check "render not a run dir" expect_exit 2 "summary.json" render "$tmp"
 check "render bad format" expect_exit 2 "format" render "$tmp/r" --format bmp
 check "render help" expect_exit 0 "--objective" render --help
 check "run help lists picture options" expect_exit 0 "--animate-every" run --help
-check "bench names the search kernel" bash -c "'$bin' bench --map '$map' --repeat 1 | grep -Eq 'search kernel (avx512|portable)$'"
-check "bench json names the search kernel" bash -c "'$bin' bench --map '$map' --repeat 1 --json | grep -Eq '\"search_kernel\": \"(avx512|portable)\"'"
+check "bench names the search kernel" bash -c "'$bin' bench --map '$map' --repeat 1 | grep -Eq 'search kernel (avx512|avx2|portable)$'"
+check "bench json names the search kernel" bash -c "'$bin' bench --map '$map' --repeat 1 --json | grep -Eq '\"search_kernel\": \"(avx512|avx2|portable)\"'"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <queue>
 #include <random>
@@ -209,11 +210,12 @@ TEST(Geodesic, OctileEqualsFloatReferenceBitForBit) {
   }
 }
 
-TEST(Geodesic, SimdAndPortableSearchKernelsAgreeBitForBit) {
-  if (!simdSearchAvailable()) GTEST_SKIP() << "this CPU runs the portable search kernel only";
+// Each vector kernel the CPU has against the portable one.
+void expectKernelEqualsPortable(SearchKernel kernel) {
   std::mt19937 rng(29);
   GeodesicField simd, portable;
   GeodesicScratch simd_scratch, portable_scratch;
+  simd_scratch.kernel = kernel;
   portable_scratch.kernel = SearchKernel::Portable;
   int stopped = 0;
   // Small maps (fields written as cells settle), maps beyond 2^16 cells (unpacked after the
@@ -237,19 +239,33 @@ TEST(Geodesic, SimdAndPortableSearchKernelsAgreeBitForBit) {
       // Bit patterns: +inf and every finite distance must match exactly.
       ASSERT_EQ(std::bit_cast<std::uint32_t>(simd.distance[i]),
                 std::bit_cast<std::uint32_t>(portable.distance[i]))
-          << "map " << map << " cell " << i;
+          << toString(kernel) << " map " << map << " cell " << i;
     }
-    EXPECT_EQ(simd.owner, portable.owner) << "map " << map;
-    EXPECT_EQ(simd.parent, portable.parent) << "map " << map;
-    EXPECT_EQ(simd.order, portable.order) << "map " << map;
-    EXPECT_EQ(simd.complete, portable.complete) << "map " << map;
+    EXPECT_EQ(simd.owner, portable.owner) << toString(kernel) << " map " << map;
+    EXPECT_EQ(simd.parent, portable.parent) << toString(kernel) << " map " << map;
+    EXPECT_EQ(simd.order, portable.order) << toString(kernel) << " map " << map;
+    EXPECT_EQ(simd.complete, portable.complete) << toString(kernel) << " map " << map;
     EXPECT_EQ(std::bit_cast<std::uint32_t>(simd.reach),
               std::bit_cast<std::uint32_t>(portable.reach))
-        << "map " << map;
+        << toString(kernel) << " map " << map;
     EXPECT_GT(simd.order.size(), 0u);
     stopped += simd.complete ? 0 : 1;
   }
   EXPECT_GE(stopped, 3);  // the stop rule cut several searches short
+}
+
+TEST(Geodesic, VectorAndPortableSearchKernelsAgreeBitForBit) {
+  int compared = 0;
+  for (const SearchKernel kernel : {SearchKernel::Avx512, SearchKernel::Avx2}) {
+    if (resolveSearchKernel(kernel) != kernel) {
+      std::printf("this CPU has no %s: that kernel is not compared\n", toString(kernel));
+      continue;
+    }
+    SCOPED_TRACE(toString(kernel));
+    expectKernelEqualsPortable(kernel);
+    ++compared;
+  }
+  if (compared == 0) GTEST_SKIP() << "this CPU runs the portable search kernel only";
 }
 
 TEST(Geodesic, ReusedBuffersGiveTheSameFieldAsFreshOnes) {

@@ -77,18 +77,23 @@ struct GeodesicStop {
   double margin = 0.0;           ///< [m] added to the bound, >= 0
 };
 
-/// Octile search kernels (the search loop and the passes that unpack its result). Both give
-/// identical fields and settle orders, bit for bit; Fastest runs the AVX-512 kernel when the CPU
-/// has AVX-512 F, VL, BW and DQ (checked at run time, see simdSearchAvailable) and the portable
-/// kernel otherwise.
-enum class SearchKernel : std::uint8_t { Fastest, Portable };
+/// Octile search kernels. All give identical fields and settle orders, bit for bit. Fastest is
+/// the best the CPU has (checked at run time): Avx512 needs AVX-512 F, VL, BW and DQ (its passes
+/// that unpack the search result are vectorised too), Avx2 needs AVX2 and POPCNT, Portable runs
+/// anywhere.
+enum class SearchKernel : std::uint8_t { Fastest, Avx512, Avx2, Portable };
 
-/// Whether SearchKernel::Fastest runs the AVX-512 search loop on this CPU.
-bool simdSearchAvailable();
+/// The kernel a request runs on this CPU: Fastest becomes the best available one, and a vector
+/// kernel the CPU lacks becomes Portable.
+SearchKernel resolveSearchKernel(SearchKernel requested);
+
+/// "fastest", "avx512", "avx2" or "portable".
+const char* toString(SearchKernel kernel);
 
 /// Reusable buffers for computeGeodesicField. Keep one per thread and pass it to every call.
 struct GeodesicScratch {
-  /// Octile: which search kernel runs; Portable is for tests and benchmarks that compare the two
+  /// Octile: which search kernel runs (see resolveSearchKernel); the others are for tests and
+  /// benchmarks that compare kernels
   SearchKernel kernel = SearchKernel::Fastest;
   std::vector<std::uint8_t> settled;  ///< AnyAngle: settled flags
   /// Octile: per cell of the grid padded by a blocked 1-cell border, distance | owner | parent move

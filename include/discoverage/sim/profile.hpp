@@ -70,7 +70,7 @@ struct BenchReport {
   double runs_per_second = 0.0;
   double cells_per_second = 0.0;    ///< grid cells / mean iteration time
   std::int64_t peak_rss_bytes = 0;  ///< process peak resident set size after the runs
-  /// Octile search kernel the runs used: "avx512" or "portable" (see simdSearchAvailable), so
+  /// Octile search kernel the runs used: "avx512", "avx2" or "portable" (resolveSearchKernel), so
   /// that timings from different machines can be told apart
   std::string search_kernel;
 };
