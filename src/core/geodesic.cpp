@@ -301,6 +301,20 @@ struct Tails {
 // Queue entries a kernel may write beyond a tail (unused ones are overwritten by later pushes).
 constexpr std::size_t kQueueSlack = 8;
 
+// What a settled cell with key `ku` offers its neighbours: the orthogonal and diagonal distances
+// [grid units], its owner bits, and whether the diagonal offers land in bucket cur + 1.
+struct Offers {
+  float ortho;
+  float diag;
+  std::uint64_t owner;
+  bool near;
+};
+inline Offers offersOf(std::uint64_t ku, const BucketLimits& b) {
+  const float du = std::bit_cast<float>(distanceBits(ku));
+  const float dd = du + kSqrt2;
+  return {du + 1.0f, dd, ku & kOwnerMask, dd < b.two};
+}
+
 // A real push needs the old distance to lie in a later bucket than the offer's: cur + 1 for
 // orthogonal offers, cur + 1 or cur + 2 for diagonal ones. Pushes are branchless: the cell is
 // always written at the tail, and the tail advances only when the push is real.
@@ -313,13 +327,12 @@ struct Relax {
   Relax(std::uint64_t* k, std::ptrdiff_t padded_width) : keys(k), W(padded_width) {}
   [[gnu::always_inline]] void cell(std::ptrdiff_t u, std::uint64_t ku, const BucketLimits& b,
                                    Tails& t) const {
-    const float du = std::bit_cast<float>(distanceBits(ku));
-    const std::uint64_t owner = ku & kOwnerMask;
+    const Offers o = offersOf(ku, b);
     const std::uint64_t kE = keys[u + 1];
     const std::uint64_t kW = keys[u - 1];
     const std::uint64_t kN = keys[u + W];
     const std::uint64_t kS = keys[u - W];
-    const std::uint64_t ko = keyOf(du + 1.0f, owner);
+    const std::uint64_t ko = keyOf(o.ortho, o.owner);
     std::int32_t* const q1 = t.q1;
     std::size_t t1 = t.t1;
     auto ortho = [&](std::ptrdiff_t v, std::uint64_t kv, std::uint64_t code) {
@@ -332,14 +345,13 @@ struct Relax {
     ortho(u + W, kN, 4);
     ortho(u - W, kS, 5);
 
-    const float dd = du + kSqrt2;
-    const bool near = dd < b.two;
+    const bool near = o.near;
     std::int32_t* const qd = near ? q1 : t.q2;
     std::size_t td = near ? t1 : t.t2;
     // A push needs kv > limit; a diagonal whose corner is blocked offers all ones and may not
     // push, so its limit is all ones too.
     const std::uint64_t limit = (near ? b.b2_key : b.b3_key) - 1;
-    const std::uint64_t kd = keyOf(dd, owner);
+    const std::uint64_t kd = keyOf(o.diag, o.owner);
     const std::uint64_t cE = std::uint64_t{kE == kBlocked};
     const std::uint64_t cW = std::uint64_t{kW == kBlocked};
     const std::uint64_t cN = std::uint64_t{kN == kBlocked};
@@ -368,6 +380,21 @@ struct Relax {
 }  // namespace portable
 
 #if DC_AVX512_KERNEL
+// The vector kernels' relaxed keys back to the grid, in their lane order (E, W, N, S, NE, NW, SE,
+// SW), one store each: wider stores that straddle cells would defeat store-to-load forwarding into
+// the next cell's loads.
+inline void storeNeighbourKeys(std::uint64_t* keys, std::ptrdiff_t u, std::ptrdiff_t W,
+                               const std::uint64_t* k) {
+  keys[u + 1] = k[0];
+  keys[u - 1] = k[1];
+  keys[u + W] = k[2];
+  keys[u - W] = k[3];
+  keys[u + W + 1] = k[4];
+  keys[u + W - 1] = k[5];
+  keys[u - W + 1] = k[6];
+  keys[u - W - 1] = k[7];
+}
+
 // The same relaxation on one 8-lane vector: the eight neighbour keys in the portable order
 // (E, W, N, S, NE, NW, SE, SW) are loaded and stored one by one, but offers, minima, corner rules
 // and push decisions take one instruction each for all lanes, and the pushed cells are compressed
@@ -398,29 +425,20 @@ struct Relax {
   }
   [[gnu::always_inline]] void cell(std::ptrdiff_t u, std::uint64_t ku, const BucketLimits& b,
                                    Tails& t) const {
-    const float du = std::bit_cast<float>(distanceBits(ku));
-    const std::uint64_t owner = ku & kOwnerMask;
-    const float dd = du + kSqrt2;
-    const bool near = dd < b.two;
+    const Offers o = offersOf(ku, b);
+    const bool near = o.near;
     auto key = [&](std::ptrdiff_t v) { return static_cast<long long>(keys[v]); };
     const __m512i kv =
         _mm512_setr_epi64(key(u + 1), key(u - 1), key(u + W), key(u - W), key(u + W + 1),
                           key(u + W - 1), key(u - W + 1), key(u - W - 1));
     const __mmask8 closed = kClosedDiagonals[_mm512_testn_epi64_mask(kv, kv) & 15u];
     __m512i offer = _mm512_mask_blend_epi64(
-        0xF0, _mm512_set1_epi64(static_cast<long long>(keyOf(du + 1.0f, owner))),
-        _mm512_set1_epi64(static_cast<long long>(keyOf(dd, owner))));
+        0xF0, _mm512_set1_epi64(static_cast<long long>(keyOf(o.ortho, o.owner))),
+        _mm512_set1_epi64(static_cast<long long>(keyOf(o.diag, o.owner))));
     offer = _mm512_mask_mov_epi64(_mm512_or_si512(offer, codes), closed, _mm512_set1_epi64(-1));
     alignas(64) std::uint64_t relaxed[8];
     _mm512_store_si512(relaxed, _mm512_min_epu64(offer, kv));
-    keys[u + 1] = relaxed[0];
-    keys[u - 1] = relaxed[1];
-    keys[u + W] = relaxed[2];
-    keys[u - W] = relaxed[3];
-    keys[u + W + 1] = relaxed[4];
-    keys[u + W - 1] = relaxed[5];
-    keys[u - W + 1] = relaxed[6];
-    keys[u - W - 1] = relaxed[7];
+    storeNeighbourKeys(keys, u, W, relaxed);
     // Push limits: b2_key - 1 for the orthogonal lanes and near diagonals, b3_key - 1 for far
     // ones; closed lanes never push.
     // Masks, not branches: `near` is close to a coin toss from one cell to the next.
@@ -552,10 +570,8 @@ struct Relax {
   }
   [[gnu::always_inline]] void cell(std::ptrdiff_t u, std::uint64_t ku, const BucketLimits& b,
                                    Tails& t) const {
-    const float du = std::bit_cast<float>(distanceBits(ku));
-    const std::uint64_t owner = ku & kOwnerMask;
-    const float dd = du + kSqrt2;
-    const bool near = dd < b.two;
+    const Offers o = offersOf(ku, b);
+    const bool near = o.near;
     auto key = [&](std::ptrdiff_t v) { return static_cast<long long>(keys[v]); };
     const __m256i ko = _mm256_setr_epi64x(key(u + 1), key(u - 1), key(u + W), key(u - W));
     const __m256i kd =
@@ -565,9 +581,10 @@ struct Relax {
     const __m256i closed =
         _mm256_load_si256(reinterpret_cast<const __m256i*>(kClosed.lanes[blocked]));
     const __m256i offer_o = _mm256_or_si256(
-        _mm256_set1_epi64x(static_cast<long long>(keyOf(du + 1.0f, owner))), codes_o);
+        _mm256_set1_epi64x(static_cast<long long>(keyOf(o.ortho, o.owner))), codes_o);
     const __m256i offer_d = _mm256_or_si256(
-        _mm256_or_si256(_mm256_set1_epi64x(static_cast<long long>(keyOf(dd, owner))), codes_d),
+        _mm256_or_si256(_mm256_set1_epi64x(static_cast<long long>(keyOf(o.diag, o.owner))),
+                        codes_d),
         closed);
     auto relaxed = [&](__m256i offer, __m256i kv) {
       return _mm256_castpd_si256(_mm256_blendv_pd(_mm256_castsi256_pd(kv),
@@ -577,14 +594,7 @@ struct Relax {
     alignas(32) std::uint64_t out[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(out), relaxed(offer_o, ko));
     _mm256_store_si256(reinterpret_cast<__m256i*>(out + 4), relaxed(offer_d, kd));
-    keys[u + 1] = out[0];
-    keys[u - 1] = out[1];
-    keys[u + W] = out[2];
-    keys[u - W] = out[3];
-    keys[u + W + 1] = out[4];
-    keys[u + W - 1] = out[5];
-    keys[u - W + 1] = out[6];
-    keys[u - W - 1] = out[7];
+    storeNeighbourKeys(keys, u, W, out);
     // Push limits as in the AVX-512 kernel; closed lanes never push.
     const __m256i limit_o = _mm256_set1_epi64x(static_cast<long long>(b.b2_key - 1));
     const __m256i limit_d =
