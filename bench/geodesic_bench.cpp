@@ -163,13 +163,14 @@ void BM_Bfs(benchmark::State& state) {
   setCounters(state, s);
 }
 
-void BM_Dijkstra(benchmark::State& state) {
+// The scene of the first three arguments (n, map, sources), its field computed once to grow the
+// buffers and then once per iteration.
+void timeGeodesicField(benchmark::State& state, dc::DistanceMode mode,
+                       dc::GeodesicScratch& scratch) {
   const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                             static_cast<int>(state.range(2)));
-  const auto mode = state.range(3) ? dc::DistanceMode::AnyAngle : dc::DistanceMode::Octile;
   dc::GeodesicField field;
-  dc::GeodesicScratch scratch;
-  dc::computeGeodesicField(s.trav, s.geo, s.sources, mode, field, scratch);  // grow the buffers
+  dc::computeGeodesicField(s.trav, s.geo, s.sources, mode, field, scratch);
   for (auto _ : state) {
     dc::computeGeodesicField(s.trav, s.geo, s.sources, mode, field, scratch);
     benchmark::DoNotOptimize(field.distance.data());
@@ -177,22 +178,20 @@ void BM_Dijkstra(benchmark::State& state) {
   setCounters(state, s);
 }
 
+void BM_Dijkstra(benchmark::State& state) {
+  dc::GeodesicScratch scratch;
+  timeGeodesicField(state, state.range(3) ? dc::DistanceMode::AnyAngle : dc::DistanceMode::Octile,
+                    scratch);
+}
+
 // The Octile search with a chosen kernel: 0 = AVX-512, 1 = AVX2, 2 = portable. The counter
 // `ran` says which ran (0, 1, 2 as the argument): a vector kernel the CPU lacks runs as portable.
 void BM_DijkstraKernel(benchmark::State& state) {
-  const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
-                            static_cast<int>(state.range(2)));
-  dc::GeodesicField field;
   dc::GeodesicScratch scratch;
   const dc::SearchKernel kernels[] = {dc::SearchKernel::Avx512, dc::SearchKernel::Avx2,
                                       dc::SearchKernel::Portable};
   scratch.kernel = kernels[state.range(3)];
-  dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, scratch);
-  for (auto _ : state) {
-    dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, scratch);
-    benchmark::DoNotOptimize(field.distance.data());
-  }
-  setCounters(state, s);
+  timeGeodesicField(state, dc::DistanceMode::Octile, scratch);
   const dc::SearchKernel ran = dc::resolveSearchKernel(scratch.kernel);
   state.counters["ran"] = ran == dc::SearchKernel::Avx512 ? 0
                           : ran == dc::SearchKernel::Avx2 ? 1

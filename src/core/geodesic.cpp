@@ -9,10 +9,10 @@
 #include <limits>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define DC_AVX512_KERNEL 1
+#define DC_X86_VECTOR_KERNELS 1
 #include <immintrin.h>
 #else
-#define DC_AVX512_KERNEL 0
+#define DC_X86_VECTOR_KERNELS 0
 #endif
 
 #include "cached_grid.hpp"
@@ -379,7 +379,21 @@ struct Relax {
 
 }  // namespace portable
 
-#if DC_AVX512_KERNEL
+#if DC_X86_VECTOR_KERNELS
+// The vector kernels work on eight lanes in the portable order: E, W, N, S (bits 0-3), then NE,
+// NW, SE, SW (bits 4-7).
+
+// Diagonal lanes whose move cuts a blocked corner, for each mask of blocked orthogonal lanes.
+constexpr std::uint8_t kClosedDiagonals[16] = {0x00, 0x50, 0xA0, 0xF0, 0x30, 0x70, 0xB0, 0xF0,
+                                               0xC0, 0xD0, 0xE0, 0xF0, 0xF0, 0xF0, 0xF0, 0xF0};
+
+// The lanes whose offers land in bucket cur + 2: the diagonal ones when offersOf says they are not
+// near, else none; every other lane's offer lands in cur + 1. A mask, not a branch: `near` is
+// close to a coin toss from one cell to the next.
+inline unsigned farLanes(bool near) {
+  return 0xF0u & (0u - static_cast<unsigned>(!near));
+}
+
 // The vector kernels' relaxed keys back to the grid, in their lane order (E, W, N, S, NE, NW, SE,
 // SW), one store each: wider stores that straddle cells would defeat store-to-load forwarding into
 // the next cell's loads.
@@ -406,11 +420,6 @@ inline void storeNeighbourKeys(std::uint64_t* keys, std::ptrdiff_t u, std::ptrdi
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12 AVX-512 headers
 #pragma GCC diagnostic ignored "-Wuninitialized"
 namespace avx512 {
-
-// Lanes (bits 4-7: NE, NW, SE, SW) whose move cuts a blocked corner, for each mask of blocked
-// orthogonal lanes (bits 0-3: E, W, N, S).
-constexpr std::uint8_t kClosedDiagonals[16] = {0x00, 0x50, 0xA0, 0xF0, 0x30, 0x70, 0xB0, 0xF0,
-                                               0xC0, 0xD0, 0xE0, 0xF0, 0xF0, 0xF0, 0xF0, 0xF0};
 
 struct Relax {
   std::uint64_t* keys;
@@ -441,8 +450,7 @@ struct Relax {
     storeNeighbourKeys(keys, u, W, relaxed);
     // Push limits: b2_key - 1 for the orthogonal lanes and near diagonals, b3_key - 1 for far
     // ones; closed lanes never push.
-    // Masks, not branches: `near` is close to a coin toss from one cell to the next.
-    const auto far = static_cast<unsigned>(0xF0u & (0u - static_cast<unsigned>(!near)));
+    const unsigned far = farLanes(near);
     const __m512i limit = _mm512_mask_blend_epi64(
         static_cast<__mmask8>(far), _mm512_set1_epi64(static_cast<long long>(b.b2_key - 1)),
         _mm512_set1_epi64(static_cast<long long>(b.b3_key - 1)));
@@ -477,8 +485,8 @@ inline int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u,
   for (; x + 8 <= count; x += 8) {
     const __m512i k = _mm512_loadu_si512(row + x);
     const __m256i bits = _mm512_cvtepi64_epi32(_mm512_srli_epi64(k, 32));
-    const __mmask8 live =
-        _mm512_cmpneq_epu64_mask(k, zero) & _mm512_cmpneq_epu64_mask(k, unreached);
+    const __mmask8 traversable = _mm512_cmpneq_epu64_mask(k, zero);
+    const __mmask8 live = traversable & _mm512_cmpneq_epu64_mask(k, unreached);
     const auto reached = static_cast<__mmask8>(live & _mm256_cmplt_epu32_mask(bits, below));
     _mm256_storeu_ps(dist + base + x,
                      _mm256_mask_mul_ps(inf, reached, _mm256_castsi256_ps(bits), res));
@@ -493,8 +501,7 @@ inline int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u,
     _mm256_storeu_si256(
         reinterpret_cast<__m256i*>(parent + base + x),
         _mm256_mask_sub_epi32(none, has_parent, q, _mm256_permutevar8x32_epi32(steps, move)));
-    _mm512_storeu_si512(row + x,
-                        _mm512_mask_mov_epi64(zero, _mm512_cmpneq_epu64_mask(k, zero), unreached));
+    _mm512_storeu_si512(row + x, _mm512_mask_mov_epi64(zero, traversable, unreached));
   }
   return x;
 }
@@ -543,8 +550,7 @@ struct ClosedTable {
   alignas(32) std::int64_t lanes[16][4];
   constexpr ClosedTable() : lanes{} {
     for (int m = 0; m < 16; ++m)
-      for (int d = 0; d < 4; ++d)
-        lanes[m][d] = (avx512::kClosedDiagonals[m] >> (4 + d)) & 1 ? -1 : 0;
+      for (int d = 0; d < 4; ++d) lanes[m][d] = (kClosedDiagonals[m] >> (4 + d)) & 1 ? -1 : 0;
   }
 };
 constexpr ClosedTable kClosed{};
@@ -603,7 +609,7 @@ struct Relax {
         static_cast<unsigned>(_mm256_movemask_pd(_mm256_castsi256_pd(greater(ko, limit_o))));
     const auto push_d = static_cast<unsigned>(
         _mm256_movemask_pd(_mm256_castsi256_pd(_mm256_andnot_si256(closed, greater(kd, limit_d)))));
-    const auto far = static_cast<unsigned>(0xF0u & (0u - static_cast<unsigned>(!near)));
+    const unsigned far = farLanes(near);
     const unsigned push = push_o | (push_d << 4);
     const unsigned m1 = push & ~far;
     const unsigned m2 = push & far;
@@ -630,7 +636,7 @@ struct Relax {
 template <bool kWriteAsSettled, bool kPrefetch>
 SearchResult searchWith(SearchKernel kernel, std::uint64_t* keys, Queue& q, const Padding& pad,
                         int* order, const FieldWriter& out, StopRule& stop) {
-#if DC_AVX512_KERNEL
+#if DC_X86_VECTOR_KERNELS
   if (kernel == SearchKernel::Avx512)
     return avx512::search<kWriteAsSettled, kPrefetch>(keys, q, pad, order, out, stop);
   if (kernel == SearchKernel::Avx2)
@@ -642,8 +648,8 @@ SearchResult searchWith(SearchKernel kernel, std::uint64_t* keys, Queue& q, cons
 
 // Every cell from the keys, one sequential pass, which also turns every traversable cell's key
 // back into "unreached" for the next call.
-void unpackAll(bool simd, std::uint64_t* keys, const Padding& pad, int h, const Unpacker& u,
-               GeodesicField& out) {
+void unpackAll(bool vector_unpack, std::uint64_t* keys, const Padding& pad, int h,
+               const Unpacker& u, GeodesicField& out) {
   float* dist = out.distance.data();
   std::int32_t* owner = out.owner.data();
   std::int32_t* parent = out.parent.data();
@@ -651,10 +657,10 @@ void unpackAll(bool simd, std::uint64_t* keys, const Padding& pad, int h, const 
     std::uint64_t* row = keys + pad.at(0, y);
     const int base = y * pad.w;
     int first = 0;
-#if DC_AVX512_KERNEL
-    if (simd) first = avx512::unpackRow(row, pad.w, base, u, dist, owner, parent);
+#if DC_X86_VECTOR_KERNELS
+    if (vector_unpack) first = avx512::unpackRow(row, pad.w, base, u, dist, owner, parent);
 #endif
-    (void)simd;
+    (void)vector_unpack;
     for (int x = first; x < pad.w; ++x) {
       const std::uint64_t k = row[x];
       u.write(k, base + x, dist, owner, parent);
@@ -778,7 +784,7 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   const bool prefetch = n > detail::kCachedGridCells;
   const SearchKernel kernel = resolveSearchKernel(scratch.kernel);
   // The vector unpack passes need AVX-512.
-  const bool simd = kernel == SearchKernel::Avx512;
+  const bool vector_unpack = kernel == SearchKernel::Avx512;
   const SearchResult found =
       write_as_settled
           ? (prefetch ? searchWith<true, true>(kernel, keys, q, pad, order, writer, rule)
@@ -804,11 +810,12 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
     // One pass writes the field and restores every key.
     const std::uint32_t below =
         found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
-    unpackAll(simd, keys, pad, h, Unpacker(w, res, below), out);
+    unpackAll(vector_unpack, keys, pad, h, Unpacker(w, res, below), out);
     out.order.resize(found.settled);
     std::size_t first = 0;
-#if DC_AVX512_KERNEL
-    if (simd) first = avx512::unpadAll(pad, settled.data(), found.settled, out.order.data());
+#if DC_X86_VECTOR_KERNELS
+    if (vector_unpack)
+      first = avx512::unpadAll(pad, settled.data(), found.settled, out.order.data());
 #endif
     for (std::size_t i = first; i < found.settled; ++i) out.order[i] = pad.unpad(settled[i]);
   }
@@ -911,7 +918,7 @@ float runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
 }  // namespace
 
 SearchKernel resolveSearchKernel(SearchKernel requested) {
-#if DC_AVX512_KERNEL
+#if DC_X86_VECTOR_KERNELS
   static const bool avx512 =
       __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
       __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");

@@ -1,8 +1,8 @@
 // Internal to geodesic.cpp: the Octile bucket loop. geodesic.cpp includes this file once per
-// search kernel, each time inside a namespace that first defines `Relax` (one settled cell's eight
-// relaxations), the second time inside an AVX-512 target region. Hence no include guard: every
-// inclusion is a separate copy of the loop, compiled for its own instruction set, with no symbol
-// shared between the copies.
+// search kernel (portable, AVX-512, AVX2), each time inside a namespace that first defines `Relax`
+// (one settled cell's eight relaxations), the vector ones inside their target regions. Hence no
+// include guard: every inclusion is a separate copy of the loop, compiled for its own instruction
+// set, with no symbol shared between the copies.
 
 // Settles cells bucket by bucket, writing them to `order` as padded indices (and, with
 // kWriteAsSettled, their field values through `out`).
