@@ -20,7 +20,10 @@ dc_add_test(core_tests
     core/geodesic_test.cpp
     core/geodesic_stop_test.cpp
     core/direction_field_test.cpp
+    core/sweep_cells_test.cpp
   LIBS discoverage::core)
+# sweep_cells_test checks an internal header of the core library.
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 
 find_package(PNG REQUIRED)  # the PNG tests encode their inputs with libpng
 dc_add_test(io_tests

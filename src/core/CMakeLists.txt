@@ -5,6 +5,7 @@ add_library(discoverage_core
   sensor.cpp
   geodesic.cpp
   direction_field.cpp
+  sweep_cells.cpp
   frontier_partition.cpp
 )
 target_include_directories(discoverage_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -7,6 +7,7 @@
 
 #include "cached_grid.hpp"
 #include "discoverage/core/line_of_sight.hpp"
+#include "sweep_cells.hpp"
 
 namespace dc {
 namespace {
@@ -25,6 +26,9 @@ constexpr double kInfD = std::numeric_limits<double>::infinity();
 // with 1 source and 73 % with 16, so they take the walk too). A few hidden cells are cheaper to
 // reach by their parent chains.
 constexpr std::size_t kSettleWalkShare = 4;
+// The octants that sweep across rows run on transposed grids once the other octants examined at
+// least 1 / kTransposeShare of the grid's cells.
+constexpr std::size_t kTransposeShare = 10;
 
 // One octant in a frame (u, v) relative to the source point: u >= 0 is the depth along the primary
 // axis, v the offset along the secondary axis, and the octant holds the cells whose centre slope
@@ -36,18 +40,28 @@ struct Octant {
   bool swap;  // primary axis is y
 };
 
+// What one sweep reads (`cells`, sweep_cells.hpp) and writes (`vis`), in a frame of w x h cells.
+// With `transposed` the frame is the transpose of the real grids: its cell (x, y) is the grid's
+// cell (y, x), and the source point is swapped too. Ties are decided by segmentClear on the real
+// `blocking` grid either way.
+template <class Cells>
 struct SweepContext {
+  Cells cells;
+  std::uint8_t* vis;
+  int w;
+  int h;
+  bool transposed;
   const Grid<std::uint8_t>& blocking;
-  const Grid<std::int32_t>& owner;
-  Grid<std::uint8_t>& visible;
   DirectionScratch& scratch;
   int margin;
 };
 
-void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
-  const Grid<std::uint8_t>& blocking = ctx.blocking;
-  const int w = blocking.width();
-  const int h = blocking.height();
+// Sweeps one octant of `source` at p [grid units of ctx's frame]; returns the cells it examined.
+template <class Cells>
+std::size_t sweepOctant(SweepContext<Cells>& ctx, Vec2 p, std::int32_t source, Octant oct) {
+  const Cells& cells = ctx.cells;
+  const int w = ctx.w;
+  const int h = ctx.h;
   const int cx0 = static_cast<int>(std::floor(p.x));
   const int cy0 = static_cast<int>(std::floor(p.y));
   const double fx = p.x - cx0;
@@ -67,14 +81,14 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
   const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(cy0) * w + cx0;
   const int k_in_lo = oct.sb > 0 ? -b0 : b0 - b_len + 1;
   const int k_in_hi = oct.sb > 0 ? b_len - 1 - b0 : b0;
-  // Raw pointers in locals: stores through the uint8 visibility grid could alias anything else.
-  const std::uint8_t* const blk = blocking.data();
-  const std::int32_t* const own = ctx.owner.data();
-  std::uint8_t* const vis = ctx.visible.data();
+  std::uint8_t* const vis = ctx.vis;
   const int margin = ctx.margin;
+  // Rows of a column follow each other in memory: the fast path takes whole runs.
+  const bool contiguous = oct.swap;
 
   auto& current = ctx.scratch.current;
   auto& next = ctx.scratch.next;
+  std::size_t examined = 0;
   current.clear();
   current.push_back({-kWedgeMargin, 1.0 + kWedgeMargin, 0});
   for (int j = 0; !current.empty(); ++j) {
@@ -99,6 +113,7 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
       // Rows whose closed square meets the closed v-range of the wedge in this column.
       const int kmin = static_cast<int>(std::ceil(vmin + fv - 1.0));
       const int kmax = static_cast<int>(std::floor(vmax + fv));
+      examined += static_cast<std::size_t>(std::max(0, kmax - kmin + 1));
       const std::size_t first_child = next.size();
       // Rows whose centre slope lies clear of both wedge edges, of the octant's edges and of slope
       // 1 (by twice the tie margin, far beyond rounding): an unblocked one is visible without the
@@ -115,8 +130,12 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
       int last_owned = iv.last_owned;
       for (int k = kmin; k <= kmax; ++k) {
         const std::ptrdiff_t idx = column + k * step_b;
-        if (k >= fast_lo && k <= fast_hi && blk[idx] == 0) {
-          if (own[idx] == source) {
+        if (k >= fast_lo && k <= fast_hi && !cells.blocks(idx)) {
+          if (contiguous) {
+            bool owned = false;
+            k += cells.markOwnedRun(vis, idx, step_b, fast_hi - k + 1, source, owned) - 1;
+            if (owned) last_owned = j;
+          } else if (cells.owned(idx, source)) {
             last_owned = j;
             vis[idx] = 1;
           }
@@ -124,9 +143,9 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
         }
         const bool inside = k >= k_in_lo && k <= k_in_hi;
         const bool is_source_cell = j == 0 && k == 0;  // never blocks (segmentClear's end cell)
-        const bool blocks = !is_source_cell && (!inside || blk[idx] != 0);
+        const bool blocks = !is_source_cell && (!inside || cells.blocks(idx));
         if (!blocks) {
-          if (own[idx] != source) continue;
+          if (!cells.owned(idx, source)) continue;
           last_owned = j;
           if (uc <= 0.0 || vis[idx]) continue;
           // Exact octant membership (slope in [0, 1]) without rounding; the slope itself only
@@ -143,8 +162,11 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
           if (!tie) {
             vis[idx] = 1;
           } else {
-            const Cell c = blocking.cellOf(static_cast<int>(idx));
-            vis[idx] = segmentClear(blocking, p, Vec2{c.x + 0.5, c.y + 0.5}) ? 1 : 0;
+            const Vec2 c{static_cast<double>(idx % w) + 0.5, static_cast<double>(idx / w) + 0.5};
+            const bool clear = ctx.transposed
+                                   ? segmentClear(ctx.blocking, Vec2{p.y, p.x}, Vec2{c.y, c.x})
+                                   : segmentClear(ctx.blocking, p, c);
+            vis[idx] = clear ? 1 : 0;
           }
           continue;
         }
@@ -177,6 +199,7 @@ void sweepOctant(SweepContext& ctx, Vec2 p, std::int32_t source, Octant oct) {
     }
     current.swap(next);
   }
+  return examined;
 }
 
 // First corners from visibility and parents: visible cells and seeds are their own first corner,
@@ -264,26 +287,70 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     std::fill(out.visible.begin(), out.visible.end(), std::uint8_t{0});
   }
 
-  SweepContext ctx{blocking, field.owner, out.visible, scratch, options.ownership_margin};
-  constexpr Octant kOctants[8] = {{1, 1, false}, {1, -1, false}, {-1, 1, false}, {-1, -1, false},
-                                  {1, 1, true},  {1, -1, true},  {-1, 1, true},  {-1, -1, true}};
-  for (std::size_t s = 0; s < sources.size(); ++s) {
-    const Vec2 p = geometry.toGridUnits(sources[s]);
-    // A source on a grid line next to a blocking cell (or the map edge) sees nothing: every
-    // segment from it touches that square (conventions: touching blocks).
+  // Octants whose primary axis is y walk rows in memory order; the others (primary axis x) walk
+  // columns across rows. Once the first group shows that the sources see much of a large map, the
+  // others run on transposed byte codes, which cost about as much as a tenth of the grid swept
+  // across rows (bench/geodesic_bench.cpp BM_DirectionField at 1024^2).
+  const int margin = options.ownership_margin;
+  const std::size_t cells = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  SweepContext<detail::DirectCells> direct{{blocking.data(), field.owner.data()},
+                                           out.visible.data(),
+                                           w,
+                                           h,
+                                           false,
+                                           blocking,
+                                           scratch,
+                                           margin};
+  constexpr Octant kAlongRows[4] = {{1, 1, true}, {1, -1, true}, {-1, 1, true}, {-1, -1, true}};
+  constexpr Octant kAcrossRows[4] = {
+      {1, 1, false}, {1, -1, false}, {-1, 1, false}, {-1, -1, false}};
+  // A source on a grid line next to a blocking cell (or the map edge) sees nothing: every segment
+  // from it touches that square (conventions: touching blocks).
+  auto seesNothing = [&](Vec2 p) {
     const Cell own{static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
     const bool on_x = p.x == own.x;
     const bool on_y = p.y == own.y;
     auto blocks = [&](int x, int y) { return !blocking.contains(x, y) || blocking.at(x, y) != 0; };
-    if ((on_x && blocks(own.x - 1, own.y)) || (on_y && blocks(own.x, own.y - 1)) ||
-        (on_x && on_y && blocks(own.x - 1, own.y - 1)))
-      continue;
+    return (on_x && blocks(own.x - 1, own.y)) || (on_y && blocks(own.x, own.y - 1)) ||
+           (on_x && on_y && blocks(own.x - 1, own.y - 1));
+  };
+  std::size_t examined = 0;
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    const Vec2 p = geometry.toGridUnits(sources[s]);
+    if (seesNothing(p)) continue;
     // The source's own cell: its centre may sit at u = 0 in every octant, where the sweep has no
     // slope for it.
+    const Cell own{static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
     const int own_index = geometry.index(own);
     if (field.owner[own_index] == static_cast<std::int32_t>(s))
       out.visible[own_index] = segmentClear(blocking, p, Vec2{own.x + 0.5, own.y + 0.5}) ? 1 : 0;
-    for (const Octant& oct : kOctants) sweepOctant(ctx, p, static_cast<std::int32_t>(s), oct);
+    for (const Octant& oct : kAlongRows)
+      examined += sweepOctant(direct, p, static_cast<std::int32_t>(s), oct);
+  }
+  const bool transpose = cells > detail::kCachedGridCells &&
+                         sources.size() <= detail::TransposedCodes::kMaxSources &&
+                         examined * kTransposeShare >= cells;
+  if (transpose) {
+    detail::transposeCodes(blocking, field.owner, scratch.codes_t);
+    scratch.visible_t.reset(h, w, 0);
+    SweepContext<detail::TransposedCodes> transposed{
+        {scratch.codes_t.data()}, scratch.visible_t.data(), h, w, true, blocking, scratch, margin};
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const Vec2 p = geometry.toGridUnits(sources[s]);
+      if (seesNothing(p)) continue;
+      // The frame's rows are the grid's columns: the same octant with its axes swapped.
+      for (const Octant& oct : kAcrossRows)
+        sweepOctant(transposed, Vec2{p.y, p.x}, static_cast<std::int32_t>(s),
+                    Octant{oct.sa, oct.sb, true});
+    }
+    detail::mergeTransposed(scratch.visible_t, out.visible);
+  } else {
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const Vec2 p = geometry.toGridUnits(sources[s]);
+      if (seesNothing(p)) continue;
+      for (const Octant& oct : kAcrossRows)
+        sweepOctant(direct, p, static_cast<std::int32_t>(s), oct);
+    }
   }
 
   if (settle_order) {

@@ -29,13 +29,15 @@ Vec2 randomFreePoint(const Grid<std::uint8_t>& blocking, std::mt19937& rng, int 
 // Compares the sweep's visibility with segmentClear for every reached cell; returns mismatches.
 int visibilityMismatches(const Grid<std::uint8_t>& blocking, const GridGeometry& geo,
                          const std::vector<Vec2>& src, const DirectionOptions& opt,
-                         int* invented = nullptr) {
+                         int* invented = nullptr, bool* transposed = nullptr) {
   GeodesicField field;
   GeodesicScratch gs;
   DirectionField dir;
   DirectionScratch ds;
   computeGeodesicField(invert(blocking), geo, src, DistanceMode::Octile, field, gs);
   computeDirectionField(blocking, geo, src, field, dir, ds, opt);
+  // The sweep ran half its octants on transposed grids.
+  if (transposed) *transposed = ds.visible_t.size() == blocking.size();
   int bad = 0;
   for (int q : field.order) {
     // In grid units, as the field does: converting cell centres to metres and back would perturb
@@ -76,9 +78,12 @@ TEST(DirectionField, SweepVisibilityWithManySources) {
   DirectionOptions full;
   full.ownership_margin = 1 << 30;
   int total_pruned = 0, total_cells = 0;
-  for (int map = 0; map < 20; ++map) {
-    const auto blocking = test::randomMask(40, 30, 0.12, 700u + map);
-    const GridGeometry geo{40, 30, 0.1, {1.0, -2.0}};
+  // The last four maps are large and sparse: long unblocked runs shared by several sources.
+  for (int map = 0; map < 24; ++map) {
+    const bool large = map >= 20;
+    const int w = large ? 150 + map : 40, h = large ? 110 : 30;
+    const auto blocking = test::randomMask(w, h, large ? 0.005 * (map - 19) : 0.12, 700u + map);
+    const GridGeometry geo{w, h, 0.1, {1.0, -2.0}};
     std::vector<Vec2> src;
     for (int i = 0; i < 6; ++i) {
       const Vec2 g = randomFreePoint(blocking, rng, i % 2);
@@ -88,10 +93,39 @@ TEST(DirectionField, SweepVisibilityWithManySources) {
     int invented = 0;
     total_pruned += visibilityMismatches(blocking, geo, src, DirectionOptions{}, &invented);
     EXPECT_EQ(invented, 0);
-    total_cells += 40 * 30;
+    total_cells += w * h;
   }
   std::printf("ownership pruning lost %d of %d cells\n", total_pruned, total_cells);
   EXPECT_LE(total_pruned, total_cells / 100);
+}
+
+// Grids above 2^16 cells whose sources see much of them sweep half the octants on transposed
+// grids (16 x 16 tiles, here with partial ones at the edges).
+TEST(DirectionField, SweepOnTransposedGridsEqualsSegmentClear) {
+  std::mt19937 rng(31);
+  DirectionOptions full;
+  full.ownership_margin = 1 << 30;
+  for (int map = 0; map < 3; ++map) {
+    const int w = 301 + 7 * map, h = 229 + 5 * map;
+    const auto blocking = test::randomMask(w, h, 0.004 * (map + 1), 900u + map);
+    const GridGeometry geo{w, h, 1.0, {0.0, 0.0}};
+    for (int kind = 0; kind < 4; ++kind) {
+      const std::vector<Vec2> one{randomFreePoint(blocking, rng, kind)};
+      bool transposed = false;
+      ASSERT_EQ(visibilityMismatches(blocking, geo, one, full, nullptr, &transposed), 0)
+          << "map " << map << " kind " << kind;
+      EXPECT_TRUE(transposed) << "map " << map << " kind " << kind;
+    }
+    std::vector<Vec2> many;
+    for (int i = 0; i < 5; ++i) many.push_back(randomFreePoint(blocking, rng, i % 4));
+    bool transposed = false;
+    ASSERT_EQ(visibilityMismatches(blocking, geo, many, full, nullptr, &transposed), 0)
+        << "map " << map;
+    EXPECT_TRUE(transposed) << "map " << map;
+    int invented = 0;
+    visibilityMismatches(blocking, geo, many, DirectionOptions{}, &invented);
+    EXPECT_EQ(invented, 0) << "map " << map;
+  }
 }
 
 struct Scene {

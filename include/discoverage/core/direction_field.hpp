@@ -62,6 +62,10 @@ struct DirectionScratch {
   std::vector<Interval> current;
   std::vector<Interval> next;
   std::vector<std::int32_t> chain;  ///< parent chain being resolved to its first corner
+  /// Transposed blocking and ownership codes and visibility, for the sweep's octants whose columns
+  /// run across rows, on large grids.
+  Grid<std::uint8_t> codes_t;
+  Grid<std::uint8_t> visible_t;
 };
 
 /// Computes first corners for every cell reached by `field` (computed on the same geometry from the

@@ -1,0 +1,53 @@
+#pragma once
+// Internal to direction_field.cpp: the two views of the grids that its visibility sweep reads.
+//
+// The sweep walks an octant column by column. In half of the octants a column runs along a grid
+// row, in the other half across rows, one cache line per cell (and, at power-of-two widths, all of
+// a column's lines in the same cache sets). Those octants can instead run along the rows of
+// transposed copies; to make the copies cheap, blocking and ownership are packed into one byte per
+// cell there (TransposedCodes).
+
+#include <cstddef>
+#include <cstdint>
+
+#include "discoverage/core/grid.hpp"
+
+namespace dc::detail {
+
+/// The real grids, indexed like them.
+struct DirectCells {
+  const std::uint8_t* blocking;  ///< != 0 blocks
+  const std::int32_t* owner;     ///< owner source per cell, -1 = reached by none
+
+  bool blocks(std::ptrdiff_t i) const { return blocking[i] != 0; }
+  bool owned(std::ptrdiff_t i, std::int32_t source) const { return owner[i] == source; }
+  /// Marks visible (vis = 1) the cells `source` owns along a run that starts at `first` and steps
+  /// by `step` (+1 or -1) in memory, up to `count` cells or the first blocking one. Returns the
+  /// cells passed (never the blocking one); sets `owned` when one of them is owned by `source`.
+  int markOwnedRun(std::uint8_t* vis, std::ptrdiff_t first, std::ptrdiff_t step, int count,
+                   std::int32_t source, bool& owned) const;
+};
+
+/// Byte codes of a transposed grid: kBlockingCode, 0 = reached by no source, s + 1 = owned by s.
+struct TransposedCodes {
+  static constexpr std::uint8_t kBlockingCode = 255;
+  /// Sources with an index up to this fit a code.
+  static constexpr std::size_t kMaxSources = 254;
+  const std::uint8_t* codes;
+
+  bool blocks(std::ptrdiff_t i) const { return codes[i] == kBlockingCode; }
+  bool owned(std::ptrdiff_t i, std::int32_t source) const { return codes[i] == source + 1; }
+  /// As DirectCells::markOwnedRun.
+  int markOwnedRun(std::uint8_t* vis, std::ptrdiff_t first, std::ptrdiff_t step, int count,
+                   std::int32_t source, bool& owned) const;
+};
+
+/// codes_t (h x w) = the transposed codes of `blocking` and `owner` (w x h). Contract: every
+/// owner index is below TransposedCodes::kMaxSources and blocking cells are owned by none.
+void transposeCodes(const Grid<std::uint8_t>& blocking, const Grid<std::int32_t>& owner,
+                    Grid<std::uint8_t>& codes_t);
+
+/// visible (w x h) |= the transpose of visible_t (h x w).
+void mergeTransposed(const Grid<std::uint8_t>& visible_t, Grid<std::uint8_t>& visible);
+
+}  // namespace dc::detail
