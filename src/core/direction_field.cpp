@@ -268,22 +268,24 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   const std::size_t sparse_limit = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) / 4;
   // The settle order reads parents at scattered places, cheap while the grid stays in cache or
   // when few cells are reached; sequential passes win on large fields.
-  const bool settle_order =
+  bool settle_order =
       field.order.size() < sparse_limit ||
       static_cast<std::size_t>(w) * static_cast<std::size_t>(h) <= detail::kCachedGridCells;
   const bool sized = out.first_corner.width() == w && out.first_corner.height() == h &&
                      out.visible.width() == w && out.visible.height() == h;
+  // First corners left by a dense call; resolving by the first sequential pass writes every one
+  // anyway, so they are filled only when the settle order resolves the field.
+  bool stale_corners = false;
   if (!sized) {
     out.first_corner.reset(w, h, -1);
     out.visible.reset(w, h, 0);
-  } else if (out.reached.size() < sparse_limit) {
+  } else if (!out.many_reached) {
     for (const int q : out.reached) {
       out.first_corner[q] = -1;
       out.visible[q] = 0;
     }
   } else {
-    // Resolving by chain passes writes every first corner itself.
-    if (settle_order) std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
+    stale_corners = true;
     std::fill(out.visible.begin(), out.visible.end(), std::uint8_t{0});
   }
 
@@ -340,8 +342,8 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
       if (seesNothing(p)) continue;
       // The frame's rows are the grid's columns: the same octant with its axes swapped.
       for (const Octant& oct : kAcrossRows)
-        sweepOctant(transposed, Vec2{p.y, p.x}, static_cast<std::int32_t>(s),
-                    Octant{oct.sa, oct.sb, true});
+        examined += sweepOctant(transposed, Vec2{p.y, p.x}, static_cast<std::int32_t>(s),
+                                Octant{oct.sa, oct.sb, true});
     }
     detail::mergeTransposed(scratch.visible_t, out.visible);
   } else {
@@ -349,17 +351,28 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
       const Vec2 p = geometry.toGridUnits(sources[s]);
       if (seesNothing(p)) continue;
       for (const Octant& oct : kAcrossRows)
-        sweepOctant(direct, p, static_cast<std::int32_t>(s), oct);
+        examined += sweepOctant(direct, p, static_cast<std::int32_t>(s), oct);
     }
   }
 
+  // Every visible cell was examined: with fewer examined than a quarter of the reached cells, the
+  // first pass of resolveFirstCorners would only find that most are hidden and take the settle
+  // order after all.
+  settle_order = settle_order || examined * kSettleWalkShare < field.order.size();
   if (settle_order) {
+    if (stale_corners) std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
     resolveInSettleOrder(field, out.visible, out.first_corner);
   } else {
     resolveFirstCorners(field, out.visible, out.first_corner, scratch.chain);
   }
-  out.reached.reserve(field.order.capacity());  // assign() would allocate the exact size each time
-  out.reached.assign(field.order.begin(), field.order.end());
+  // The next call clears few reached cells one by one, and many by fills.
+  out.many_reached = field.order.size() >= sparse_limit;
+  if (out.many_reached) {
+    out.reached.clear();
+  } else {
+    out.reached.reserve(sparse_limit);  // assign() would allocate the exact size each time
+    out.reached.assign(field.order.begin(), field.order.end());
+  }
 }
 
 Vec2 firstSegmentDirection(const GridGeometry& geometry, Vec2 p, const DirectionField& directions,

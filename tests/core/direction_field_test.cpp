@@ -182,18 +182,22 @@ TEST(DirectionField, FirstCornersFollowTheSettleOrderRecursionAndBuffersAreReusa
   DirectionField reused;
   DirectionScratch reused_scratch;
   for (DistanceMode mode : {DistanceMode::Octile, DistanceMode::AnyAngle}) {
-    // Maps 10-13 have more than 2^16 cells, where dense fields resolve hidden cells after one
+    // Maps 10-14 have more than 2^16 cells, where dense fields resolve hidden cells after one
     // sequential pass: not at all when none is hidden (11), by parent chains when few are (12),
-    // along the settle order when many are (10, 13). The hidden shares are checked below.
-    bool none_hidden = false, few_hidden = false, many_hidden = false;
-    for (int map = 0; map < 14; ++map) {
+    // along the settle order when many are (14). When the sweep examined few cells, nearly all are
+    // hidden and the settle order resolves them without the pass (10, 13). The hidden shares are
+    // checked below.
+    bool none_hidden = false, few_hidden = false, half_hidden = false, most_hidden = false;
+    for (int map = 0; map < 15; ++map) {
       Scene s;
       const bool large = map >= 10;
       const int w = large ? 300 : 20 + 3 * map, h = large ? 240 : 35 - 2 * map;
-      if (map == 11 || map == 12) {
+      if (map == 11 || map == 12 || map == 14) {
         s.blocking = Grid<std::uint8_t>(w, h, 0);
         if (map == 12)
           for (int y = 90; y < 150; ++y) s.blocking.at(200, y) = s.blocking.at(201, y) = 1;
+        if (map == 14)  // a wall with a gap at the top, right of the source
+          for (int y = 0; y < 200; ++y) s.blocking.at(150, y) = s.blocking.at(151, y) = 1;
       } else {
         s.blocking = test::randomMask(w, h, map == 13 ? 0.3 : 0.2, 60u + map);
       }
@@ -219,13 +223,15 @@ TEST(DirectionField, FirstCornersFollowTheSettleOrderRecursionAndBuffersAreReusa
                     hidden, s.field.order.size(), share);
         none_hidden |= hidden == 0;
         few_hidden |= hidden > 0 && share < 0.2;
-        many_hidden |= share > 0.3;
+        half_hidden |= share > 0.3 && share < 0.7;
+        most_hidden |= share > 0.95;
       }
       computeDirectionField(s.blocking, s.geo, s.src, s.field, reused, reused_scratch);
       EXPECT_EQ(reused.first_corner, s.dir.first_corner);
       EXPECT_EQ(reused.visible, s.dir.visible);
     }
-    EXPECT_TRUE(none_hidden && few_hidden && many_hidden) << "a resolution path went untested";
+    EXPECT_TRUE(none_hidden && few_hidden && half_hidden && most_hidden)
+        << "a resolution path went untested";
   }
 }
 

@@ -36,9 +36,11 @@ struct DirectionField {
   Grid<std::int32_t> first_corner;
   /// 1 where the reached cell is visible from its owner source (the sweep's result), else 0.
   Grid<std::uint8_t> visible;
-  /// The reached cells of the field this was computed from (its `order`): the cells holding
-  /// values, which the next call clears one by one when they are few.
+  /// The cells holding values, which the next call clears one by one: the reached cells of the
+  /// field this was computed from (its `order`) when they are under a quarter of the grid, else
+  /// empty, with `many_reached` set (the next call clears the grids by fills).
   std::vector<int> reached;
+  bool many_reached = false;
 };
 
 /// Tuning of computeDirectionField.
@@ -75,7 +77,8 @@ struct DirectionScratch {
 /// Cost: O(cells swept) plus the segmentClear fallbacks at exact shadow-edge ties, plus resolving
 /// first corners: when the field reaches under a quarter of the grid (a bounded search, or an early
 /// exploration) or the grid has at most 2^16 cells, they are resolved in the field's settle order,
-/// which lists parents before children, O(cells reached now and before); otherwise by one
+/// which lists parents before children, O(cells reached now and before); also when the sweep
+/// examined under a quarter of the reached cells (so most are hidden); otherwise by one
 /// sequential pass over the grid for the visible cells, then, for the hidden ones, a walk along
 /// the settle order when they are at least a quarter of the reached cells, or else their parent
 /// chains (each cell once). All give the same result. A bounded field (GeodesicField::complete
