@@ -202,6 +202,11 @@ std::size_t sweepOctant(SweepContext<Cells>& ctx, Vec2 p, std::int32_t source, O
   return examined;
 }
 
+// Prefetch distance of the settle-order walks [cells in settle order]: their reads follow one
+// wavefront per source around the grid, beyond the cache on large grids. 64 measured best among
+// 16, 32 and 64 (BM_DirectionField at 1024^2, random blocks with 16 sources).
+constexpr std::size_t kWalkPrefetch = 64;
+
 // First corners from visibility and parents: visible cells and seeds are their own first corner,
 // every other reached cell inherits its parent's. One sequential pass settles the first group and
 // counts the rest (none in open rooms). When the rest is a large share of the field (hidden cells
@@ -224,8 +229,15 @@ void resolveFirstCorners(const GeodesicField& field, const Grid<std::uint8_t>& v
   }
   if (pending == 0) return;
   if (pending * kSettleWalkShare >= field.order.size()) {
-    for (const int q : field.order)
+    const int* order = field.order.data();
+    const std::size_t count = field.order.size();
+    for (std::size_t i = 0; i < count; ++i) {
+      const int ahead = order[std::min(i + kWalkPrefetch, count - 1)];
+      __builtin_prefetch(fc + ahead, 1);
+      __builtin_prefetch(parent + ahead);
+      const int q = order[i];
       if (fc[q] == kPending) fc[q] = fc[parent[q]];
+    }
     return;
   }
   for (int q = 0; q < n; ++q) {
@@ -243,11 +255,20 @@ void resolveFirstCorners(const GeodesicField& field, const Grid<std::uint8_t>& v
 
 // The same result in the field's settle order, where every parent comes before its children.
 void resolveInSettleOrder(const GeodesicField& field, const Grid<std::uint8_t>& visible,
-                          Grid<std::int32_t>& first_corner) {
+                          Grid<std::int32_t>& first_corner, bool prefetch) {
   const std::int32_t* parent = field.parent.data();
   const std::uint8_t* vis = visible.data();
   std::int32_t* fc = first_corner.data();
-  for (const int q : field.order) {
+  const int* order = field.order.data();
+  const std::size_t count = field.order.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (prefetch) {
+      const int ahead = order[std::min(i + kWalkPrefetch, count - 1)];
+      __builtin_prefetch(fc + ahead, 1);
+      __builtin_prefetch(parent + ahead);
+      __builtin_prefetch(vis + ahead);
+    }
+    const int q = order[i];
     const std::int32_t p = parent[q];
     fc[q] = vis[q] != 0 || p < 0 ? q : fc[p];
   }
@@ -361,7 +382,7 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   settle_order = settle_order || examined * kSettleWalkShare < field.order.size();
   if (settle_order) {
     if (stale_corners) std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
-    resolveInSettleOrder(field, out.visible, out.first_corner);
+    resolveInSettleOrder(field, out.visible, out.first_corner, cells > detail::kCachedGridCells);
   } else {
     resolveFirstCorners(field, out.visible, out.first_corner, scratch.chain);
   }
