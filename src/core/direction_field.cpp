@@ -59,7 +59,9 @@ struct SweepContext {
 // Sweeps one octant of `source` at p [grid units of ctx's frame]; returns the cells it examined.
 template <class Cells>
 std::size_t sweepOctant(SweepContext<Cells>& ctx, Vec2 p, std::int32_t source, Octant oct) {
-  const Cells& cells = ctx.cells;
+  // A local copy whose address never escapes: stores through the uint8 visibility grid could
+  // alias anything else, and would make the compiler reload the grid pointers after each one.
+  const Cells cells = ctx.cells;
   const int w = ctx.w;
   const int h = ctx.h;
   const int cx0 = static_cast<int>(std::floor(p.x));
@@ -131,9 +133,11 @@ std::size_t sweepOctant(SweepContext<Cells>& ctx, Vec2 p, std::int32_t source, O
       for (int k = kmin; k <= kmax; ++k) {
         const std::ptrdiff_t idx = column + k * step_b;
         if (k >= fast_lo && k <= fast_hi && !cells.blocks(idx)) {
-          if (contiguous) {
+          // Cluttered stretches go cell by cell: a run call per cell would cost more.
+          if (contiguous && fast_hi - k >= 7 && cells.groupClear(idx, step_b)) {
             bool owned = false;
-            k += cells.markOwnedRun(vis, idx, step_b, fast_hi - k + 1, source, owned) - 1;
+            const Cells run = cells;  // the call takes this one's address
+            k += run.markOwnedRun(vis, idx, step_b, fast_hi - k + 1, source, owned) - 1;
             if (owned) last_owned = j;
           } else if (cells.owned(idx, source)) {
             last_owned = j;
@@ -261,16 +265,20 @@ void resolveInSettleOrder(const GeodesicField& field, const Grid<std::uint8_t>& 
   std::int32_t* fc = first_corner.data();
   const int* order = field.order.data();
   const std::size_t count = field.order.size();
-  for (std::size_t i = 0; i < count; ++i) {
-    if (prefetch) {
-      const int ahead = order[std::min(i + kWalkPrefetch, count - 1)];
-      __builtin_prefetch(fc + ahead, 1);
-      __builtin_prefetch(parent + ahead);
-      __builtin_prefetch(vis + ahead);
-    }
-    const int q = order[i];
+  auto resolve = [&](int q) {
     const std::int32_t p = parent[q];
     fc[q] = vis[q] != 0 || p < 0 ? q : fc[p];
+  };
+  if (!prefetch) {  // a separate loop: a branch in the one below slows grids in cache
+    for (const int q : field.order) resolve(q);
+    return;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const int ahead = order[std::min(i + kWalkPrefetch, count - 1)];
+    __builtin_prefetch(fc + ahead, 1);
+    __builtin_prefetch(parent + ahead);
+    __builtin_prefetch(vis + ahead);
+    resolve(order[i]);
   }
 }
 

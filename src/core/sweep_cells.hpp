@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "discoverage/core/grid.hpp"
 
@@ -21,6 +22,13 @@ struct DirectCells {
 
   bool blocks(std::ptrdiff_t i) const { return blocking[i] != 0; }
   bool owned(std::ptrdiff_t i, std::int32_t source) const { return owner[i] == source; }
+  /// True when none of the 8 cells from `first` on (stepping by `step`, +1 or -1) blocks: then a
+  /// run is worth markOwnedRun, which tests them in groups of 8.
+  bool groupClear(std::ptrdiff_t first, std::ptrdiff_t step) const {
+    std::uint64_t b;
+    std::memcpy(&b, blocking + (step < 0 ? first - 7 : first), 8);
+    return b == 0;
+  }
   /// Marks visible (vis = 1) the cells `source` owns along a run that starts at `first` and steps
   /// by `step` (+1 or -1) in memory, up to `count` cells or the first blocking one. Returns the
   /// cells passed (never the blocking one); sets `owned` when one of them is owned by `source`.
@@ -37,6 +45,14 @@ struct TransposedCodes {
 
   bool blocks(std::ptrdiff_t i) const { return codes[i] == kBlockingCode; }
   bool owned(std::ptrdiff_t i, std::int32_t source) const { return codes[i] == source + 1; }
+  /// As DirectCells::groupClear (markOwnedRun tests groups of 16 here).
+  bool groupClear(std::ptrdiff_t first, std::ptrdiff_t step) const {
+    std::uint64_t c;
+    std::memcpy(&c, codes + (step < 0 ? first - 7 : first), 8);
+    const std::uint64_t inverted = ~c;  // a blocking code becomes a zero byte
+    constexpr std::uint64_t kLow = 0x0101010101010101u;
+    return ((inverted - kLow) & ~inverted & (kLow << 7)) == 0;
+  }
   /// As DirectCells::markOwnedRun.
   int markOwnedRun(std::uint8_t* vis, std::ptrdiff_t first, std::ptrdiff_t step, int count,
                    std::int32_t source, bool& owned) const;

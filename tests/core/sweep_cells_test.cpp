@@ -101,6 +101,13 @@ TEST(SweepCells, OwnedRunsEqualTheCellByCellReference) {
     };
     check(direct, "direct");
     check(codes, "codes");
+
+    if (room >= 8) {
+      bool clear = true;
+      for (int i = 0; i < 8; ++i) clear = clear && !blocking[static_cast<int>(first + step * i)];
+      EXPECT_EQ(direct.groupClear(first, step), clear) << "trial " << trial;
+      EXPECT_EQ(codes.groupClear(first, step), clear) << "trial " << trial;
+    }
   }
 }
 
