@@ -24,7 +24,8 @@ constexpr double kInfD = std::numeric_limits<double>::infinity();
 // reached cells (bench/geodesic_bench.cpp BM_DirectionField at 1024^2: 10.5 -> 4.1 ms on the maze,
 // where 99.99 % of the reached cells are hidden; that benchmark's random blocks are 98 % hidden
 // with 1 source and 73 % with 16, so they take the walk too). A few hidden cells are cheaper to
-// reach by their parent chains.
+// reach by their parent chains. The sweep examines every visible cell, so when it examined less
+// than the other part of the reached cells, at least that share is hidden.
 constexpr std::size_t kSettleWalkShare = 4;
 // The octants that sweep across rows run on transposed grids once the other octants examined at
 // least 1 / kTransposeShare of the grid's cells.
@@ -206,20 +207,18 @@ std::size_t sweepOctant(SweepContext<Cells>& ctx, Vec2 p, std::int32_t source, O
   return examined;
 }
 
-// Prefetch distance of the settle-order walks [cells in settle order]: their reads follow one
+// Prefetch distance of the settle-order walk [cells in settle order]: its reads follow one
 // wavefront per source around the grid, beyond the cache on large grids. 64 measured best among
 // 16, 32 and 64 (BM_DirectionField at 1024^2, random blocks with 16 sources).
 constexpr std::size_t kWalkPrefetch = 64;
 
-// First corners from visibility and parents: visible cells and seeds are their own first corner,
-// every other reached cell inherits its parent's. One sequential pass settles the first group and
-// counts the rest (none in open rooms). When the rest is a large share of the field (hidden cells
-// behind walls, as in mazes and offices), one walk along the settle order resolves them: parents
-// come first, and a parent lies next to its child, so the scattered reads stay near the wavefront.
-// A small rest is cheaper to reach by its parent chains, each walked up to a resolved cell and
-// written back, so every cell is resolved once.
-void resolveFirstCorners(const GeodesicField& field, const Grid<std::uint8_t>& visible,
-                         Grid<std::int32_t>& first_corner, std::vector<std::int32_t>& chain) {
+// First corners from visibility and parents, for fields with few hidden cells (many are resolved
+// by resolveInSettleOrder instead): visible cells and seeds are their own first corner, every
+// other reached cell inherits its parent's. One sequential pass settles the first group and finds
+// the rest (none in open rooms), which is reached by its parent chains, each walked up to a
+// resolved cell and written back, so every cell is resolved once.
+void resolveByChains(const GeodesicField& field, const Grid<std::uint8_t>& visible,
+                     Grid<std::int32_t>& first_corner, std::vector<std::int32_t>& chain) {
   constexpr std::int32_t kPending = -2;
   const int n = first_corner.size();
   const std::int32_t* owner = field.owner.data();
@@ -232,18 +231,6 @@ void resolveFirstCorners(const GeodesicField& field, const Grid<std::uint8_t>& v
     pending += fc[q] == kPending;
   }
   if (pending == 0) return;
-  if (pending * kSettleWalkShare >= field.order.size()) {
-    const int* order = field.order.data();
-    const std::size_t count = field.order.size();
-    for (std::size_t i = 0; i < count; ++i) {
-      const int ahead = order[std::min(i + kWalkPrefetch, count - 1)];
-      __builtin_prefetch(fc + ahead, 1);
-      __builtin_prefetch(parent + ahead);
-      const int q = order[i];
-      if (fc[q] == kPending) fc[q] = fc[parent[q]];
-    }
-    return;
-  }
   for (int q = 0; q < n; ++q) {
     if (fc[q] != kPending) continue;
     chain.clear();
@@ -384,15 +371,13 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     }
   }
 
-  // Every visible cell was examined: with fewer examined than a quarter of the reached cells, the
-  // first pass of resolveFirstCorners would only find that most are hidden and take the settle
-  // order after all.
-  settle_order = settle_order || examined * kSettleWalkShare < field.order.size();
+  settle_order = settle_order ||
+                 examined * kSettleWalkShare < (kSettleWalkShare - 1) * field.order.size();
   if (settle_order) {
     if (stale_corners) std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
     resolveInSettleOrder(field, out.visible, out.first_corner, cells > detail::kCachedGridCells);
   } else {
-    resolveFirstCorners(field, out.visible, out.first_corner, scratch.chain);
+    resolveByChains(field, out.visible, out.first_corner, scratch.chain);
   }
   // The next call clears few reached cells one by one, and many by fills.
   out.many_reached = field.order.size() >= sparse_limit;

@@ -182,11 +182,11 @@ TEST(DirectionField, FirstCornersFollowTheSettleOrderRecursionAndBuffersAreReusa
   DirectionField reused;
   DirectionScratch reused_scratch;
   for (DistanceMode mode : {DistanceMode::Octile, DistanceMode::AnyAngle}) {
-    // Maps 10-14 have more than 2^16 cells, where dense fields resolve hidden cells after one
-    // sequential pass: not at all when none is hidden (11), by parent chains when few are (12),
-    // along the settle order when many are (14). When the sweep examined few cells, nearly all are
-    // hidden and the settle order resolves them without the pass (10, 13). The hidden shares are
-    // checked below.
+    // Maps 10-14 have more than 2^16 cells. Where the sweep examined under three quarters of the
+    // reached cells, at least a quarter are hidden and the settle order resolves them (10, 13:
+    // nearly all hidden; 14: about half). Otherwise one sequential pass resolves the visible ones
+    // and finds none hidden (11) or a few, reached by their parent chains (12). The hidden shares
+    // are checked below.
     bool none_hidden = false, few_hidden = false, half_hidden = false, most_hidden = false;
     for (int map = 0; map < 15; ++map) {
       Scene s;

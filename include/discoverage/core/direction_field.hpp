@@ -78,10 +78,9 @@ struct DirectionScratch {
 /// first corners: when the field reaches under a quarter of the grid (a bounded search, or an early
 /// exploration) or the grid has at most 2^16 cells, they are resolved in the field's settle order,
 /// which lists parents before children, O(cells reached now and before); also when the sweep
-/// examined under a quarter of the reached cells (so most are hidden); otherwise by one
-/// sequential pass over the grid for the visible cells, then, for the hidden ones, a walk along
-/// the settle order when they are at least a quarter of the reached cells, or else their parent
-/// chains (each cell once). All give the same result. A bounded field (GeodesicField::complete
+/// examined under three quarters of the reached cells (so at least a quarter are hidden);
+/// otherwise by one sequential pass over the grid for the visible cells, then by parent chains
+/// for the hidden ones (each cell once). All give the same result. A bounded field (GeodesicField::complete
 /// false) works like any other: cells beyond its reach count as owned by no source, also for the
 /// ownership pruning. No heap allocation once `out` and `scratch` have grown.
 void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry,
