@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "cached_grid.hpp"
 #include "discoverage/core/line_of_sight.hpp"
@@ -226,12 +231,35 @@ void resolveByChains(const GeodesicField& field, const Grid<std::uint8_t>& visib
   const std::uint8_t* vis = visible.data();
   std::int32_t* fc = first_corner.data();
   std::size_t pending = 0;
-  for (int q = 0; q < n; ++q) {
-    fc[q] = owner[q] < 0 ? -1 : (vis[q] != 0 || parent[q] < 0 ? q : kPending);
+  // Only reached cells are visible, and only seeds and unreached cells have no parent.
+  auto settle = [&](int q) {
+    fc[q] = vis[q] != 0 ? q : (parent[q] >= 0 ? kPending : (owner[q] < 0 ? -1 : q));
     pending += fc[q] == kPending;
+  };
+  int q = 0;
+#if defined(__SSE2__)
+  // Stretches of visible cells (an open room is one) are their own first corners, 16 at a time,
+  // without reading their parents and owners.
+  constexpr std::uint64_t kAllVisible = 0x0101010101010101u;
+  for (; q + 16 <= n; q += 16) {
+    std::uint64_t lo;
+    std::uint64_t hi;
+    std::memcpy(&lo, vis + q, 8);
+    std::memcpy(&hi, vis + q + 8, 8);
+    if (lo != kAllVisible || hi != kAllVisible) {
+      for (int i = q; i < q + 16; ++i) settle(i);
+      continue;
+    }
+    __m128i index = _mm_add_epi32(_mm_set1_epi32(q), _mm_setr_epi32(0, 1, 2, 3));
+    for (int i = 0; i < 16; i += 4) {
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(fc + q + i), index);
+      index = _mm_add_epi32(index, _mm_set1_epi32(4));
+    }
   }
+#endif
+  for (; q < n; ++q) settle(q);
   if (pending == 0) return;
-  for (int q = 0; q < n; ++q) {
+  for (q = 0; q < n; ++q) {
     if (fc[q] != kPending) continue;
     chain.clear();
     std::int32_t c = q;
