@@ -52,20 +52,19 @@ TEST(SweepCells, TransposedCodesAndMergeEqualNaiveTransposes) {
   }
 }
 
-// The reference: cell by cell, stopping in front of the first blocking cell.
+// The reference: the run ends in front of its first blocking cell; every owned cell before
+// that is marked.
 template <class Cells>
 int naiveRun(const Cells& cells, std::uint8_t* vis, std::ptrdiff_t first, std::ptrdiff_t step,
              int count, std::int32_t source, bool& owned) {
-  int i = 0;
-  for (; i < count; ++i) {
-    const std::ptrdiff_t idx = first + step * i;
-    if (cells.blocks(idx)) break;
-    if (cells.owned(idx, source)) {
-      owned = true;
-      vis[idx] = 1;
-    }
+  int length = 0;
+  while (length < count && !cells.blocks(first + step * length)) ++length;
+  for (std::ptrdiff_t idx = first, end = first + step * length; idx != end; idx += step) {
+    if (!cells.owned(idx, source)) continue;
+    vis[idx] = 1;
+    owned = true;
   }
-  return i;
+  return length;
 }
 
 TEST(SweepCells, OwnedRunsEqualTheCellByCellReference) {
