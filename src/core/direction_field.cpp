@@ -309,12 +309,11 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   const int h = geometry.height;
   // Both grids must be -1 / 0 outside the reached cells. Few cells from the last call are cleared
   // one by one, many by a fill.
-  const std::size_t sparse_limit = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) / 4;
+  const std::size_t cells = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  const std::size_t sparse_limit = cells / 4;
   // The settle order reads parents at scattered places, cheap while the grid stays in cache or
   // when few cells are reached; sequential passes win on large fields.
-  bool settle_order =
-      field.order.size() < sparse_limit ||
-      static_cast<std::size_t>(w) * static_cast<std::size_t>(h) <= detail::kCachedGridCells;
+  bool settle_order = field.order.size() < sparse_limit || cells <= detail::kCachedGridCells;
   const bool sized = out.first_corner.width() == w && out.first_corner.height() == h &&
                      out.visible.width() == w && out.visible.height() == h;
   // First corners left by a dense call; resolving by the first sequential pass writes every one
@@ -338,7 +337,6 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   // others run on transposed byte codes, which cost about as much as a tenth of the grid swept
   // across rows (bench/geodesic_bench.cpp BM_DirectionField at 1024^2).
   const int margin = options.ownership_margin;
-  const std::size_t cells = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   SweepContext<detail::DirectCells> direct{{blocking.data(), field.owner.data()},
                                            out.visible.data(),
                                            w,
@@ -360,19 +358,31 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     return (on_x && blocks(own.x - 1, own.y)) || (on_y && blocks(own.x, own.y - 1)) ||
            (on_x && on_y && blocks(own.x - 1, own.y - 1));
   };
-  std::size_t examined = 0;
+  // Sweeps `octants` of every source that sees something; returns the cells examined. On the
+  // transposes the source point is swapped too, and the frame's rows are the grid's columns: an
+  // octant across the grid's rows runs along the frame's, so it is one of kAlongRows there.
+  auto sweepSources = [&](auto& ctx, const Octant(&octants)[4]) {
+    std::size_t count = 0;
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const Vec2 p = geometry.toGridUnits(sources[s]);
+      if (seesNothing(p)) continue;
+      for (const Octant& oct : octants)
+        count += sweepOctant(ctx, ctx.transposed ? Vec2{p.y, p.x} : p,
+                             static_cast<std::int32_t>(s), oct);
+    }
+    return count;
+  };
+  // The sources' own cells: a centre may sit at u = 0 in every octant, where the sweep has no
+  // slope for it.
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const Vec2 p = geometry.toGridUnits(sources[s]);
     if (seesNothing(p)) continue;
-    // The source's own cell: its centre may sit at u = 0 in every octant, where the sweep has no
-    // slope for it.
     const Cell own{static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
     const int own_index = geometry.index(own);
     if (field.owner[own_index] == static_cast<std::int32_t>(s))
       out.visible[own_index] = segmentClear(blocking, p, Vec2{own.x + 0.5, own.y + 0.5}) ? 1 : 0;
-    for (const Octant& oct : kAlongRows)
-      examined += sweepOctant(direct, p, static_cast<std::int32_t>(s), oct);
   }
+  std::size_t examined = sweepSources(direct, kAlongRows);
   const bool transpose = cells > detail::kCachedGridCells &&
                          sources.size() <= detail::TransposedCodes::kMaxSources &&
                          examined * kTransposeShare >= cells;
@@ -381,22 +391,10 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     scratch.visible_t.reset(h, w, 0);
     SweepContext<detail::TransposedCodes> transposed{
         {scratch.codes_t.data()}, scratch.visible_t.data(), h, w, true, blocking, scratch, margin};
-    for (std::size_t s = 0; s < sources.size(); ++s) {
-      const Vec2 p = geometry.toGridUnits(sources[s]);
-      if (seesNothing(p)) continue;
-      // The frame's rows are the grid's columns: the same octant with its axes swapped.
-      for (const Octant& oct : kAcrossRows)
-        examined += sweepOctant(transposed, Vec2{p.y, p.x}, static_cast<std::int32_t>(s),
-                                Octant{oct.sa, oct.sb, true});
-    }
+    examined += sweepSources(transposed, kAlongRows);
     detail::mergeTransposed(scratch.visible_t, out.visible);
   } else {
-    for (std::size_t s = 0; s < sources.size(); ++s) {
-      const Vec2 p = geometry.toGridUnits(sources[s]);
-      if (seesNothing(p)) continue;
-      for (const Octant& oct : kAcrossRows)
-        examined += sweepOctant(direct, p, static_cast<std::int32_t>(s), oct);
-    }
+    examined += sweepSources(direct, kAcrossRows);
   }
 
   settle_order = settle_order ||

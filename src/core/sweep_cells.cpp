@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -12,11 +11,7 @@ namespace dc::detail {
 namespace {
 
 // The runs' cells are independent, so groups are tested at once; a group holding a blocking cell
-// goes to the scalar loop, which stops in front of that cell. The lowest address of group g of a
-// run: its first cell when ascending, its last one when descending.
-std::ptrdiff_t groupLow(std::ptrdiff_t first, std::ptrdiff_t step, int i, int group) {
-  return first + step * i - (step < 0 ? group - 1 : 0);
-}
+// goes to the scalar loop, which stops in front of that cell.
 
 template <class Cells>
 int scalarRun(const Cells& cells, std::uint8_t* vis, std::ptrdiff_t first, std::ptrdiff_t step,

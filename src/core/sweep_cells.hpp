@@ -15,6 +15,12 @@
 
 namespace dc::detail {
 
+/// The lowest address of the `group` cells of a run from cell i on, the run starting at `first`
+/// and stepping by `step` (+1 or -1) in memory: its first cell ascending, its last descending.
+inline std::ptrdiff_t groupLow(std::ptrdiff_t first, std::ptrdiff_t step, int i, int group) {
+  return first + step * i - (step < 0 ? group - 1 : 0);
+}
+
 /// The real grids, indexed like them.
 struct DirectCells {
   const std::uint8_t* blocking;  ///< != 0 blocks
@@ -26,7 +32,7 @@ struct DirectCells {
   /// run is worth markOwnedRun, which tests them in groups of 8.
   bool groupClear(std::ptrdiff_t first, std::ptrdiff_t step) const {
     std::uint64_t b;
-    std::memcpy(&b, blocking + (step < 0 ? first - 7 : first), 8);
+    std::memcpy(&b, blocking + groupLow(first, step, 0, 8), 8);
     return b == 0;
   }
   /// Marks visible (vis = 1) the cells `source` owns along a run that starts at `first` and steps
@@ -48,7 +54,7 @@ struct TransposedCodes {
   /// As DirectCells::groupClear (markOwnedRun tests groups of 16 here).
   bool groupClear(std::ptrdiff_t first, std::ptrdiff_t step) const {
     std::uint64_t c;
-    std::memcpy(&c, codes + (step < 0 ? first - 7 : first), 8);
+    std::memcpy(&c, codes + groupLow(first, step, 0, 8), 8);
     const std::uint64_t inverted = ~c;  // a blocking code becomes a zero byte
     constexpr std::uint64_t kLow = 0x0101010101010101u;
     return ((inverted - kLow) & ~inverted & (kLow << 7)) == 0;
