@@ -271,9 +271,11 @@ struct FieldWriter {
   }
 };
 
-// Prefetch distance of the search [cells in settle order]; 8 measured best among 4, 6, 8 and 16
-// (BM_Dijkstra at 1024^2, 10-25 % faster than without).
-constexpr std::size_t kPrefetchAhead = 8;
+// Prefetch distance of the search [cells in settle order]; 24 measured best among 6, 8, 12, 16,
+// 20, 24, 32, 48 and 64 (computeGeodesicField at 1024^2 and 2048^2, all three maps of
+// bench/geodesic_bench.cpp; 20-45 % faster than 8, which was best when only the middle column
+// was prefetched).
+constexpr std::size_t kPrefetchAhead = 24;
 
 // Per-bucket constants of the relaxations from bucket `cur`.
 struct BucketLimits {

@@ -29,12 +29,17 @@ SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* orde
     for (std::size_t i = 0; i < count; ++i) {
       const std::ptrdiff_t u = bucket[i];
       if constexpr (kPrefetch) {
-        // The keys of the cell settled kPrefetchAhead cells later and of its neighbours: on grids
-        // beyond the cache their loads would otherwise stall the relaxation chain.
+        // The 3 x 3 keys around the cell settled kPrefetchAhead cells later: on grids beyond the
+        // cache their loads would otherwise stall the relaxation chain. A cache line holds 8
+        // keys, so the left and right columns' lines cover the middle one; prefetching the
+        // middle column only misses the lines a wavefront enters sideways.
         const std::ptrdiff_t ahead = bucket[std::min(i + kPrefetchAhead, count - 1)];
-        __builtin_prefetch(keys + ahead - W, 1);
-        __builtin_prefetch(keys + ahead, 1);
-        __builtin_prefetch(keys + ahead + W, 1);
+        __builtin_prefetch(keys + ahead - W - 1, 1);
+        __builtin_prefetch(keys + ahead - W + 1, 1);
+        __builtin_prefetch(keys + ahead - 1, 1);
+        __builtin_prefetch(keys + ahead + 1, 1);
+        __builtin_prefetch(keys + ahead + W - 1, 1);
+        __builtin_prefetch(keys + ahead + W + 1, 1);
       }
       const std::uint64_t ku = keys[u];
       if (distanceBits(ku) < limits.cur_bits) continue;  // stale: settled in an earlier bucket
