@@ -19,12 +19,11 @@
 //              from the source only through a gap its grid neighbours do not see; such a cell gets
 //              a slightly longer pivot path (the direction field still marks it visible).
 //
-// Cost: Octile O(cells) (bucket queue, branch-free relaxation; at 1024^2, maze to empty room,
-// 1.2-2.7x a plain 4-neighbour BFS over the same cells with the AVX-512 kernel, about 1.6-3.1x
-// with the AVX2 one and 1.8-4.1x with the portable one: BM_DijkstraKernel against BM_Bfs in
-// bench/geodesic_bench.cpp,
-// docs/performance.md). AnyAngle O(cells * line-of-sight length), much slower on large open
-// maps; it exists for accuracy, Octile for speed.
+// Cost: Octile O(cells) (bucket queue, branch-free relaxation; at 1024^2 over the three maps of
+// bench/geodesic_bench.cpp, 0.9-1.6x a plain 4-neighbour BFS over the same cells with the
+// AVX-512 kernel, 1.4-2.0x with the AVX2 one and 1.7-3.1x with the portable one: BM_DijkstraKernel
+// against BM_Bfs, docs/performance.md). AnyAngle O(cells * line-of-sight length), much slower on
+// large open maps; it exists for accuracy, Octile for speed.
 
 #include <cstdint>
 #include <limits>
