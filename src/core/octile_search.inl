@@ -32,8 +32,16 @@ SearchResult search(std::uint64_t* keys, Queue& q, const Padding& pad, int* orde
         // The 3 x 3 keys around the cell settled kPrefetchAhead cells later: on grids beyond the
         // cache their loads would otherwise stall the relaxation chain. A cache line holds 8
         // keys, so the left and right columns' lines cover the middle one; prefetching the
-        // middle column only misses the lines a wavefront enters sideways.
-        const std::ptrdiff_t ahead = bucket[std::min(i + kPrefetchAhead, count - 1)];
+        // middle column only misses the lines a wavefront enters sideways. Near the end of the
+        // bucket that cell lies in the next one, as far as it is queued yet: in a maze most
+        // buckets hold fewer cells than the prefetch distance.
+        const std::size_t later = i + kPrefetchAhead;
+        std::ptrdiff_t ahead = bucket[count - 1];
+        if (later < count) {
+          ahead = bucket[later];
+        } else if (later - count < tails.t1) {
+          ahead = tails.q1[later - count];
+        }
         __builtin_prefetch(keys + ahead - W - 1, 1);
         __builtin_prefetch(keys + ahead - W + 1, 1);
         __builtin_prefetch(keys + ahead - 1, 1);
