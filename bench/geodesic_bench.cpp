@@ -1,7 +1,8 @@
 // Geodesic field, partition and direction field against a plain 4-neighbour BFS over the same
 // free cells (the yardstick: the goal is Dijkstra + direction field within 3x of it).
 // BM_GoalRatio runs both BFS variants and Dijkstra + direction field on the same map in one run.
-// BM_DijkstraKernel compares the AVX-512, AVX2 and portable Octile search kernels.
+// BM_DijkstraKernel compares the AVX-512, AVX2 and portable Octile search kernels, and
+// BM_GoalRatioKernel runs BM_GoalRatio with the AVX2 and portable ones.
 // Maps: 0 = empty room, 1 = maze (3-cell corridors), 2 = random blocks (~20 % blocked).
 
 #include <benchmark/benchmark.h>
@@ -184,18 +185,28 @@ void BM_Dijkstra(benchmark::State& state) {
                     scratch);
 }
 
-// The Octile search with a chosen kernel: 0 = AVX-512, 1 = AVX2, 2 = portable. The counter
-// `ran` says which ran (0, 1, 2 as the argument): a vector kernel the CPU lacks runs as portable.
-void BM_DijkstraKernel(benchmark::State& state) {
-  dc::GeodesicScratch scratch;
+// A kernel argument: 0 = AVX-512, 1 = AVX2, 2 = portable. A vector kernel the CPU lacks runs as
+// portable.
+dc::SearchKernel kernelArgument(std::int64_t argument) {
   const dc::SearchKernel kernels[] = {dc::SearchKernel::Avx512, dc::SearchKernel::Avx2,
                                       dc::SearchKernel::Portable};
-  scratch.kernel = kernels[state.range(3)];
-  timeGeodesicField(state, dc::DistanceMode::Octile, scratch);
-  const dc::SearchKernel ran = dc::resolveSearchKernel(scratch.kernel);
+  return kernels[argument];
+}
+
+// The counter `ran`: which kernel a request of `kernel` ran as (0, 1, 2 as the argument).
+void countKernelRan(benchmark::State& state, dc::SearchKernel kernel) {
+  const dc::SearchKernel ran = dc::resolveSearchKernel(kernel);
   state.counters["ran"] = ran == dc::SearchKernel::Avx512 ? 0
                           : ran == dc::SearchKernel::Avx2 ? 1
                                                           : 2;
+}
+
+// The Octile search with a chosen kernel (the fourth argument).
+void BM_DijkstraKernel(benchmark::State& state) {
+  dc::GeodesicScratch scratch;
+  scratch.kernel = kernelArgument(state.range(3));
+  timeGeodesicField(state, dc::DistanceMode::Octile, scratch);
+  countKernelRan(state, scratch.kernel);
 }
 
 // Partition = the owner grid of the multi-source field, plus counting each source's cells.
@@ -252,7 +263,7 @@ void BM_DijkstraPlusDirection(benchmark::State& state) {
 // The goal in one benchmark: per iteration, the plain BFS, the padded BFS and Octile
 // Dijkstra + direction field on the same map, each timed in process CPU time (robust on a shared
 // machine). Counters: milliseconds of each and the ratios of Dijkstra + direction to each BFS.
-void BM_GoalRatio(benchmark::State& state) {
+void timeGoalRatio(benchmark::State& state, dc::SearchKernel kernel) {
   const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                             static_cast<int>(state.range(2)));
   Grid<std::int32_t> bfs_dist;
@@ -260,6 +271,7 @@ void BM_GoalRatio(benchmark::State& state) {
   std::vector<int> queue(static_cast<std::size_t>(s.geo.width + 2) * (s.geo.height + 2));
   dc::GeodesicField field;
   dc::GeodesicScratch gs;
+  gs.kernel = kernel;
   dc::DirectionField dir;
   dc::DirectionScratch ds;
   auto dijkstraPlusDirection = [&] {
@@ -290,6 +302,18 @@ void BM_GoalRatio(benchmark::State& state) {
   state.counters["dij_dir_ms"] = 1e3 * t_dpd / it;
   state.counters["ratio_bfs"] = t_bfs > 0.0 ? t_dpd / t_bfs : 0.0;
   state.counters["ratio_padded"] = t_padded > 0.0 ? t_dpd / t_padded : 0.0;
+}
+
+void BM_GoalRatio(benchmark::State& state) {
+  timeGoalRatio(state, dc::SearchKernel::Fastest);
+}
+
+// The goal with a chosen search kernel (the fourth argument as in BM_DijkstraKernel), for CPUs
+// without AVX-512; the counter `ran` says which kernel ran.
+void BM_GoalRatioKernel(benchmark::State& state) {
+  const dc::SearchKernel kernel = kernelArgument(state.range(3));
+  timeGoalRatio(state, kernel);
+  countKernelRan(state, kernel);
 }
 
 void sizesAndMaps(benchmark::internal::Benchmark* b, bool with_sources) {
@@ -334,5 +358,12 @@ BENCHMARK(BM_Partition)->Apply([](auto* b) {
 BENCHMARK(BM_DirectionField)->Apply([](auto* b) { sizesAndMaps(b, true); });
 BENCHMARK(BM_DijkstraPlusDirection)->Apply([](auto* b) { sizesAndMaps(b, true); });
 BENCHMARK(BM_GoalRatio)->Apply([](auto* b) { sizesAndMaps(b, true); });
+BENCHMARK(BM_GoalRatioKernel)->Apply([](auto* b) {
+  for (int kind : {0, 1, 2})
+    for (int sources : {1, 16})
+      for (int kernel : {1, 2}) b->Args({1024, kind, sources, kernel});
+  b->ArgNames({"n", "map", "sources", "kernel"});
+  b->Unit(benchmark::kMillisecond);
+});
 
 }  // namespace
