@@ -212,6 +212,11 @@ std::size_t sweepOctant(SweepContext<Cells>& ctx, Vec2 p, std::int32_t source, O
   return examined;
 }
 
+// The cell containing point p [grid units].
+Cell cellContaining(Vec2 p) {
+  return {static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
+}
+
 // Prefetch distance of the settle-order walk [cells in settle order]: its reads follow one
 // wavefront per source around the grid, beyond the cache on large grids. 64 measured best among
 // 16, 32 and 64 (BM_DirectionField at 1024^2, random blocks with 16 sources).
@@ -311,9 +316,6 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   // one by one, many by a fill.
   const std::size_t cells = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   const std::size_t sparse_limit = cells / 4;
-  // The settle order reads parents at scattered places, cheap while the grid stays in cache or
-  // when few cells are reached; sequential passes win on large fields.
-  bool settle_order = field.order.size() < sparse_limit || cells <= detail::kCachedGridCells;
   const bool sized = out.first_corner.width() == w && out.first_corner.height() == h &&
                      out.visible.width() == w && out.visible.height() == h;
   // First corners left by a dense call; resolving by the first sequential pass writes every one
@@ -351,7 +353,7 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   // A source on a grid line next to a blocking cell (or the map edge) sees nothing: every segment
   // from it touches that square (conventions: touching blocks).
   auto seesNothing = [&](Vec2 p) {
-    const Cell own{static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
+    const Cell own = cellContaining(p);
     const bool on_x = p.x == own.x;
     const bool on_y = p.y == own.y;
     auto blocks = [&](int x, int y) { return !blocking.contains(x, y) || blocking.at(x, y) != 0; };
@@ -377,7 +379,7 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const Vec2 p = geometry.toGridUnits(sources[s]);
     if (seesNothing(p)) continue;
-    const Cell own{static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
+    const Cell own = cellContaining(p);
     const int own_index = geometry.index(own);
     if (field.owner[own_index] == static_cast<std::int32_t>(s))
       out.visible[own_index] = segmentClear(blocking, p, Vec2{own.x + 0.5, own.y + 0.5}) ? 1 : 0;
@@ -397,8 +399,11 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     examined += sweepSources(direct, kAcrossRows);
   }
 
-  settle_order = settle_order ||
-                 examined * kSettleWalkShare < (kSettleWalkShare - 1) * field.order.size();
+  // The settle order reads parents at scattered places, cheap while the grid stays in cache, when
+  // few cells are reached or when many are hidden anyway; sequential passes win on other fields.
+  const bool settle_order =
+      field.order.size() < sparse_limit || cells <= detail::kCachedGridCells ||
+      examined * kSettleWalkShare < (kSettleWalkShare - 1) * field.order.size();
   if (settle_order) {
     if (stale_corners) std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
     resolveInSettleOrder(field, out.visible, out.first_corner, cells > detail::kCachedGridCells);

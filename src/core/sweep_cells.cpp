@@ -64,6 +64,14 @@ void transpose16(__m128i r[16]) {
 }
 #endif
 
+// Calls tile(y0, x0, y1, x1) for the 16 x 16 tiles of a w x h grid, each cut to its part
+// [x0, x1) x [y0, y1) inside the grid.
+template <class Tile>
+void forEachTile(int w, int h, Tile&& tile) {
+  for (int y0 = 0; y0 < h; y0 += 16)
+    for (int x0 = 0; x0 < w; x0 += 16) tile(y0, x0, std::min(h, y0 + 16), std::min(w, x0 + 16));
+}
+
 }  // namespace
 
 int DirectCells::markOwnedRun(std::uint8_t* vis, std::ptrdiff_t first, std::ptrdiff_t step,
@@ -127,40 +135,33 @@ void transposeCodes(const Grid<std::uint8_t>& blocking, const Grid<std::int32_t>
     assert(own[i] < static_cast<std::int32_t>(TransposedCodes::kMaxSources));
     return blk[i] != 0 ? TransposedCodes::kBlockingCode : static_cast<std::uint8_t>(own[i] + 1);
   };
-  // Scalar for the part of a 16 x 16 tile (y0, x0) inside the grid.
-  auto scalarTile = [&](int y0, int x0) {
-    const int y1 = std::min(h, y0 + 16);
-    const int x1 = std::min(w, x0 + 16);
+  forEachTile(w, h, [&](int y0, int x0, int y1, int x1) {
+#if defined(__SSE2__)
+    if (y1 - y0 == 16 && x1 - x0 == 16) {
+      const __m128i one = _mm_set1_epi32(1);
+      const __m128i zero = _mm_setzero_si128();
+      __m128i r[16];
+      for (int i = 0; i < 16; ++i) {
+        const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y0 + i) * w + x0;
+        const auto* o = reinterpret_cast<const __m128i*>(own + row);
+        // owner + 1 lies in [0, kMaxSources]: the saturating packs keep it.
+        const __m128i lo = _mm_packs_epi32(_mm_add_epi32(_mm_loadu_si128(o), one),
+                                           _mm_add_epi32(_mm_loadu_si128(o + 1), one));
+        const __m128i hi = _mm_packs_epi32(_mm_add_epi32(_mm_loadu_si128(o + 2), one),
+                                           _mm_add_epi32(_mm_loadu_si128(o + 3), one));
+        const __m128i free = _mm_cmpeq_epi8(load16(blk + row), zero);
+        r[i] = _mm_or_si128(_mm_packus_epi16(lo, hi), _mm_andnot_si128(free, _mm_set1_epi8(-1)));
+      }
+      transpose16(r);
+      for (int i = 0; i < 16; ++i)
+        store16(out + static_cast<std::ptrdiff_t>(x0 + i) * h + y0, r[i]);
+      return;
+    }
+#endif
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x)
         out[static_cast<std::ptrdiff_t>(x) * h + y] = code(static_cast<std::ptrdiff_t>(y) * w + x);
-  };
-  for (int y0 = 0; y0 < h; y0 += 16)
-    for (int x0 = 0; x0 < w; x0 += 16) {
-#if defined(__SSE2__)
-      if (y0 + 16 <= h && x0 + 16 <= w) {
-        const __m128i one = _mm_set1_epi32(1);
-        const __m128i zero = _mm_setzero_si128();
-        __m128i r[16];
-        for (int i = 0; i < 16; ++i) {
-          const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y0 + i) * w + x0;
-          const auto* o = reinterpret_cast<const __m128i*>(own + row);
-          // owner + 1 lies in [0, kMaxSources]: the saturating packs keep it.
-          const __m128i lo = _mm_packs_epi32(_mm_add_epi32(_mm_loadu_si128(o), one),
-                                             _mm_add_epi32(_mm_loadu_si128(o + 1), one));
-          const __m128i hi = _mm_packs_epi32(_mm_add_epi32(_mm_loadu_si128(o + 2), one),
-                                             _mm_add_epi32(_mm_loadu_si128(o + 3), one));
-          const __m128i free = _mm_cmpeq_epi8(load16(blk + row), zero);
-          r[i] = _mm_or_si128(_mm_packus_epi16(lo, hi), _mm_andnot_si128(free, _mm_set1_epi8(-1)));
-        }
-        transpose16(r);
-        for (int i = 0; i < 16; ++i)
-          store16(out + static_cast<std::ptrdiff_t>(x0 + i) * h + y0, r[i]);
-        continue;
-      }
-#endif
-      scalarTile(y0, x0);
-    }
+  });
 }
 
 void mergeTransposed(const Grid<std::uint8_t>& visible_t, Grid<std::uint8_t>& visible) {
@@ -169,27 +170,23 @@ void mergeTransposed(const Grid<std::uint8_t>& visible_t, Grid<std::uint8_t>& vi
   assert(visible_t.width() == h && visible_t.height() == w);
   const std::uint8_t* in = visible_t.data();
   std::uint8_t* out = visible.data();
-  for (int y0 = 0; y0 < h; y0 += 16)
-    for (int x0 = 0; x0 < w; x0 += 16) {
+  forEachTile(w, h, [&](int y0, int x0, int y1, int x1) {
 #if defined(__SSE2__)
-      if (y0 + 16 <= h && x0 + 16 <= w) {
-        __m128i r[16];
-        for (int i = 0; i < 16; ++i)
-          r[i] = load16(in + static_cast<std::ptrdiff_t>(x0 + i) * h + y0);
-        transpose16(r);
-        for (int i = 0; i < 16; ++i) {
-          std::uint8_t* row = out + static_cast<std::ptrdiff_t>(y0 + i) * w + x0;
-          store16(row, _mm_or_si128(load16(row), r[i]));
-        }
-        continue;
+    if (y1 - y0 == 16 && x1 - x0 == 16) {
+      __m128i r[16];
+      for (int i = 0; i < 16; ++i) r[i] = load16(in + static_cast<std::ptrdiff_t>(x0 + i) * h + y0);
+      transpose16(r);
+      for (int i = 0; i < 16; ++i) {
+        std::uint8_t* row = out + static_cast<std::ptrdiff_t>(y0 + i) * w + x0;
+        store16(row, _mm_or_si128(load16(row), r[i]));
       }
-#endif
-      const int y1 = std::min(h, y0 + 16);
-      const int x1 = std::min(w, x0 + 16);
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x)
-          out[static_cast<std::ptrdiff_t>(y) * w + x] |= in[static_cast<std::ptrdiff_t>(x) * h + y];
+      return;
     }
+#endif
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        out[static_cast<std::ptrdiff_t>(y) * w + x] |= in[static_cast<std::ptrdiff_t>(x) * h + y];
+  });
 }
 
 }  // namespace dc::detail

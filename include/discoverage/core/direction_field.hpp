@@ -40,7 +40,7 @@ struct DirectionField {
   /// field this was computed from (its `order`) when they are under a quarter of the grid, else
   /// empty, with `many_reached` set (the next call clears the grids by fills).
   std::vector<int> reached;
-  bool many_reached = false;
+  bool many_reached = false;  ///< the last field reached a quarter of the grid or more
 };
 
 /// Tuning of computeDirectionField.
@@ -71,18 +71,20 @@ struct DirectionScratch {
 };
 
 /// Computes first corners for every cell reached by `field` (computed on the same geometry from the
-/// same `sources` [m]). `blocking` is the line-of-sight mask (1 = blocks; normally the inverse of the
-/// traversable mask given to computeGeodesicField; reached cells must not block).
-/// `out` must be default-constructed or the result of an earlier call.
+/// same `sources` [m]). `blocking` is the line-of-sight mask (1 = blocks; normally the inverse of
+/// the traversable mask given to computeGeodesicField; reached cells must not block). `out` must be
+/// default-constructed or the result of an earlier call.
+///
 /// Cost: O(cells swept) plus the segmentClear fallbacks at exact shadow-edge ties, plus resolving
 /// first corners: when the field reaches under a quarter of the grid (a bounded search, or an early
 /// exploration) or the grid has at most 2^16 cells, they are resolved in the field's settle order,
 /// which lists parents before children, O(cells reached now and before); also when the sweep
 /// examined under three quarters of the reached cells (so at least a quarter are hidden);
-/// otherwise by one sequential pass over the grid for the visible cells, then by parent chains
-/// for the hidden ones (each cell once). All give the same result. A bounded field (GeodesicField::complete
-/// false) works like any other: cells beyond its reach count as owned by no source, also for the
-/// ownership pruning. No heap allocation once `out` and `scratch` have grown.
+/// otherwise by one sequential pass over the grid for the visible cells, then by parent chains for
+/// the hidden ones (each cell once). All give the same result. A bounded field
+/// (GeodesicField::complete false) works like any other: cells beyond its reach count as owned by
+/// no source, also for the ownership pruning. No heap allocation once `out` and `scratch` have
+/// grown.
 void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry,
                            std::span<const Vec2> sources, const GeodesicField& field,
                            DirectionField& out, DirectionScratch& scratch,
