@@ -43,6 +43,7 @@ dc_add_test(io_tests
     io/comparison_table_test.cpp
     io/csv_table_test.cpp
     io/table_series_test.cpp
+    io/registered_strategy_test.cpp
   LIBS discoverage::io PNG::PNG)
 
 dc_add_test(explore_tests
@@ -50,6 +51,7 @@ dc_add_test(explore_tests
     explore/heading_objective_test.cpp
     explore/strategy_test.cpp
     explore/coordinated_strategy_test.cpp
+    explore/registry_test.cpp
   LIBS discoverage::explore)
 
 dc_add_test(sim_tests
@@ -61,6 +63,7 @@ dc_add_test(sim_tests
     sim/statistics_test.cpp
     sim/plot_statistics_test.cpp
     sim/stages_test.cpp
+    sim/make_simulation_test.cpp
   LIBS discoverage::sim)
 
 dc_add_test(golden_tests SOURCES sim/golden_test.cpp LIBS discoverage::io discoverage::sim)  # pinned seeded runs

@@ -9,7 +9,7 @@
 #include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/scenario.hpp"
 #include "discoverage/sim/profile.hpp"
-#include "discoverage/sim/simulation.hpp"
+#include "discoverage/sim/experiment.hpp"
 
 namespace dc::app {
 namespace {
@@ -49,19 +49,9 @@ int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
   if (!build.strategy) throw io::InputError("strategy", build.error);
 
   const TruthMap truth = io::loadMap(scenario.map_path);
-  std::vector<Vec2> starts = c.starts;
-  if (starts.empty()) {
-    std::mt19937_64 start_rng(c.seed ^ 0x5bd1e995ULL);  // as `run` does
-    starts = randomStarts(truth, c.robot_count, c.robot_radius, start_rng);
-    if (static_cast<int>(starts.size()) != c.robot_count) {
-      std::ostringstream m;
-      m << "not enough free cells for " << c.robot_count << " robots of radius " << c.robot_radius
-        << " m";
-      throw io::InputError(scenario.map_path.string(), m.str());
-    }
-  }
-  const std::string start_error = checkStarts(truth, starts, c.robot_radius);
-  if (!start_error.empty()) throw io::InputError(scenario.map_path.string(), start_error);
+  const Result<std::vector<Vec2>> starts_or = resolveStarts(truth, c);
+  if (!starts_or) throw io::InputError(scenario.map_path.string(), starts_or.error().message);
+  const std::vector<Vec2>& starts = starts_or.value();
 
   const BenchReport report = benchmarkRuns(truth, c, starts, {o.repeat, o.iterations});
   if (o.json) {

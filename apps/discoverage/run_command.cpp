@@ -16,7 +16,7 @@
 #include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/run_output.hpp"
 #include "discoverage/io/scenario.hpp"
-#include "discoverage/sim/simulation.hpp"
+#include "discoverage/sim/experiment.hpp"
 
 namespace dc::app {
 namespace {
@@ -89,24 +89,18 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
       throw io::InputError("--param", "expected NAME=NUMBER, got '" + kv + "'");
     setParam(kv.substr(0, eq), v);
   }
+  // Configuration and strategy errors are reported before the map is read.
   const std::string config_error = validateConfig(c);
   if (!config_error.empty()) throw io::InputError("configuration", config_error);
-  StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters);
-  if (!build.strategy) throw io::InputError("strategy", build.error);
+  if (StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters); !build.strategy)
+    throw io::InputError("strategy", build.error);
 
-  TruthMap truth = io::loadMap(scenario.map_path);
-  std::vector<Vec2> starts = c.starts;
-  if (starts.empty()) {
-    std::mt19937_64 start_rng(c.seed ^ 0x5bd1e995ULL);
-    starts = randomStarts(truth, c.robot_count, c.robot_radius, start_rng);
-    if (static_cast<int>(starts.size()) != c.robot_count) {
-      std::ostringstream m;
-      m << "not enough free cells for " << c.robot_count << " robots of radius " << c.robot_radius << " m";
-      throw io::InputError(scenario.map_path.string(), m.str());
-    }
+  Result<std::unique_ptr<Simulation>> made = makeSimulation(io::loadMap(scenario.map_path), c);
+  if (!made) {
+    const Error& e = made.error();
+    throw io::InputError(e.where == "starts" ? scenario.map_path.string() : e.where, e.message);
   }
-  const std::string start_error = checkStarts(truth, starts, c.robot_radius);
-  if (!start_error.empty()) throw io::InputError(scenario.map_path.string(), start_error);
+  Simulation& sim = *made.value();
 
   std::filesystem::path out_dir = o.out;
   if (out_dir.empty()) {
@@ -120,7 +114,6 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
 
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
-  Simulation sim(std::move(truth), c, starts, std::move(build.strategy));
   auto last_print = t0;
   render.begin(sim, out_dir);
   while (sim.step()) {

@@ -11,7 +11,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 CoordinatedStrategy::CoordinatedStrategy(const ParameterValues& v)
-    : beta_(v.at(0)), utility_range_(v.at(1)) {
+    : beta_(v.at(0)), utility_range_(v.at(1)), values_(v) {
   assert(v.size() == kParameters.size());
 }
 

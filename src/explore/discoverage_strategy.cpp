@@ -13,7 +13,8 @@ DisCoverageStrategy::DisCoverageStrategy(const ParameterValues& v)
       follow_local_(v.at(2) != 0.0),
       nearest_only_(v.at(3) != 0.0),
       bins_(static_cast<int>(v.at(4))),
-      cutoff_(v.at(5)) {
+      cutoff_(v.at(5)),
+      values_(v) {
   assert(v.size() == kParameters.size());
 }
 

@@ -1,6 +1,11 @@
 #include "discoverage/explore/registry.hpp"
 
-#include <array>
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <deque>
+#include <mutex>
+#include <shared_mutex>
 #include <sstream>
 
 #include "discoverage/explore/coordinated_strategy.hpp"
@@ -10,45 +15,152 @@
 namespace dc {
 namespace {
 
-const std::array<StrategyInfo, 3> kStrategies{{
-    {"discoverage", "Haumann et al., ICRA 2011 (non-convex DisCoverage)",
-     DisCoverageStrategy::kParameters},
-    {"mindist", "Yamauchi, CIRA 1997 (nearest frontier)", MinDistStrategy::kParameters},
-    {"coordinated", "Burgard, Moors, Stachniss, Schneider, IEEE T-RO 2005 (cost-utility assignment)",
-     CoordinatedStrategy::kParameters},
-}};
+// A registered strategy owning every string its StrategyInfo views.
+struct Entry {
+  std::string name;
+  std::string citation;
+  std::deque<std::string> texts;  // parameter names, units and docs; a deque never moves them
+  std::vector<ParameterSpec> parameters;
+  StrategyFactory factory;
 
-std::string names() {
-  std::string s;
-  for (const auto& info : kStrategies) {
-    if (!s.empty()) s += ", ";
-    s += info.name;
+  StrategyInfo info() const { return {name, citation, parameters}; }
+};
+
+template <class S>
+std::unique_ptr<Entry> builtIn(std::string_view name, std::string_view citation) {
+  auto e = std::make_unique<Entry>();
+  e->name = name;
+  e->citation = citation;
+  // The built-ins' specs are constexpr arrays of string literals: no copy needed.
+  e->parameters.assign(S::kParameters.begin(), S::kParameters.end());
+  e->factory = [](const ParameterValues& v) { return std::make_unique<S>(v); };
+  return e;
+}
+
+class Registry {
+ public:
+  Registry() {
+    (void)add(builtIn<DisCoverageStrategy>("discoverage",
+                                     "Haumann et al., ICRA 2011 (non-convex DisCoverage)"));
+    (void)add(builtIn<MinDistStrategy>("mindist", "Yamauchi, CIRA 1997 (nearest frontier)"));
+    (void)add(builtIn<CoordinatedStrategy>(
+        "coordinated", "Burgard, Moors, Stachniss, Schneider, IEEE T-RO 2005 (cost-utility assignment)"));
   }
-  return s;
+
+  Status add(std::unique_ptr<Entry> e) {
+    std::unique_lock lock(mutex_);
+    if (findLocked(e->name))
+      return Error{"strategy", "a strategy named '" + e->name + "' is already registered"};
+    entries_.push_back(std::move(e));
+    return {};
+  }
+
+  std::vector<StrategyInfo> all() const {
+    std::shared_lock lock(mutex_);
+    std::vector<StrategyInfo> out;
+    for (const auto& e : entries_) out.push_back(e->info());
+    return out;
+  }
+
+  // Entries are never removed, so the pointer outlives the lock.
+  const Entry* find(std::string_view name) const {
+    std::shared_lock lock(mutex_);
+    return findLocked(name);
+  }
+
+  std::string names() const {
+    std::shared_lock lock(mutex_);
+    std::string s;
+    for (const auto& e : entries_) s += (s.empty() ? "" : ", ") + e->name;
+    return s;
+  }
+
+ private:
+  const Entry* findLocked(std::string_view name) const {
+    for (const auto& e : entries_)
+      if (e->name == name) return e.get();
+    return nullptr;
+  }
+
+  mutable std::shared_mutex mutex_;
+  std::vector<std::unique_ptr<Entry>> entries_;
+};
+
+Registry& registry() {
+  static Registry r;
+  return r;
+}
+
+bool plainName(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+           ch == '_' || ch == '-';
+  });
+}
+
+std::optional<Error> checkSpecs(const std::string& strategy, std::span<const ParameterSpec> specs) {
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const ParameterSpec& p = specs[i];
+    const std::string where = "strategy '" + strategy + "' parameter '" + std::string(p.name) + "'";
+    if (!plainName(p.name))
+      return Error{"strategy", "strategy '" + strategy + "': parameter names must be plain names (letters, digits, '_', '-'), got '" + std::string(p.name) + "'"};
+    if (p.name == "name")
+      return Error{"strategy", where + ": 'name' is reserved for the strategy's own name"};
+    for (std::size_t j = 0; j < i; ++j)
+      if (specs[j].name == p.name) return Error{"strategy", where + " is declared twice"};
+    if (!std::isfinite(p.min_value) || !std::isfinite(p.max_value) || !std::isfinite(p.default_value) ||
+        !(p.min_value <= p.default_value && p.default_value <= p.max_value)) {
+      std::ostringstream m;
+      m << where << ": needs finite min <= default <= max (got " << p.min_value << " <= " << p.default_value
+        << " <= " << p.max_value << ")";
+      return Error{"strategy", m.str()};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
 
-std::span<const StrategyInfo> strategies() { return kStrategies; }
+Status registerStrategy(StrategyRegistration reg) {
+  if (!plainName(reg.name))
+    return Error{"strategy", "strategy names must be plain names (letters, digits, '_', '-'), got '" + reg.name + "'"};
+  if (!reg.factory) return Error{"strategy", "strategy '" + reg.name + "' has no factory"};
+  if (auto e = checkSpecs(reg.name, reg.parameters)) return *e;
+  // Built in place: the specs view strings of the entry's own deque, which never moves.
+  auto e = std::make_unique<Entry>();
+  e->name = std::move(reg.name);
+  e->citation = std::move(reg.citation);
+  e->factory = std::move(reg.factory);
+  for (ParameterSpec p : reg.parameters) {
+    p.name = e->texts.emplace_back(p.name);
+    p.unit = e->texts.emplace_back(p.unit);
+    p.doc = e->texts.emplace_back(p.doc);
+    e->parameters.push_back(p);
+  }
+  return registry().add(std::move(e));
+}
 
-const StrategyInfo* findStrategy(std::string_view name) {
-  for (const auto& info : kStrategies)
-    if (info.name == name) return &info;
-  return nullptr;
+std::vector<StrategyInfo> strategies() { return registry().all(); }
+
+std::optional<StrategyInfo> findStrategy(std::string_view name) {
+  const Entry* e = registry().find(name);
+  if (!e) return std::nullopt;
+  return e->info();
 }
 
 StrategyBuild makeStrategy(std::string_view name, const ParameterOverrides& overrides) {
   StrategyBuild out;
-  const StrategyInfo* info = findStrategy(name);
-  if (!info) {
-    out.error = "unknown strategy '" + std::string(name) + "' (available: " + names() + ")";
+  const Entry* entry = registry().find(name);
+  if (!entry) {
+    out.error = "unknown strategy '" + std::string(name) + "' (available: " + registry().names() + ")";
     return out;
   }
-  for (const ParameterSpec& p : info->parameters) out.values.push_back(p.default_value);
+  const std::vector<ParameterSpec>& params = entry->parameters;
+  for (const ParameterSpec& p : params) out.values.push_back(p.default_value);
   for (const auto& [key, value] : overrides) {
     bool found = false;
-    for (std::size_t i = 0; i < info->parameters.size(); ++i) {
-      const ParameterSpec& p = info->parameters[i];
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const ParameterSpec& p = params[i];
       if (p.name != key) continue;
       found = true;
       if (!(value >= p.min_value && value <= p.max_value)) {
@@ -62,19 +174,24 @@ StrategyBuild makeStrategy(std::string_view name, const ParameterOverrides& over
     }
     if (!found) {
       std::string known;
-      for (const ParameterSpec& p : info->parameters) known += (known.empty() ? "" : ", ") + std::string(p.name);
+      for (const ParameterSpec& p : params) known += (known.empty() ? "" : ", ") + std::string(p.name);
       out.error = "strategy '" + std::string(name) + "' has no parameter '" + key + "'" +
                   (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")");
       return out;
     }
   }
-  if (name == "discoverage") {
-    out.strategy = std::make_unique<DisCoverageStrategy>(out.values);
-  } else if (name == "coordinated") {
-    out.strategy = std::make_unique<CoordinatedStrategy>(out.values);
-  } else {
-    out.strategy = std::make_unique<MinDistStrategy>(out.values);
-  }
+  out.strategy = entry->factory(out.values);
+  assert(out.strategy && "a strategy factory returned null");
+  return out;
+}
+
+ParameterOverrides namedParameterValues(const Strategy& strategy) {
+  const std::span<const ParameterSpec> specs = strategy.parameters();
+  const ParameterValues values = strategy.parameterValues();
+  assert(specs.size() == values.size());
+  ParameterOverrides out;
+  for (std::size_t i = 0; i < specs.size() && i < values.size(); ++i)
+    out.emplace_back(std::string(specs[i].name), values[i]);
   return out;
 }
 

@@ -53,13 +53,10 @@ nlohmann::json configJson(const Simulation& sim, const RunInfo& info) {
         {"heading_noise", c.unicycle.heading_noise},
         {"position_noise", c.unicycle.position_noise}}},
   };
+  // From the strategy object itself, so the summary names what really decided the run.
   nlohmann::json strategy;
-  strategy["name"] = c.strategy;
-  const StrategyBuild resolved = makeStrategy(c.strategy, c.strategy_parameters);
-  if (const StrategyInfo* si = findStrategy(c.strategy)) {
-    for (std::size_t i = 0; i < si->parameters.size() && i < resolved.values.size(); ++i)
-      strategy[std::string(si->parameters[i].name)] = resolved.values[i];
-  }
+  strategy["name"] = std::string(sim.strategy().name());
+  for (const auto& [name, value] : namedParameterValues(sim.strategy())) strategy[name] = value;
   j["strategy"] = strategy;
   j["geodesic"] = c.distance_mode == DistanceMode::Octile ? "octile" : "any-angle";
   j["seed"] = c.seed;

@@ -122,7 +122,7 @@ void readStrategy(std::string_view file, const YAML::Node& n, SimConfig& c) {
   const YAML::Node name = n["name"];
   if (!name || !name.IsScalar()) fail(file, n, "strategy.name", "missing (e.g. name: discoverage)");
   c.strategy = name.as<std::string>();
-  const StrategyInfo* info = findStrategy(c.strategy);
+  const std::optional<StrategyInfo> info = findStrategy(c.strategy);
   if (!info) fail(file, name, "strategy.name", makeStrategy(c.strategy, {}).error);
   c.strategy_parameters.clear();
   for (const auto& kv : n) {

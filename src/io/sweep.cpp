@@ -86,7 +86,7 @@ void readStrategies(std::string_view file, const YAML::Node& n, SweepSpec& spec)
     const YAML::Node name_node = item.IsMap() ? item["name"] : item;
     const std::string name =
         scalar<std::string>(file, name_node, "strategies.name", "a strategy name");
-    const StrategyInfo* info = findStrategy(name);
+    const std::optional<StrategyInfo> info = findStrategy(name);
     if (!info) fail(file, name_node, "strategies.name", makeStrategy(name, {}).error);
 
     // Each tunable with its values (as numbers and as label text), in file order.

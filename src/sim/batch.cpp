@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "discoverage/sim/simulation.hpp"
+#include "discoverage/sim/experiment.hpp"
 
 namespace dc {
 namespace {
@@ -174,15 +174,13 @@ RunResult executeRun(const SweepSpec& s, const RunSpec& run, const TruthMap& tru
   rec.seed = run.seed;
   rec.iterations_to.fill(-1);
 
-  // The same generator construction as `discoverage run --seed`, so a run can be repeated there.
-  std::mt19937_64 start_rng(run.seed ^ 0x5bd1e995ULL);
-  rec.starts = randomStarts(truth, c.robot_count, c.robot_radius, start_rng);
-  if (static_cast<int>(rec.starts.size()) != c.robot_count ||
-      !checkStarts(truth, rec.starts, c.robot_radius).empty()) {
+  // The same starts as `discoverage run --seed`, so a run can be repeated there.
+  Result<std::vector<Vec2>> starts = resolveStarts(truth, c);
+  if (!starts) {
     rec.outcome = RunOutcome::InvalidStart;
-    rec.starts.clear();
     return out;
   }
+  rec.starts = std::move(starts).value();
   StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters);
   assert(build.strategy && "sweep strategies are validated when parsed");
   Simulation sim(truth, c, rec.starts, std::move(build.strategy));

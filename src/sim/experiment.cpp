@@ -2,38 +2,60 @@
 
 #include <chrono>
 #include <random>
+#include <sstream>
 
 #include "discoverage/explore/registry.hpp"
 
 namespace dc {
 
-std::string resolveStarts(const TruthMap& truth, const SimConfig& config,
-                          std::vector<Vec2>& starts) {
-  starts = config.starts;
+std::uint64_t startGeneratorSeed(std::uint64_t seed) { return seed ^ 0x5bd1e995ULL; }
+
+Result<std::vector<Vec2>> resolveStarts(const TruthMap& truth, const SimConfig& config) {
+  std::vector<Vec2> starts = config.starts;
   if (starts.empty()) {
-    std::mt19937_64 rng(config.seed ^ 0x5bd1e995ULL);
+    std::mt19937_64 rng(startGeneratorSeed(config.seed));
     starts = randomStarts(truth, config.robot_count, config.robot_radius, rng);
-    if (static_cast<int>(starts.size()) != config.robot_count)
-      return "not enough free cells for " + std::to_string(config.robot_count) + " robots";
+    if (static_cast<int>(starts.size()) != config.robot_count) {
+      std::ostringstream m;
+      m << "not enough free cells for " << config.robot_count << " robots of radius "
+        << config.robot_radius << " m";
+      return Error{"starts", m.str()};
+    }
   }
-  return checkStarts(truth, starts, config.robot_radius);
+  std::string problem = checkStarts(truth, starts, config.robot_radius);
+  if (!problem.empty()) return Error{"starts", std::move(problem)};
+  return starts;
+}
+
+Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConfig& config,
+                                                   std::unique_ptr<Strategy> strategy) {
+  if (!strategy) return Error{"strategy", "no strategy object given"};
+  std::string problem = validateConfig(config);
+  if (!problem.empty()) return Error{"configuration", std::move(problem)};
+  Result<std::vector<Vec2>> starts = resolveStarts(truth, config);
+  if (!starts) return starts.error();
+  return std::make_unique<Simulation>(std::move(truth), config, std::move(starts).value(),
+                                      std::move(strategy));
+}
+
+Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConfig& config) {
+  // The configuration is checked before the strategy, as the command line always reported it.
+  std::string problem = validateConfig(config);
+  if (!problem.empty()) return Error{"configuration", std::move(problem)};
+  StrategyBuild build = makeStrategy(config.strategy, config.strategy_parameters);
+  if (!build.strategy) return Error{"strategy", std::move(build.error)};
+  return makeSimulation(std::move(truth), config, std::move(build.strategy));
 }
 
 FinishedRun runToEnd(const TruthMap& truth, const SimConfig& config) {
   FinishedRun run;
-  run.error = validateConfig(config);
-  if (!run.error.empty()) return run;
-  StrategyBuild build = makeStrategy(config.strategy, config.strategy_parameters);
-  if (!build.strategy) {
-    run.error = build.error;
+  Result<std::unique_ptr<Simulation>> made = makeSimulation(truth, config);
+  if (!made) {
+    run.error = made.error().message;
     return run;
   }
-  std::vector<Vec2> starts;
-  run.error = resolveStarts(truth, config, starts);
-  if (!run.error.empty()) return run;
+  run.sim = std::move(made).value();
   const auto t0 = std::chrono::steady_clock::now();
-  run.sim =
-      std::make_unique<Simulation>(truth, config, std::move(starts), std::move(build.strategy));
   run.sim->run();
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;

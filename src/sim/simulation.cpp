@@ -171,7 +171,12 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
       rng_(config_.seed) {
   assert(strategy_ && !starts.empty());
   assert(validateConfig(config_).empty());
+  assert(config_.start_headings.empty() || config_.start_headings.size() == starts.size());
+  // One source for every fact: the robots are the starts, the strategy is the object.
   config_.starts = starts;
+  config_.robot_count = static_cast<int>(starts.size());
+  config_.strategy = std::string(strategy_->name());
+  config_.strategy_parameters = namedParameterValues(*strategy_);
   for (std::size_t i = 0; i < starts.size(); ++i) {
     RobotState r;
     r.position = starts[i];
@@ -182,6 +187,7 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
   for (std::uint8_t v : reachable) reachable_cells_ += v;
   stall_limit_ = effectiveStallLimit(config_, truth_.geometry.widthMetres(), truth_.geometry.heightMetres());
   decisions_.resize(robots_.size());
+  for (const RobotState& r : robots_) positions_.push_back(r.position);
   senseAll();
   initial_explored_m2_ = belief_.knownFreeCount() * truth_.geometry.cellArea();
   last_known_free_ = belief_.knownFreeCount();

@@ -37,8 +37,8 @@ const std::vector<std::string_view> kCorridor = {
 };
 
 TEST(Coordinated, IsRegisteredWithItsTunables) {
-  const StrategyInfo* info = findStrategy("coordinated");
-  ASSERT_NE(info, nullptr);
+  const std::optional<StrategyInfo> info = findStrategy("coordinated");
+  ASSERT_TRUE(info.has_value());
   ASSERT_EQ(info->parameters.size(), 2u);
   EXPECT_EQ(info->parameters[0].name, "beta");
   EXPECT_EQ(info->parameters[0].default_value, 1.0);

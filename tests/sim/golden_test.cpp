@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "discoverage/io/map_loader.hpp"
+#include "discoverage/sim/experiment.hpp"
 #include "discoverage/sim/simulation.hpp"
 
 namespace dc {
@@ -80,6 +81,8 @@ class CompleteFields final : public Strategy {
  public:
   explicit CompleteFields(std::unique_ptr<Strategy> inner) : inner_(std::move(inner)) {}
   std::string_view name() const override { return inner_->name(); }
+  std::span<const ParameterSpec> parameters() const override { return inner_->parameters(); }
+  ParameterValues parameterValues() const override { return inner_->parameterValues(); }
   void decide(const TeamView& view, std::span<Decision> decisions) override {
     EXPECT_TRUE(view.field.complete);
     inner_->decide(view, decisions);
@@ -94,6 +97,8 @@ class CountBounded final : public Strategy {
  public:
   CountBounded(std::unique_ptr<Strategy> inner, int& count) : inner_(std::move(inner)), count_(count) {}
   std::string_view name() const override { return inner_->name(); }
+  std::span<const ParameterSpec> parameters() const override { return inner_->parameters(); }
+  ParameterValues parameterValues() const override { return inner_->parameterValues(); }
   FieldDemand fieldDemand(const GridGeometry& geometry) const override {
     return inner_->fieldDemand(geometry);
   }
@@ -111,12 +116,9 @@ int g_bounded_decisions = 0;
 
 Outcome runCase(const std::filesystem::path& map, SimConfig c, bool complete_fields = false) {
   const TruthMap truth = io::loadMap(map);
-  std::vector<Vec2> starts = c.starts;
-  if (starts.empty()) {
-    std::mt19937_64 rng(c.seed ^ 0x5bd1e995ULL);  // as the command line does
-    starts = randomStarts(truth, c.robot_count, c.robot_radius, rng);
-  }
-  EXPECT_EQ(checkStarts(truth, starts, c.robot_radius), "");
+  const Result<std::vector<Vec2>> resolved = resolveStarts(truth, c);  // as the command line does
+  EXPECT_TRUE(resolved.ok()) << (resolved.ok() ? "" : resolved.error().message);
+  const std::vector<Vec2> starts = resolved.ok() ? resolved.value() : std::vector<Vec2>{};
   StrategyBuild b = makeStrategy(c.strategy, c.strategy_parameters);
   EXPECT_TRUE(b.strategy) << b.error;
   if (complete_fields) {

@@ -107,11 +107,10 @@ TEST(RunToEnd, SimulatesAndReportsConfigurationErrors) {
   EXPECT_NE(runToEnd(truth, c).error.find("obstacle"), std::string::npos);
   c.starts.clear();
   c.robot_count = 2;
-  std::vector<Vec2> a, b;
-  EXPECT_EQ(resolveStarts(truth, c, a), "");
-  EXPECT_EQ(resolveStarts(truth, c, b), "");
-  EXPECT_EQ(a.size(), 2u);
-  EXPECT_EQ(a[0].x, b[0].x);  // seeded: the same starts twice
+  const Result<std::vector<Vec2>> a = resolveStarts(truth, c), b = resolveStarts(truth, c);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a.value().size(), 2u);
+  EXPECT_EQ(a.value()[0].x, b.value()[0].x);  // seeded: the same starts twice
   c.strategy = "nope";
   EXPECT_FALSE(runToEnd(truth, c).error.empty());
   c.strategy = "discoverage";

@@ -57,6 +57,8 @@ class CoordinatedStrategy final : public Strategy {
   /// `values` in kParameters order (asserted size).
   explicit CoordinatedStrategy(const ParameterValues& values);
   std::string_view name() const override { return "coordinated"; }
+  std::span<const ParameterSpec> parameters() const override { return kParameters; }
+  ParameterValues parameterValues() const override { return values_; }
   /// Contract (asserted): view.sensor_range > 0 when utility_range is 0.
   void decide(const TeamView& view, std::span<Decision> decisions) override;
 
@@ -88,6 +90,7 @@ class CoordinatedStrategy final : public Strategy {
   std::vector<Assignment> assignments_;
   std::vector<std::uint8_t> needs_coverage_;
   CoverageScratch coverage_;
+  ParameterValues values_;  // as constructed, in kParameters order
 };
 
 }  // namespace dc

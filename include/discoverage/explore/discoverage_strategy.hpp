@@ -56,6 +56,8 @@ class DisCoverageStrategy final : public Strategy {
 
   explicit DisCoverageStrategy(const ParameterValues& values);
   std::string_view name() const override { return "discoverage"; }
+  std::span<const ParameterSpec> parameters() const override { return kParameters; }
+  ParameterValues parameterValues() const override { return values_; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
   FieldDemand fieldDemand(const GridGeometry& geometry) const override;
 
@@ -76,6 +78,7 @@ class DisCoverageStrategy final : public Strategy {
   HeadingSearchScratch search_;
   CoverageScratch coverage_;
   std::vector<std::uint8_t> needs_coverage_;
+  ParameterValues values_;  // as constructed, in kParameters order
 };
 
 }  // namespace dc

@@ -17,8 +17,10 @@ class MinDistStrategy final : public Strategy {
  public:
   static constexpr std::array<ParameterSpec, 0> kParameters{};
 
-  explicit MinDistStrategy(const ParameterValues& /*values*/) {}
+  explicit MinDistStrategy(const ParameterValues& values) : values_(values) {}
   std::string_view name() const override { return "mindist"; }
+  std::span<const ParameterSpec> parameters() const override { return kParameters; }
+  ParameterValues parameterValues() const override { return values_; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
   /// Only the nearest frontier matters: the field is needed out to it (exact, no approximation).
   FieldDemand fieldDemand(const GridGeometry& /*geometry*/) const override { return {1.0, 0.0}; }
@@ -30,6 +32,7 @@ class MinDistStrategy final : public Strategy {
  private:
   CoverageScratch coverage_;
   std::vector<std::uint8_t> needs_coverage_;
+  ParameterValues values_;  // as constructed, in kParameters order
 };
 
 }  // namespace dc

@@ -1,6 +1,17 @@
 #pragma once
-// Lists the strategies by name with their tunables and builds them.
+// The strategy registry: every strategy by name, with its citation and tunables, and how to build
+// it. The built-in strategies are always there; a program adds its own with registerStrategy(),
+// after which scenario files, `batch` sweeps and summaries use it exactly like a built-in one.
+//
+//   dc::registerStrategy({"straight", "my lab, 2026", {{"turn", 0.1, 0.0, 1.0, "rad", "..."}},
+//                         [](const dc::ParameterValues& v) { return std::make_unique<Straight>(v); }});
+//
+// Thread safety: registration and look-ups may run concurrently (batch workers build strategies
+// while a program registers). Entries are never removed, so the string views and spans handed out
+// stay valid until the program ends.
 
+#include <functional>
+#include <optional>
 #include <memory>
 #include <span>
 #include <string>
@@ -8,20 +19,40 @@
 #include <utility>
 #include <vector>
 
+#include "discoverage/core/result.hpp"
 #include "discoverage/explore/strategy.hpp"
 
 namespace dc {
 
+/// One registered strategy. The views point into the registry's own storage.
 struct StrategyInfo {
   std::string_view name;
   std::string_view citation;
   std::span<const ParameterSpec> parameters;
 };
 
-/// Every registered strategy, in a fixed order.
-std::span<const StrategyInfo> strategies();
-/// The strategy with that name, or nullptr.
-const StrategyInfo* findStrategy(std::string_view name);
+/// Builds a strategy from resolved values (one per declared parameter, in declaration order, each
+/// within its range). Must not return null.
+using StrategyFactory = std::function<std::unique_ptr<Strategy>(const ParameterValues& values)>;
+
+/// What registerStrategy() takes. The strings of `parameters` are copied: they need not outlive
+/// the call.
+struct StrategyRegistration {
+  std::string name;  ///< letters, digits, '_' and '-'; not taken yet
+  std::string citation;
+  std::vector<ParameterSpec> parameters;  ///< unique non-empty names, min <= default <= max
+  StrategyFactory factory;
+};
+
+/// Adds a strategy. Errors (a name already taken or malformed, a bad parameter spec, no factory)
+/// leave the registry unchanged.
+Status registerStrategy(StrategyRegistration registration);
+
+/// Every registered strategy: the built-in ones in a fixed order, then the registered ones in
+/// registration order.
+std::vector<StrategyInfo> strategies();
+/// The strategy with that name, or nullopt.
+std::optional<StrategyInfo> findStrategy(std::string_view name);
 
 /// Named parameter overrides, e.g. {"theta", 0.3}.
 using ParameterOverrides = std::vector<std::pair<std::string, double>>;
@@ -35,5 +66,8 @@ struct StrategyBuild {
 /// Resolves defaults plus overrides (unknown names and out-of-range values are errors) and
 /// constructs the strategy.
 StrategyBuild makeStrategy(std::string_view name, const ParameterOverrides& overrides);
+
+/// The values of `strategy` by name, in declaration order (what summary.json records).
+ParameterOverrides namedParameterValues(const Strategy& strategy);
 
 }  // namespace dc

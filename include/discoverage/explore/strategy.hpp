@@ -67,6 +67,12 @@ struct Decision {
                                ///< dynamics may use it to slow down; 0 means stay
 };
 
+/// The intermediate goal point [m] of a decision taken at `position` [m]: `goal_distance` along
+/// `heading` (the position itself for a zero distance).
+inline Vec2 goalPoint(Vec2 position, const Decision& decision) {
+  return position + decision.goal_distance * unitVector(decision.heading);
+}
+
 /// A named tunable of a strategy, declared once so that the command line, scenario files and
 /// summaries can list, validate and echo it.
 struct ParameterSpec {
@@ -104,6 +110,11 @@ class Strategy {
   }
   /// Registry name, e.g. "discoverage".
   virtual std::string_view name() const = 0;
+  /// The tunables this strategy declares, in a fixed order (empty: none). The simulation reports
+  /// them with parameterValues() in summary.json, so a run names what really decided it.
+  virtual std::span<const ParameterSpec> parameters() const { return {}; }
+  /// The values this object uses, in the order of parameters() (same size).
+  virtual ParameterValues parameterValues() const { return {}; }
   /// Fills decisions[i] for every robot i (decisions.size() == view.robotCount()).
   virtual void decide(const TeamView& view, std::span<Decision> decisions) = 0;
 };

@@ -63,7 +63,11 @@ std::vector<Vec2> randomStarts(const TruthMap& truth, int count, double robot_ra
 
 class Simulation {
  public:
-  /// `starts` must pass checkStarts() and `config` validateConfig(); `strategy` non-null.
+  /// Prefer makeSimulation() (include/discoverage/sim/experiment.hpp), which checks everything
+  /// and returns an error value. Here `starts` must pass checkStarts() and `config`
+  /// validateConfig(); `strategy` non-null. The robots are `starts` (config().robot_count and
+  /// config().starts are set from them) and config().strategy / strategy_parameters are set from
+  /// the strategy object's name() and parameterValues(), so config() always describes this run.
   Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> starts,
              std::unique_ptr<Strategy> strategy);
 
@@ -88,6 +92,13 @@ class Simulation {
   const TruthMap& truth() const { return truth_; }
   const BeliefMap& belief() const { return belief_; }
   std::span<const RobotState> robots() const { return robots_; }
+  int robotCount() const { return static_cast<int>(robots_.size()); }
+  /// What the strategy told each robot in the most recent step (robot i at [i]); before the first
+  /// step and in a step that ended the run, the previous values (initially Idle, heading 0,
+  /// distance 0). The goal point is goalPoint(position before that step, decision).
+  std::span<const Decision> decisions() const { return decisions_; }
+  /// Robot positions [m] from which the most recent decisions() were taken.
+  std::span<const Vec2> decisionPositions() const { return positions_; }
   const Strategy& strategy() const { return *strategy_; }
   double reachableFreeArea() const { return reachable_cells_ * truth_.geometry.cellArea(); }
   int stallLimit() const { return stall_limit_; }

@@ -1,0 +1,123 @@
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "discoverage/explore/registry.hpp"
+#include "discoverage/sim/experiment.hpp"
+#include "test_maps.hpp"
+
+namespace dc {
+namespace {
+
+TruthMap room() {
+  return test::drawTruth(
+      {
+          "####################",
+          "#..................#",
+          "#......####........#",
+          "#......#...........#",
+          "#..................#",
+          "####################",
+      },
+      0.1);
+}
+
+SimConfig threeRobots() {
+  SimConfig c;
+  c.robot_count = 3;
+  c.sensor_range = 0.3;
+  c.speed = 0.05;
+  c.seed = 7;
+  return c;
+}
+
+TEST(MakeSimulation, BuildsWithRandomSeededStarts) {
+  Result<std::unique_ptr<Simulation>> a = makeSimulation(room(), threeRobots());
+  Result<std::unique_ptr<Simulation>> b = makeSimulation(room(), threeRobots());
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  ASSERT_TRUE(b.ok());
+  const Simulation& sim = *a.value();
+  EXPECT_EQ(sim.robotCount(), 3);
+  EXPECT_EQ(sim.iteration(), 0);
+  EXPECT_EQ(sim.config().strategy, "discoverage");
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(sim.robots()[i].position, b.value()->robots()[i].position);
+}
+
+TEST(MakeSimulation, ErrorsSayWhere) {
+  SimConfig c = threeRobots();
+  c.speed = -1.0;
+  Result<std::unique_ptr<Simulation>> r = makeSimulation(room(), c);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().where, "configuration");
+  EXPECT_NE(r.error().message.find("speed"), std::string::npos);
+
+  c = threeRobots();
+  c.strategy = "no_such_strategy";
+  r = makeSimulation(room(), c);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().where, "strategy");
+
+  c = threeRobots();
+  c.starts = {{0.85, 0.35}};  // inside the block
+  r = makeSimulation(room(), c);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().where, "starts");
+  EXPECT_NE(r.error().message.find("obstacle"), std::string::npos);
+
+  c = threeRobots();
+  c.robot_count = 1000;  // more robots than free cells
+  r = makeSimulation(room(), c);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("not enough free cells"), std::string::npos);
+
+  EXPECT_EQ(makeSimulation(room(), threeRobots(), nullptr).error().where, "strategy");
+}
+
+TEST(MakeSimulation, TheRunNamesTheStrategyObjectNotTheConfig) {
+  SimConfig c = threeRobots();
+  c.strategy = "mindist";  // ignored: the object below decides
+  c.robot_count = 9;       // ignored: the starts decide
+  c.starts = {{0.25, 0.25}, {1.55, 0.35}};
+  StrategyBuild b = makeStrategy("discoverage", {{"theta", 0.25}});
+  ASSERT_TRUE(b.strategy);
+  Result<std::unique_ptr<Simulation>> r = makeSimulation(room(), c, std::move(b.strategy));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const SimConfig& used = r.value()->config();
+  EXPECT_EQ(used.strategy, "discoverage");
+  EXPECT_EQ(used.robot_count, 2);
+  ASSERT_FALSE(used.strategy_parameters.empty());
+  EXPECT_EQ(used.strategy_parameters[0].first, "theta");
+  EXPECT_EQ(used.strategy_parameters[0].second, 0.25);
+  // The recorded configuration builds the same strategy again.
+  const StrategyBuild again = makeStrategy(used.strategy, used.strategy_parameters);
+  ASSERT_TRUE(again.strategy) << again.error;
+  EXPECT_EQ(again.values, r.value()->strategy().parameterValues());
+}
+
+TEST(MakeSimulation, DecisionsOfTheLastStepAreReadable) {
+  Result<std::unique_ptr<Simulation>> r = makeSimulation(room(), threeRobots());
+  ASSERT_TRUE(r.ok());
+  Simulation& sim = *r.value();
+  ASSERT_EQ(sim.decisions().size(), 3u);
+  for (const Decision& d : sim.decisions()) EXPECT_EQ(d.mode, RobotMode::Idle);
+  ASSERT_TRUE(sim.step());
+  int exploring = 0;
+  for (int i = 0; i < 3; ++i) {
+    const Decision& d = sim.decisions()[i];
+    const Vec2 from = sim.decisionPositions()[i];
+    EXPECT_EQ(from, sim.trajectory()[static_cast<std::size_t>(i)].position);  // iteration 0
+    EXPECT_EQ(sim.robots()[i].mode, d.mode);
+    if (d.mode != RobotMode::Explore) continue;
+    ++exploring;
+    EXPECT_GT(d.goal_distance, 0.0);
+    // The integrator moved the robot toward its goal point by v (no obstacle in the way here or
+    // a shorter move).
+    const Vec2 goal = goalPoint(from, d);
+    EXPECT_NEAR(distance(from, goal), d.goal_distance, 1e-12);
+    EXPECT_LE(distance(sim.robots()[i].position, goal), distance(from, goal) + 1e-12);
+  }
+  EXPECT_GT(exploring, 0);
+}
+
+}  // namespace
+}  // namespace dc
