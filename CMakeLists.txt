@@ -9,8 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(DISCOVERAGE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ON)
+# Tests and benchmarks: built by default only when discoverage is the top-level project.
+option(DISCOVERAGE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)
 
