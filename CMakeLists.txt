@@ -29,6 +29,7 @@ if(DISCOVERAGE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)
@@ -37,6 +38,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/io)
 add_subdirectory(src/render)
 add_subdirectory(apps)
+include(cmake/install.cmake)
 
 if(DISCOVERAGE_BUILD_TESTS)
   enable_testing()

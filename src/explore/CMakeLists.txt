@@ -7,6 +7,10 @@ add_library(discoverage_explore
   mindist_strategy.cpp
   registry.cpp
 )
-target_include_directories(discoverage_explore PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(discoverage_explore PUBLIC discoverage::core PRIVATE discoverage_warnings)
+target_include_directories(discoverage_explore PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(discoverage_explore PUBLIC discoverage::core
+                                          PRIVATE $<BUILD_INTERFACE:discoverage_warnings>)
+set_target_properties(discoverage_explore PROPERTIES EXPORT_NAME explore)
 add_library(discoverage::explore ALIAS discoverage_explore)

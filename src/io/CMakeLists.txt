@@ -27,9 +27,12 @@ add_library(discoverage_io
   ros_map_yaml.cpp
   text_map.cpp
 )
-target_include_directories(discoverage_io PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(discoverage_io PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(discoverage_io
   PUBLIC discoverage::sim
-  PRIVATE discoverage_warnings yaml-cpp PNG::PNG nlohmann_json::nlohmann_json)
+  PRIVATE $<BUILD_INTERFACE:discoverage_warnings> yaml-cpp PNG::PNG nlohmann_json::nlohmann_json)
 target_compile_features(discoverage_io PUBLIC cxx_std_20)
+set_target_properties(discoverage_io PROPERTIES EXPORT_NAME io)
 add_library(discoverage::io ALIAS discoverage_io)

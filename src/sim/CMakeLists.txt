@@ -11,7 +11,11 @@ add_library(discoverage_sim
   replay.cpp
   simulation.cpp
 )
-target_include_directories(discoverage_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(discoverage_sim PUBLIC discoverage::explore PRIVATE discoverage_warnings)
+target_include_directories(discoverage_sim PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(discoverage_sim PUBLIC discoverage::explore
+                                      PRIVATE $<BUILD_INTERFACE:discoverage_warnings>)
 target_link_libraries(discoverage_sim PUBLIC Threads::Threads)  # batch worker threads
+set_target_properties(discoverage_sim PROPERTIES EXPORT_NAME sim)
 add_library(discoverage::sim ALIAS discoverage_sim)
