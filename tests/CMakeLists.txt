@@ -89,3 +89,21 @@ add_test(NAME cli_demo_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/demo_cli_test.sh $<TARGET_FILE:discoverage>)
 add_test(NAME cli_plot_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/plot_cli_test.sh $<TARGET_FILE:discoverage>)
+
+# The installed package as another project sees it: installs this build into a temporary prefix,
+# so it needs the whole build (ctest runs after one). Not with the sanitizers, whose static
+# libraries would need the sanitizer runtime downstream, nor with absolute install folders, which
+# `cmake --install --prefix` would not move into the temporary prefix.
+set(dc_relative_install_dirs ON)
+foreach(dir BINDIR LIBDIR INCLUDEDIR DATADIR)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_${dir}}")
+    set(dc_relative_install_dirs OFF)
+  endif()
+endforeach()
+if(NOT DISCOVERAGE_SANITIZE AND dc_relative_install_dirs)
+  add_test(NAME downstream_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.sh ${PROJECT_BINARY_DIR}
+                   "$<CONFIG>" ${CMAKE_INSTALL_LIBDIR} ${CMAKE_CXX_COMPILER} "${CMAKE_GENERATOR}"
+                   ${PROJECT_SOURCE_DIR}/data/maps/office.txt)
+  set_tests_properties(downstream_package PROPERTIES TIMEOUT 300)
+endif()
