@@ -9,8 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(DISCOVERAGE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ON)
+# Tests and benchmarks: built by default only when discoverage is the top-level project.
+option(DISCOVERAGE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)
 
@@ -28,6 +29,7 @@ if(DISCOVERAGE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)
@@ -36,6 +38,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/io)
 add_subdirectory(src/render)
 add_subdirectory(apps)
+include(cmake/install.cmake)
 
 if(DISCOVERAGE_BUILD_TESTS)
   enable_testing()
