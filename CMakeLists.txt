@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)
 add_subdirectory(src/explore)
+add_subdirectory(src/control)
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
 add_subdirectory(src/render)

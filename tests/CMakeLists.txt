@@ -54,6 +54,11 @@ dc_add_test(explore_tests
     explore/registry_test.cpp
   LIBS discoverage::explore)
 
+dc_add_test(control_tests
+  SOURCES
+    control/controller_test.cpp
+  LIBS discoverage::control discoverage::sim)
+
 dc_add_test(sim_tests
   SOURCES
     sim/simulation_test.cpp

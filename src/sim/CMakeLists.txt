@@ -14,7 +14,7 @@ add_library(discoverage_sim
 target_include_directories(discoverage_sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(discoverage_sim PUBLIC discoverage::explore
+target_link_libraries(discoverage_sim PUBLIC discoverage::control
                                       PRIVATE $<BUILD_INTERFACE:discoverage_warnings>)
 target_link_libraries(discoverage_sim PUBLIC Threads::Threads)  # batch worker threads
 set_target_properties(discoverage_sim PROPERTIES EXPORT_NAME sim)

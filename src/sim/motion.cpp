@@ -62,22 +62,19 @@ void applyDynamics(const SimConfig& config, const Grid<std::uint8_t>& blocking,
   if (decision.mode == RobotMode::Idle) return;
   const Vec2 before = robot.position;
   if (config.dynamics == DynamicsKind::Integrator) {
-    const double step =
-        decision.mode == RobotMode::Explore ? config.speed : std::min(config.speed, decision.goal_distance);
     robot.heading = wrapAngle(decision.heading);
-    robot.position = moveSafely(blocking, geo, robot.position, step * unitVector(robot.heading));
+    robot.position = moveSafely(blocking, geo, robot.position,
+                                integratorStep(config.speed, decision) * unitVector(robot.heading));
   } else {
     const UnicycleParams& u = config.unicycle;
     std::normal_distribution<double> unit_normal(0.0, 1.0);
-    const double error = wrapAngle(decision.heading - robot.heading);
-    if (std::abs(error) > u.heading_tolerance) {
-      const double turn = std::clamp(error, -u.turn_rate, u.turn_rate);
+    const UnicycleCommand command = unicycleCommand(u, config.speed, robot.heading, decision);
+    if (command.turning) {
       // Tracking noise makes the turn under- or overshoot (paper V-B).
-      robot.heading = wrapAngle(robot.heading + turn + u.heading_noise * unit_normal(rng));
+      robot.heading = wrapAngle(robot.heading + command.turn + u.heading_noise * unit_normal(rng));
     } else {
       robot.heading = wrapAngle(robot.heading + u.heading_noise * unit_normal(rng));
-      const double speed = std::min(config.speed, u.gain * decision.goal_distance);
-      Vec2 step = speed * unitVector(robot.heading);
+      Vec2 step = command.forward * unitVector(robot.heading);
       if (u.position_noise > 0.0) {
         const double nx = unit_normal(rng), ny = unit_normal(rng);
         step += Vec2{u.position_noise * nx, u.position_noise * ny};

@@ -168,7 +168,8 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
       strategy_(std::move(strategy)),
       truth_blocking_(blockingMask(truth_)),
       belief_(truth_.geometry, config_.robot_radius),
-      rng_(config_.seed) {
+      rng_(config_.seed),
+      planner_(PlannerSettings{config_.speed, config_.sensor_range, config_.distance_mode}) {
   assert(strategy_ && !starts.empty());
   assert(validateConfig(config_).empty());
   assert(config_.start_headings.empty() || config_.start_headings.size() == starts.size());
@@ -201,84 +202,37 @@ void Simulation::senseAll() {
     sense(truth_, truth_blocking_, r.position, config_.sensor_range, belief_, sensor_scratch_);
 }
 
-void Simulation::updateMasks() {
-  const GridGeometry& geo = truth_.geometry;
-  const Grid<std::uint8_t>& known = belief_.traversable();
-  auto set = [&](int i, std::uint8_t traversable) {
-    traversable_[i] = traversable;
-    blocking_[i] = traversable ? 0 : 1;
-  };
-  if (!masks_valid_) {
-    traversable_ = known;
-    blocking_.reset(geo.width, geo.height);
-    for (int i = 0; i < blocking_.size(); ++i) blocking_[i] = traversable_[i] ? 0 : 1;
-    masks_valid_ = true;
-  } else {
-    // The belief's traversability changes only at newly known cells and, for a new obstacle,
-    // within its inflation disk; the change list covers everything since the last sensing, which
-    // is all that happened since the previous call. Re-applying it (currentView() twice) is
-    // harmless.
-    for (const int i : own_cells_) set(i, known[i]);
-    const bool inflating = !belief_.inflationOffsets().empty() && belief_.inflationRadius() > 0.0;
-    for (const int i : belief_.changedCells()) {
-      set(i, known[i]);
-      if (!inflating || belief_.at(i) != Knowledge::Obstacle) continue;
-      const Cell c = geo.cellOf(i);
-      for (const Cell d : belief_.inflationOffsets()) {
-        const Cell n{c.x + d.x, c.y + d.y};
-        if (geo.contains(n)) set(geo.index(n), known.at(n));
-      }
-    }
-  }
-  // A robot's own cell is always usable as a source, even if a newly sensed obstacle inflated it.
-  own_cells_.clear();
-  for (const RobotState& r : robots_) {
-    const int i = geo.index(geo.cellAt(r.position));
-    own_cells_.push_back(i);
-    set(i, 1);
-  }
-}
-
 void Simulation::computeFields(bool bounded) {
-  const GridGeometry& geo = truth_.geometry;
-  updateMasks();
-  endPhase(Phase::Masks);
   positions_.clear();
   headings_.clear();
   for (const RobotState& r : robots_) {
     positions_.push_back(r.position);
     headings_.push_back(r.heading);
   }
-  GeodesicStop stop;
-  if (bounded) {
-    const FieldDemand demand = strategy_->fieldDemand(geo);
-    if (demand.factor > 0.0) stop = {belief_.frontierCells(), demand.factor, demand.margin};
-  }
-  computeGeodesicField(traversable_, geo, positions_, config_.distance_mode, field_, geodesic_scratch_,
-                       stop);
-  endPhase(Phase::Geodesic);
-  computeDirectionField(blocking_, geo, positions_, field_, directions_, direction_scratch_);
-  endPhase(Phase::Directions);
-  partitionFrontiers(belief_.frontierCells(), field_.owner, static_cast<int>(robots_.size()), partition_);
-  endPhase(Phase::Partition);
+  planner_.computeFields(belief_, positions_, headings_, *strategy_, bounded);
 }
 
 TeamView Simulation::currentView() {
   computeFields(false);
-  return view();
-}
-
-TeamView Simulation::view() {
-  return TeamView{truth_.geometry, belief_,       traversable_,
-                  blocking_,       field_,        directions_,
-                  partition_,      positions_,    headings_,
-                  config_.speed,   config_.sensor_range, profile_ ? &decide_times_ : nullptr};
+  return planner_.view(profile_ ? &decide_times_ : nullptr);
 }
 
 void Simulation::startPhases() {
   if (!profile_) return;
   *profile_ = PhaseTimes{};
   decide_times_ = DecideTimes{};
+  planner_.resetTimes();
+  phase_start_ = std::chrono::steady_clock::now();
+}
+
+void Simulation::absorbPlannerTimes(const Phase* within) {
+  if (!profile_) return;
+  static constexpr Phase kPhaseOf[kPlannerStageCount] = {Phase::Masks, Phase::Geodesic,
+                                                         Phase::Directions, Phase::Partition};
+  const PlannerTimes& t = planner_.times();
+  for (std::size_t s = 0; s < kPlannerStageCount; ++s) (*profile_)[kPhaseOf[s]] += t.stage_s[s];
+  if (within) (*profile_)[*within] -= t.total();
+  planner_.resetTimes();
   phase_start_ = std::chrono::steady_clock::now();
 }
 
@@ -293,37 +247,34 @@ bool Simulation::step() {
   if (status_ != RunStatus::Running) return false;
   startPhases();
   computeFields(true);
+  absorbPlannerTimes(nullptr);
   // A finished run leaves complete fields behind, for pictures of its last state.
   auto finish = [this](RunStatus status) {
     status_ = status;
-    if (!field_.complete) computeFields(false);
+    if (!planner_.field().complete) computeFields(false);
     return false;
   };
-  if (partition_.total() == 0) {
+  if (planner_.frontierPartition().total() == 0) {
     if (completed_at_ < 0) completed_at_ = iteration_;
     if (iteration_ - completed_at_ >= config_.coverage_iterations) return finish(RunStatus::Complete);
   } else if (iteration_ - last_growth_iteration_ >= stall_limit_) {
     return finish(RunStatus::Stalled);
   }
   if (iteration_ >= config_.max_iterations) return finish(RunStatus::MaxIterations);
-  strategy_->decide(view(), decisions_);
-  if (!field_.complete &&
-      std::any_of(decisions_.begin(), decisions_.end(),
-                  [](const Decision& d) { return d.mode != RobotMode::Explore; })) {
-    // The coverage fallback needs whole Voronoi cells.
-    computeFields(false);
-    strategy_->decide(view(), decisions_);
-  }
+  planner_.decide(*strategy_, decisions_, profile_ ? &decide_times_ : nullptr);
   if (profile_) {
     // decide() as a whole lands in Heading; its timed parts are moved to their own phases.
     endPhase(Phase::Heading);
+    // A recomputation of the complete field inside decide() counts to the field phases.
+    const Phase heading = Phase::Heading;
+    absorbPlannerTimes(&heading);
     PhaseTimes& t = *profile_;
     t[Phase::Objective] = decide_times_.objective_s;
     t[Phase::Fallback] = decide_times_.fallback_s;
     t[Phase::Heading] -= decide_times_.objective_s + decide_times_.fallback_s;
   }
   for (std::size_t i = 0; i < robots_.size(); ++i)
-    applyDynamics(config_, blocking_, truth_.geometry, decisions_[i], rng_, robots_[i]);
+    applyDynamics(config_, planner_.blocking(), truth_.geometry, decisions_[i], rng_, robots_[i]);
   endPhase(Phase::Motion);
   senseAll();
   endPhase(Phase::Sensing);

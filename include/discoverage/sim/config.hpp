@@ -6,24 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "discoverage/control/motion_command.hpp"
 #include "discoverage/core/geodesic.hpp"
 #include "discoverage/explore/registry.hpp"
 
 namespace dc {
-
-enum class DynamicsKind : std::uint8_t {
-  Integrator,  ///< p(k+1) = p(k) + v (cos d, sin d) (paper eq. 7)
-  Unicycle,    ///< bang-bang: turn in place, then drive straight (paper V-B)
-};
-
-/// Bang-bang unicycle control of the e-puck experiment (paper V-B).
-struct UnicycleParams {
-  double turn_rate = 0.5;          ///< maximum turn per iteration [rad/iteration], > 0
-  double heading_tolerance = 0.2;  ///< drive only when |heading error| <= this [rad]
-  double gain = 0.5;               ///< speed = min(v, gain * goal distance) [1/iteration]
-  double heading_noise = 0.0;      ///< std. dev. of Gaussian heading noise per iteration [rad]
-  double position_noise = 0.0;     ///< std. dev. of Gaussian position noise per axis [m]
-};
 
 struct SimConfig {
   int robot_count = 1;            ///< used when `starts` is empty (random seeded starts)

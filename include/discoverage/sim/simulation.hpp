@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "discoverage/control/team_planner.hpp"
 #include "discoverage/core/belief_map.hpp"
 #include "discoverage/core/cell_state.hpp"
 #include "discoverage/core/direction_field.hpp"
@@ -82,7 +83,10 @@ class Simulation {
   /// With a non-null `times`, every following step() overwrites it with the durations of its
   /// phases (include/discoverage/sim/profile.hpp); null (the default) reads no clock at all.
   /// `times` must outlive its use.
-  void setProfiler(PhaseTimes* times) { profile_ = times; }
+  void setProfiler(PhaseTimes* times) {
+    profile_ = times;
+    planner_.setTiming(times != nullptr);
+  }
 
   RunStatus status() const { return status_; }
   int iteration() const { return iteration_; }
@@ -111,9 +115,9 @@ class Simulation {
   /// Fields of the most recent step or currentView() (for pictures and tests). A step computes only
   /// as much of the field as the strategy asks for (Strategy::fieldDemand), so after a step the
   /// field may be bounded (GeodesicField::complete false); a finished run leaves a complete one.
-  const GeodesicField& field() const { return field_; }
-  const DirectionField& directions() const { return directions_; }
-  const FrontierPartition& frontierPartition() const { return partition_; }
+  const GeodesicField& field() const { return planner_.field(); }
+  const DirectionField& directions() const { return planner_.directions(); }
+  const FrontierPartition& frontierPartition() const { return planner_.frontierPartition(); }
   /// Recomputes the complete fields for the current positions without stepping, and returns the
   /// view a strategy would get on them.
   TeamView currentView();
@@ -121,12 +125,13 @@ class Simulation {
  private:
   /// bounded: as far as the strategy's FieldDemand asks; else complete.
   void computeFields(bool bounded);
-  TeamView view();
-  void updateMasks();
   void senseAll();
   void record();
   void startPhases();
   void endPhase(Phase phase);
+  /// Moves the planner's stage times into their phases, taking them out of `within` (the phase
+  /// during which the planner ran, if any).
+  void absorbPlannerTimes(const Phase* within);
 
   TruthMap truth_;
   SimConfig config_;
@@ -137,18 +142,9 @@ class Simulation {
   std::mt19937_64 rng_;
 
   // Per-iteration buffers, reused.
-  // traversable_ = belief traversable + the robots' own cells (own_cells_), blocking_ its inverse;
-  // maintained incrementally from the belief's change list after the first full copy.
-  Grid<std::uint8_t> traversable_, blocking_;
-  std::vector<int> own_cells_;
-  bool masks_valid_ = false;
+  TeamPlanner planner_;
   std::vector<Vec2> positions_;
   std::vector<double> headings_;
-  GeodesicField field_;
-  GeodesicScratch geodesic_scratch_;
-  DirectionField directions_;
-  DirectionScratch direction_scratch_;
-  FrontierPartition partition_;
   SensorScratch sensor_scratch_;
   std::vector<Decision> decisions_;
   PhaseTimes* profile_ = nullptr;

@@ -1,0 +1,110 @@
+#pragma once
+// One decision round of a team: from a belief map and the robots' poses to every robot's Decision.
+// The simulator (include/discoverage/sim/simulation.hpp) and the robot-in-the-loop controller
+// (include/discoverage/control/controller.hpp) both decide through this class, so the same
+// belief and poses give the same decisions, bit for bit.
+//
+// A round:
+//  1. masks: the belief's known traversable cells plus every robot's own cell (traversable) and
+//     its inverse (blocking, the line-of-sight mask), kept up to date from the belief's change
+//     list (BeliefMap::changedCells) after the first full copy;
+//  2. fields: multi-source geodesic distances and Voronoi owner from all robots, first-segment
+//     directions, the reachable frontier cells of each robot's cell; bounded by the strategy's
+//     FieldDemand when asked;
+//  3. decide(): the strategy's decisions; when some robot is not exploring after a decision on a
+//     bounded field, the complete field is computed and the strategy asked again (the coverage
+//     fallback needs whole Voronoi cells).
+// Buffers are reused: no allocation per round once they have grown.
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "discoverage/core/belief_map.hpp"
+#include "discoverage/core/direction_field.hpp"
+#include "discoverage/core/frontier_partition.hpp"
+#include "discoverage/core/geodesic.hpp"
+#include "discoverage/explore/strategy.hpp"
+
+namespace dc {
+
+/// What every robot of the team shares for planning.
+struct PlannerSettings {
+  double speed = 0.1;         ///< nominal travel per iteration v [m/iteration], > 0
+  double sensor_range = 2.0;  ///< sensing radius r [m], > 0
+  DistanceMode distance_mode = DistanceMode::Octile;
+};
+
+/// The stages of computeFields().
+enum class PlannerStage : std::uint8_t { Masks, Geodesic, Directions, Partition };
+inline constexpr std::size_t kPlannerStageCount = 4;
+
+/// Timing of computeFields() [s] by stage.
+struct PlannerTimes {
+  std::array<double, kPlannerStageCount> stage_s{};
+  double& operator[](PlannerStage s) { return stage_s[static_cast<std::size_t>(s)]; }
+  double total() const { return stage_s[0] + stage_s[1] + stage_s[2] + stage_s[3]; }
+};
+
+class TeamPlanner {
+ public:
+  explicit TeamPlanner(PlannerSettings settings = {}) : settings_(settings) {}
+
+  const PlannerSettings& settings() const { return settings_; }
+
+  /// Masks and fields for robots at `positions` [m] (each on a cell of the belief's grid) with
+  /// previous headings `headings` [rad] (same size). `bounded`: only as far as
+  /// strategy.fieldDemand() asks; else the complete field. The belief's change list must hold
+  /// every change since the previous call (or call resetMasks() first); `belief` must outlive
+  /// the round (view(), decide()).
+  void computeFields(const BeliefMap& belief, std::span<const Vec2> positions,
+                     std::span<const double> headings, const Strategy& strategy, bool bounded);
+  /// The strategy's decisions on the current fields (decisions.size() == robot count), with the
+  /// complete-field retry described above.
+  void decide(Strategy& strategy, std::span<Decision> decisions, DecideTimes* times = nullptr);
+  /// Forget the masks: the next round copies them from the belief in full (after the belief was
+  /// replaced rather than extended).
+  void resetMasks() { masks_valid_ = false; }
+
+  /// The view a strategy gets of the current round (references into *this and the belief).
+  TeamView view(DecideTimes* times = nullptr) const;
+  const GeodesicField& field() const { return field_; }
+  const DirectionField& directions() const { return directions_; }
+  const FrontierPartition& frontierPartition() const { return partition_; }
+  const Grid<std::uint8_t>& traversable() const { return traversable_; }
+  const Grid<std::uint8_t>& blocking() const { return blocking_; }
+  std::span<const Vec2> positions() const { return positions_; }
+
+  /// When on, computeFields() adds the durations of its stages to times() (also when decide()
+  /// recomputes); off (the default) reads no clock.
+  void setTiming(bool on) { timing_ = on; }
+  /// Stage durations accumulated since the last resetTimes().
+  const PlannerTimes& times() const { return times_; }
+  void resetTimes() { times_ = PlannerTimes{}; }
+
+ private:
+  void updateMasks(const BeliefMap& belief);
+  void stageEnded(PlannerStage stage);
+
+  PlannerSettings settings_;
+  const BeliefMap* belief_ = nullptr;
+  // traversable_ = belief traversable + the robots' own cells (own_cells_), blocking_ its inverse.
+  Grid<std::uint8_t> traversable_, blocking_;
+  std::vector<int> own_cells_;
+  bool masks_valid_ = false;
+  std::vector<Vec2> positions_;
+  std::vector<double> headings_;
+  GeodesicField field_;
+  GeodesicScratch geodesic_scratch_;
+  DirectionField directions_;
+  DirectionScratch direction_scratch_;
+  FrontierPartition partition_;
+  bool timing_ = false;
+  PlannerTimes times_;
+  std::chrono::steady_clock::time_point stage_start_;
+};
+
+}  // namespace dc

@@ -1,0 +1,98 @@
+#include "discoverage/control/team_planner.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace dc {
+
+void TeamPlanner::updateMasks(const BeliefMap& belief) {
+  const GridGeometry& geo = belief.geometry();
+  const Grid<std::uint8_t>& known = belief.traversable();
+  auto set = [&](int i, std::uint8_t traversable) {
+    traversable_[i] = traversable;
+    blocking_[i] = traversable ? 0 : 1;
+  };
+  if (!masks_valid_ || traversable_.width() != geo.width || traversable_.height() != geo.height) {
+    traversable_ = known;
+    blocking_.reset(geo.width, geo.height);
+    for (int i = 0; i < blocking_.size(); ++i) blocking_[i] = traversable_[i] ? 0 : 1;
+    masks_valid_ = true;
+  } else {
+    // The belief's traversability changes only at newly known cells and, for a new obstacle,
+    // within its inflation disk; the change list covers everything since the previous round.
+    // Re-applying it (two rounds on one change list) is harmless.
+    for (const int i : own_cells_) set(i, known[i]);
+    const bool inflating = !belief.inflationOffsets().empty() && belief.inflationRadius() > 0.0;
+    for (const int i : belief.changedCells()) {
+      set(i, known[i]);
+      if (!inflating || belief.at(i) != Knowledge::Obstacle) continue;
+      const Cell c = geo.cellOf(i);
+      for (const Cell d : belief.inflationOffsets()) {
+        const Cell n{c.x + d.x, c.y + d.y};
+        if (geo.contains(n)) set(geo.index(n), known.at(n));
+      }
+    }
+  }
+  // A robot's own cell is always usable as a source, even if a newly sensed obstacle inflated it.
+  own_cells_.clear();
+  for (const Vec2 p : positions_) {
+    const int i = geo.index(geo.cellAt(p));
+    own_cells_.push_back(i);
+    set(i, 1);
+  }
+}
+
+void TeamPlanner::stageEnded(PlannerStage stage) {
+  if (!timing_) return;
+  const auto now = std::chrono::steady_clock::now();
+  times_[stage] += std::chrono::duration<double>(now - stage_start_).count();
+  stage_start_ = now;
+}
+
+void TeamPlanner::computeFields(const BeliefMap& belief, std::span<const Vec2> positions,
+                                std::span<const double> headings, const Strategy& strategy,
+                                bool bounded) {
+  assert(positions.size() == headings.size());
+  const GridGeometry& geo = belief.geometry();
+  if (timing_) stage_start_ = std::chrono::steady_clock::now();
+  belief_ = &belief;
+  if (positions.data() != positions_.data()) positions_.assign(positions.begin(), positions.end());
+  if (headings.data() != headings_.data()) headings_.assign(headings.begin(), headings.end());
+  for ([[maybe_unused]] const Vec2 p : positions_) assert(geo.contains(geo.cellAt(p)));
+  updateMasks(belief);
+  stageEnded(PlannerStage::Masks);
+  GeodesicStop stop;
+  if (bounded) {
+    const FieldDemand demand = strategy.fieldDemand(geo);
+    if (demand.factor > 0.0) stop = {belief.frontierCells(), demand.factor, demand.margin};
+  }
+  computeGeodesicField(traversable_, geo, positions_, settings_.distance_mode, field_,
+                       geodesic_scratch_, stop);
+  stageEnded(PlannerStage::Geodesic);
+  computeDirectionField(blocking_, geo, positions_, field_, directions_, direction_scratch_);
+  stageEnded(PlannerStage::Directions);
+  partitionFrontiers(belief.frontierCells(), field_.owner, static_cast<int>(positions_.size()),
+                     partition_);
+  stageEnded(PlannerStage::Partition);
+}
+
+TeamView TeamPlanner::view(DecideTimes* times) const {
+  assert(belief_);
+  return TeamView{belief_->geometry(), *belief_,   traversable_,        blocking_,
+                  field_,              directions_, partition_,          positions_,
+                  headings_,           settings_.speed, settings_.sensor_range, times};
+}
+
+void TeamPlanner::decide(Strategy& strategy, std::span<Decision> decisions, DecideTimes* times) {
+  assert(belief_ && decisions.size() == positions_.size());
+  strategy.decide(view(times), decisions);
+  if (!field_.complete &&
+      std::any_of(decisions.begin(), decisions.end(),
+                  [](const Decision& d) { return d.mode != RobotMode::Explore; })) {
+    // The coverage fallback needs whole Voronoi cells.
+    computeFields(*belief_, positions_, headings_, strategy, false);
+    strategy.decide(view(times), decisions);
+  }
+}
+
+}  // namespace dc

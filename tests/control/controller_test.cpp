@@ -1,0 +1,224 @@
+#include "discoverage/control/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "discoverage/sim/experiment.hpp"
+#include "test_maps.hpp"
+
+namespace dc {
+namespace {
+
+TruthMap rooms() {
+  return test::drawTruth(
+      {
+          "##############################",
+          "#........#..........#........#",
+          "#........#..........#........#",
+          "#........#....##....#........#",
+          "#....................#.......#",
+          "#........#..........##.......#",
+          "####.#####.........##........#",
+          "#........#..........#........#",
+          "#........####.#######........#",
+          "#............................#",
+          "#........#..........#........#",
+          "##############################",
+      },
+      0.1);
+}
+
+// The belief in the ROS convention: -1 unknown, 0 free, 100 obstacle.
+std::vector<std::int8_t> occupancy(const BeliefMap& b) {
+  std::vector<std::int8_t> out(static_cast<std::size_t>(b.geometry().cellCount()));
+  for (int i = 0; i < b.geometry().cellCount(); ++i)
+    out[static_cast<std::size_t>(i)] =
+        b.at(i) == Knowledge::Unknown ? -1 : (b.at(i) == Knowledge::Free ? 0 : 100);
+  return out;
+}
+
+std::vector<Pose> poses(const Simulation& sim) {
+  std::vector<Pose> out;
+  for (const RobotState& r : sim.robots()) out.push_back({r.position, r.heading});
+  return out;
+}
+
+ControllerConfig controllerFor(const SimConfig& c) {
+  ControllerConfig k;
+  k.strategy = c.strategy;
+  k.strategy_parameters = c.strategy_parameters;
+  k.sensor_range = c.sensor_range;
+  k.speed = c.speed;
+  k.robot_radius = c.robot_radius;
+  k.distance_mode = c.distance_mode;
+  k.dynamics = c.dynamics;
+  k.unicycle = c.unicycle;
+  return k;
+}
+
+void expectSameDecision(const Decision& a, const Decision& b, int iteration, int robot) {
+  EXPECT_EQ(a.mode, b.mode) << "iteration " << iteration << " robot " << robot;
+  EXPECT_EQ(a.heading, b.heading) << "iteration " << iteration << " robot " << robot;
+  EXPECT_EQ(a.goal_distance, b.goal_distance) << "iteration " << iteration << " robot " << robot;
+}
+
+// Drives two controllers from the simulation's own belief and poses — one fed the whole map every
+// iteration, one fed only the window that changed — and checks both against the simulation's
+// decisions at every iteration of a whole run.
+void checkAgainstSimulation(SimConfig c) {
+  Result<std::unique_ptr<Simulation>> made = makeSimulation(rooms(), c);
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  Simulation& sim = *made.value();
+  Result<Controller> whole = Controller::make(controllerFor(c));
+  Result<Controller> windowed = Controller::make(controllerFor(c));
+  ASSERT_TRUE(whole.ok() && windowed.ok());
+  const GridGeometry& geo = sim.belief().geometry();
+  std::vector<std::int8_t> map = occupancy(sim.belief());
+  ASSERT_TRUE(windowed.value().setMap({geo, map}).ok());
+  int explored_iterations = 0;
+  int steps = 0;
+  while (true) {
+    map = occupancy(sim.belief());
+    ASSERT_TRUE(whole.value().setMap({geo, map}).ok());
+    const std::vector<Pose> p = poses(sim);
+    const Result<std::span<const RobotCommand>> a = whole.value().decide(p);
+    ASSERT_TRUE(a.ok()) << a.error().message;
+    const std::vector<RobotCommand> from_whole(a.value().begin(), a.value().end());
+    const Result<std::span<const RobotCommand>> b = windowed.value().decide(p);
+    ASSERT_TRUE(b.ok()) << b.error().message;
+    if (!sim.step()) break;
+    ++steps;
+    const int k = sim.iteration() - 1;
+    ASSERT_EQ(sim.decisions().size(), from_whole.size());
+    for (int r = 0; r < sim.robotCount(); ++r) {
+      expectSameDecision(from_whole[r].decision, sim.decisions()[r], k, r);
+      expectSameDecision(b.value()[r].decision, sim.decisions()[r], k, r);
+      EXPECT_EQ(from_whole[r].goal, goalPoint(p[r].position, sim.decisions()[r]));
+      if (c.dynamics == DynamicsKind::Unicycle && from_whole[r].unicycle.turning) {
+        // Without noise the simulated robot turned by exactly the commanded turn.
+        EXPECT_EQ(sim.robots()[r].heading, wrapAngle(p[r].heading + from_whole[r].unicycle.turn));
+      }
+    }
+    if (!whole.value().explorationComplete()) ++explored_iterations;
+    if (::testing::Test::HasFailure()) return;
+    // What sensing changed this iteration, as a SLAM map update would carry it.
+    const CellBox box = sim.belief().changedBox();
+    if (box.empty()) continue;
+    map = occupancy(sim.belief());
+    std::vector<std::int8_t> window;
+    for (int y = box.min_y; y <= box.max_y; ++y)
+      for (int x = box.min_x; x <= box.max_x; ++x) window.push_back(map[static_cast<std::size_t>(geo.index({x, y}))]);
+    ASSERT_TRUE(windowed.value()
+                    .updateMap({box.min_x, box.min_y, box.max_x - box.min_x + 1, box.max_y - box.min_y + 1, window})
+                    .ok());
+  }
+  EXPECT_GT(steps, 20);
+  EXPECT_GT(explored_iterations, 10);
+}
+
+TEST(Controller, GivesTheSimulationsDecisionsBitForBit) {
+  SimConfig c;
+  c.robot_count = 3;
+  c.sensor_range = 0.5;
+  c.speed = 0.05;
+  c.seed = 3;
+  c.coverage_iterations = 20;  // the coverage fallback too
+  checkAgainstSimulation(c);
+}
+
+TEST(Controller, GivesTheSimulationsDecisionsWithInflationAndOtherStrategies) {
+  for (const char* strategy : {"mindist", "coordinated"}) {
+    SCOPED_TRACE(strategy);
+    SimConfig c;
+    c.strategy = strategy;
+    c.robot_count = 2;
+    c.sensor_range = 0.4;
+    c.speed = 0.05;
+    c.robot_radius = 0.05;
+    c.seed = 11;
+    checkAgainstSimulation(c);
+  }
+}
+
+TEST(Controller, GivesTheUnicycleCommandsOfTheSimulation) {
+  SimConfig c;
+  c.robot_count = 2;
+  c.sensor_range = 0.5;
+  c.speed = 0.05;
+  c.dynamics = DynamicsKind::Unicycle;
+  c.seed = 5;
+  c.max_iterations = 300;
+  checkAgainstSimulation(c);
+}
+
+GridGeometry tiny() { return GridGeometry{4, 3, 0.5, {-1.0, 2.0}}; }
+
+TEST(Controller, RejectsBadInputAndKeepsItsState) {
+  ControllerConfig bad;
+  bad.strategy = "nope";
+  EXPECT_EQ(Controller::make(bad).error().where, "strategy");
+  bad = ControllerConfig{};
+  bad.speed = 0.0;
+  EXPECT_NE(Controller::make(bad).error().message.find("speed"), std::string::npos);
+  bad = ControllerConfig{};
+  bad.thresholds = {70, 60};
+  EXPECT_NE(Controller::make(bad).error().message.find("free_max"), std::string::npos);
+
+  Result<Controller> made = Controller::make(ControllerConfig{});
+  ASSERT_TRUE(made.ok());
+  Controller& c = made.value();
+  const std::vector<Pose> one{{{0.0, 2.5}, 0.0}};
+  EXPECT_EQ(c.decide(one).error().where, "map");
+  EXPECT_EQ(c.updateMap({0, 0, 1, 1, std::vector<std::int8_t>{0}}).error().where, "map");
+  std::vector<std::int8_t> cells(12, -1);
+  EXPECT_NE(c.setMap({tiny(), std::span(cells).first(11)}).error().message.find("needs 12 values, got 11"),
+            std::string::npos);
+  cells[5] = 101;
+  EXPECT_NE(c.setMap({tiny(), cells}).error().message.find("cell 5"), std::string::npos);
+  EXPECT_FALSE(c.hasMap());
+  cells.assign(12, 0);
+  ASSERT_TRUE(c.setMap({tiny(), cells}).ok());
+  EXPECT_NE(c.updateMap({3, 0, 2, 1, std::vector<std::int8_t>{0, 0}}).error().message.find("inside"),
+            std::string::npos);
+  EXPECT_EQ(c.decide({}).error().where, "poses");
+  EXPECT_NE(c.decide(std::vector<Pose>{{{1.01, 2.5}, 0.0}}).error().message.find("outside the map"),
+            std::string::npos);
+  EXPECT_EQ(c.decide(std::vector<Pose>{{{1e300, -1e300}, 0.0}}).error().where, "poses");
+  EXPECT_EQ(c.decide(std::vector<Pose>{{{0.0, 2.5}, std::nan("")}}).error().where, "poses");
+  EXPECT_TRUE(c.decide(one).ok());
+}
+
+TEST(Controller, ThresholdsAndMapsThatTakeKnowledgeBack) {
+  Result<Controller> made = Controller::make(ControllerConfig{});
+  ASSERT_TRUE(made.ok());
+  Controller& c = made.value();
+  // 10 free, 19 free, 20..64 unknown, 65 and 100 obstacle, -1 unknown.
+  std::vector<std::int8_t> cells{10, 19, 20, 64, 65, 100, -1, 0, 0, 0, 0, 0};
+  ASSERT_TRUE(c.setMap({tiny(), cells}).ok());
+  const std::vector<Knowledge> expected{Knowledge::Free,     Knowledge::Free,    Knowledge::Unknown,
+                                        Knowledge::Unknown,  Knowledge::Obstacle, Knowledge::Obstacle,
+                                        Knowledge::Unknown};
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(c.belief().at(static_cast<int>(i)), expected[i]) << i;
+  // An obstacle that turns out free (a SLAM correction) is free afterwards.
+  ASSERT_TRUE(c.updateMap({0, 1, 2, 1, std::vector<std::int8_t>{0, -1}}).ok());  // cells 4, 5
+  EXPECT_EQ(c.belief().at(4), Knowledge::Free);
+  EXPECT_EQ(c.belief().at(5), Knowledge::Unknown);
+  EXPECT_EQ(c.belief().at(0), Knowledge::Free);
+  ASSERT_TRUE(c.decide(std::vector<Pose>{{{-0.75, 2.25}, 0.0}}).ok());
+  EXPECT_FALSE(c.explorationComplete());  // unknown cells next to free ones remain
+
+  // All known: exploration is complete, and the robots cover; two robots, then one.
+  cells.assign(12, 0);
+  ASSERT_TRUE(c.setMap({tiny(), cells}).ok());
+  const Result<std::span<const RobotCommand>> two =
+      c.decide(std::vector<Pose>{{{-0.75, 2.25}, 0.0}, {{0.75, 3.25}, 0.0}});
+  ASSERT_TRUE(two.ok());
+  EXPECT_TRUE(c.explorationComplete());
+  ASSERT_EQ(two.value().size(), 2u);
+  for (const RobotCommand& k : two.value()) EXPECT_NE(k.decision.mode, RobotMode::Explore);
+  EXPECT_EQ(c.decide(std::vector<Pose>{{{-0.75, 2.25}, 0.0}}).value().size(), 1u);
+}
+
+}  // namespace
+}  // namespace dc
