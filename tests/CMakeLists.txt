@@ -14,6 +14,7 @@ endfunction()
 dc_add_test(core_tests
   SOURCES
     core/grid_test.cpp
+    core/enum_names_test.cpp
     core/line_of_sight_test.cpp
     core/belief_map_test.cpp
     core/sensor_test.cpp

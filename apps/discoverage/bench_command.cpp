@@ -43,8 +43,7 @@ int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
     c.start_headings.clear();
   }
   if (cmd->count("--seed")) c.seed = o.seed;
-  const std::string config_error = validateConfig(c);
-  if (!config_error.empty()) throw io::InputError("configuration", config_error);
+  if (const Status s = validateConfig(c); !s) throw io::InputError("configuration", s.error().message);
   const StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters);
   if (!build.strategy) throw io::InputError("strategy", build.error);
 

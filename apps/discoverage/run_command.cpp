@@ -65,8 +65,9 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   if (given(cmd, "--max-iterations")) c.max_iterations = o.max_iterations;
   if (given(cmd, "--stall-iterations")) c.stall_iterations = o.stall_iterations;
   if (given(cmd, "--coverage-iterations")) c.coverage_iterations = o.coverage_iterations;
-  if (given(cmd, "--dynamics")) c.dynamics = o.dynamics == "unicycle" ? DynamicsKind::Unicycle : DynamicsKind::Integrator;
-  if (given(cmd, "--geodesic")) c.distance_mode = o.geodesic == "any-angle" ? DistanceMode::AnyAngle : DistanceMode::Octile;
+  // The option checks admit only the names of the enums' tables.
+  if (given(cmd, "--dynamics")) c.dynamics = parseDynamicsKind(o.dynamics).value();
+  if (given(cmd, "--geodesic")) c.distance_mode = parseDistanceMode(o.geodesic).value();
   auto setParam = [&](const std::string& key, double value) {
     for (auto& [k, v] : c.strategy_parameters)
       if (k == key) {
@@ -90,8 +91,7 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
     setParam(kv.substr(0, eq), v);
   }
   // Configuration and strategy errors are reported before the map is read.
-  const std::string config_error = validateConfig(c);
-  if (!config_error.empty()) throw io::InputError("configuration", config_error);
+  if (const Status s = validateConfig(c); !s) throw io::InputError("configuration", s.error().message);
   if (StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters); !build.strategy)
     throw io::InputError("strategy", build.error);
 
@@ -177,9 +177,9 @@ std::function<int()> addRunCommand(CLI::App& app) {
                   "Iterations of coverage after exploration completes (default 0)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--dynamics", opts->dynamics, "integrator (default) or unicycle")
-      ->check(CLI::IsMember({"integrator", "unicycle"}));
+      ->check(CLI::IsMember(kDynamicsKindNames.names()));
   cmd->add_option("--geodesic", opts->geodesic, "Geodesic distances: octile (default) or any-angle")
-      ->check(CLI::IsMember({"octile", "any-angle"}));
+      ->check(CLI::IsMember(kDistanceModeNames.names()));
   cmd->add_option("--out", opts->out, "Output directory (default runs/<map>-<strategy>-seed<seed>)");
   cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success");
   auto render = addRunRenderOptions(cmd);

@@ -8,6 +8,7 @@ add_library(discoverage_io
   batch_output.cpp
   batch_report.cpp
   comparison_table.cpp
+  config_yaml.cpp
   csv_line.cpp
   csv_table.cpp
   table_series.cpp

@@ -18,15 +18,6 @@ void appendNumber(std::string& out, double v) {
   out.append(buf, static_cast<std::size_t>(n));
 }
 
-std::string_view modeName(RobotMode m) {
-  switch (m) {
-    case RobotMode::Explore: return "explore";
-    case RobotMode::Cover: return "cover";
-    case RobotMode::Idle: return "idle";
-  }
-  return "idle";
-}
-
 nlohmann::json configJson(const Simulation& sim, const RunInfo& info) {
   const SimConfig& c = sim.config();
   nlohmann::json j;
@@ -42,7 +33,7 @@ nlohmann::json configJson(const Simulation& sim, const RunInfo& info) {
   j["robots"] = {
       {"count", c.starts.size()},
       {"starts", starts},
-      {"dynamics", c.dynamics == DynamicsKind::Integrator ? "integrator" : "unicycle"},
+      {"dynamics", std::string(toString(c.dynamics))},
       {"range", c.sensor_range},
       {"speed", c.speed},
       {"radius", c.robot_radius},
@@ -58,7 +49,7 @@ nlohmann::json configJson(const Simulation& sim, const RunInfo& info) {
   strategy["name"] = std::string(sim.strategy().name());
   for (const auto& [name, value] : namedParameterValues(sim.strategy())) strategy[name] = value;
   j["strategy"] = strategy;
-  j["geodesic"] = c.distance_mode == DistanceMode::Octile ? "octile" : "any-angle";
+  j["geodesic"] = std::string(toString(c.distance_mode));
   j["seed"] = c.seed;
   j["limits"] = {{"max_iterations", c.max_iterations},
                  {"stall_iterations", c.stall_iterations},
@@ -111,7 +102,7 @@ std::string trajectoriesCsv(const Simulation& sim) {
     out += ',';
     appendNumber(out, t[k].heading);
     out += ',';
-    out += modeName(t[k].mode);
+    out += toString(t[k].mode);
     out += '\n';
   }
   return out;

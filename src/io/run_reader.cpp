@@ -8,6 +8,7 @@
 
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/read_file.hpp"
+#include "discoverage/io/scenario.hpp"
 #include "csv_line.hpp"
 
 namespace dc::io {
@@ -72,46 +73,10 @@ void checkColumns(const Csv& csv, std::size_t row, std::size_t count) {
                                    std::to_string(csv.rows[row].size()), static_cast<int>(row) + 2);
 }
 
-SimConfig parseConfig(const nlohmann::json& j, const std::string& name, std::filesystem::path& map) {
-  SimConfig c;
-  map = j.at("map").get<std::string>();
-  const auto& r = j.at("robots");
-  c.robot_count = r.at("count").get<int>();
-  for (const auto& s : r.at("starts")) {
-    c.starts.push_back({s.at(0).get<double>(), s.at(1).get<double>()});
-    c.start_headings.push_back(s.size() > 2 ? s.at(2).get<double>() : 0.0);
-  }
-  const std::string dyn = r.at("dynamics").get<std::string>();
-  if (dyn != "integrator" && dyn != "unicycle") throw InputError(name, "unknown robots.dynamics '" + dyn + "'");
-  c.dynamics = dyn == "unicycle" ? DynamicsKind::Unicycle : DynamicsKind::Integrator;
-  c.sensor_range = r.at("range").get<double>();
-  c.speed = r.at("speed").get<double>();
-  c.robot_radius = r.at("radius").get<double>();
-  if (r.contains("unicycle")) {
-    const auto& u = r.at("unicycle");
-    c.unicycle = {u.at("turn_rate").get<double>(), u.at("heading_tolerance").get<double>(),
-                  u.at("gain").get<double>(), u.at("heading_noise").get<double>(),
-                  u.at("position_noise").get<double>()};
-  }
-  const auto& s = j.at("strategy");
-  c.strategy = s.at("name").get<std::string>();
-  for (const auto& [key, value] : s.items())
-    if (key != "name") c.strategy_parameters.emplace_back(key, value.get<double>());
-  c.distance_mode = j.at("geodesic").get<std::string>() == "any-angle" ? DistanceMode::AnyAngle : DistanceMode::Octile;
-  c.seed = j.at("seed").get<std::uint64_t>();
-  const auto& l = j.at("limits");
-  c.max_iterations = l.at("max_iterations").get<int>();
-  c.stall_iterations = l.at("stall_iterations").get<int>();
-  c.coverage_iterations = l.at("coverage_iterations").get<int>();
-  return c;
-}
-
 RobotMode parseMode(const Csv& csv, std::size_t row) {
   const std::string_view m = csv.rows[row][5];
-  if (m == "explore") return RobotMode::Explore;
-  if (m == "cover") return RobotMode::Cover;
-  if (m == "idle") return RobotMode::Idle;
-  throw InputError(csv.name, "expected mode explore, cover or idle, got '" + std::string(m) + "'",
+  if (const std::optional<RobotMode> mode = parseRobotMode(m)) return *mode;
+  throw InputError(csv.name, "expected mode " + kRobotModeNames.alternatives() + ", got '" + std::string(m) + "'",
                    static_cast<int>(row) + 2);
 }
 
@@ -127,10 +92,18 @@ RunOutputs loadRunOutputs(const std::filesystem::path& dir) {
     try {
       const nlohmann::json j = nlohmann::json::parse(text);
       out.status = j.at("status").get<std::string>();
-      out.config = parseConfig(j.at("config"), summary_path.string(), out.map_path);
+      if (!j.contains("config")) throw InputError(summary_path.string(), "not a run summary: no \"config\"");
     } catch (const nlohmann::json::exception& e) {
       throw InputError(summary_path.string(), std::string("not a run summary: ") + e.what());
     }
+    if (!parseRunStatus(out.status))
+      throw InputError(summary_path.string(), "unknown status '" + out.status + "' (expected " +
+                                                  kRunStatusNames.alternatives() + ")");
+    // The configuration is read by the scenario reader, the one reader of configurations; a
+    // relative map path stays relative (to where the run was started).
+    const Scenario scenario = parseScenario(text, summary_path.string(), std::filesystem::path());
+    out.config = scenario.config;
+    out.map_path = scenario.map_path;
   }
   out.robot_count = out.config.robot_count;
   if (out.robot_count <= 0 || out.config.starts.size() != static_cast<std::size_t>(out.robot_count))

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "discoverage/io/errors.hpp"
+#include "config_yaml.hpp"
 #include "yaml_strict.hpp"
 #include "discoverage/io/read_file.hpp"
 
@@ -93,23 +94,11 @@ void readRobots(std::string_view file, const YAML::Node& n, SimConfig& c) {
       fail(file, r.node("count"), "robots.count", "does not match the number of starts");
     c.robot_count = static_cast<int>(c.starts.size());
   }
-  if (const auto d = r.get<std::string>("dynamics", "integrator or unicycle")) {
-    if (*d == "integrator") c.dynamics = DynamicsKind::Integrator;
-    else if (*d == "unicycle") c.dynamics = DynamicsKind::Unicycle;
-    else fail(file, r.node("dynamics"), "robots.dynamics", "expected integrator or unicycle, got '" + *d + "'");
-  }
+  if (r.has("dynamics")) c.dynamics = yaml::readDynamics(file, r.node("dynamics"), "robots.dynamics");
   c.sensor_range = positive(r, "range", c.sensor_range, false);
   c.speed = positive(r, "speed", c.speed, false);
   c.robot_radius = positive(r, "radius", c.robot_radius, true);
-  if (r.has("unicycle")) {
-    const Reader u(file, r.node("unicycle"), "robots.unicycle",
-                   {"turn_rate", "heading_tolerance", "gain", "heading_noise", "position_noise"});
-    c.unicycle.turn_rate = positive(u, "turn_rate", c.unicycle.turn_rate, false);
-    c.unicycle.heading_tolerance = positive(u, "heading_tolerance", c.unicycle.heading_tolerance, true);
-    c.unicycle.gain = positive(u, "gain", c.unicycle.gain, false);
-    c.unicycle.heading_noise = positive(u, "heading_noise", c.unicycle.heading_noise, true);
-    c.unicycle.position_noise = positive(u, "position_noise", c.unicycle.position_noise, true);
-  }
+  if (r.has("unicycle")) yaml::readUnicycle(file, r.node("unicycle"), "robots.unicycle", c.unicycle);
 }
 
 void readStrategy(std::string_view file, const YAML::Node& n, SimConfig& c) {
@@ -219,24 +208,14 @@ Scenario parseScenario(std::string_view yaml_text, std::string_view name, const 
   }
   if (r.has("robots")) readRobots(name, r.node("robots"), s.config);
   if (r.has("strategy")) readStrategy(name, r.node("strategy"), s.config);
-  if (const auto g = r.get<std::string>("geodesic", "octile or any-angle")) {
-    if (*g == "octile") s.config.distance_mode = DistanceMode::Octile;
-    else if (*g == "any-angle") s.config.distance_mode = DistanceMode::AnyAngle;
-    else fail(name, r.node("geodesic"), "geodesic", "expected octile or any-angle, got '" + *g + "'");
-  }
+  if (r.has("geodesic")) s.config.distance_mode = yaml::readDistanceMode(name, r.node("geodesic"), "geodesic");
   if (const auto seed = r.get<unsigned long long>("seed", "a non-negative whole number")) s.config.seed = *seed;
-  if (r.has("limits")) {
-    const Reader l(name, r.node("limits"), "limits", {"max_iterations", "stall_iterations", "coverage_iterations"});
-    s.config.max_iterations = count(l, "max_iterations", s.config.max_iterations);
-    s.config.stall_iterations = count(l, "stall_iterations", s.config.stall_iterations);
-    s.config.coverage_iterations = count(l, "coverage_iterations", s.config.coverage_iterations);
-  }
+  if (r.has("limits")) yaml::readLimits(name, r.node("limits"), "limits", s.config);
   if (r.has("output")) {
     const Reader o(name, r.node("output"), "output", {"dir"});
     if (const auto d = o.get<std::string>("dir", "a directory path")) s.output_dir = std::filesystem::path(*d);
   }
-  const std::string err = validateConfig(s.config);
-  if (!err.empty()) throw InputError(std::string(name), err);
+  if (const Status st = validateConfig(s.config); !st) throw InputError(std::string(name), st.error().message);
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "discoverage/io/errors.hpp"
+#include "config_yaml.hpp"
 #include "yaml_strict.hpp"
 #include "discoverage/io/read_file.hpp"
 #include "number_text.hpp"
@@ -196,52 +197,11 @@ Sweep parseSweep(std::string_view yaml_text, std::string_view name,
   SimConfig& c = spec.base;
   if (root["robot_radius"])
     c.robot_radius = number(name, root["robot_radius"], "robot_radius", true);
-  if (const YAML::Node d = root["dynamics"]) {
-    const std::string v = scalar<std::string>(name, d, "dynamics", "integrator or unicycle");
-    if (v == "integrator")
-      c.dynamics = DynamicsKind::Integrator;
-    else if (v == "unicycle")
-      c.dynamics = DynamicsKind::Unicycle;
-    else
-      fail(name, d, "dynamics", "expected integrator or unicycle, got '" + v + "'");
-  }
-  if (const YAML::Node u = root["unicycle"]) {
-    checkKeys(name, u, "unicycle",
-              {"turn_rate", "heading_tolerance", "gain", "heading_noise", "position_noise"});
-    if (u["turn_rate"])
-      c.unicycle.turn_rate = number(name, u["turn_rate"], "unicycle.turn_rate", false);
-    if (u["heading_tolerance"])
-      c.unicycle.heading_tolerance =
-          number(name, u["heading_tolerance"], "unicycle.heading_tolerance", true);
-    if (u["gain"]) c.unicycle.gain = number(name, u["gain"], "unicycle.gain", false);
-    if (u["heading_noise"])
-      c.unicycle.heading_noise = number(name, u["heading_noise"], "unicycle.heading_noise", true);
-    if (u["position_noise"])
-      c.unicycle.position_noise =
-          number(name, u["position_noise"], "unicycle.position_noise", true);
-  }
-  if (const YAML::Node g = root["geodesic"]) {
-    const std::string v = scalar<std::string>(name, g, "geodesic", "octile or any-angle");
-    if (v == "octile")
-      c.distance_mode = DistanceMode::Octile;
-    else if (v == "any-angle")
-      c.distance_mode = DistanceMode::AnyAngle;
-    else
-      fail(name, g, "geodesic", "expected octile or any-angle, got '" + v + "'");
-  }
-  if (const YAML::Node l = root["limits"]) {
-    checkKeys(name, l, "limits", {"max_iterations", "stall_iterations", "coverage_iterations"});
-    constexpr long long kMax = 1'000'000'000;
-    if (l["max_iterations"])
-      c.max_iterations = whole(name, l["max_iterations"], "limits.max_iterations", 0, kMax);
-    if (l["stall_iterations"])
-      c.stall_iterations = whole(name, l["stall_iterations"], "limits.stall_iterations", 0, kMax);
-    if (l["coverage_iterations"])
-      c.coverage_iterations =
-          whole(name, l["coverage_iterations"], "limits.coverage_iterations", 0, kMax);
-  }
-  const std::string err = validateConfig(c);
-  if (!err.empty()) throw InputError(std::string(name), err);
+  if (const YAML::Node d = root["dynamics"]) c.dynamics = yaml::readDynamics(name, d, "dynamics");
+  if (const YAML::Node u = root["unicycle"]) yaml::readUnicycle(name, u, "unicycle", c.unicycle);
+  if (const YAML::Node g = root["geodesic"]) c.distance_mode = yaml::readDistanceMode(name, g, "geodesic");
+  if (const YAML::Node l = root["limits"]) yaml::readLimits(name, l, "limits", c);
+  if (const Status valid = validateConfig(c); !valid) throw InputError(std::string(name), valid.error().message);
   // Checked with a division so that the product cannot overflow.
   std::size_t runs = 1;
   for (const std::size_t factor :

@@ -165,7 +165,7 @@ RunResult executeRun(const SweepSpec& s, const RunSpec& run, const TruthMap& tru
   rec.map = s.maps[static_cast<std::size_t>(run.map)];
   rec.strategy = v.label;
   rec.strategy_name = v.name;
-  rec.dynamics = c.dynamics == DynamicsKind::Integrator ? "integrator" : "unicycle";
+  rec.dynamics = std::string(toString(c.dynamics));
   rec.team_size = c.robot_count;
   rec.start = run.start;
   rec.range = c.sensor_range;

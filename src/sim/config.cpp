@@ -6,7 +6,7 @@
 
 namespace dc {
 
-std::string validateConfig(const SimConfig& c) {
+Status validateConfig(const SimConfig& c) {
   std::ostringstream e;
   if (c.starts.empty() && c.robot_count <= 0)
     e << "robots: need at least one robot (got " << c.robot_count << ")";
@@ -33,7 +33,8 @@ std::string validateConfig(const SimConfig& c) {
     e << "unicycle.gain: must be > 0";
   else if (!(c.unicycle.heading_noise >= 0.0) || !(c.unicycle.position_noise >= 0.0))
     e << "unicycle noise: standard deviations must be >= 0";
-  return e.str();
+  if (e.str().empty()) return {};
+  return Error{"configuration", e.str()};
 }
 
 int effectiveStallLimit(const SimConfig& c, double w, double h) {

@@ -22,16 +22,14 @@ Result<std::vector<Vec2>> resolveStarts(const TruthMap& truth, const SimConfig& 
       return Error{"starts", m.str()};
     }
   }
-  std::string problem = checkStarts(truth, starts, config.robot_radius);
-  if (!problem.empty()) return Error{"starts", std::move(problem)};
+  if (Status s = checkStarts(truth, starts, config.robot_radius); !s) return s.error();
   return starts;
 }
 
 Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConfig& config,
                                                    std::unique_ptr<Strategy> strategy) {
   if (!strategy) return Error{"strategy", "no strategy object given"};
-  std::string problem = validateConfig(config);
-  if (!problem.empty()) return Error{"configuration", std::move(problem)};
+  if (Status s = validateConfig(config); !s) return s.error();
   Result<std::vector<Vec2>> starts = resolveStarts(truth, config);
   if (!starts) return starts.error();
   return std::make_unique<Simulation>(std::move(truth), config, std::move(starts).value(),
@@ -40,8 +38,7 @@ Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConf
 
 Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConfig& config) {
   // The configuration is checked before the strategy, as the command line always reported it.
-  std::string problem = validateConfig(config);
-  if (!problem.empty()) return Error{"configuration", std::move(problem)};
+  if (Status s = validateConfig(config); !s) return s.error();
   StrategyBuild build = makeStrategy(config.strategy, config.strategy_parameters);
   if (!build.strategy) return Error{"strategy", std::move(build.error)};
   return makeSimulation(std::move(truth), config, std::move(build.strategy));

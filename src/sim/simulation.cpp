@@ -66,16 +66,6 @@ Grid<std::uint8_t> inflatedFree(const TruthMap& truth, double radius) {
 
 }  // namespace
 
-std::string_view toString(RunStatus s) {
-  switch (s) {
-    case RunStatus::Running: return "running";
-    case RunStatus::Complete: return "complete";
-    case RunStatus::MaxIterations: return "max_iterations";
-    case RunStatus::Stalled: return "stalled";
-  }
-  return "unknown";
-}
-
 Grid<std::uint8_t> reachableFreeCells(const TruthMap& truth, std::span<const Vec2> starts) {
   const GridGeometry& geo = truth.geometry;
   Grid<std::uint8_t> free(geo.width, geo.height, 0);
@@ -92,7 +82,7 @@ Grid<std::uint8_t> reachableFreeCells(const TruthMap& truth, std::span<const Vec
   return out;
 }
 
-std::string checkStarts(const TruthMap& truth, std::span<const Vec2> starts, double robot_radius) {
+Status checkStarts(const TruthMap& truth, std::span<const Vec2> starts, double robot_radius) {
   const GridGeometry& geo = truth.geometry;
   const Grid<std::uint8_t> space = inflatedFree(truth, robot_radius);
   std::vector<int> sizes;
@@ -108,30 +98,31 @@ std::string checkStarts(const TruthMap& truth, std::span<const Vec2> starts, dou
       m << where.str() << " is outside the map [" << geo.origin.x << ", "
         << geo.origin.x + geo.widthMetres() << "] x [" << geo.origin.y << ", "
         << geo.origin.y + geo.heightMetres() << "] m";
-      return m.str();
+      return Error{"starts", m.str()};
     }
     if (truth.cells.at(c) != Truth::Free) {
-      return where.str() + (truth.cells.at(c) == Truth::Void ? " is outside the environment (unknown cell)"
-                                                              : " is inside an obstacle");
+      return Error{"starts", where.str() + (truth.cells.at(c) == Truth::Void
+                                                ? " is outside the environment (unknown cell)"
+                                                : " is inside an obstacle")};
     }
     if (!space.at(c)) {
       std::ostringstream m;
       m << where.str() << " is closer than the robot radius " << robot_radius
         << " m to an obstacle or the map border";
-      return m.str();
+      return Error{"starts", m.str()};
     }
     const int size = sizes[label.at(c)];
     if (size * 20 < largest) {
       std::ostringstream m;
       m << where.str() << " is in a closed pocket of " << size << " cells, cut off from the main free space ("
         << largest << " cells)";
-      return m.str();
+      return Error{"starts", m.str()};
     }
     for (std::size_t o = 0; o < r; ++o) {
       if (starts[o] == p) {
         std::ostringstream m;
         m << where.str() << " coincides with robot " << o << "'s start";
-        return m.str();
+        return Error{"starts", m.str()};
       }
     }
   }
@@ -171,7 +162,7 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
       rng_(config_.seed),
       planner_(PlannerSettings{config_.speed, config_.sensor_range, config_.distance_mode}) {
   assert(strategy_ && !starts.empty());
-  assert(validateConfig(config_).empty());
+  assert(validateConfig(config_).ok());
   assert(config_.start_headings.empty() || config_.start_headings.size() == starts.size());
   // One source for every fact: the robots are the starts, the strategy is the object.
   config_.starts = starts;

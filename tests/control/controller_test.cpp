@@ -220,5 +220,33 @@ TEST(Controller, ThresholdsAndMapsThatTakeKnowledgeBack) {
   EXPECT_EQ(c.decide(std::vector<Pose>{{{-0.75, 2.25}, 0.0}}).value().size(), 1u);
 }
 
+TEST(MotionCommand, EnumNamesReadBack) {
+  for (const auto& [value, name] : kDynamicsKindNames.entries) EXPECT_EQ(parseDynamicsKind(toString(value)), value);
+  for (const auto& [value, name] : kRobotModeNames.entries) EXPECT_EQ(parseRobotMode(toString(value)), value);
+  EXPECT_EQ(parseDynamicsKind("bicycle"), std::nullopt);
+  EXPECT_EQ(kRobotModeNames.alternatives(), "explore, cover or idle");
+}
+
+TEST(MotionCommand, BangBangTurnsThenDrives) {
+  const UnicycleParams u;  // turn 0.5 rad/iteration, tolerance 0.2 rad, gain 0.5
+  const Decision d{RobotMode::Explore, 1.0, 0.3};
+  UnicycleCommand c = unicycleCommand(u, 0.1, 0.0, d);
+  EXPECT_TRUE(c.turning);
+  EXPECT_EQ(c.turn, 0.5);
+  EXPECT_EQ(c.forward, 0.0);
+  c = unicycleCommand(u, 0.1, 0.9, d);  // within tolerance: drive min(v, gain * distance)
+  EXPECT_FALSE(c.turning);
+  EXPECT_EQ(c.forward, 0.1);
+  c = unicycleCommand(u, 0.1, 0.9, Decision{RobotMode::Cover, 1.0, 0.05});
+  EXPECT_EQ(c.forward, 0.025);
+  c = unicycleCommand(u, 0.1, 3.0, Decision{RobotMode::Explore, -3.0, 1.0});  // across +-pi
+  EXPECT_TRUE(c.turning);
+  EXPECT_GT(c.turn, 0.0);
+  EXPECT_FALSE(unicycleCommand(u, 0.1, 0.0, Decision{}).turning);  // idle: the zero command
+  EXPECT_EQ(integratorStep(0.1, Decision{RobotMode::Cover, 0.0, 0.04}), 0.04);
+  EXPECT_EQ(integratorStep(0.1, Decision{RobotMode::Explore, 0.0, 0.04}), 0.1);
+  EXPECT_EQ(integratorStep(0.1, Decision{RobotMode::Idle, 0.0, 0.04}), 0.0);
+}
+
 }  // namespace
 }  // namespace dc

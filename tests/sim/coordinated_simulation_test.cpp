@@ -34,7 +34,7 @@ Simulation makeRun(std::vector<Vec2> starts) {
   c.speed = 0.1;
   c.max_iterations = 3000;
   const TruthMap truth = smallRooms();
-  EXPECT_EQ(checkStarts(truth, starts, c.robot_radius), "");
+  EXPECT_TRUE(checkStarts(truth, starts, c.robot_radius).ok());
   StrategyBuild b = makeStrategy(c.strategy, {});
   EXPECT_TRUE(b.strategy) << b.error;
   return Simulation(truth, c, std::move(starts), std::move(b.strategy));

@@ -331,7 +331,7 @@ TEST(Golden, IncrementalMasksEqualAFullRecompute) {
     c.max_iterations = 400;
     c.coverage_iterations = 5;
     const std::vector<Vec2> starts{{0.45, 0.45}, {2.55, 0.65}};
-    ASSERT_EQ(checkStarts(truth, starts, radius), "");
+    ASSERT_TRUE(checkStarts(truth, starts, radius).ok());
     Simulation sim(truth, c, starts, makeStrategy("discoverage", {}).strategy);
     int steps = 0;
     do {

@@ -43,7 +43,7 @@ TruthMap randomTruth(int w, int h, double density, unsigned seed) {
 Simulation makeSim(const TruthMap& truth, SimConfig c, std::vector<Vec2> starts) {
   StrategyBuild b = makeStrategy(c.strategy, c.strategy_parameters);
   EXPECT_TRUE(b.strategy) << b.error;
-  EXPECT_EQ(checkStarts(truth, starts, c.robot_radius), "");
+  EXPECT_TRUE(checkStarts(truth, starts, c.robot_radius).ok());
   return Simulation(truth, c, std::move(starts), std::move(b.strategy));
 }
 
@@ -161,11 +161,11 @@ TEST(StartChecks, NameTheRobotAndTheProblem) {
       "#..#.##",
       "#######",
   });
-  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{10.0, 1.0}}, 0.0).find("outside the map"), std::string::npos);
-  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{0.5, 1.5}}, 0.0).find("inside an obstacle"), std::string::npos);
-  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {1.5, 1.5}}, 0.0).find("coincides"), std::string::npos);
-  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}}, 1.0).find("robot radius"), std::string::npos);
-  EXPECT_EQ(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {4.5, 2.5}}, 0.0), "");
+  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{10.0, 1.0}}, 0.0).error().message.find("outside the map"), std::string::npos);
+  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{0.5, 1.5}}, 0.0).error().message.find("inside an obstacle"), std::string::npos);
+  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {1.5, 1.5}}, 0.0).error().message.find("coincides"), std::string::npos);
+  EXPECT_NE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}}, 1.0).error().message.find("robot radius"), std::string::npos);
+  EXPECT_TRUE(checkStarts(truth, std::vector<Vec2>{{1.5, 1.5}, {4.5, 2.5}}, 0.0).ok());
 }
 
 TEST(Motion, ClosesInOnAWallStraightAheadInsteadOfSlidingByNothing) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "discoverage/core/enum_names.hpp"
 #include "discoverage/core/geometry.hpp"
 #include "discoverage/explore/strategy.hpp"
 
@@ -17,6 +18,12 @@ enum class DynamicsKind : std::uint8_t {
   Integrator,  ///< p(k+1) = p(k) + v (cos d, sin d) (paper eq. 7)
   Unicycle,    ///< bang-bang: turn in place, then drive straight (paper V-B)
 };
+inline constexpr EnumNames<DynamicsKind, 2> kDynamicsKindNames{
+    {{{DynamicsKind::Integrator, "integrator"}, {DynamicsKind::Unicycle, "unicycle"}}}};
+inline std::string_view toString(DynamicsKind d) { return kDynamicsKindNames.name(d); }
+inline std::optional<DynamicsKind> parseDynamicsKind(std::string_view text) {
+  return kDynamicsKindNames.parse(text);
+}
 
 /// Bang-bang unicycle control of the e-puck experiment (paper V-B).
 struct UnicycleParams {

@@ -30,6 +30,7 @@
 #include <span>
 #include <vector>
 
+#include "discoverage/core/enum_names.hpp"
 #include "discoverage/core/grid.hpp"
 
 namespace dc {
@@ -39,6 +40,12 @@ enum class DistanceMode : std::uint8_t {
   Octile,    ///< 8-connected grid distances (exact Dijkstra on the 8-neighbour graph); overestimates Euclidean by up to ~8.2%
   AnyAngle,  ///< any-angle (Theta*-style parent-of-parent line-of-sight relaxation): near-Euclidean
 };
+inline constexpr EnumNames<DistanceMode, 2> kDistanceModeNames{
+    {{{DistanceMode::Octile, "octile"}, {DistanceMode::AnyAngle, "any-angle"}}}};
+inline std::string_view toString(DistanceMode m) { return kDistanceModeNames.name(m); }
+inline std::optional<DistanceMode> parseDistanceMode(std::string_view text) {
+  return kDistanceModeNames.parse(text);
+}
 
 /// Result of a multi-source geodesic computation over the traversable cells.
 struct GeodesicField {

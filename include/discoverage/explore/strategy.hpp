@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "discoverage/core/enum_names.hpp"
 #include "discoverage/core/belief_map.hpp"
 #include "discoverage/core/direction_field.hpp"
 #include "discoverage/core/frontier_partition.hpp"
@@ -58,6 +59,12 @@ enum class RobotMode : std::uint8_t {
   Cover,    ///< no frontier in its cell: geodesic Voronoi coverage fallback ("unemployed")
   Idle,     ///< nothing to do: at its coverage centroid, or nothing reachable
 };
+inline constexpr EnumNames<RobotMode, 3> kRobotModeNames{
+    {{{RobotMode::Explore, "explore"}, {RobotMode::Cover, "cover"}, {RobotMode::Idle, "idle"}}}};
+inline std::string_view toString(RobotMode m) { return kRobotModeNames.name(m); }
+inline std::optional<RobotMode> parseRobotMode(std::string_view text) {
+  return kRobotModeNames.parse(text);
+}
 
 /// One robot's command for this iteration.
 struct Decision {

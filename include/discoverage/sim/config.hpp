@@ -8,6 +8,7 @@
 
 #include "discoverage/control/motion_command.hpp"
 #include "discoverage/core/geodesic.hpp"
+#include "discoverage/core/result.hpp"
 #include "discoverage/explore/registry.hpp"
 
 namespace dc {
@@ -30,8 +31,8 @@ struct SimConfig {
   int coverage_iterations = 0; ///< after exploration completes, keep covering this many iterations
 };
 
-/// Checks ranges; returns an empty string when valid, else what is wrong (naming the setting).
-std::string validateConfig(const SimConfig& config);
+/// Checks ranges; the error (Error::where "configuration") names the setting and the value.
+Status validateConfig(const SimConfig& config);
 
 /// The stall limit actually used: `stall_iterations`, or when 0 twice the iterations needed to
 /// cross the map's width plus height at `speed`, at least 200.

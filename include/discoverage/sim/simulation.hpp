@@ -35,7 +35,14 @@
 namespace dc {
 
 enum class RunStatus : std::uint8_t { Running, Complete, MaxIterations, Stalled };
-std::string_view toString(RunStatus status);
+inline constexpr EnumNames<RunStatus, 4> kRunStatusNames{{{{RunStatus::Running, "running"},
+                                                          {RunStatus::Complete, "complete"},
+                                                          {RunStatus::MaxIterations, "max_iterations"},
+                                                          {RunStatus::Stalled, "stalled"}}}};
+inline std::string_view toString(RunStatus s) { return kRunStatusNames.name(s); }
+inline std::optional<RunStatus> parseRunStatus(std::string_view text) {
+  return kRunStatusNames.parse(text);
+}
 
 /// One row of metrics.csv.
 struct IterationMetrics {
@@ -52,10 +59,10 @@ struct IterationMetrics {
 /// cutting) from the cells of `starts`; 1 = reachable.
 Grid<std::uint8_t> reachableFreeCells(const TruthMap& truth, std::span<const Vec2> starts);
 
-/// Empty string when every start is usable, else a message naming the robot and position:
+/// Whether every start is usable; the error (Error::where "starts") names the robot and position:
 /// outside the map, inside an obstacle or void, closer than `robot_radius` to an obstacle, or in a
 /// closed pocket much smaller than the largest free region.
-std::string checkStarts(const TruthMap& truth, std::span<const Vec2> starts, double robot_radius);
+Status checkStarts(const TruthMap& truth, std::span<const Vec2> starts, double robot_radius);
 
 /// `count` distinct random cell centres in the largest free region (after inflating the truth by
 /// `robot_radius`), drawn from `rng`. Empty when the map has no such cell.

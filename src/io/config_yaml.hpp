@@ -1,0 +1,23 @@
+#pragma once
+// The sections of a simulation configuration that scenario files and sweep files share, read in
+// one place (internal to io) so that both accept the same keys, names and ranges. Errors are
+// InputError "file:line: key: what is wrong".
+
+#include <yaml-cpp/yaml.h>
+
+#include <string_view>
+
+#include "discoverage/sim/config.hpp"
+
+namespace dc::io::yaml {
+
+/// `integrator` or `unicycle`.
+DynamicsKind readDynamics(std::string_view file, const YAML::Node& n, std::string_view key);
+/// `octile` or `any-angle`.
+DistanceMode readDistanceMode(std::string_view file, const YAML::Node& n, std::string_view key);
+/// {turn_rate, heading_tolerance, gain, heading_noise, position_noise}; missing keys keep `u`.
+void readUnicycle(std::string_view file, const YAML::Node& n, std::string_view key, UnicycleParams& u);
+/// {max_iterations, stall_iterations, coverage_iterations}; missing keys keep `c`.
+void readLimits(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c);
+
+}  // namespace dc::io::yaml
