@@ -1,5 +1,5 @@
 # Install rules: the headers, the static library of each layer with a CMake package
-# (find_package(discoverage CONFIG) gives discoverage::core, ::explore, ::control, ::sim, ::io, ::render) and a
+# (find_package(discoverage CONFIG) gives discoverage::core, ::explore, ::control, ::sim, ::study, ::maps, ::io, ::render) and a
 # pkg-config file, plus the command line program and its bundled maps and scenarios.
 include(CMakePackageConfigHelpers)
 
@@ -7,7 +7,7 @@ set(DISCOVERAGE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/discoverage)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/discoverage DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS discoverage_core discoverage_explore discoverage_control discoverage_sim
-                discoverage_io discoverage_render
+                discoverage_study discoverage_maps discoverage_io discoverage_render
         EXPORT discoverageTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

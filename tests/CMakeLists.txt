@@ -27,7 +27,8 @@ dc_add_test(core_tests
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 
 find_package(PNG REQUIRED)  # the PNG tests encode their inputs with libpng
-dc_add_test(io_tests
+# The map tests link the maps target alone: loading a map needs no simulator.
+dc_add_test(maps_tests
   SOURCES
     io/atomic_file_test.cpp
     io/map_loader_test.cpp
@@ -36,16 +37,20 @@ dc_add_test(io_tests
     io/robustness_test.cpp
     io/ros_map_test.cpp
     io/text_map_test.cpp
+    io/csv_table_test.cpp
+    io/table_series_test.cpp
+  LIBS discoverage::maps PNG::PNG)
+
+dc_add_test(io_tests
+  SOURCES
     io/scenario_test.cpp
     io/run_output_test.cpp
     io/run_reader_test.cpp
     io/sweep_test.cpp
     io/batch_output_test.cpp
     io/comparison_table_test.cpp
-    io/csv_table_test.cpp
-    io/table_series_test.cpp
     io/registered_strategy_test.cpp
-  LIBS discoverage::io PNG::PNG)
+  LIBS discoverage::io)
 
 dc_add_test(explore_tests
   SOURCES
@@ -65,12 +70,16 @@ dc_add_test(sim_tests
     sim/simulation_test.cpp
     sim/coordinated_simulation_test.cpp
     sim/replay_test.cpp
-    sim/batch_test.cpp
-    sim/statistics_test.cpp
-    sim/plot_statistics_test.cpp
-    sim/stages_test.cpp
     sim/make_simulation_test.cpp
   LIBS discoverage::sim)
+
+dc_add_test(study_tests
+  SOURCES
+    study/batch_test.cpp
+    study/statistics_test.cpp
+    study/plot_statistics_test.cpp
+    study/stages_test.cpp
+  LIBS discoverage::study)
 
 dc_add_test(golden_tests SOURCES sim/golden_test.cpp LIBS discoverage::io discoverage::sim)  # pinned seeded runs
 

@@ -18,7 +18,7 @@
 #include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/read_file.hpp"
 #include "discoverage/io/sweep.hpp"
-#include "discoverage/sim/statistics.hpp"
+#include "discoverage/study/statistics.hpp"
 
 namespace dc::app {
 namespace {

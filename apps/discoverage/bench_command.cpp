@@ -8,7 +8,7 @@
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/scenario.hpp"
-#include "discoverage/sim/profile.hpp"
+#include "discoverage/study/profile.hpp"
 #include "discoverage/sim/experiment.hpp"
 
 namespace dc::app {

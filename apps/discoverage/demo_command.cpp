@@ -17,7 +17,7 @@
 #include "discoverage/render/scenes.hpp"
 #include "discoverage/sim/experiment.hpp"
 #include "discoverage/sim/replay.hpp"
-#include "discoverage/sim/stages.hpp"
+#include "discoverage/study/stages.hpp"
 
 namespace dc::app {
 namespace {

@@ -2,8 +2,8 @@
 
 #include "discoverage/io/batch_output.hpp"
 #include "discoverage/render/report_figures.hpp"
-#include "discoverage/sim/plot_statistics.hpp"
-#include "discoverage/sim/statistics.hpp"
+#include "discoverage/study/plot_statistics.hpp"
+#include "discoverage/study/statistics.hpp"
 
 namespace dc::app {
 

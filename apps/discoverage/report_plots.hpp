@@ -1,6 +1,6 @@
 #pragma once
 // The plots of `discoverage report` (docs/batch.md): reads the curves of a batch directory (io),
-// computes the statistics (sim/plot_statistics.hpp), lays out and encodes the pictures (render)
+// computes the statistics (study/plot_statistics.hpp), lays out and encodes the pictures (render)
 // and writes them (io). Wiring only.
 
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "discoverage/io/batch_report.hpp"
-#include "discoverage/sim/batch.hpp"
+#include "discoverage/study/batch.hpp"
 
 namespace dc::app {
 

@@ -21,7 +21,7 @@ target_include_directories(discoverage_render PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(discoverage_render
-  PUBLIC discoverage::sim
+  PUBLIC discoverage::study
   PRIVATE $<BUILD_INTERFACE:discoverage_warnings> PkgConfig::CAIRO GIF::GIF)
 target_compile_features(discoverage_render PUBLIC cxx_std_20)
 set_target_properties(discoverage_render PROPERTIES EXPORT_NAME render)

@@ -1,13 +1,8 @@
 # sim: world = truth + belief + robots, step loop, dynamics, metrics.
 add_library(discoverage_sim
-  batch.cpp
   config.cpp
   experiment.cpp
-  stages.cpp
-  statistics.cpp
-  plot_statistics.cpp
   motion.cpp
-  profile.cpp
   replay.cpp
   simulation.cpp
 )
@@ -16,6 +11,5 @@ target_include_directories(discoverage_sim PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(discoverage_sim PUBLIC discoverage::control
                                       PRIVATE $<BUILD_INTERFACE:discoverage_warnings>)
-target_link_libraries(discoverage_sim PUBLIC Threads::Threads)  # batch worker threads
 set_target_properties(discoverage_sim PROPERTIES EXPORT_NAME sim)
 add_library(discoverage::sim ALIAS discoverage_sim)

@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.25)
 project(discoverage_downstream LANGUAGES CXX)
 
 find_package(discoverage 0.1 CONFIG REQUIRED)
-foreach(layer core explore control sim io render)
+foreach(layer core explore control sim study maps io render)
   if(NOT TARGET discoverage::${layer})
     message(FATAL_ERROR "discoverage::${layer} is not defined by the installed package")
   endif()

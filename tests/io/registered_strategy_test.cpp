@@ -11,7 +11,7 @@
 #include "discoverage/io/run_output.hpp"
 #include "discoverage/io/scenario.hpp"
 #include "discoverage/io/sweep.hpp"
-#include "discoverage/sim/batch.hpp"
+#include "discoverage/study/batch.hpp"
 #include "discoverage/sim/experiment.hpp"
 
 namespace dc {

@@ -1,6 +1,6 @@
 #pragma once
 // report.md and report.csv of a batch directory (statistics:
-// include/discoverage/sim/statistics.hpp).
+// include/discoverage/study/statistics.hpp).
 //
 // report.csv is long format, one row per group and metric:
 //   section,map,strategy,baseline,team_size,range_m,speed_m_per_it,metric,runs,complete,n,excluded,
@@ -10,7 +10,7 @@
 // (n pairs, `excluded` unpaired), wins = strategy lower. Empty cells: not applicable / NaN.
 //
 // Plots (drawn by the render layer, see apps/discoverage/report_plots.cpp): per plot group
-// (map x team size x range x speed, sim/plot_statistics.hpp) DIR/plots/coverage_<slug>.png and
+// (map x team size x range x speed, study/plot_statistics.hpp) DIR/plots/coverage_<slug>.png and
 // DIR/plots/box99_<slug>.png, linked from report.md under "## Plots", one "###" heading per group.
 
 #include <cstddef>
@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "discoverage/sim/plot_statistics.hpp"
-#include "discoverage/sim/statistics.hpp"
+#include "discoverage/study/plot_statistics.hpp"
+#include "discoverage/study/statistics.hpp"
 
 namespace dc::io {
 

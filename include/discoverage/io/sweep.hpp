@@ -1,7 +1,7 @@
 #pragma once
 // Sweep files (YAML) for `discoverage batch`: the value lists a sweep runs over and the settings
 // shared by all runs. Strict like scenario files: unknown keys and bad values are errors that
-// name the file, the line and the key. Runs, order and ids: include/discoverage/sim/batch.hpp.
+// name the file, the line and the key. Runs, order and ids: include/discoverage/study/batch.hpp.
 //
 //   maps:                           # relative to the sweep file; name = file stem unless given
 //     - ../data/maps/office.txt
@@ -30,7 +30,7 @@
 #include <string_view>
 #include <vector>
 
-#include "discoverage/sim/batch.hpp"
+#include "discoverage/study/batch.hpp"
 
 namespace dc::io {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The plots of a batch report (docs/batch.md), per plot group (map x team size x range x speed):
 // the mean coverage curve with its min-max band per strategy variant, and box plots of the
-// iterations to 99 % explored. Statistics come from include/discoverage/sim/plot_statistics.hpp;
+// iterations to 99 % explored. Statistics come from include/discoverage/study/plot_statistics.hpp;
 // these functions only lay them out. Strategy k of a group is drawn in robotColour(k).
 
 #include <cstddef>
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "discoverage/render/plot.hpp"
-#include "discoverage/sim/plot_statistics.hpp"
+#include "discoverage/study/plot_statistics.hpp"
 
 namespace dc::render {
 

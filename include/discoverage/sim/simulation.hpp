@@ -30,7 +30,7 @@
 #include "discoverage/explore/strategy.hpp"
 #include "discoverage/sim/config.hpp"
 #include "discoverage/sim/motion.hpp"
-#include "discoverage/sim/profile.hpp"
+#include "discoverage/sim/phase_times.hpp"
 
 namespace dc {
 
@@ -88,7 +88,7 @@ class Simulation {
   /// Cost O(cells).
   void revealAll();
   /// With a non-null `times`, every following step() overwrites it with the durations of its
-  /// phases (include/discoverage/sim/profile.hpp); null (the default) reads no clock at all.
+  /// phases (include/discoverage/sim/phase_times.hpp); null (the default) reads no clock at all.
   /// `times` must outlive its use.
   void setProfiler(PhaseTimes* times) {
     profile_ = times;

@@ -1,4 +1,4 @@
-#include "discoverage/sim/stages.hpp"
+#include "discoverage/study/stages.hpp"
 
 #include <cassert>
 

@@ -1,4 +1,4 @@
-#include "discoverage/sim/profile.hpp"
+#include "discoverage/study/profile.hpp"
 
 #include <sys/resource.h>
 
@@ -12,36 +12,6 @@
 #include "discoverage/sim/simulation.hpp"
 
 namespace dc {
-
-std::string_view toString(Phase phase) {
-  switch (phase) {
-    case Phase::Masks:
-      return "masks";
-    case Phase::Geodesic:
-      return "geodesic";
-    case Phase::Directions:
-      return "directions";
-    case Phase::Partition:
-      return "partition";
-    case Phase::Objective:
-      return "objective";
-    case Phase::Heading:
-      return "heading";
-    case Phase::Fallback:
-      return "fallback";
-    case Phase::Motion:
-      return "motion";
-    case Phase::Sensing:
-      return "sensing";
-    case Phase::Record:
-      return "record";
-  }
-  return "unknown";
-}
-
-double PhaseTimes::total() const {
-  return std::accumulate(seconds.begin(), seconds.end(), 0.0);
-}
 
 TimeStats timeStats(std::vector<double>& samples) {
   if (samples.empty()) return {};

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "discoverage/sim/batch.hpp"
+#include "discoverage/study/batch.hpp"
 
 namespace dc {
 

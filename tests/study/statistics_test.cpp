@@ -1,4 +1,4 @@
-#include "discoverage/sim/statistics.hpp"
+#include "discoverage/study/statistics.hpp"
 
 #include <gtest/gtest.h>
 

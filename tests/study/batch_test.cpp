@@ -1,4 +1,4 @@
-#include "discoverage/sim/batch.hpp"
+#include "discoverage/study/batch.hpp"
 
 #include <gtest/gtest.h>
 

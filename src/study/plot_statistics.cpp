@@ -1,4 +1,4 @@
-#include "discoverage/sim/plot_statistics.hpp"
+#include "discoverage/study/plot_statistics.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "discoverage/sim/plot_statistics.hpp"
+#include "discoverage/study/plot_statistics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <random>
 
-#include "discoverage/sim/statistics.hpp"
+#include "discoverage/study/statistics.hpp"
 
 namespace dc {
 namespace {
