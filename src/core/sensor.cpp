@@ -9,6 +9,11 @@
 
 namespace dc {
 
+struct SensorScratchAccess {
+  using Buffers = SensorScratch::Buffers;
+  static Buffers& of(SensorScratch& s) { return s.buffers_; }
+};
+
 // How the fast kernel stays exact.
 //
 // Around the sensor position p (grid units), the full turn is cut into B angular bins. Every
@@ -79,7 +84,7 @@ bool observeSeen(const TruthMap& truth, int index, BeliefMap& belief) {
 }
 
 void stampBlocker(int sx, int sy, Vec2 pg, double rg, double inv_bin_width, int bins,
-                  SensorScratch& scratch) {
+                  SensorScratchAccess::Buffers& buf) {
   const double x0 = sx - pg.x;
   const double x1 = x0 + 1.0;
   const double y0 = sy - pg.y;
@@ -111,13 +116,13 @@ void stampBlocker(int sx, int sy, Vec2 pg, double rg, double inv_bin_width, int 
   const int touch_lo = static_cast<int>(std::floor((lo - kEps) * inv_bin_width));
   const int touch_hi = static_cast<int>(std::floor((hi + kEps) * inv_bin_width));
   for (int b = touch_lo; b <= touch_hi; ++b) {
-    double& v = scratch.clear_dist[static_cast<std::size_t>(wrapBin(b, bins))];
+    double& v = buf.clear_dist[static_cast<std::size_t>(wrapBin(b, bins))];
     v = std::min(v, dmin);
   }
   const int shade_lo = static_cast<int>(std::ceil((lo + kEps) * inv_bin_width));
   const int shade_hi = static_cast<int>(std::floor((hi - kEps) * inv_bin_width)) - 1;
   for (int b = shade_lo; b <= shade_hi; ++b) {
-    double& v = scratch.shadow_dist[static_cast<std::size_t>(wrapBin(b, bins))];
+    double& v = buf.shadow_dist[static_cast<std::size_t>(wrapBin(b, bins))];
     v = std::min(v, dmax);
   }
 }
@@ -187,24 +192,25 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
   const Vec2 pg = g.toGridUnits(position);
   const Cell own{static_cast<int>(std::floor(pg.x)), static_cast<int>(std::floor(pg.y))};
   if (!g.contains(own)) return 0;  // segmentClear sees nothing from outside the map
+  SensorScratchAccess::Buffers& buf = SensorScratchAccess::of(scratch);
   const double rg = range / g.resolution;
   const Window win = windowAround(pg, rg, g.width, g.height);
   const int w = g.width;
 
-  scratch.targets.clear();
+  buf.targets.clear();
   for (int y = win.y0; y <= win.y1; ++y)
     for (int x = win.x0; x <= win.x1; ++x) {
       const int i = y * w + x;
       if (belief.isKnown(i)) continue;
-      if (inSensorRange(g.cellCentre(Cell{x, y}), position, range)) scratch.targets.push_back(i);
+      if (inSensorRange(g.cellCentre(Cell{x, y}), position, range)) buf.targets.push_back(i);
     }
-  if (scratch.targets.empty()) return 0;
+  if (buf.targets.empty()) return 0;
 
   int changed = 0;
   // Blockers hidden at their centre may still show a face: tested after the main pass.
-  scratch.hidden_blockers.clear();
+  buf.hidden_blockers.clear();
   auto hidden = [&](int i) {
-    if (truth_blocking[i]) scratch.hidden_blockers.push_back(i);
+    if (truth_blocking[i]) buf.hidden_blockers.push_back(i);
   };
   auto trace = [&](int i) {
     ++scratch.rays_traced;
@@ -216,11 +222,11 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
   };
   // `shadowed` decides face midpoints from the angular tables when they exist (the last call).
   auto faces = [&](auto&& shadowed) {
-    for (int i : scratch.hidden_blockers)
+    for (int i : buf.hidden_blockers)
       if (anyFaceVisible(truth_blocking, pg, g.cellOf(i), shadowed)) changed += observeSeen(truth, i, belief);
   };
   auto traceAll = [&] {
-    for (int i : scratch.targets) trace(i);
+    for (int i : buf.targets) trace(i);
     faces(kNoShadowTable);
     return changed;
   };
@@ -232,16 +238,16 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
     return traceAll();
 
   // The blockers the angular tables would stamp: every one in the window but p's own cell.
-  scratch.blockers.clear();
+  buf.blockers.clear();
   for (int y = win.y0; y <= win.y1; ++y) {
     const std::uint8_t* row = truth_blocking.data() + static_cast<std::ptrdiff_t>(y) * w;
     for (int x = win.x0; x <= win.x1; ++x)
-      if (row[x] && !(x == own.x && y == own.y)) scratch.blockers.push_back(y * w + x);
+      if (row[x] && !(x == own.x && y == own.y)) buf.blockers.push_back(y * w + x);
   }
   // Few targets (late in a run, most of the disk is known) are cheaper to trace one by one than
   // stamping every blocker of the window; both decide exactly as the reference does.
-  if (static_cast<double>(scratch.targets.size()) * (rg + kTraceOverheadCells) <
-      kStampCostInTraceCells * static_cast<double>(scratch.blockers.size())) {
+  if (static_cast<double>(buf.targets.size()) * (rg + kTraceOverheadCells) <
+      kStampCostInTraceCells * static_cast<double>(buf.blockers.size())) {
     ++scratch.traced_calls;
     return traceAll();
   }
@@ -250,11 +256,11 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
   const int bins = std::clamp(static_cast<int>(std::ceil(kBinsPerRangeCell * rg)), kMinBins, kMaxBins);
   // The margins kEps dwarf the rounding of a product by the inverse instead of a division.
   const double inv_bin_width = bins / 4.0;
-  scratch.clear_dist.assign(static_cast<std::size_t>(bins), kInf);
-  scratch.shadow_dist.assign(static_cast<std::size_t>(bins), kInf);
-  for (const int i : scratch.blockers) stampBlocker(i % w, i / w, pg, rg, inv_bin_width, bins, scratch);
+  buf.clear_dist.assign(static_cast<std::size_t>(bins), kInf);
+  buf.shadow_dist.assign(static_cast<std::size_t>(bins), kInf);
+  for (const int i : buf.blockers) stampBlocker(i % w, i / w, pg, rg, inv_bin_width, bins, buf);
 
-  for (int i : scratch.targets) {
+  for (int i : buf.targets) {
     const Cell c = g.cellOf(i);
     if (c == own) {
       trace(i);
@@ -264,10 +270,10 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
     const double dy = c.y + 0.5 - pg.y;
     const double d = std::sqrt(dx * dx + dy * dy);
     const int b = std::min(bins - 1, static_cast<int>(pseudoAngle(dx, dy) * inv_bin_width));
-    if (d < scratch.clear_dist[static_cast<std::size_t>(b)] + (0.5 - kEps)) {
+    if (d < buf.clear_dist[static_cast<std::size_t>(b)] + (0.5 - kEps)) {
       ++scratch.cells_decided;
       changed += observeSeen(truth, i, belief);
-    } else if (d > scratch.shadow_dist[static_cast<std::size_t>(b)] - (0.5 - kEps)) {
+    } else if (d > buf.shadow_dist[static_cast<std::size_t>(b)] - (0.5 - kEps)) {
       ++scratch.cells_decided;
       hidden(i);
     } else {
@@ -281,7 +287,7 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
     const double dx = m.x - pg.x;
     const double dy = m.y - pg.y;
     const int b = std::min(bins - 1, static_cast<int>(pseudoAngle(dx, dy) * inv_bin_width));
-    return std::sqrt(dx * dx + dy * dy) > scratch.shadow_dist[static_cast<std::size_t>(b)] + kEps;
+    return std::sqrt(dx * dx + dy * dy) > buf.shadow_dist[static_cast<std::size_t>(b)] + kEps;
   });
   return changed;
 }

@@ -6,9 +6,15 @@
 
 namespace dc {
 
+struct CoverageScratchAccess {
+  using Buffers = CoverageScratch::Buffers;
+  static Buffers& of(CoverageScratch& s) { return s.buffers_; }
+};
+
 void coverageDecisions(const TeamView& view, std::span<const std::uint8_t> needs_coverage,
                        double arrive_tolerance, std::span<Decision> decisions,
-                       CoverageScratch& s) {
+                       CoverageScratch& scratch) {
+  CoverageScratchAccess::Buffers& s = CoverageScratchAccess::of(scratch);
   const int n = view.robotCount();
   assert(static_cast<int>(needs_coverage.size()) == n);
   assert(static_cast<int>(decisions.size()) == n);

@@ -8,14 +8,22 @@
 #include "discoverage/core/geometry.hpp"
 
 namespace dc {
+
+struct HeadingSearchScratchAccess {
+  using Buffers = HeadingSearchScratch::Buffers;
+  static Buffers& of(HeadingSearchScratch& s) { return s.buffers_; }
+};
+
 namespace {
+
+using Buffers = HeadingSearchScratchAccess::Buffers;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 double binCentre(int k, int bins) { return -kPi + (k + 0.5) * kTwoPi / bins; }
 
-void ensureKernel(double theta, int bins, HeadingSearchScratch& s) {
+void ensureKernel(double theta, int bins, Buffers& s) {
   if (s.kernel_bins == bins && s.kernel_theta == theta) return;
   s.kernel.assign(bins, 0.0);
   for (int j = 0; j < bins; ++j) {
@@ -26,7 +34,7 @@ void ensureKernel(double theta, int bins, HeadingSearchScratch& s) {
   s.kernel_theta = theta;
 }
 
-void coarse(std::span<const HeadingTerm> terms, double theta, int bins, HeadingSearchScratch& s,
+void coarse(std::span<const HeadingTerm> terms, double theta, int bins, Buffers& s,
             std::vector<double>& out) {
   assert(bins >= 16 && theta > 0.0);
   ensureKernel(theta, bins, s);
@@ -105,12 +113,13 @@ double headingObjective(std::span<const HeadingTerm> terms, double theta, double
 
 void coarseHeadingObjective(std::span<const HeadingTerm> terms, double theta, int bins,
                             HeadingSearchScratch& scratch, std::vector<double>& out) {
-  coarse(terms, theta, bins, scratch, out);
+  coarse(terms, theta, bins, HeadingSearchScratchAccess::of(scratch), out);
 }
 
 HeadingChoice maximiseHeadingGlobal(std::span<const HeadingTerm> terms, double theta, int bins,
-                                    HeadingSearchScratch& s, int refine_peaks, double tolerance) {
+                                    HeadingSearchScratch& scratch, int refine_peaks, double tolerance) {
   assert(!terms.empty());
+  Buffers& s = HeadingSearchScratchAccess::of(scratch);
   if (terms.size() == 1) return {wrapAngle(terms[0].angle), terms[0].weight};
   coarse(terms, theta, bins, s, s.smoothed);
   const std::vector<double>& h = s.smoothed;
@@ -134,8 +143,9 @@ HeadingChoice maximiseHeadingGlobal(std::span<const HeadingTerm> terms, double t
 }
 
 HeadingChoice maximiseHeadingLocal(std::span<const HeadingTerm> terms, double theta, int bins,
-                                   double start, HeadingSearchScratch& s, double tolerance) {
+                                   double start, HeadingSearchScratch& scratch, double tolerance) {
   assert(!terms.empty());
+  Buffers& s = HeadingSearchScratchAccess::of(scratch);
   if (terms.size() == 1) return {wrapAngle(terms[0].angle), terms[0].weight};
   coarse(terms, theta, bins, s, s.smoothed);
   const std::vector<double>& h = s.smoothed;

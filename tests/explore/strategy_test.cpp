@@ -240,7 +240,7 @@ TEST(CoverageFallback, ExactTiesGoToTheLowestCellIndex) {
   std::vector<Decision> d(1);
   CoverageScratch cs;
   coverageDecisions(scene.view(), needs, 1e-9, d, cs);
-  EXPECT_EQ(cs.target[0], scene.geo.index({2, 1}));
+  EXPECT_EQ(cs.targets()[0], scene.geo.index({2, 1}));
   EXPECT_EQ(d[0].mode, RobotMode::Cover);
 }
 
@@ -286,7 +286,7 @@ TEST(CoverageFallback, TargetIsTheOwnedCellNearestTheCentroidOnRandomScenes) {
         const Vec2 c = scene.geo.cellCentre(q);
         if ((c.x - cx) * (c.x - cx) + (c.y - cy) * (c.y - cy) <= best + 1e-9L) expected = q;
       }
-      EXPECT_EQ(cs.target[static_cast<std::size_t>(i)], expected) << "map " << map << " robot " << i;
+      EXPECT_EQ(cs.targets()[static_cast<std::size_t>(i)], expected) << "map " << map << " robot " << i;
       ++targets;
       const Decision& di = d[static_cast<std::size_t>(i)];
       if (di.mode == RobotMode::Cover) {

@@ -34,13 +34,10 @@ inline bool inSensorRange(Vec2 centre, Vec2 position, double range) {
 }
 
 /// Reusable buffers of the sensor kernel: create once per thread, pass to every call. After the
-/// buffers have grown to the largest range used, sense() does not allocate.
-struct SensorScratch {
-  std::vector<int> targets;          ///< unknown cells in range of the current call
-  std::vector<double> clear_dist;    ///< per angular bin: nearest blocker touching the bin [cells]
-  std::vector<double> shadow_dist;   ///< per angular bin: nearest full shadow start [cells]
-  std::vector<int> hidden_blockers;  ///< blocking targets whose centre is hidden
-  std::vector<int> blockers;         ///< blocking cells of the window, but the sensor's own cell
+/// buffers have grown to the largest range used, sense() does not allocate. The buffers are
+/// private to the kernel; only the statistics are yours to read and reset.
+class SensorScratch {
+ public:
   /// Statistics, accumulated over calls (reset them freely): rays traced with segmentClear and
   /// cells decided by the angular tables.
   std::uint64_t rays_traced = 0;
@@ -49,6 +46,17 @@ struct SensorScratch {
   /// targets were few against the blockers to stamp (positions on grid lines count in neither).
   std::uint64_t table_calls = 0;
   std::uint64_t traced_calls = 0;
+
+ private:
+  friend struct SensorScratchAccess;  // src/core/sensor.cpp
+  struct Buffers {
+    std::vector<int> targets;          // unknown cells in range of the current call
+    std::vector<double> clear_dist;    // per angular bin: nearest blocker touching the bin [cells]
+    std::vector<double> shadow_dist;   // per angular bin: nearest full shadow start [cells]
+    std::vector<int> hidden_blockers;  // blocking targets whose centre is hidden
+    std::vector<int> blockers;         // blocking cells of the window, but the sensor's own cell
+  };
+  Buffers buffers_;
 };
 
 /// Senses from world position `position` [m] with range `range` [m] > 0 and records the result in

@@ -13,12 +13,23 @@
 
 namespace dc {
 
-struct CoverageScratch {
-  std::vector<std::int64_t> sum_x, sum_y, count;  ///< per robot: sums of owned cell indices, cells
-  std::vector<Vec2> centroid;                     ///< per robot [grid units]
-  std::vector<double> best_d2;                    ///< per robot [grid units²]
-  std::vector<int> target;
-  std::vector<std::uint8_t> wanted;
+/// Reusable buffers of coverageDecisions() (opaque): one per strategy object; no allocation once
+/// they have grown to the team size.
+class CoverageScratch {
+ public:
+  /// The target cell of every robot in the last call (-1: none, or the robot needed no coverage).
+  std::span<const int> targets() const { return buffers_.target; }
+
+ private:
+  friend struct CoverageScratchAccess;  // src/explore/coverage_fallback.cpp
+  struct Buffers {
+    std::vector<std::int64_t> sum_x, sum_y, count;  // per robot: sums of owned cell indices, cells
+    std::vector<Vec2> centroid;                     // per robot [grid units]
+    std::vector<double> best_d2;                    // per robot [grid units²]
+    std::vector<int> target;
+    std::vector<std::uint8_t> wanted;
+  };
+  Buffers buffers_;
 };
 
 /// Writes a Cover (or Idle) decision for every robot i with needs_coverage[i] != 0, leaving the

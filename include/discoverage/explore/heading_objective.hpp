@@ -19,13 +19,20 @@ struct HeadingTerm {
   double weight;  ///< w_q >= 0
 };
 
-struct HeadingSearchScratch {
-  std::vector<double> histogram;
-  std::vector<double> smoothed;
-  std::vector<double> kernel;
-  std::vector<int> peaks;
-  int kernel_bins = 0;
-  double kernel_theta = 0.0;
+/// Reusable buffers of the heading search (opaque): one per thread, passed to every call; no
+/// allocation once they have grown to the largest bin count used.
+class HeadingSearchScratch {
+ private:
+  friend struct HeadingSearchScratchAccess;  // src/explore/heading_objective.cpp
+  struct Buffers {
+    std::vector<double> histogram;
+    std::vector<double> smoothed;
+    std::vector<double> kernel;  // the angular kernel for (kernel_bins, kernel_theta)
+    std::vector<int> peaks;
+    int kernel_bins = 0;
+    double kernel_theta = 0.0;
+  };
+  Buffers buffers_;
 };
 
 /// Exact H(delta) for the given terms; theta [rad] > 0. O(terms).
