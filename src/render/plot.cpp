@@ -144,11 +144,17 @@ void drawBox(cairo_t* cr, const Box& b, const auto& px, const auto& py) {
   cairo_stroke(cr);
 }
 
-void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
-  const double font = style.font_px;
-  const double pad = 0.8 * font;
+// The axes box [px] and the data ranges it shows.
+struct Frame {
+  double left = 0.0, right = 0.0, top = 0.0, bottom = 0.0;
+  Range x, y;
+  double tick_line = 0.0;  // line spacing of multi-line tick labels [px]
+  double px(double v) const { return left + (v - x.lo) / (x.hi - x.lo) * (right - left); }
+  double py(double v) const { return bottom - (v - y.lo) / (y.hi - y.lo) * (bottom - top); }
+};
 
-  Range xr, yr;
+// The data extent of everything the plot draws: series, bands, markers and boxes.
+void dataRanges(const LinePlot& plot, Range& xr, Range& yr) {
   for (const Series& s : plot.series)
     for (Vec2 p : s.points) {
       xr.add(p.x);
@@ -175,12 +181,13 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
     yr.add(box_y.hi + margin);
     yr.add(box_y.lo >= 0.0 && plot.y_from_zero ? std::max(0.0, box_y.lo - margin) : box_y.lo - margin);
   }
-  const Range x = axisRange(xr, plot.x_min, plot.x_max, false, !plot.x_ticks.empty());
-  const Range y = axisRange(yr, plot.y_min, plot.y_max, plot.y_from_zero, !plot.y_ticks.empty());
-  const std::vector<Tick> xt = makeTicks(plot.x_ticks, x);
-  const std::vector<Tick> yt = makeTicks(plot.y_ticks, y);
+}
 
-  // Layout from the text sizes, so that no label is clipped whatever its length.
+// The axes box from the text sizes, so that no label is clipped whatever its length.
+Frame layoutFrame(cairo_t* cr, const LinePlot& plot, const PlotStyle& style, Range x, Range y,
+                  const std::vector<Tick>& xt, const std::vector<Tick>& yt) {
+  const double font = style.font_px;
+  const double pad = 0.8 * font;
   detail::setFont(cr, font * 0.9);
   double ytick_w = 0.0;
   for (const Tick& t : yt) ytick_w = std::max(ytick_w, detail::measure(cr, t.label).width);
@@ -205,10 +212,15 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
       style.height - pad - (plot.x_label.empty() ? 0.0 : font * 1.4) - tick_h - 10.0 -
       tick_line * static_cast<double>(xtick_lines - 1);
   assert(right > left && bottom > top);
-  auto px = [&](double v) { return left + (v - x.lo) / (x.hi - x.lo) * (right - left); };
-  auto py = [&](double v) { return bottom - (v - y.lo) / (y.hi - y.lo) * (bottom - top); };
+  return Frame{left, right, top, bottom, x, y, tick_line};
+}
 
-  // Grid and ticks.
+void drawGridAndTicks(cairo_t* cr, const Frame& f, const std::vector<Tick>& xt,
+                      const std::vector<Tick>& yt) {
+  const double tick_line = f.tick_line;
+  const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
+  auto px = [&f](double v) { return f.px(v); };
+  auto py = [&f](double v) { return f.py(v); };
   cairo_set_line_width(cr, 1.0);
   setColour(cr, colours::kGridLine);
   for (const Tick& t : xt) {
@@ -242,7 +254,13 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
     detail::drawText(cr, t.label, left - 7.0, Y, 1.0, 0.5);
   }
 
-  // Data, clipped to the axes box.
+}
+
+// Bands, boxes, series and vertical markers, clipped to the axes box; returns the series colours.
+std::vector<Rgb> drawData(cairo_t* cr, const LinePlot& plot, const Frame& f, double font) {
+  const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
+  auto px = [&f](double v) { return f.px(v); };
+  auto py = [&f](double v) { return f.py(v); };
   cairo_save(cr);
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_clip(cr);
@@ -308,23 +326,12 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
   }
   cairo_restore(cr);
 
-  setColour(cr, colours::kInk);
-  cairo_set_line_width(cr, 1.0);
-  cairo_rectangle(cr, std::round(left) + 0.5, std::round(top) + 0.5, std::round(right - left),
-                  std::round(bottom - top));
-  cairo_stroke(cr);
+  return series_rgb;
+}
 
-  // Labels and title.
-  detail::setFont(cr, font);
-  if (!plot.x_label.empty())
-    detail::drawText(cr, plot.x_label, (left + right) / 2.0, style.height - pad, 0.5, 1.0);
-  if (!plot.y_label.empty()) detail::drawTextVertical(cr, plot.y_label, pad + font * 0.5, (top + bottom) / 2.0);
-  if (!plot.title.empty()) {
-    detail::setFont(cr, font * 1.15, true);
-    detail::drawText(cr, plot.title, (left + right) / 2.0, pad, 0.5, 0.0);
-  }
-
-  // Legend.
+void drawLegend(cairo_t* cr, const LinePlot& plot, const Frame& f, double font,
+                const std::vector<Rgb>& series_rgb) {
+  const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
   struct Entry {
     std::string name;
     Rgb rgb;
@@ -386,6 +393,40 @@ void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
     setColour(cr, colours::kInk);
     detail::drawText(cr, e.name, sx + sample + 8.0, cy, 0.0, 0.5);
   }
+}
+
+void draw(cairo_t* cr, const LinePlot& plot, const PlotStyle& style) {
+  const double font = style.font_px;
+  const double pad = 0.8 * font;
+  Range xr, yr;
+  dataRanges(plot, xr, yr);
+  const Range x = axisRange(xr, plot.x_min, plot.x_max, false, !plot.x_ticks.empty());
+  const Range y = axisRange(yr, plot.y_min, plot.y_max, plot.y_from_zero, !plot.y_ticks.empty());
+  const std::vector<Tick> xt = makeTicks(plot.x_ticks, x);
+  const std::vector<Tick> yt = makeTicks(plot.y_ticks, y);
+
+  const Frame f = layoutFrame(cr, plot, style, x, y, xt, yt);
+  drawGridAndTicks(cr, f, xt, yt);
+  const std::vector<Rgb> series_rgb = drawData(cr, plot, f, font);
+  const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
+
+  setColour(cr, colours::kInk);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, std::round(left) + 0.5, std::round(top) + 0.5, std::round(right - left),
+                  std::round(bottom - top));
+  cairo_stroke(cr);
+
+  // Labels and title.
+  detail::setFont(cr, font);
+  if (!plot.x_label.empty())
+    detail::drawText(cr, plot.x_label, (left + right) / 2.0, style.height - pad, 0.5, 1.0);
+  if (!plot.y_label.empty()) detail::drawTextVertical(cr, plot.y_label, pad + font * 0.5, (top + bottom) / 2.0);
+  if (!plot.title.empty()) {
+    detail::setFont(cr, font * 1.15, true);
+    detail::drawText(cr, plot.title, (left + right) / 2.0, pad, 0.5, 0.0);
+  }
+
+  drawLegend(cr, plot, f, font, series_rgb);
 }
 
 }  // namespace
