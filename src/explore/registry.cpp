@@ -125,18 +125,22 @@ Status registerStrategy(StrategyRegistration reg) {
   if (!plainName(reg.name))
     return Error{"strategy", "strategy names must be plain names (letters, digits, '_', '-'), got '" + reg.name + "'"};
   if (!reg.factory) return Error{"strategy", "strategy '" + reg.name + "' has no factory"};
-  if (auto e = checkSpecs(reg.name, reg.parameters)) return *e;
   // Built in place: the specs view strings of the entry's own deque, which never moves.
   auto e = std::make_unique<Entry>();
   e->name = std::move(reg.name);
   e->citation = std::move(reg.citation);
   e->factory = std::move(reg.factory);
-  for (ParameterSpec p : reg.parameters) {
-    p.name = e->texts.emplace_back(p.name);
-    p.unit = e->texts.emplace_back(p.unit);
-    p.doc = e->texts.emplace_back(p.doc);
+  for (const ParameterDeclaration& d : reg.parameters) {
+    ParameterSpec p{};
+    p.name = e->texts.emplace_back(d.name);
+    p.default_value = d.default_value;
+    p.min_value = d.min_value;
+    p.max_value = d.max_value;
+    p.unit = e->texts.emplace_back(d.unit);
+    p.doc = e->texts.emplace_back(d.doc);
     e->parameters.push_back(p);
   }
+  if (auto err = checkSpecs(e->name, e->parameters)) return *err;
   return registry().add(std::move(e));
 }
 

@@ -35,12 +35,36 @@ struct StrategyInfo {
 /// within its range). Must not return null.
 using StrategyFactory = std::function<std::unique_ptr<Strategy>(const ParameterValues& values)>;
 
-/// What registerStrategy() takes. The strings of `parameters` are copied: they need not outlive
-/// the call.
+/// A tunable as registerStrategy() takes it: a ParameterSpec that owns its strings, so that a
+/// registration built from temporary strings stays valid.
+struct ParameterDeclaration {
+  std::string name;
+  double default_value = 0.0;
+  double min_value = 0.0;
+  double max_value = 0.0;
+  std::string unit;  ///< e.g. "rad", "m", "-" (dimensionless), "bool"
+  std::string doc;
+
+  ParameterDeclaration() = default;
+  ParameterDeclaration(std::string name_, double default_value_, double min_value_,
+                       double max_value_, std::string unit_, std::string doc_)
+      : name(std::move(name_)),
+        default_value(default_value_),
+        min_value(min_value_),
+        max_value(max_value_),
+        unit(std::move(unit_)),
+        doc(std::move(doc_)) {}
+  /// A copy of a spec (e.g. of a strategy's constexpr kParameters).
+  ParameterDeclaration(const ParameterSpec& s)  // NOLINT(google-explicit-constructor)
+      : ParameterDeclaration(std::string(s.name), s.default_value, s.min_value, s.max_value,
+                             std::string(s.unit), std::string(s.doc)) {}
+};
+
+/// What registerStrategy() takes.
 struct StrategyRegistration {
   std::string name;  ///< letters, digits, '_' and '-'; not taken yet
   std::string citation;
-  std::vector<ParameterSpec> parameters;  ///< unique non-empty names, min <= default <= max
+  std::vector<ParameterDeclaration> parameters;  ///< unique plain names, min <= default <= max
   StrategyFactory factory;
 };
 
