@@ -9,9 +9,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-# Tests and benchmarks: built by default only when discoverage is the top-level project.
+# Tests, benchmarks and examples: built by default only when discoverage is the top-level project.
 option(DISCOVERAGE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
+option(DISCOVERAGE_BUILD_EXAMPLES "Build examples/embed (run by the test suite)" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)
 
@@ -48,4 +49,7 @@ if(DISCOVERAGE_BUILD_TESTS)
 endif()
 if(DISCOVERAGE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(DISCOVERAGE_BUILD_EXAMPLES)
+  add_subdirectory(examples/embed)
 endif()
