@@ -1,5 +1,6 @@
-# Short programs that embed the libraries (read them to learn the API). Built with the project's
-# warnings; run by ctest.
+# Short programs that embed the libraries (read them to learn the API), and the example of
+# docs/library.md compiled as it stands there. Built with the project's warnings; run by ctest.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cpp_block.cmake)
 
 # dc_add_example(NAME SOURCE LIBS...): an executable linked against LIBS only, with the project's
 # warnings (-Werror in the presets).
@@ -12,6 +13,18 @@ dc_add_example(run_to_completion run_to_completion.cpp discoverage::io)
 dc_add_example(step_team step_team.cpp discoverage::io)
 dc_add_example(controller_from_poses controller_from_poses.cpp discoverage::control)  # no simulator
 dc_add_example(custom_strategy custom_strategy.cpp discoverage::io)
+
+# The guide's first ```cpp block, extracted at configure time (an edit of the guide re-runs CMake),
+# so the build fails when the example printed in docs/library.md stops compiling.
+set(dc_guide ${PROJECT_SOURCE_DIR}/docs/library.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${dc_guide})
+dc_first_cpp_block(${dc_guide} dc_guide_example dc_guide_line)
+# #line: compiler messages point into docs/library.md.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/library_md_example.cpp.new
+     "#line ${dc_guide_line} \"${dc_guide}\"\n${dc_guide_example}")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/library_md_example.cpp.new
+               ${CMAKE_CURRENT_BINARY_DIR}/library_md_example.cpp COPYONLY)  # touched on change only
+dc_add_example(library_md_example ${CMAKE_CURRENT_BINARY_DIR}/library_md_example.cpp discoverage::io)
 
 if(NOT DISCOVERAGE_BUILD_TESTS)
   return()
@@ -54,3 +67,9 @@ dc_example_test(example_controller_from_poses 0
 dc_example_test(example_custom_strategy 0 "^status complete" "\"name\": \"eastward\""
                 "\"distance_weight\": 0[.]5" -- $<TARGET_FILE:custom_strategy> ${two_rooms})
 dc_example_test(example_custom_strategy_usage 2 "^usage: " -- $<TARGET_FILE:custom_strategy>)
+dc_example_test(library_md_example 0 "^complete after [0-9]+ iterations"
+                -- $<TARGET_FILE:library_md_example> ${office})
+add_test(NAME readme_excerpt_of_library_md
+         COMMAND ${CMAKE_COMMAND} -DEXCERPT=${PROJECT_SOURCE_DIR}/README.md -DSOURCE=${dc_guide}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_excerpt.cmake)
+set_tests_properties(readme_excerpt_of_library_md PROPERTIES TIMEOUT 30 LABELS examples)

@@ -1,0 +1,25 @@
+# dc_first_cpp_block(FILE OUT_VAR [LINE_VAR]): the text of the first ```cpp fenced block of a
+# Markdown file (the lines between the fences) and, in LINE_VAR, the line number of its first line
+# in FILE; a FATAL_ERROR naming the file when it has no such block.
+function(dc_first_cpp_block file out_var)
+  file(READ "${file}" text)
+  string(FIND "${text}" "```cpp\n" start)
+  if(start EQUAL -1)
+    message(FATAL_ERROR "${file}: no ```cpp block")
+  endif()
+  string(SUBSTRING "${text}" 0 ${start} before)
+  string(REGEX MATCHALL "\n" newlines "${before}")
+  list(LENGTH newlines fence_line)  # lines before the fence = 0-based line of the fence
+  math(EXPR start "${start} + 7")
+  string(SUBSTRING "${text}" ${start} -1 text)
+  string(FIND "${text}" "```" end)
+  if(end EQUAL -1)
+    message(FATAL_ERROR "${file}: the first ```cpp block is not closed")
+  endif()
+  string(SUBSTRING "${text}" 0 ${end} text)
+  set(${out_var} "${text}" PARENT_SCOPE)
+  if(ARGC GREATER 2)
+    math(EXPR first_line "${fence_line} + 2")
+    set(${ARGV2} ${first_line} PARENT_SCOPE)
+  endif()
+endfunction()
