@@ -10,7 +10,7 @@ function(dc_add_example name source)
 endfunction()
 
 dc_add_example(run_to_completion run_to_completion.cpp discoverage::io)
-dc_add_example(step_team step_team.cpp discoverage::io)
+dc_add_example(step_team step_team.cpp discoverage::sim discoverage::maps)  # no io
 dc_add_example(controller_from_poses controller_from_poses.cpp discoverage::control)  # no simulator
 dc_add_example(custom_strategy custom_strategy.cpp discoverage::io)
 
@@ -24,7 +24,8 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/library_md_example.cpp.new
      "#line ${dc_guide_line} \"${dc_guide}\"\n${dc_guide_example}")
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/library_md_example.cpp.new
                ${CMAKE_CURRENT_BINARY_DIR}/library_md_example.cpp COPYONLY)  # touched on change only
-dc_add_example(library_md_example ${CMAKE_CURRENT_BINARY_DIR}/library_md_example.cpp discoverage::io)
+dc_add_example(library_md_example ${CMAKE_CURRENT_BINARY_DIR}/library_md_example.cpp
+               discoverage::sim discoverage::maps)
 
 if(NOT DISCOVERAGE_BUILD_TESTS)
   return()
