@@ -62,150 +62,214 @@ struct SweepContext {
   int margin;
 };
 
-// Sweeps one octant of `source` at p [grid units of ctx's frame]; returns the cells it examined.
-template <class Cells>
-std::size_t sweepOctant(SweepContext<Cells>& ctx, Vec2 p, std::int32_t source, Octant oct) {
-  // A local copy whose address never escapes: stores through the uint8 visibility grid could
-  // alias anything else, and would make the compiler reload the grid pointers after each one.
-  const Cells cells = ctx.cells;
-  const int w = ctx.w;
-  const int h = ctx.h;
+// The frame of one octant's sweep from the point p [grid units of the sweep's frame] (Octant).
+struct OctantFrame {
+  double fu;  // column j spans u in [j - fu, j + 1 - fu]
+  double fv;  // row k spans v in [k - fv, k + 1 - fv]
+  int a0;     // the point's column along the primary axis
+  int a_len;  // the grid's extent along the primary axis
+  // Cell (j, k) of the octant frame is flat index origin + j * step_a + k * step_b; row k lies in
+  // the grid for k in [k_in_lo, k_in_hi].
+  std::ptrdiff_t step_a;
+  std::ptrdiff_t step_b;
+  std::ptrdiff_t origin;
+  int k_in_lo;
+  int k_in_hi;
+  // Rows of a column follow each other in memory: the fast path takes whole runs.
+  bool contiguous;
+};
+
+OctantFrame octantFrame(Vec2 p, Octant oct, int w, int h) {
   const int cx0 = static_cast<int>(std::floor(p.x));
   const int cy0 = static_cast<int>(std::floor(p.y));
   const double fx = p.x - cx0;
   const double fy = p.y - cy0;
-  const int a0 = oct.swap ? cy0 : cx0;
   const int b0 = oct.swap ? cx0 : cy0;
-  const int a_len = oct.swap ? h : w;
   const int b_len = oct.swap ? w : h;
   const double fa = oct.swap ? fy : fx;
   const double fb = oct.swap ? fx : fy;
-  const double fu = oct.sa > 0 ? fa : 1.0 - fa;
-  const double fv = oct.sb > 0 ? fb : 1.0 - fb;
-  // Cell (j, k) of the octant frame is flat index origin + j * step_a + k * step_b; row k lies in
-  // the grid for k in [k_in_lo, k_in_hi].
-  const std::ptrdiff_t step_a = oct.sa * (oct.swap ? std::ptrdiff_t{w} : 1);
-  const std::ptrdiff_t step_b = oct.sb * (oct.swap ? 1 : std::ptrdiff_t{w});
-  const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(cy0) * w + cx0;
-  const int k_in_lo = oct.sb > 0 ? -b0 : b0 - b_len + 1;
-  const int k_in_hi = oct.sb > 0 ? b_len - 1 - b0 : b0;
+  return {oct.sa > 0 ? fa : 1.0 - fa,
+          oct.sb > 0 ? fb : 1.0 - fb,
+          oct.swap ? cy0 : cx0,
+          oct.swap ? h : w,
+          oct.sa * (oct.swap ? std::ptrdiff_t{w} : 1),
+          oct.sb * (oct.swap ? 1 : std::ptrdiff_t{w}),
+          static_cast<std::ptrdiff_t>(cy0) * w + cx0,
+          oct.sb > 0 ? -b0 : b0 - b_len + 1,
+          oct.sb > 0 ? b_len - 1 - b0 : b0,
+          oct.swap};
+}
+
+// Column j of an octant's sweep.
+struct SweepColumn {
+  int j;
+  double u0;  // the depths u the column spans beyond the source point
+  double u1;
+  double uc;  // the depth of its centres
+  double inv_uc;
+  // Rays entering the column at the source itself: the partial-column argument of clearRows
+  // needs u0 > 0.
+  bool near_source;
+  std::ptrdiff_t index;  // flat index of its row 0
+};
+
+SweepColumn sweepColumn(const OctantFrame& f, int j) {
+  const double u0 = std::max(0.0, j - f.fu);
+  const double uc = j + 0.5 - f.fu;
+  return {j, u0, j + 1.0 - f.fu, uc, 1.0 / uc, u0 <= 0.0, f.origin + j * f.step_a};
+}
+
+// Rows k in [first, last].
+struct RowRange {
+  int first;
+  int last;
+};
+
+// Rows of column `col` whose centre slope lies clear of both edges of the wedge (lo, hi), of the
+// octant's edges and of slope 1 (by twice the tie margin, far beyond rounding): an unblocked one is
+// visible without the slope tests of markIfVisible. Empty when the column needs the exact tests
+// throughout.
+[[gnu::always_inline]] inline RowRange clearRows(const OctantFrame& f, const SweepColumn& col,
+                                                 double lo, double hi) {
+  RowRange rows{1, 0};
+  const double s_lo = std::max(lo, 0.0) + 2.0 * kTieEps;
+  const double s_hi = std::min(hi, 1.0) - 2.0 * kTieEps;
+  if (!col.near_source && col.uc > 0.0 && s_lo < s_hi) {
+    rows.first = std::max(f.k_in_lo, static_cast<int>(std::ceil(s_lo * col.uc + f.fv - 0.5)));
+    rows.last = std::min(f.k_in_hi, static_cast<int>(std::floor(s_hi * col.uc + f.fv - 0.5)));
+  }
+  return rows;
+}
+
+// Slopes s in [lo, hi].
+struct SlopeRange {
+  double lo;
+  double hi;
+};
+
+// The slopes s whose ray s*u, u in [u0, u1] of column `col`, meets the closed square of row k:
+// what that row casts into shadow when it blocks.
+[[gnu::always_inline]] inline SlopeRange shadowOf(const OctantFrame& f, const SweepColumn& col,
+                                                  int k) {
+  const double sq_lo = k - f.fv;
+  const double sq_hi = k + 1.0 - f.fv;
+  if (sq_lo > 0.0) return {sq_lo / col.u1, col.u0 > 0.0 ? sq_hi / col.u0 : kInfD};
+  if (sq_hi < 0.0) return {col.u0 > 0.0 ? sq_lo / col.u0 : -kInfD, sq_hi / col.u1};
+  if (col.u0 > 0.0) return {sq_lo / col.u0, sq_hi / col.u0};
+  return {-kInfD, kInfD};  // touches the source point: excluded up front, kept for safety
+}
+
+// An unblocked cell owned by the swept source, `idx` in row k of column `col`, outside the rows
+// clearRows vouches for: visible when the ray from p to its centre lies in the wedge (lo, hi),
+// decided by segmentClear when it is too close to an edge of the wedge to tell.
+template <class Cells>
+[[gnu::always_inline]] inline void markIfVisible(const SweepContext<Cells>& ctx, std::uint8_t* vis,
+                                                 Vec2 p, const OctantFrame& f,
+                                                 const SweepColumn& col, int k, std::ptrdiff_t idx,
+                                                 double lo, double hi) {
+  if (col.uc <= 0.0 || vis[idx]) return;
+  // Exact octant membership (slope in [0, 1]) without rounding; the slope itself only meets the
+  // wedge with the kTieEps margin, where a product is as good as a quotient.
+  const double num = k + 0.5 - f.fv;
+  if (num < 0.0 || num > col.uc) return;  // another octant's cell
+  const double sc = num * col.inv_uc;
+  if (sc <= lo - kTieEps || sc >= hi + kTieEps) return;
+  // Within the column the ray to the centre stays inside the cell's own row when the slope is
+  // below 1, so only the wedge left by earlier columns matters; at slope 1 the ray passes through a
+  // grid vertex and touches this column's next row as well.
+  const bool tie =
+      col.near_source || sc <= lo + kTieEps || sc >= hi - kTieEps || std::abs(sc - 1.0) < kTieEps;
+  if (!tie) {
+    vis[idx] = 1;
+    return;
+  }
+  const int w = ctx.w;
+  const Vec2 c{static_cast<double>(idx % w) + 0.5, static_cast<double>(idx / w) + 0.5};
+  const bool clear = ctx.transposed ? segmentClear(ctx.blocking, Vec2{p.y, p.x}, Vec2{c.y, c.x})
+                                    : segmentClear(ctx.blocking, p, c);
+  vis[idx] = clear ? 1 : 0;
+}
+
+// One wedge `iv` of light from p through column `col`: marks the visible cells the swept source
+// owns, and appends to `next` the wedges its blocked rows leave for the next column. Returns the
+// cells it examined. `cells` and `vis` are the sweep's local copies of ctx's.
+template <class Cells>
+[[gnu::always_inline]] inline std::size_t sweepWedge(
+    const SweepContext<Cells>& ctx, const Cells& cells, std::uint8_t* vis, Vec2 p,
+    std::int32_t source, const OctantFrame& f, const SweepColumn& col,
+    DirectionScratch::Interval iv, std::vector<DirectionScratch::Interval>& next) {
+  const int j = col.j;
+  const double lo = iv.lo;
+  const double hi = iv.hi;
+  const double vmin = lo < 0.0 ? lo * col.u1 : lo * col.u0;
+  const double vmax = hi > 0.0 ? hi * col.u1 : hi * col.u0;
+  // Rows whose closed square meets the closed v-range of the wedge in this column.
+  const int kmin = static_cast<int>(std::ceil(vmin + f.fv - 1.0));
+  const int kmax = static_cast<int>(std::floor(vmax + f.fv));
+  const std::size_t first_child = next.size();
+  const RowRange fast = clearRows(f, col, lo, hi);
+  double open_lo = lo;
+  int last_owned = iv.last_owned;
+  for (int k = kmin; k <= kmax; ++k) {
+    const std::ptrdiff_t idx = col.index + k * f.step_b;
+    if (k >= fast.first && k <= fast.last && !cells.blocks(idx)) {
+      // Cluttered stretches go cell by cell: a run call per cell would cost more.
+      if (f.contiguous && fast.last - k >= 7 && cells.groupClear(idx, f.step_b)) {
+        bool owned = false;
+        const Cells run = cells;  // the call takes this one's address
+        k += run.markOwnedRun(vis, idx, f.step_b, fast.last - k + 1, source, owned) - 1;
+        if (owned) last_owned = j;
+      } else if (cells.owned(idx, source)) {
+        last_owned = j;
+        vis[idx] = 1;
+      }
+      continue;
+    }
+    const bool inside = k >= f.k_in_lo && k <= f.k_in_hi;
+    const bool is_source_cell = j == 0 && k == 0;  // never blocks (segmentClear's end cell)
+    const bool blocks = !is_source_cell && (!inside || cells.blocks(idx));
+    if (!blocks) {
+      if (!cells.owned(idx, source)) continue;
+      last_owned = j;
+      markIfVisible(ctx, vis, p, f, col, k, idx, lo, hi);
+      continue;
+    }
+    const SlopeRange shadow = shadowOf(f, col, k);
+    const double piece_hi = std::min(shadow.lo, hi);
+    if (piece_hi > open_lo) next.push_back({open_lo, piece_hi, 0});
+    // No early exit when open_lo >= hi: later rows of this column may still hold visible centres
+    // (their rays stop inside the column).
+    open_lo = std::max(open_lo, shadow.hi);
+  }
+  if (open_lo < hi) next.push_back({open_lo, hi, 0});
+  for (std::size_t i = first_child; i < next.size(); ++i) next[i].last_owned = last_owned;
+  return static_cast<std::size_t>(std::max(0, kmax - kmin + 1));
+}
+
+// Sweeps one octant of `source` at p [grid units of ctx's frame]; returns the cells it examined.
+template <class Cells>
+std::size_t sweepOctant(SweepContext<Cells>& ctx, Vec2 p, std::int32_t source, Octant oct) {
+  // Local copies whose addresses never escape: stores through the uint8 visibility grid could
+  // alias anything else, and would make the compiler reload the grid pointers after each one.
+  const Cells cells = ctx.cells;
   std::uint8_t* const vis = ctx.vis;
   const int margin = ctx.margin;
-  // Rows of a column follow each other in memory: the fast path takes whole runs.
-  const bool contiguous = oct.swap;
-
+  const OctantFrame f = octantFrame(p, oct, ctx.w, ctx.h);
   auto& current = ctx.scratch.current;
   auto& next = ctx.scratch.next;
   std::size_t examined = 0;
   current.clear();
   current.push_back({-kWedgeMargin, 1.0 + kWedgeMargin, 0});
   for (int j = 0; !current.empty(); ++j) {
-    const int a = a0 + oct.sa * j;
-    if (a < 0 || a >= a_len) break;  // rays leave the grid: blocked
-    const double u0 = std::max(0.0, j - fu);
-    const double u1 = j + 1.0 - fu;
-    if (u1 <= 0.0) continue;  // the column lies behind the source (only column 0 when fu == 1)
-    const double uc = j + 0.5 - fu;
-    const double inv_uc = 1.0 / uc;
-    // Rays entering the column at the source itself: the partial-column argument below needs u0 > 0.
-    const bool near_source = u0 <= 0.0;
-    const std::ptrdiff_t column = origin + j * step_a;
+    const int a = f.a0 + oct.sa * j;
+    if (a < 0 || a >= f.a_len) break;  // rays leave the grid: blocked
+    const SweepColumn col = sweepColumn(f, j);
+    if (col.u1 <= 0.0) continue;  // the column lies behind the source (only column 0 when fu == 1)
     next.clear();
     for (std::size_t n = 0; n < current.size(); ++n) {
       const auto iv = current[n];
       if (j - iv.last_owned > margin) continue;
-      const double lo = iv.lo;
-      const double hi = iv.hi;
-      const double vmin = lo < 0.0 ? lo * u1 : lo * u0;
-      const double vmax = hi > 0.0 ? hi * u1 : hi * u0;
-      // Rows whose closed square meets the closed v-range of the wedge in this column.
-      const int kmin = static_cast<int>(std::ceil(vmin + fv - 1.0));
-      const int kmax = static_cast<int>(std::floor(vmax + fv));
-      examined += static_cast<std::size_t>(std::max(0, kmax - kmin + 1));
-      const std::size_t first_child = next.size();
-      // Rows whose centre slope lies clear of both wedge edges, of the octant's edges and of slope
-      // 1 (by twice the tie margin, far beyond rounding): an unblocked one is visible without the
-      // slope tests below. Empty when the column needs the exact tests throughout.
-      int fast_lo = 1;
-      int fast_hi = 0;
-      const double s_lo = std::max(lo, 0.0) + 2.0 * kTieEps;
-      const double s_hi = std::min(hi, 1.0) - 2.0 * kTieEps;
-      if (!near_source && uc > 0.0 && s_lo < s_hi) {
-        fast_lo = std::max(k_in_lo, static_cast<int>(std::ceil(s_lo * uc + fv - 0.5)));
-        fast_hi = std::min(k_in_hi, static_cast<int>(std::floor(s_hi * uc + fv - 0.5)));
-      }
-      double open_lo = lo;
-      int last_owned = iv.last_owned;
-      for (int k = kmin; k <= kmax; ++k) {
-        const std::ptrdiff_t idx = column + k * step_b;
-        if (k >= fast_lo && k <= fast_hi && !cells.blocks(idx)) {
-          // Cluttered stretches go cell by cell: a run call per cell would cost more.
-          if (contiguous && fast_hi - k >= 7 && cells.groupClear(idx, step_b)) {
-            bool owned = false;
-            const Cells run = cells;  // the call takes this one's address
-            k += run.markOwnedRun(vis, idx, step_b, fast_hi - k + 1, source, owned) - 1;
-            if (owned) last_owned = j;
-          } else if (cells.owned(idx, source)) {
-            last_owned = j;
-            vis[idx] = 1;
-          }
-          continue;
-        }
-        const bool inside = k >= k_in_lo && k <= k_in_hi;
-        const bool is_source_cell = j == 0 && k == 0;  // never blocks (segmentClear's end cell)
-        const bool blocks = !is_source_cell && (!inside || cells.blocks(idx));
-        if (!blocks) {
-          if (!cells.owned(idx, source)) continue;
-          last_owned = j;
-          if (uc <= 0.0 || vis[idx]) continue;
-          // Exact octant membership (slope in [0, 1]) without rounding; the slope itself only
-          // meets the wedge with the kTieEps margin, where a product is as good as a quotient.
-          const double num = k + 0.5 - fv;
-          if (num < 0.0 || num > uc) continue;  // another octant's cell
-          const double sc = num * inv_uc;
-          if (sc <= lo - kTieEps || sc >= hi + kTieEps) continue;
-          // Within the column the ray to the centre stays inside the cell's own row when the slope
-          // is below 1, so only the wedge left by earlier columns matters; at slope 1 the ray passes
-          // through a grid vertex and touches this column's next row as well.
-          const bool tie = near_source || sc <= lo + kTieEps || sc >= hi - kTieEps ||
-                           std::abs(sc - 1.0) < kTieEps;
-          if (!tie) {
-            vis[idx] = 1;
-          } else {
-            const Vec2 c{static_cast<double>(idx % w) + 0.5, static_cast<double>(idx / w) + 0.5};
-            const bool clear = ctx.transposed
-                                   ? segmentClear(ctx.blocking, Vec2{p.y, p.x}, Vec2{c.y, c.x})
-                                   : segmentClear(ctx.blocking, p, c);
-            vis[idx] = clear ? 1 : 0;
-          }
-          continue;
-        }
-        // Slopes s whose ray s*u, u in [u0, u1], meets the closed square v in [sq_lo, sq_hi].
-        const double sq_lo = k - fv;
-        const double sq_hi = k + 1.0 - fv;
-        double bl;
-        double bh;
-        if (sq_lo > 0.0) {
-          bl = sq_lo / u1;
-          bh = u0 > 0.0 ? sq_hi / u0 : kInfD;
-        } else if (sq_hi < 0.0) {
-          bl = u0 > 0.0 ? sq_lo / u0 : -kInfD;
-          bh = sq_hi / u1;
-        } else if (u0 > 0.0) {
-          bl = sq_lo / u0;
-          bh = sq_hi / u0;
-        } else {
-          bl = -kInfD;  // touches the source point: excluded up front, kept for safety
-          bh = kInfD;
-        }
-        const double piece_hi = std::min(bl, hi);
-        if (piece_hi > open_lo) next.push_back({open_lo, piece_hi, 0});
-        // No early exit when open_lo >= hi: later rows of this column may still hold visible
-        // centres (their rays stop inside the column).
-        open_lo = std::max(open_lo, bh);
-      }
-      if (open_lo < hi) next.push_back({open_lo, hi, 0});
-      for (std::size_t i = first_child; i < next.size(); ++i) next[i].last_owned = last_owned;
+      examined += sweepWedge(ctx, cells, vis, p, source, f, col, iv, next);
     }
     current.swap(next);
   }
