@@ -116,7 +116,7 @@ std::unique_ptr<dc::Simulation> makeSim(const dc::TruthMap& truth, int robots, b
   std::mt19937_64 rng(static_cast<std::uint64_t>(robots) * 7919u);
   std::vector<dc::Vec2> starts = dc::randomStarts(truth, robots, 0.0, rng);
   auto sim = std::make_unique<dc::Simulation>(truth, c, std::move(starts),
-                                              dc::makeStrategy("discoverage", {}).strategy);
+                                              dc::makeStrategy("discoverage", {}).value());
   if (explored) sim->revealAll();
   return sim;
 }

@@ -73,7 +73,7 @@ struct World {
 void BM_StrategyDecide(benchmark::State& state) {
   const char* names[] = {"mindist", "discoverage", "coordinated"};
   const World world(static_cast<int>(state.range(1)));
-  auto strategy = dc::makeStrategy(names[state.range(0)], {}).strategy;
+  auto strategy = dc::makeStrategy(names[state.range(0)], {}).value();
   std::vector<dc::Decision> decisions(world.robots.size());
   const dc::TeamView view = world.view();
   strategy->decide(view, decisions);  // grow the buffers

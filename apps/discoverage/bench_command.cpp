@@ -44,8 +44,8 @@ int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
   }
   if (cmd->count("--seed")) c.seed = o.seed;
   if (const Status s = validateConfig(c); !s) throw io::InputError("configuration", s.error().message);
-  const StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters);
-  if (!build.strategy) throw io::InputError("strategy", build.error);
+  if (const auto strategy = makeStrategy(c.strategy, c.strategy_parameters); !strategy)
+    throw io::InputError("strategy", strategy.error().message);
 
   const TruthMap truth = io::loadMap(scenario.map_path);
   const Result<std::vector<Vec2>> starts_or = resolveStarts(truth, c);

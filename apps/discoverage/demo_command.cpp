@@ -61,9 +61,9 @@ LoadedScenario load(const char* name) {
 }
 
 FinishedRun simulate(const LoadedScenario& s, const SimConfig& config) {
-  FinishedRun run = runToEnd(s.truth, config);
-  if (!run.error.empty()) throw io::InputError(s.path.string(), run.error);
-  return run;
+  Result<FinishedRun> run = runToEnd(s.truth, config);
+  if (!run) throw io::InputError(s.path.string(), run.error().message);
+  return std::move(run).value();
 }
 
 std::string fixed1(double v) {

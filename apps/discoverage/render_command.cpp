@@ -205,8 +205,9 @@ int executeRender(const RenderOptions& o) {
   std::snprintf(tag_buf, sizeof tag_buf, "_iter%06d_robot%d", state.iteration, o.robot);
   const std::string tag = tag_buf;
   if (o.objective) {
-    StrategyBuild build = makeStrategy(run.config.strategy, run.config.strategy_parameters);
-    auto* dis = dynamic_cast<DisCoverageStrategy*>(build.strategy.get());
+    Result<std::unique_ptr<Strategy>> built = makeStrategy(run.config.strategy, run.config.strategy_parameters);
+    if (!built) throw io::InputError("--objective", built.error().message);
+    auto* dis = dynamic_cast<DisCoverageStrategy*>(built.value().get());
     if (!dis) throw io::InputError("--objective", "the run's strategy '" + run.config.strategy + "' is not discoverage");
     std::vector<HeadingTerm> terms;
     const TeamView view = state.view();

@@ -48,7 +48,7 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   if (scenario.map_path.empty())
     throw io::InputError(scenario_path.string(), "no map given (add 'map:' to the scenario or pass --map)");
   if (given(cmd, "--strategy")) {
-    if (!findStrategy(o.strategy)) throw io::InputError("--strategy", makeStrategy(o.strategy, {}).error);
+    if (!findStrategy(o.strategy)) throw io::InputError("--strategy", makeStrategy(o.strategy, {}).error().message);
     if (o.strategy != c.strategy) c.strategy_parameters.clear();
     c.strategy = o.strategy;
   }
@@ -92,8 +92,8 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   }
   // Configuration and strategy errors are reported before the map is read.
   if (const Status s = validateConfig(c); !s) throw io::InputError("configuration", s.error().message);
-  if (StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters); !build.strategy)
-    throw io::InputError("strategy", build.error);
+  if (const auto strategy = makeStrategy(c.strategy, c.strategy_parameters); !strategy)
+    throw io::InputError("strategy", strategy.error().message);
 
   Result<std::unique_ptr<Simulation>> made = makeSimulation(io::loadMap(scenario.map_path), c);
   if (!made) {

@@ -63,9 +63,9 @@ Result<Controller> Controller::make(const ControllerConfig& config,
 
 Result<Controller> Controller::make(const ControllerConfig& config) {
   if (auto e = checkConfig(config)) return *e;
-  StrategyBuild build = makeStrategy(config.strategy, config.strategy_parameters);
-  if (!build.strategy) return Error{"strategy", std::move(build.error)};
-  return make(config, std::move(build.strategy));
+  Result<std::unique_ptr<Strategy>> strategy = makeStrategy(config.strategy, config.strategy_parameters);
+  if (!strategy) return strategy.error();
+  return make(config, std::move(strategy).value());
 }
 
 Knowledge Controller::classify(std::int8_t value) const {

@@ -152,15 +152,16 @@ std::optional<StrategyInfo> findStrategy(std::string_view name) {
   return e->info();
 }
 
-StrategyBuild makeStrategy(std::string_view name, const ParameterOverrides& overrides) {
-  StrategyBuild out;
+Result<std::unique_ptr<Strategy>> makeStrategy(std::string_view name,
+                                               const ParameterOverrides& overrides) {
+  ParameterValues values;
   const Entry* entry = registry().find(name);
   if (!entry) {
-    out.error = "unknown strategy '" + std::string(name) + "' (available: " + registry().names() + ")";
-    return out;
+    return Error{"strategy", "unknown strategy '" + std::string(name) + "' (available: " +
+                                 registry().names() + ")"};
   }
   const std::vector<ParameterSpec>& params = entry->parameters;
-  for (const ParameterSpec& p : params) out.values.push_back(p.default_value);
+  for (const ParameterSpec& p : params) values.push_back(p.default_value);
   for (const auto& [key, value] : overrides) {
     bool found = false;
     for (std::size_t i = 0; i < params.size(); ++i) {
@@ -171,22 +172,21 @@ StrategyBuild makeStrategy(std::string_view name, const ParameterOverrides& over
         std::ostringstream msg;
         msg << "strategy '" << name << "': parameter '" << key << "' = " << value
             << " is outside [" << p.min_value << ", " << p.max_value << "] " << p.unit;
-        out.error = msg.str();
-        return out;
+        return Error{"strategy", msg.str()};
       }
-      out.values[i] = value;
+      values[i] = value;
     }
     if (!found) {
       std::string known;
       for (const ParameterSpec& p : params) known += (known.empty() ? "" : ", ") + std::string(p.name);
-      out.error = "strategy '" + std::string(name) + "' has no parameter '" + key + "'" +
-                  (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")");
-      return out;
+      return Error{"strategy", "strategy '" + std::string(name) + "' has no parameter '" + key + "'" +
+                                   (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")")};
     }
   }
-  out.strategy = entry->factory(out.values);
-  assert(out.strategy && "a strategy factory returned null");
-  return out;
+  std::unique_ptr<Strategy> strategy = entry->factory(values);
+  assert(strategy && "a strategy factory returned null");
+  assert(strategy->parameterValues() == values && "a strategy must report the values it was built with");
+  return strategy;
 }
 
 ParameterOverrides namedParameterValues(const Strategy& strategy) {

@@ -104,7 +104,7 @@ void readRobots(std::string_view file, const YAML::Node& n, SimConfig& c) {
 void readStrategy(std::string_view file, const YAML::Node& n, SimConfig& c) {
   if (n.IsScalar()) {
     c.strategy = n.as<std::string>();
-    if (!findStrategy(c.strategy)) fail(file, n, "strategy", makeStrategy(c.strategy, {}).error);
+    if (!findStrategy(c.strategy)) fail(file, n, "strategy", makeStrategy(c.strategy, {}).error().message);
     return;
   }
   if (!n.IsMap()) fail(file, n, "strategy", "expected a strategy name or a mapping with 'name'");
@@ -112,14 +112,14 @@ void readStrategy(std::string_view file, const YAML::Node& n, SimConfig& c) {
   if (!name || !name.IsScalar()) fail(file, n, "strategy.name", "missing (e.g. name: discoverage)");
   c.strategy = name.as<std::string>();
   const std::optional<StrategyInfo> info = findStrategy(c.strategy);
-  if (!info) fail(file, name, "strategy.name", makeStrategy(c.strategy, {}).error);
+  if (!info) fail(file, name, "strategy.name", makeStrategy(c.strategy, {}).error().message);
   c.strategy_parameters.clear();
   for (const auto& kv : n) {
     const std::string key = kv.first.as<std::string>();
     if (key == "name") continue;
     bool known = false;
     for (const auto& p : info->parameters) known = known || p.name == key;
-    if (!known) fail(file, kv.first, "strategy." + key, makeStrategy(c.strategy, {{key, 0.0}}).error);
+    if (!known) fail(file, kv.first, "strategy." + key, makeStrategy(c.strategy, {{key, 0.0}}).error().message);
     double value = 0.0;
     const std::string text = kv.second.IsScalar() ? kv.second.as<std::string>() : std::string();
     if (key == "sigma" && text == "auto") {
@@ -131,8 +131,8 @@ void readStrategy(std::string_view file, const YAML::Node& n, SimConfig& c) {
         fail(file, kv.second, "strategy." + key, key == "sigma" ? "expected a number [m] or auto" : "expected a number");
       }
     }
-    const std::string err = makeStrategy(c.strategy, {{key, value}}).error;
-    if (!err.empty()) fail(file, kv.second, "strategy." + key, err);
+    if (const auto built = makeStrategy(c.strategy, {{key, value}}); !built)
+      fail(file, kv.second, "strategy." + key, built.error().message);
     c.strategy_parameters.emplace_back(key, value);
   }
 }

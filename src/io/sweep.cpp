@@ -88,7 +88,7 @@ void readStrategies(std::string_view file, const YAML::Node& n, SweepSpec& spec)
     const std::string name =
         scalar<std::string>(file, name_node, "strategies.name", "a strategy name");
     const std::optional<StrategyInfo> info = findStrategy(name);
-    if (!info) fail(file, name_node, "strategies.name", makeStrategy(name, {}).error);
+    if (!info) fail(file, name_node, "strategies.name", makeStrategy(name, {}).error().message);
 
     // Each tunable with its values (as numbers and as label text), in file order.
     struct Axis {
@@ -103,7 +103,7 @@ void readStrategies(std::string_view file, const YAML::Node& n, SweepSpec& spec)
         const std::string qualified = "strategies." + key;
         bool known = false;
         for (const auto& p : info->parameters) known = known || p.name == key;
-        if (!known) fail(file, kv.first, qualified, makeStrategy(name, {{key, 0.0}}).error);
+        if (!known) fail(file, kv.first, qualified, makeStrategy(name, {{key, 0.0}}).error().message);
         Axis axis{key, {}};
         for (const YAML::Node& v : items(file, kv.second, qualified)) {
           const std::string text = v.IsScalar() ? v.as<std::string>() : std::string();
@@ -114,8 +114,8 @@ void readStrategies(std::string_view file, const YAML::Node& n, SweepSpec& spec)
           }
           value = scalar<double>(file, v, qualified,
                                  key == "sigma" ? "a number [m] or auto" : "a number");
-          const std::string err = makeStrategy(name, {{key, value}}).error;
-          if (!err.empty()) fail(file, v, qualified, err);
+          if (const auto built = makeStrategy(name, {{key, value}}); !built)
+            fail(file, v, qualified, built.error().message);
           axis.values.emplace_back(value, detail::formatDouble(value));
         }
         axes.push_back(std::move(axis));

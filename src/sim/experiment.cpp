@@ -39,18 +39,15 @@ Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConf
 Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConfig& config) {
   // The configuration is checked before the strategy, as the command line always reported it.
   if (Status s = validateConfig(config); !s) return s.error();
-  StrategyBuild build = makeStrategy(config.strategy, config.strategy_parameters);
-  if (!build.strategy) return Error{"strategy", std::move(build.error)};
-  return makeSimulation(std::move(truth), config, std::move(build.strategy));
+  Result<std::unique_ptr<Strategy>> strategy = makeStrategy(config.strategy, config.strategy_parameters);
+  if (!strategy) return strategy.error();
+  return makeSimulation(std::move(truth), config, std::move(strategy).value());
 }
 
-FinishedRun runToEnd(const TruthMap& truth, const SimConfig& config) {
-  FinishedRun run;
+Result<FinishedRun> runToEnd(const TruthMap& truth, const SimConfig& config) {
   Result<std::unique_ptr<Simulation>> made = makeSimulation(truth, config);
-  if (!made) {
-    run.error = made.error().message;
-    return run;
-  }
+  if (!made) return made.error();
+  FinishedRun run;
   run.sim = std::move(made).value();
   const auto t0 = std::chrono::steady_clock::now();
   run.sim->run();

@@ -181,9 +181,9 @@ RunResult executeRun(const SweepSpec& s, const RunSpec& run, const TruthMap& tru
     return out;
   }
   rec.starts = std::move(starts).value();
-  StrategyBuild build = makeStrategy(c.strategy, c.strategy_parameters);
-  assert(build.strategy && "sweep strategies are validated when parsed");
-  Simulation sim(truth, c, rec.starts, std::move(build.strategy));
+  Result<std::unique_ptr<Strategy>> strategy = makeStrategy(c.strategy, c.strategy_parameters);
+  assert(strategy.ok() && "sweep strategies are validated when parsed");
+  Simulation sim(truth, c, rec.starts, std::move(strategy).value());
   sim.run();
 
   switch (sim.status()) {

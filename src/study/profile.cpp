@@ -48,9 +48,9 @@ BenchReport benchmarkRuns(const TruthMap& truth, SimConfig config, const std::ve
   std::vector<double> iteration_samples, run_samples;
   for (int r = 0; r < options.repeat; ++r) {
     const auto t0 = Clock::now();
-    StrategyBuild build = makeStrategy(config.strategy, config.strategy_parameters);
-    assert(build.strategy);
-    Simulation sim(truth, config, starts, std::move(build.strategy));
+    Result<std::unique_ptr<Strategy>> strategy = makeStrategy(config.strategy, config.strategy_parameters);
+    assert(strategy.ok());
+    Simulation sim(truth, config, starts, std::move(strategy).value());
     PhaseTimes times;
     sim.setProfiler(&times);
     while (true) {

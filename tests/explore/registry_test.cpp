@@ -51,15 +51,15 @@ TEST(Registry, ARegisteredStrategyIsFoundListedAndBuilt) {
   EXPECT_EQ(info->parameters[0].default_value, 0.5);
   EXPECT_EQ(strategies().back().name, "registry_test_a");
 
-  StrategyBuild b = makeStrategy("registry_test_a", {{"heading", 1.25}});
-  ASSERT_TRUE(b.strategy) << b.error;
-  EXPECT_EQ(b.values, ParameterValues{1.25});
-  EXPECT_EQ(b.strategy->parameterValues(), ParameterValues{1.25});
+  auto b = makeStrategy("registry_test_a", {{"heading", 1.25}});
+  ASSERT_TRUE(b.ok()) << (b.ok() ? "" : b.error().message);
+  EXPECT_EQ(b.value()->parameterValues(), ParameterValues{1.25});
+  EXPECT_EQ(b.value()->parameterValues(), ParameterValues{1.25});
   // Range checks and unknown names work as for the built-ins.
-  EXPECT_NE(makeStrategy("registry_test_a", {{"heading", 4.0}}).error.find("outside"), std::string::npos);
-  EXPECT_NE(makeStrategy("registry_test_a", {{"speed", 1.0}}).error.find("it has: heading"),
+  EXPECT_NE(makeStrategy("registry_test_a", {{"heading", 4.0}}).error().message.find("outside"), std::string::npos);
+  EXPECT_NE(makeStrategy("registry_test_a", {{"speed", 1.0}}).error().message.find("it has: heading"),
             std::string::npos);
-  EXPECT_NE(makeStrategy("nope", {}).error.find("registry_test_a"), std::string::npos);
+  EXPECT_NE(makeStrategy("nope", {}).error().message.find("registry_test_a"), std::string::npos);
 }
 
 TEST(Registry, RejectsTakenNamesAndBadSpecs) {
@@ -80,10 +80,10 @@ TEST(Registry, RejectsTakenNamesAndBadSpecs) {
 }
 
 TEST(Registry, NamedParameterValuesComeFromTheObject) {
-  const StrategyBuild b = makeStrategy("discoverage", {{"theta", 0.3}});
-  ASSERT_TRUE(b.strategy);
-  const ParameterOverrides named = namedParameterValues(*b.strategy);
-  ASSERT_EQ(named.size(), b.strategy->parameters().size());
+  const auto b = makeStrategy("discoverage", {{"theta", 0.3}});
+  ASSERT_TRUE(b.ok());
+  const ParameterOverrides named = namedParameterValues(*b.value());
+  ASSERT_EQ(named.size(), b.value()->parameters().size());
   EXPECT_EQ(named[0].first, "theta");
   EXPECT_EQ(named[0].second, 0.3);
 }

@@ -70,9 +70,9 @@ inline std::vector<Decision> decide(Strategy& s, const Scene& scene) {
 }
 
 inline std::unique_ptr<Strategy> make(std::string_view name, const ParameterOverrides& o = {}) {
-  StrategyBuild b = makeStrategy(name, o);
-  EXPECT_TRUE(b.error.empty()) << b.error;
-  return std::move(b.strategy);
+  auto b = makeStrategy(name, o);
+  EXPECT_TRUE(b.ok()) << (b.ok() ? "" : b.error().message);
+  return std::move(b).value();
 }
 
 /// A scene on a seeded random w x h map at 0.1 m cells (18 % obstacles): `robots` robots on

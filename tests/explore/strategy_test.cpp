@@ -316,12 +316,12 @@ TEST(CoverageFallback, RobotWithoutFrontierCoversWhileTheOtherExplores) {
 }
 
 TEST(Registry, RejectsUnknownNamesAndOutOfRangeValues) {
-  EXPECT_NE(makeStrategy("nope", {}).error.find("unknown strategy"), std::string::npos);
-  EXPECT_NE(makeStrategy("discoverage", {{"thetta", 1.0}}).error.find("no parameter 'thetta'"), std::string::npos);
-  EXPECT_NE(makeStrategy("discoverage", {{"theta", -1.0}}).error.find("outside"), std::string::npos);
-  const StrategyBuild ok = makeStrategy("discoverage", {{"theta", 0.3}});
-  ASSERT_TRUE(ok.strategy);
-  EXPECT_DOUBLE_EQ(ok.values[0], 0.3);
+  EXPECT_NE(makeStrategy("nope", {}).error().message.find("unknown strategy"), std::string::npos);
+  EXPECT_NE(makeStrategy("discoverage", {{"thetta", 1.0}}).error().message.find("no parameter 'thetta'"), std::string::npos);
+  EXPECT_NE(makeStrategy("discoverage", {{"theta", -1.0}}).error().message.find("outside"), std::string::npos);
+  const auto ok = makeStrategy("discoverage", {{"theta", 0.3}});
+  ASSERT_TRUE(ok.ok());
+  EXPECT_DOUBLE_EQ(ok.value()->parameterValues()[0], 0.3);
 }
 
 }  // namespace

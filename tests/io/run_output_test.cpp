@@ -20,8 +20,8 @@ Simulation tinyRun(int max_iterations) {
   c.speed = 0.1;
   c.max_iterations = max_iterations;
   c.strategy_parameters = {{"theta", 0.4}};
-  StrategyBuild b = makeStrategy("discoverage", c.strategy_parameters);
-  Simulation sim(truth, c, {{0.15, 0.15}}, std::move(b.strategy));
+  auto b = makeStrategy("discoverage", c.strategy_parameters);
+  Simulation sim(truth, c, {{0.15, 0.15}}, std::move(b).value());
   sim.run();
   return sim;
 }
@@ -63,8 +63,8 @@ TEST(RunOutput, SummaryIsAScenarioThatRepeatsTheRun) {
   EXPECT_DOUBLE_EQ(again.config.speed, sim.config().speed);
   EXPECT_EQ(again.config.max_iterations, 1000);
   // Re-running from it gives the same trajectory.
-  StrategyBuild b = makeStrategy(again.config.strategy, again.config.strategy_parameters);
-  Simulation rerun(sim.truth(), again.config, again.config.starts, std::move(b.strategy));
+  auto b = makeStrategy(again.config.strategy, again.config.strategy_parameters);
+  Simulation rerun(sim.truth(), again.config, again.config.starts, std::move(b).value());
   rerun.run();
   EXPECT_EQ(trajectoriesCsv(rerun), trajectoriesCsv(sim));
 }

@@ -27,8 +27,8 @@ TEST(RunReader, ReadsBackWhatARunWrote) {
   c.sensor_range = 0.3;
   c.robot_radius = 0.0;
   c.strategy_parameters = {{"theta", 0.4}};
-  StrategyBuild b = makeStrategy("discoverage", c.strategy_parameters);
-  Simulation sim(truth, c, {{0.15, 0.15}, {0.85, 0.35}}, std::move(b.strategy));
+  auto b = makeStrategy("discoverage", c.strategy_parameters);
+  Simulation sim(truth, c, {{0.15, 0.15}, {0.85, 0.35}}, std::move(b).value());
   sim.run();
   const fs::path dir = freshDir("run_reader");
   writeRunOutputs(dir, sim, {"some/map.txt", 0.0});

@@ -28,7 +28,7 @@ TruthMap room() {
 Simulation twoRobots(const TruthMap& truth, int steps) {
   SimConfig c;
   c.sensor_range = 0.3;
-  Simulation sim(truth, c, {{0.15, 0.15}, {1.05, 0.35}}, makeStrategy("discoverage", {}).strategy);
+  Simulation sim(truth, c, {{0.15, 0.15}, {1.05, 0.35}}, makeStrategy("discoverage", {}).value());
   for (int k = 0; k < steps && sim.step(); ++k) {
   }
   return sim;

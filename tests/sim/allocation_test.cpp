@@ -59,7 +59,7 @@ void expectNoSteadyStateAllocation(const char* strategy, bool explored) {
   c.sensor_range = 1.0;
   c.coverage_iterations = 1000;
   std::mt19937_64 rng(4);
-  Simulation sim(truth, c, randomStarts(truth, 3, 0.0, rng), makeStrategy(strategy, {}).strategy);
+  Simulation sim(truth, c, randomStarts(truth, 3, 0.0, rng), makeStrategy(strategy, {}).value());
   if (explored) sim.revealAll();
   for (int k = 0; k < 30; ++k) ASSERT_TRUE(sim.step());
   int unexplained = 0;

@@ -35,9 +35,9 @@ Simulation makeRun(std::vector<Vec2> starts) {
   c.max_iterations = 3000;
   const TruthMap truth = smallRooms();
   EXPECT_TRUE(checkStarts(truth, starts, c.robot_radius).ok());
-  StrategyBuild b = makeStrategy(c.strategy, {});
-  EXPECT_TRUE(b.strategy) << b.error;
-  return Simulation(truth, c, std::move(starts), std::move(b.strategy));
+  auto b = makeStrategy(c.strategy, {});
+  EXPECT_TRUE(b.ok()) << (b.ok() ? "" : b.error().message);
+  return Simulation(truth, c, std::move(starts), std::move(b).value());
 }
 
 TEST(CoordinatedSimulation, ExploresSmallRoomsCompletely) {

@@ -119,14 +119,15 @@ Outcome runCase(const std::filesystem::path& map, SimConfig c, bool complete_fie
   const Result<std::vector<Vec2>> resolved = resolveStarts(truth, c);  // as the command line does
   EXPECT_TRUE(resolved.ok()) << (resolved.ok() ? "" : resolved.error().message);
   const std::vector<Vec2> starts = resolved.ok() ? resolved.value() : std::vector<Vec2>{};
-  StrategyBuild b = makeStrategy(c.strategy, c.strategy_parameters);
-  EXPECT_TRUE(b.strategy) << b.error;
+  auto b = makeStrategy(c.strategy, c.strategy_parameters);
+  EXPECT_TRUE(b.ok()) << (b.ok() ? "" : b.error().message);
+  std::unique_ptr<Strategy> strategy = std::move(b).value();
   if (complete_fields) {
-    b.strategy = std::make_unique<CompleteFields>(std::move(b.strategy));
+    strategy = std::make_unique<CompleteFields>(std::move(strategy));
   } else {
-    b.strategy = std::make_unique<CountBounded>(std::move(b.strategy), g_bounded_decisions);
+    strategy = std::make_unique<CountBounded>(std::move(strategy), g_bounded_decisions);
   }
-  Simulation sim(truth, c, starts, std::move(b.strategy));
+  Simulation sim(truth, c, starts, std::move(strategy));
   sim.run();
   Outcome o;
   Fnv1a belief;
@@ -332,7 +333,7 @@ TEST(Golden, IncrementalMasksEqualAFullRecompute) {
     c.coverage_iterations = 5;
     const std::vector<Vec2> starts{{0.45, 0.45}, {2.55, 0.65}};
     ASSERT_TRUE(checkStarts(truth, starts, radius).ok());
-    Simulation sim(truth, c, starts, makeStrategy("discoverage", {}).strategy);
+    Simulation sim(truth, c, starts, makeStrategy("discoverage", {}).value());
     int steps = 0;
     do {
       const TeamView view = sim.currentView();

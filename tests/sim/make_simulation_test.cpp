@@ -78,9 +78,9 @@ TEST(MakeSimulation, TheRunNamesTheStrategyObjectNotTheConfig) {
   c.strategy = "mindist";  // ignored: the object below decides
   c.robot_count = 9;       // ignored: the starts decide
   c.starts = {{0.25, 0.25}, {1.55, 0.35}};
-  StrategyBuild b = makeStrategy("discoverage", {{"theta", 0.25}});
-  ASSERT_TRUE(b.strategy);
-  Result<std::unique_ptr<Simulation>> r = makeSimulation(room(), c, std::move(b.strategy));
+  auto b = makeStrategy("discoverage", {{"theta", 0.25}});
+  ASSERT_TRUE(b.ok());
+  Result<std::unique_ptr<Simulation>> r = makeSimulation(room(), c, std::move(b).value());
   ASSERT_TRUE(r.ok()) << r.error().message;
   const SimConfig& used = r.value()->config();
   EXPECT_EQ(used.strategy, "discoverage");
@@ -89,9 +89,9 @@ TEST(MakeSimulation, TheRunNamesTheStrategyObjectNotTheConfig) {
   EXPECT_EQ(used.strategy_parameters[0].first, "theta");
   EXPECT_EQ(used.strategy_parameters[0].second, 0.25);
   // The recorded configuration builds the same strategy again.
-  const StrategyBuild again = makeStrategy(used.strategy, used.strategy_parameters);
-  ASSERT_TRUE(again.strategy) << again.error;
-  EXPECT_EQ(again.values, r.value()->strategy().parameterValues());
+  const auto again = makeStrategy(used.strategy, used.strategy_parameters);
+  ASSERT_TRUE(again.ok()) << (again.ok() ? "" : again.error().message);
+  EXPECT_EQ(again.value()->parameterValues(), r.value()->strategy().parameterValues());
 }
 
 TEST(MakeSimulation, DecisionsOfTheLastStepAreReadable) {

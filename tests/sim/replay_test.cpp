@@ -25,8 +25,8 @@ TEST(Replay, RebuildsTheBeliefAndFieldsOfARun) {
   c.sensor_range = 0.4;
   c.robot_radius = 0.05;
   c.max_iterations = 40;
-  StrategyBuild b = makeStrategy("discoverage", {});
-  Simulation sim(truth, c, {{0.25, 0.25}, {1.55, 0.35}}, std::move(b.strategy));
+  auto b = makeStrategy("discoverage", {});
+  Simulation sim(truth, c, {{0.25, 0.25}, {1.55, 0.35}}, std::move(b).value());
   for (int k = 0; k < 25 && sim.step(); ++k) {
   }
   const int robots = 2;

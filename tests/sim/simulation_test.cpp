@@ -41,10 +41,10 @@ TruthMap randomTruth(int w, int h, double density, unsigned seed) {
 }
 
 Simulation makeSim(const TruthMap& truth, SimConfig c, std::vector<Vec2> starts) {
-  StrategyBuild b = makeStrategy(c.strategy, c.strategy_parameters);
-  EXPECT_TRUE(b.strategy) << b.error;
+  auto b = makeStrategy(c.strategy, c.strategy_parameters);
+  EXPECT_TRUE(b.ok()) << (b.ok() ? "" : b.error().message);
   EXPECT_TRUE(checkStarts(truth, starts, c.robot_radius).ok());
-  return Simulation(truth, c, std::move(starts), std::move(b.strategy));
+  return Simulation(truth, c, std::move(starts), std::move(b).value());
 }
 
 SimConfig smallConfig(std::string strategy) {

@@ -97,14 +97,15 @@ TEST(RunToEnd, SimulatesAndReportsConfigurationErrors) {
   SimConfig c;
   c.sensor_range = 0.3;
   c.starts = {{0.15, 0.15}};
-  const FinishedRun run = runToEnd(truth, c);
-  ASSERT_TRUE(run.error.empty()) << run.error;
+  const Result<FinishedRun> finished = runToEnd(truth, c);
+  ASSERT_TRUE(finished.ok()) << finished.error().message;
+  const FinishedRun& run = finished.value();
   ASSERT_TRUE(run.sim);
   EXPECT_EQ(run.sim->status(), RunStatus::Complete);
   EXPECT_GE(run.wall_time_s, 0.0);
 
   c.starts = {{0.45, 0.25}};  // inside the block
-  EXPECT_NE(runToEnd(truth, c).error.find("obstacle"), std::string::npos);
+  EXPECT_NE(runToEnd(truth, c).error().message.find("obstacle"), std::string::npos);
   c.starts.clear();
   c.robot_count = 2;
   const Result<std::vector<Vec2>> a = resolveStarts(truth, c), b = resolveStarts(truth, c);
@@ -112,10 +113,10 @@ TEST(RunToEnd, SimulatesAndReportsConfigurationErrors) {
   EXPECT_EQ(a.value().size(), 2u);
   EXPECT_EQ(a.value()[0].x, b.value()[0].x);  // seeded: the same starts twice
   c.strategy = "nope";
-  EXPECT_FALSE(runToEnd(truth, c).error.empty());
+  EXPECT_FALSE(runToEnd(truth, c).ok());
   c.strategy = "discoverage";
   c.speed = 0.0;
-  EXPECT_NE(runToEnd(truth, c).error.find("speed"), std::string::npos);
+  EXPECT_NE(runToEnd(truth, c).error().message.find("speed"), std::string::npos);
 }
 
 }  // namespace

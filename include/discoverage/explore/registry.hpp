@@ -81,15 +81,11 @@ std::optional<StrategyInfo> findStrategy(std::string_view name);
 /// Named parameter overrides, e.g. {"theta", 0.3}.
 using ParameterOverrides = std::vector<std::pair<std::string, double>>;
 
-struct StrategyBuild {
-  std::unique_ptr<Strategy> strategy;  ///< null on error
-  ParameterValues values;              ///< resolved values, in declaration order
-  std::string error;                   ///< what is wrong, naming the strategy/parameter
-};
-
-/// Resolves defaults plus overrides (unknown names and out-of-range values are errors) and
-/// constructs the strategy.
-StrategyBuild makeStrategy(std::string_view name, const ParameterOverrides& overrides);
+/// Resolves defaults plus overrides and constructs the strategy (never null); its
+/// parameterValues() are the resolved values. Errors (Error::where "strategy") name the strategy
+/// and the parameter: an unknown strategy or parameter name, a value outside its range.
+Result<std::unique_ptr<Strategy>> makeStrategy(std::string_view name,
+                                               const ParameterOverrides& overrides);
 
 /// The values of `strategy` by name, in declaration order (what summary.json records).
 ParameterOverrides namedParameterValues(const Strategy& strategy);

@@ -40,13 +40,12 @@ Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConf
                                                    std::unique_ptr<Strategy> strategy);
 
 struct FinishedRun {
-  std::unique_ptr<Simulation> sim;  ///< null when `error` is set
+  std::unique_ptr<Simulation> sim;  ///< never null
   double wall_time_s = 0.0;         ///< time spent stepping [s] (not comparable across machines)
-  std::string error;                ///< invalid configuration, strategy or starts; empty on success
 };
 
-/// makeSimulation(), then steps until the run ends. Expected failures come back in
-/// FinishedRun::error (nothing is simulated then).
-FinishedRun runToEnd(const TruthMap& truth, const SimConfig& config);
+/// makeSimulation(), then steps until the run ends. Its errors come back as they are (nothing is
+/// simulated then).
+Result<FinishedRun> runToEnd(const TruthMap& truth, const SimConfig& config);
 
 }  // namespace dc
