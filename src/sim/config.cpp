@@ -37,6 +37,19 @@ Status validateConfig(const SimConfig& c) {
   return Error{"configuration", e.str()};
 }
 
+ControllerConfig controllerConfig(const SimConfig& c) {
+  ControllerConfig k;
+  k.strategy = c.strategy;
+  k.strategy_parameters = c.strategy_parameters;
+  k.sensor_range = c.sensor_range;
+  k.speed = c.speed;
+  k.robot_radius = c.robot_radius;
+  k.distance_mode = c.distance_mode;
+  k.dynamics = c.dynamics;
+  k.unicycle = c.unicycle;
+  return k;
+}
+
 int effectiveStallLimit(const SimConfig& c, double w, double h) {
   if (c.stall_iterations > 0) return c.stall_iterations;
   return std::max(200, static_cast<int>(std::ceil(2.0 * (w + h) / c.speed)));

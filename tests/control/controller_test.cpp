@@ -44,19 +44,6 @@ std::vector<Pose> poses(const Simulation& sim) {
   return out;
 }
 
-ControllerConfig controllerFor(const SimConfig& c) {
-  ControllerConfig k;
-  k.strategy = c.strategy;
-  k.strategy_parameters = c.strategy_parameters;
-  k.sensor_range = c.sensor_range;
-  k.speed = c.speed;
-  k.robot_radius = c.robot_radius;
-  k.distance_mode = c.distance_mode;
-  k.dynamics = c.dynamics;
-  k.unicycle = c.unicycle;
-  return k;
-}
-
 void expectSameDecision(const Decision& a, const Decision& b, int iteration, int robot) {
   EXPECT_EQ(a.mode, b.mode) << "iteration " << iteration << " robot " << robot;
   EXPECT_EQ(a.heading, b.heading) << "iteration " << iteration << " robot " << robot;
@@ -70,8 +57,8 @@ void checkAgainstSimulation(SimConfig c) {
   Result<std::unique_ptr<Simulation>> made = makeSimulation(rooms(), c);
   ASSERT_TRUE(made.ok()) << made.error().message;
   Simulation& sim = *made.value();
-  Result<Controller> whole = Controller::make(controllerFor(c));
-  Result<Controller> windowed = Controller::make(controllerFor(c));
+  Result<Controller> whole = Controller::make(controllerConfig(c));
+  Result<Controller> windowed = Controller::make(controllerConfig(c));
   ASSERT_TRUE(whole.ok() && windowed.ok());
   const GridGeometry& geo = sim.belief().geometry();
   std::vector<std::int8_t> map = occupancy(sim.belief());

@@ -70,8 +70,11 @@ inline std::optional<RobotMode> parseRobotMode(std::string_view text) {
 struct Decision {
   RobotMode mode = RobotMode::Idle;
   double heading = 0.0;        ///< desired direction of travel [rad], world frame
-  double goal_distance = 0.0;  ///< distance [m] to the intermediate goal point along `heading`;
-                               ///< dynamics may use it to slow down; 0 means stay
+  /// Distance [m] to the intermediate goal point along `heading`. The integrator moves the full
+  /// speed v when exploring and min(v, goal_distance) when covering; the unicycle always drives
+  /// min(v, gain * goal_distance), so an exploring decision must set it (> 0) or a unicycle robot
+  /// stands still. 0 means stay.
+  double goal_distance = 0.0;
 };
 
 /// The intermediate goal point [m] of a decision taken at `position` [m]: `goal_distance` along

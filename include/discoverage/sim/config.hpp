@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "discoverage/control/controller.hpp"
 #include "discoverage/control/motion_command.hpp"
 #include "discoverage/core/geodesic.hpp"
 #include "discoverage/core/result.hpp"
@@ -33,6 +34,10 @@ struct SimConfig {
 
 /// Checks ranges; the error (Error::where "configuration") names the setting and the value.
 Status validateConfig(const SimConfig& config);
+
+/// The controller settings that decide as a simulation of `config` does (strategy, range, speed,
+/// radius, geodesic mode, dynamics and unicycle rule; the ROS occupancy thresholds are defaults).
+ControllerConfig controllerConfig(const SimConfig& config);
 
 /// The stall limit actually used: `stall_iterations`, or when 0 twice the iterations needed to
 /// cross the map's width plus height at `speed`, at least 200.
