@@ -15,6 +15,13 @@
 #include "sweep_cells.hpp"
 
 namespace dc {
+
+struct DirectionScratchAccess {
+  using Buffers = DirectionScratch::Buffers;
+  static Buffers& of(DirectionScratch& s) { return s.buffers_; }
+};
+using DirectionBuffers = DirectionScratchAccess::Buffers;
+
 namespace {
 
 // Slopes closer than this to a shadow edge are ties that floating-point slopes cannot decide
@@ -58,7 +65,7 @@ struct SweepContext {
   int h;
   bool transposed;
   const Grid<std::uint8_t>& blocking;
-  DirectionScratch& scratch;
+  DirectionBuffers& scratch;
   int margin;
 };
 
@@ -197,7 +204,7 @@ template <class Cells>
 [[gnu::always_inline]] inline std::size_t sweepWedge(
     const SweepContext<Cells>& ctx, const Cells& cells, std::uint8_t* vis, Vec2 p,
     std::int32_t source, const OctantFrame& f, const SweepColumn& col,
-    DirectionScratch::Interval iv, std::vector<DirectionScratch::Interval>& next) {
+    DirectionBuffers::Interval iv, std::vector<DirectionBuffers::Interval>& next) {
   const int j = col.j;
   const double lo = iv.lo;
   const double hi = iv.hi;
@@ -370,8 +377,9 @@ void resolveInSettleOrder(const GeodesicField& field, const Grid<std::uint8_t>& 
 
 void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry,
                            std::span<const Vec2> sources, const GeodesicField& field,
-                           DirectionField& out, DirectionScratch& scratch,
+                           DirectionField& out, DirectionScratch& scratch_handle,
                            const DirectionOptions& options) {
+  DirectionBuffers& scratch = DirectionScratchAccess::of(scratch_handle);
   assert(blocking.width() == geometry.width && blocking.height() == geometry.height);
   assert(field.owner.width() == geometry.width && field.owner.height() == geometry.height);
   const int w = geometry.width;
@@ -452,6 +460,7 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   const bool transpose = cells > detail::kCachedGridCells &&
                          sources.size() <= detail::TransposedCodes::kMaxSources &&
                          examined * kTransposeShare >= cells;
+  scratch.swept_transposed = transpose;
   if (transpose) {
     detail::transposeCodes(blocking, field.owner, scratch.codes_t);
     scratch.visible_t.reset(h, w, 0);

@@ -22,6 +22,13 @@
 #endif
 
 namespace dc {
+
+struct GeodesicScratchAccess {
+  using Buffers = GeodesicScratch::Buffers;
+  static Buffers& of(GeodesicScratch& s) { return s.buffers_; }
+};
+using GeodesicBuffers = GeodesicScratchAccess::Buffers;
+
 namespace {
 
 using detail::octile::kInf;
@@ -185,7 +192,7 @@ void seed(std::uint64_t* keys, Queue& q, const Padding& pad, const GridGeometry&
 // Makes keys encode `trav` (blocked / unreached) again. The previous call restored every key it
 // touched, so only cells whose mask byte changed since then need rewriting; 8 bytes are compared
 // at a time because on a running exploration almost nothing changes between calls.
-void syncKeys(const Grid<std::uint8_t>& trav, const Padding& pad, GeodesicScratch& s) {
+void syncKeys(const Grid<std::uint8_t>& trav, const Padding& pad, GeodesicBuffers& s) {
   const int w = trav.width();
   const int h = trav.height();
   const auto n = static_cast<std::size_t>(trav.size());
@@ -298,7 +305,7 @@ FieldPlan prepareField(GeodesicField& out, int w, int h) {
 
 // The stop rule of `stop` (none when it has no targets), with the target flags set in `scratch`.
 StopRule stopRuleFor(const GeodesicStop& stop, const GridGeometry& geometry,
-                     std::span<const Vec2> sources, const Padding& pad, GeodesicScratch& scratch) {
+                     std::span<const Vec2> sources, const Padding& pad, GeodesicBuffers& scratch) {
   StopRule rule;
   if (stop.targets.empty() || sources.empty()) return rule;
   assert(stop.factor >= 1.0 && stop.margin >= 0.0);
@@ -328,7 +335,7 @@ StopRule stopRuleFor(const GeodesicStop& stop, const GridGeometry& geometry,
 }
 
 // The target flags stopRuleFor set, cleared for the next call.
-void clearTargetFlags(const GeodesicStop& stop, const Padding& pad, GeodesicScratch& scratch) {
+void clearTargetFlags(const GeodesicStop& stop, const Padding& pad, GeodesicBuffers& scratch) {
   for (const int t : stop.targets)
     scratch.target_flags[static_cast<std::size_t>(paddedIndex(pad, t % pad.w, t / pad.w))] = 0;
 }
@@ -377,8 +384,9 @@ void unpackField(const SearchResult& found, std::span<const int> settled, bool v
 
 void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
          std::span<const Vec2> sources, const GeodesicStop& stop, GeodesicField& out,
-         GeodesicScratch& scratch) {
+         GeodesicScratch& scratch_handle) {
   assert(sources.size() < static_cast<std::size_t>(kMaxSources) && "too many sources");
+  GeodesicBuffers& scratch = GeodesicScratchAccess::of(scratch_handle);
   const int w = geometry.width;
   const int h = geometry.height;
   const Padding pad{w + 2, w, 1.0 / static_cast<double>(w + 2)};
@@ -396,7 +404,7 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   const auto res = static_cast<float>(geometry.resolution);
   const FieldWriter writer{unpacker(w, res, ~std::uint32_t{0}), out.distance.data(),
                            out.owner.data(), out.parent.data(), scratch.unpadded_order.data()};
-  const SearchKernel kernel = resolveSearchKernel(scratch.kernel);
+  const SearchKernel kernel = resolveSearchKernel(scratch_handle.kernel);
   const SearchResult found = searchOn(kernel, plan.mode, keys, q, pad, order, writer, rule);
   const std::span<const int> settled(order, found.settled);
   out.order.reserve(n);  // once: the order never needs more, and never reallocates again
@@ -421,12 +429,12 @@ namespace {
 // Any-angle search (Theta*-style, multi-source): a binary heap because the straight-segment
 // candidates have arbitrary lengths.
 // Returns the distance [grid units] of the first cell left unsettled by `stop`, or +inf.
-float runAnyAngle(Search& s, GeodesicField& out, GeodesicScratch& scratch,
+float runAnyAngle(Search& s, GeodesicField& out, GeodesicBuffers& scratch,
                   const GridGeometry& geometry, std::span<const Vec2> sources,
                   const GeodesicStop& stop) {
   auto& heap = scratch.heap;
   heap.clear();
-  auto later = [](const GeodesicScratch::HeapEntry& a, const GeodesicScratch::HeapEntry& b) {
+  auto later = [](const GeodesicBuffers::HeapEntry& a, const GeodesicBuffers::HeapEntry& b) {
     return a.distance > b.distance || (a.distance == b.distance && a.cell > b.cell);
   };
   auto push = [&](int v, float d) {
@@ -545,7 +553,7 @@ const char* toString(SearchKernel kernel) {
 
 void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
                           std::span<const Vec2> sources, DistanceMode mode, GeodesicField& out,
-                          GeodesicScratch& scratch, const GeodesicStop& stop) {
+                          GeodesicScratch& scratch_handle, const GeodesicStop& stop) {
   assert(traversable.width() == geometry.width && traversable.height() == geometry.height);
   const int w = geometry.width;
   const int h = geometry.height;
@@ -553,9 +561,10 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
   out.mode = mode;
   out.geometry = geometry;
   if (mode == DistanceMode::Octile) {
-    detail::octile::run(traversable, geometry, sources, stop, out, scratch);
+    detail::octile::run(traversable, geometry, sources, stop, out, scratch_handle);
     return;
   }
+  GeodesicBuffers& scratch = GeodesicScratchAccess::of(scratch_handle);
 
   out.distance.reset(w, h, kInf);
   out.owner.reset(w, h, -1);

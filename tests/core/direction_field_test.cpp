@@ -37,7 +37,7 @@ int visibilityMismatches(const Grid<std::uint8_t>& blocking, const GridGeometry&
   computeGeodesicField(invert(blocking), geo, src, DistanceMode::Octile, field, gs);
   computeDirectionField(blocking, geo, src, field, dir, ds, opt);
   // The sweep ran half its octants on transposed grids.
-  if (transposed) *transposed = ds.visible_t.size() == blocking.size();
+  if (transposed) *transposed = ds.sweptTransposed();
   int bad = 0;
   for (int q : field.order) {
     // In grid units, as the field does: converting cell centres to metres and back would perturb

@@ -54,20 +54,32 @@ struct DirectionOptions {
   int ownership_margin = 3;
 };
 
-/// Reusable buffers for computeDirectionField.
-struct DirectionScratch {
-  struct Interval {
-    double lo;         ///< lowest visible slope (open end)
-    double hi;         ///< highest visible slope (open end)
-    int last_owned;    ///< last column that held a cell owned by the swept source
+/// Reusable buffers for computeDirectionField (opaque): keep one per thread and pass it to every
+/// call; no allocation once they have grown to the largest grid used.
+class DirectionScratch {
+ public:
+  /// Whether the last call swept the octants whose columns run across rows on transposed grids
+  /// (large grids), for tests.
+  bool sweptTransposed() const { return buffers_.swept_transposed; }
+
+ private:
+  friend struct DirectionScratchAccess;  // src/core/direction_field.cpp
+  struct Buffers {
+    struct Interval {
+      double lo;       // lowest visible slope (open end)
+      double hi;       // highest visible slope (open end)
+      int last_owned;  // last column that held a cell owned by the swept source
+    };
+    std::vector<Interval> current;
+    std::vector<Interval> next;
+    std::vector<std::int32_t> chain;  // parent chain being resolved to its first corner
+    // Transposed blocking and ownership codes and visibility, for the sweep's octants whose
+    // columns run across rows, on large grids.
+    Grid<std::uint8_t> codes_t;
+    Grid<std::uint8_t> visible_t;
+    bool swept_transposed = false;  // in the last call
   };
-  std::vector<Interval> current;
-  std::vector<Interval> next;
-  std::vector<std::int32_t> chain;  ///< parent chain being resolved to its first corner
-  /// Transposed blocking and ownership codes and visibility, for the sweep's octants whose columns
-  /// run across rows, on large grids.
-  Grid<std::uint8_t> codes_t;
-  Grid<std::uint8_t> visible_t;
+  Buffers buffers_;
 };
 
 /// Computes first corners for every cell reached by `field` (computed on the same geometry from the

@@ -97,32 +97,41 @@ SearchKernel resolveSearchKernel(SearchKernel requested);
 /// "fastest", "avx512", "avx2" or "portable".
 const char* toString(SearchKernel kernel);
 
-/// Reusable buffers for computeGeodesicField. Keep one per thread and pass it to every call.
+/// Reusable buffers for computeGeodesicField (opaque: between calls they encode the last mask
+/// searched, which the next call relies on). Keep one per thread and pass it to every call.
 struct GeodesicScratch {
   /// Octile: which search kernel runs (see resolveSearchKernel); the others are for tests and
   /// benchmarks that compare kernels
   SearchKernel kernel = SearchKernel::Fastest;
-  std::vector<std::uint8_t> settled;  ///< AnyAngle: settled flags
-  /// Octile: per cell of the grid padded by a blocked 1-cell border, distance | owner | parent move
-  std::vector<std::uint64_t> keys;
-  std::vector<std::int32_t> buckets[4];  ///< Octile: circular bucket queue, bucket width = 1 grid unit (res)
-  /// Octile: the traversable mask `keys` currently encodes (between calls every key is the blocked
-  /// or unreached key of this mask, so a call only rewrites the cells whose traversability changed
-  /// and the cells the previous search touched)
-  std::vector<std::uint8_t> keys_mask;
-  int keys_width = 0;   ///< Octile: grid size `keys` was built for
-  int keys_height = 0;
-  std::vector<int> settle_order;  ///< Octile: settle order being built (padded indices), grid-sized
-  std::vector<int> unpadded_order;  ///< Octile: the same order in grid indices, grid-sized
-  std::vector<std::uint8_t> target_flags;  ///< GeodesicStop targets, padded layout (Octile) or plain
-  std::vector<float> nearest_target;       ///< GeodesicStop: per source, nearest target so far
-  std::vector<int> source_cells;           ///< GeodesicStop: per source, the cell containing it
-  struct HeapEntry {
-    float distance;
-    int cell;
+
+ private:
+  friend struct GeodesicScratchAccess;  // src/core/geodesic.cpp
+  struct Buffers {
+    std::vector<std::uint8_t> settled;  // AnyAngle: settled flags
+    // Octile: per cell of the grid padded by a blocked 1-cell border: distance | owner | parent
+    // move
+    std::vector<std::uint64_t> keys;
+    // Octile: circular bucket queue, bucket width = 1 grid unit (res)
+    std::vector<std::int32_t> buckets[4];
+    // Octile: the traversable mask `keys` currently encodes (between calls every key is the blocked
+    // or unreached key of this mask, so a call only rewrites the cells whose traversability changed
+    // and the cells the previous search touched)
+    std::vector<std::uint8_t> keys_mask;
+    int keys_width = 0;   // Octile: grid size `keys` was built for
+    int keys_height = 0;
+    std::vector<int> settle_order;  // Octile: settle order being built (padded indices), grid-sized
+    std::vector<int> unpadded_order;  // Octile: the same order in grid indices, grid-sized
+    std::vector<std::uint8_t> target_flags;  // GeodesicStop targets, padded layout (Octile) or plain
+    std::vector<float> nearest_target;       // GeodesicStop: per source, nearest target so far
+    std::vector<int> source_cells;           // GeodesicStop: per source, the cell containing it
+    struct HeapEntry {
+      float distance;
+      int cell;
+    };
+    std::vector<HeapEntry> heap;  // AnyAngle: binary heap
+    Grid<std::uint8_t> blocking;  // AnyAngle: 1 where not traversable (line-of-sight mask)
   };
-  std::vector<HeapEntry> heap;     ///< AnyAngle: binary heap
-  Grid<std::uint8_t> blocking;     ///< AnyAngle: 1 where not traversable (line-of-sight mask)
+  Buffers buffers_;
 };
 
 /// Multi-source geodesic field from continuous world positions `sources` [m] over the cells with
