@@ -36,6 +36,27 @@ inline TruthMap drawTruth(const std::vector<std::string_view>& rows_top_first,
   return m;
 }
 
+/// Three rooms joined by doors and a corridor, 30 x 12 cells of 0.1 m, walls all round (the
+/// simulation and controller tests run whole explorations on it).
+inline TruthMap roomsMap() {
+  return test::drawTruth(
+      {
+          "##############################",
+          "#........#..........#........#",
+          "#........#..........#........#",
+          "#........#....##....#........#",
+          "#....................#.......#",
+          "#........#..........##.......#",
+          "####.#####.........##........#",
+          "#........#..........#........#",
+          "#........####.#######........#",
+          "#............................#",
+          "#........#..........#........#",
+          "##############################",
+      },
+      0.1);
+}
+
 /// Random blocking mask: each cell blocks with probability `density`, seeded.
 inline Grid<std::uint8_t> randomMask(int w, int h, double density, std::uint32_t seed) {
   std::mt19937 rng(seed);

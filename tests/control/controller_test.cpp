@@ -10,24 +10,6 @@
 namespace dc {
 namespace {
 
-TruthMap rooms() {
-  return test::drawTruth(
-      {
-          "##############################",
-          "#........#..........#........#",
-          "#........#..........#........#",
-          "#........#....##....#........#",
-          "#....................#.......#",
-          "#........#..........##.......#",
-          "####.#####.........##........#",
-          "#........#..........#........#",
-          "#........####.#######........#",
-          "#............................#",
-          "#........#..........#........#",
-          "##############################",
-      },
-      0.1);
-}
 
 // The belief in the ROS convention: -1 unknown, 0 free, 100 obstacle.
 std::vector<std::int8_t> occupancy(const BeliefMap& b) {
@@ -54,7 +36,7 @@ void expectSameDecision(const Decision& a, const Decision& b, int iteration, int
 // iteration, one fed only the window that changed — and checks both against the simulation's
 // decisions at every iteration of a whole run.
 void checkAgainstSimulation(SimConfig c) {
-  Result<std::unique_ptr<Simulation>> made = makeSimulation(rooms(), c);
+  Result<std::unique_ptr<Simulation>> made = makeSimulation(test::roomsMap(), c);
   ASSERT_TRUE(made.ok()) << made.error().message;
   Simulation& sim = *made.value();
   Result<Controller> whole = Controller::make(controllerConfig(c));

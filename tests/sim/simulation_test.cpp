@@ -12,24 +12,6 @@
 namespace dc {
 namespace {
 
-TruthMap roomsMap() {
-  return test::drawTruth(
-      {
-          "##############################",
-          "#........#..........#........#",
-          "#........#..........#........#",
-          "#........#....##....#........#",
-          "#....................#.......#",
-          "#........#..........##.......#",
-          "####.#####.........##........#",
-          "#........#..........#........#",
-          "#........####.#######........#",
-          "#............................#",
-          "#........#..........#........#",
-          "##############################",
-      },
-      0.1);
-}
 
 TruthMap randomTruth(int w, int h, double density, unsigned seed) {
   TruthMap t{GridGeometry{w, h, 0.1, {-1.0, 0.5}}, Grid<Truth>(w, h, Truth::Free)};
@@ -58,7 +40,7 @@ SimConfig smallConfig(std::string strategy) {
 
 TEST(Simulation, ExploresTheRoomsMapCompletely) {
   for (const char* name : {"discoverage", "mindist"}) {
-    const TruthMap truth = roomsMap();
+    const TruthMap truth = test::roomsMap();
     Simulation sim = makeSim(truth, smallConfig(name), {{0.55, 0.25}});
     sim.run();
     EXPECT_EQ(sim.status(), RunStatus::Complete) << name;
@@ -72,7 +54,7 @@ TEST(Simulation, ExploresTheRoomsMapCompletely) {
 }
 
 TEST(Simulation, MultiRobotRunsCompleteAndReportUnemployedRobots) {
-  const TruthMap truth = roomsMap();
+  const TruthMap truth = test::roomsMap();
   SimConfig c = smallConfig("discoverage");
   Simulation sim = makeSim(truth, c, {{0.55, 0.25}, {2.55, 0.95}, {1.45, 0.45}});
   sim.run();
@@ -133,7 +115,7 @@ TEST(Simulation, RobotsNeverCrossWallsOnRandomMaps) {
 }
 
 TEST(Simulation, StopsAtTheIterationCap) {
-  const TruthMap truth = roomsMap();
+  const TruthMap truth = test::roomsMap();
   SimConfig c = smallConfig("mindist");
   c.max_iterations = 5;
   Simulation sim = makeSim(truth, c, {{0.55, 0.25}});
@@ -144,7 +126,7 @@ TEST(Simulation, StopsAtTheIterationCap) {
 }
 
 TEST(Simulation, KeepsCoveringAfterCompletionWhenAsked) {
-  const TruthMap truth = roomsMap();
+  const TruthMap truth = test::roomsMap();
   SimConfig c = smallConfig("discoverage");
   c.coverage_iterations = 30;
   Simulation sim = makeSim(truth, c, {{0.55, 0.25}, {2.55, 0.95}});
