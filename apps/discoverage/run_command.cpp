@@ -92,10 +92,11 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   }
   // Configuration and strategy errors are reported before the map is read.
   if (const Status s = validateConfig(c); !s) throw io::InputError("configuration", s.error().message);
-  if (const auto strategy = makeStrategy(c.strategy, c.strategy_parameters); !strategy)
-    throw io::InputError("strategy", strategy.error().message);
+  Result<std::unique_ptr<Strategy>> strategy = makeStrategy(c.strategy, c.strategy_parameters);
+  if (!strategy) throw io::InputError("strategy", strategy.error().message);
 
-  Result<std::unique_ptr<Simulation>> made = makeSimulation(io::loadMap(scenario.map_path), c);
+  Result<std::unique_ptr<Simulation>> made =
+      makeSimulation(io::loadMap(scenario.map_path), c, std::move(strategy).value());
   if (!made) {
     const Error& e = made.error();
     throw io::InputError(e.where == "starts" ? scenario.map_path.string() : e.where, e.message);

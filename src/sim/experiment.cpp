@@ -26,14 +26,24 @@ Result<std::vector<Vec2>> resolveStarts(const TruthMap& truth, const SimConfig& 
   return starts;
 }
 
-Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConfig& config,
-                                                   std::unique_ptr<Strategy> strategy) {
-  if (!strategy) return Error{"strategy", "no strategy object given"};
-  if (Status s = validateConfig(config); !s) return s.error();
+namespace {
+
+// Resolves the starts and constructs; `config` has been validated, `strategy` is non-null.
+Result<std::unique_ptr<Simulation>> construct(TruthMap truth, const SimConfig& config,
+                                              std::unique_ptr<Strategy> strategy) {
   Result<std::vector<Vec2>> starts = resolveStarts(truth, config);
   if (!starts) return starts.error();
   return std::make_unique<Simulation>(std::move(truth), config, std::move(starts).value(),
                                       std::move(strategy));
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConfig& config,
+                                                   std::unique_ptr<Strategy> strategy) {
+  if (!strategy) return Error{"strategy", "no strategy object given"};
+  if (Status s = validateConfig(config); !s) return s.error();
+  return construct(std::move(truth), config, std::move(strategy));
 }
 
 Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConfig& config) {
@@ -41,7 +51,7 @@ Result<std::unique_ptr<Simulation>> makeSimulation(TruthMap truth, const SimConf
   if (Status s = validateConfig(config); !s) return s.error();
   Result<std::unique_ptr<Strategy>> strategy = makeStrategy(config.strategy, config.strategy_parameters);
   if (!strategy) return strategy.error();
-  return makeSimulation(std::move(truth), config, std::move(strategy).value());
+  return construct(std::move(truth), config, std::move(strategy).value());
 }
 
 Result<FinishedRun> runToEnd(const TruthMap& truth, const SimConfig& config) {

@@ -133,27 +133,6 @@ SimConfig runConfig(const SweepSpec& s, const RunSpec& run) {
   return c;
 }
 
-std::string_view toString(RunOutcome o) {
-  switch (o) {
-    case RunOutcome::Complete:
-      return "complete";
-    case RunOutcome::MaxIterations:
-      return "max_iterations";
-    case RunOutcome::Stalled:
-      return "stalled";
-    case RunOutcome::InvalidStart:
-      return "invalid_start";
-  }
-  return "complete";
-}
-
-std::optional<RunOutcome> parseRunOutcome(std::string_view t) {
-  for (const RunOutcome o : {RunOutcome::Complete, RunOutcome::MaxIterations, RunOutcome::Stalled,
-                             RunOutcome::InvalidStart})
-    if (toString(o) == t) return o;
-  return std::nullopt;
-}
-
 RunResult executeRun(const SweepSpec& s, const RunSpec& run, const TruthMap& truth) {
   const auto t0 = std::chrono::steady_clock::now();
   SimConfig c = runConfig(s, run);

@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "discoverage/core/enum_names.hpp"
 #include "discoverage/core/cell_state.hpp"
 #include "discoverage/explore/registry.hpp"
 #include "discoverage/sim/config.hpp"
@@ -89,8 +90,14 @@ enum class RunOutcome : std::uint8_t {
   Stalled,        ///< explored area stopped growing
   InvalidStart,   ///< the map has too few free cells for the team (nothing was simulated)
 };
-std::string_view toString(RunOutcome outcome);
-std::optional<RunOutcome> parseRunOutcome(std::string_view text);
+inline constexpr EnumNames<RunOutcome, 4> kRunOutcomeNames{{{{RunOutcome::Complete, "complete"},
+                                                            {RunOutcome::MaxIterations, "max_iterations"},
+                                                            {RunOutcome::Stalled, "stalled"},
+                                                            {RunOutcome::InvalidStart, "invalid_start"}}}};
+inline std::string_view toString(RunOutcome outcome) { return kRunOutcomeNames.name(outcome); }
+inline std::optional<RunOutcome> parseRunOutcome(std::string_view text) {
+  return kRunOutcomeNames.parse(text);
+}
 
 /// Milestones recorded per run, as fractions of the reachable free area.
 inline constexpr std::array<double, 5> kMilestones = {0.5, 0.9, 0.95, 0.99, 1.0};
