@@ -31,6 +31,7 @@ if(DISCOVERAGE_SANITIZE)
 endif()
 
 include(GNUInstallDirs)
+include(cmake/layer.cmake)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/core)

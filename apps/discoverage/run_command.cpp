@@ -21,22 +21,53 @@
 namespace dc::app {
 namespace {
 
+// Each flag is a key of the scenario format, set through the scenario reader: flags and files
+// accept the same values and report the same errors. Flags apply in the order of this table,
+// then --param and --set in the order given.
+struct FlagKey {
+  const char* flag;
+  const char* key;
+  const char* type;
+  const char* help;
+};
+constexpr FlagKey kFlagKeys[] = {
+    {"--strategy", "strategy", "NAME", "Exploration strategy (see `discoverage strategies`)"},
+    {"--robots", "robots.count", "N", "Number of robots at random seeded starts"},
+    {"--start", "robots.starts", "STARTS", "Start positions \"x,y;x,y\" [m] (optional heading: x,y,h [rad])"},
+    {"--range", "robots.range", "METRES", "Sensing radius r [m] (default 2)"},
+    {"--speed", "robots.speed", "METRES", "Speed v [m/iteration] (default 0.1)"},
+    {"--robot-radius", "robots.radius", "METRES", "Robot radius [m]; obstacles are inflated by it (default 0)"},
+    {"--dynamics", "robots.dynamics", "KIND", "integrator (default) or unicycle"},
+    {"--theta", "strategy.theta", "RADIANS", "DisCoverage angular standard deviation theta [rad] (default 0.5)"},
+    {"--sigma", "strategy.sigma", "METRES|auto", "DisCoverage distance standard deviation sigma [m] or 'auto' (default auto)"},
+    {"--geodesic", "geodesic", "MODE", "Geodesic distances: octile (default) or any-angle"},
+    {"--seed", "seed", "SEED", "Seed for random starts and noise, 0 to 2^64-1 (default 1)"},
+    {"--max-iterations", "limits.max_iterations", "N", "Iteration cap (default 20000)"},
+    {"--stall-iterations", "limits.stall_iterations", "N",
+     "Stop as stalled when the explored area has not grown this long; 0 = auto (default)"},
+    {"--coverage-iterations", "limits.coverage_iterations", "N",
+     "Iterations of coverage after exploration completes (default 0)"},
+};
+
 struct RunOptions {
   std::string scenario;
   std::string map;
-  std::string strategy;
-  int robots = 0;
-  std::string start;
-  double range = 0.0, speed = 0.0, robot_radius = 0.0, theta = 0.0;
-  std::string sigma;
-  std::uint64_t seed = 0;
-  int max_iterations = 0, stall_iterations = 0, coverage_iterations = 0;
-  std::string dynamics, geodesic, out;
-  std::vector<std::string> params;
+  std::vector<std::string> values = std::vector<std::string>(std::size(kFlagKeys));
+  std::vector<std::string> params, sets;
+  std::string out;
+  bool out_given = false;
   bool quiet = false;
 };
 
 bool given(CLI::App* cmd, const char* name) { return cmd->count(name) > 0; }
+
+// "KEY=VALUE" of --param and --set.
+std::pair<std::string, std::string> keyValue(const std::string& text, const char* flag, const char* example) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw io::InputError(flag, std::string("expected ") + example + ", got '" + text + "'");
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
 
 int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   io::Scenario scenario;
@@ -45,51 +76,23 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   if (!scenario_path.empty()) scenario = io::loadScenario(scenario_path);
   SimConfig& c = scenario.config;
   if (!o.map.empty()) scenario.map_path = o.map;
-  if (scenario.map_path.empty())
-    throw io::InputError(scenario_path.string(), "no map given (add 'map:' to the scenario or pass --map)");
-  if (given(cmd, "--strategy")) {
-    if (!findStrategy(o.strategy)) throw io::InputError("--strategy", makeStrategy(o.strategy, {}).error().message);
-    if (o.strategy != c.strategy) c.strategy_parameters.clear();
-    c.strategy = o.strategy;
-  }
-  if (given(cmd, "--robots")) {
-    c.robot_count = o.robots;
-    c.starts.clear();
-    c.start_headings.clear();
-  }
-  if (given(cmd, "--start")) io::parseStartList(o.start, "--start", c);
-  if (given(cmd, "--range")) c.sensor_range = o.range;
-  if (given(cmd, "--speed")) c.speed = o.speed;
-  if (given(cmd, "--robot-radius")) c.robot_radius = o.robot_radius;
-  if (given(cmd, "--seed")) c.seed = o.seed;
-  if (given(cmd, "--max-iterations")) c.max_iterations = o.max_iterations;
-  if (given(cmd, "--stall-iterations")) c.stall_iterations = o.stall_iterations;
-  if (given(cmd, "--coverage-iterations")) c.coverage_iterations = o.coverage_iterations;
-  // The option checks admit only the names of the enums' tables.
-  if (given(cmd, "--dynamics")) c.dynamics = parseDynamicsKind(o.dynamics).value();
-  if (given(cmd, "--geodesic")) c.distance_mode = parseDistanceMode(o.geodesic).value();
-  auto setParam = [&](const std::string& key, double value) {
-    for (auto& [k, v] : c.strategy_parameters)
-      if (k == key) {
-        v = value;
-        return;
-      }
-    c.strategy_parameters.emplace_back(key, value);
-  };
-  if (given(cmd, "--theta")) setParam("theta", o.theta);
-  if (given(cmd, "--sigma")) {
-    const auto s = io::parseSigma(o.sigma);
-    if (!s) throw io::InputError("--sigma", "expected a positive number of metres or 'auto', got '" + o.sigma + "'");
-    setParam("sigma", *s);
+  for (std::size_t i = 0; i < std::size(kFlagKeys); ++i) {
+    const FlagKey& f = kFlagKeys[i];
+    if (!given(cmd, f.flag)) continue;
+    const std::string value = std::string_view(f.flag) == "--start" ? io::startListYaml(o.values[i]) : o.values[i];
+    io::setScenarioKey(scenario, f.key, value, f.flag);
   }
   for (const std::string& kv : o.params) {
-    const auto eq = kv.find('=');
-    char* end = nullptr;
-    const double v = eq == std::string::npos ? 0.0 : std::strtod(kv.c_str() + eq + 1, &end);
-    if (eq == std::string::npos || end == kv.c_str() + eq + 1 || *end != '\0')
-      throw io::InputError("--param", "expected NAME=NUMBER, got '" + kv + "'");
-    setParam(kv.substr(0, eq), v);
+    const auto [name, value] = keyValue(kv, "--param", "NAME=NUMBER");
+    io::setScenarioKey(scenario, "strategy." + name, value, "--param");
   }
+  for (const std::string& kv : o.sets) {
+    const auto [key, value] = keyValue(kv, "--set", "KEY=VALUE, e.g. robots.unicycle.turn_rate=0.8");
+    io::setScenarioKey(scenario, key, value, "--set", std::filesystem::current_path());
+  }
+  if (scenario.map_path.empty())
+    throw io::InputError(scenario_path.string(), "no map given (add 'map:' to the scenario or pass --map)");
+  if (o.out_given && o.out.empty()) throw io::InputError("--out", "the output directory is empty");
   // Configuration and strategy errors are reported before the map is read.
   if (const Status s = validateConfig(c); !s) throw io::InputError("configuration", s.error().message);
   Result<std::unique_ptr<Strategy>> strategy = makeStrategy(c.strategy, c.strategy_parameters);
@@ -104,7 +107,7 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   Simulation& sim = *made.value();
 
   std::filesystem::path out_dir = o.out;
-  if (out_dir.empty()) {
+  if (!o.out_given) {
     if (scenario.output_dir) {
       out_dir = *scenario.output_dir;
     } else {
@@ -158,30 +161,20 @@ std::function<int()> addRunCommand(CLI::App& app) {
              "Flags override the scenario file.");
   cmd->add_option("scenario", opts->scenario, "Scenario file (YAML)")->check(CLI::ExistingFile);
   cmd->add_option("--map", opts->map, "Map: ROS map_server YAML, or a text map (.txt)")->check(CLI::ExistingFile);
-  std::vector<std::string> names;
-  for (const auto& s : strategies()) names.emplace_back(s.name);
-  cmd->add_option("--strategy", opts->strategy, "Exploration strategy")->check(CLI::IsMember(names));
-  cmd->add_option("--robots", opts->robots, "Number of robots at random seeded starts")->check(CLI::PositiveNumber);
-  cmd->add_option("--start", opts->start, "Start positions \"x,y;x,y\" [m] (optional heading: x,y,h [rad])");
-  cmd->add_option("--range", opts->range, "Sensing radius r [m] (default 2)");
-  cmd->add_option("--speed", opts->speed, "Speed v [m/iteration] (default 0.1)");
-  cmd->add_option("--robot-radius", opts->robot_radius, "Robot radius [m]; obstacles are inflated by it (default 0)");
-  cmd->add_option("--theta", opts->theta, "DisCoverage angular standard deviation theta [rad] (default 0.5)");
-  cmd->add_option("--sigma", opts->sigma, "DisCoverage distance standard deviation sigma [m] or 'auto' (default auto)");
-  cmd->add_option("--param", opts->params, "Any strategy tunable as NAME=VALUE (see `discoverage strategies`)");
-  cmd->add_option("--seed", opts->seed, "Seed for random starts and noise (default 1)");
-  cmd->add_option("--max-iterations", opts->max_iterations, "Iteration cap (default 20000)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--stall-iterations", opts->stall_iterations,
-                  "Stop as stalled when the explored area has not grown this long; 0 = auto (default)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--coverage-iterations", opts->coverage_iterations,
-                  "Iterations of coverage after exploration completes (default 0)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--dynamics", opts->dynamics, "integrator (default) or unicycle")
-      ->check(CLI::IsMember(kDynamicsKindNames.names()));
-  cmd->add_option("--geodesic", opts->geodesic, "Geodesic distances: octile (default) or any-angle")
-      ->check(CLI::IsMember(kDistanceModeNames.names()));
-  cmd->add_option("--out", opts->out, "Output directory (default runs/<map>-<strategy>-seed<seed>)");
+  for (std::size_t i = 0; i < std::size(kFlagKeys); ++i) {
+    const FlagKey& f = kFlagKeys[i];
+    cmd->add_option(f.flag, opts->values[i], std::string(f.help) + "  [scenario key " + f.key + "]")
+        ->type_name(f.type);
+  }
+  cmd->add_option("--param", opts->params, "Any strategy tunable as NAME=VALUE (see `discoverage strategies`)")
+      ->type_name("NAME=VALUE");
+  cmd->add_option("--set", opts->sets,
+                  "Any scenario key as KEY=VALUE, e.g. robots.unicycle.turn_rate=0.8 (the keys of a scenario file, "
+                  "see README); "
+                  "applied after the other flags, in order")
+      ->type_name("KEY=VALUE");
+  cmd->add_option("--out", opts->out, "Output directory (default runs/<map>-<strategy>-seed<seed>)")
+      ->each([opts](const std::string&) { opts->out_given = true; });
   cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success");
   auto render = addRunRenderOptions(cmd);
   return [cmd, opts, render] { return execute(cmd, *opts, *render); };

@@ -39,6 +39,12 @@ void readUnicycle(std::string_view file, const YAML::Node& n, std::string_view k
   read("position_noise", u.position_noise, true);
 }
 
+void readRobotMotion(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c) {
+  if (const YAML::Node d = n["dynamics"]) c.dynamics = readDynamics(file, d, qualified(key, "dynamics"));
+  if (const YAML::Node r = n["radius"]) c.robot_radius = number(file, r, qualified(key, "radius"), true);
+  if (const YAML::Node u = n["unicycle"]) readUnicycle(file, u, qualified(key, "unicycle"), c.unicycle);
+}
+
 void readLimits(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c) {
   checkKeys(file, n, key, {"max_iterations", "stall_iterations", "coverage_iterations"});
   constexpr long long kMax = 1'000'000'000;

@@ -17,6 +17,9 @@ DynamicsKind readDynamics(std::string_view file, const YAML::Node& n, std::strin
 DistanceMode readDistanceMode(std::string_view file, const YAML::Node& n, std::string_view key);
 /// {turn_rate, heading_tolerance, gain, heading_noise, position_noise}; missing keys keep `u`.
 void readUnicycle(std::string_view file, const YAML::Node& n, std::string_view key, UnicycleParams& u);
+/// The keys `dynamics`, `radius` and `unicycle` of a robots section `n` (named `key`); the
+/// caller checks which keys the section may hold. Missing keys keep `c`.
+void readRobotMotion(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c);
 /// {max_iterations, stall_iterations, coverage_iterations}; missing keys keep `c`.
 void readLimits(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c);
 

@@ -20,6 +20,7 @@ std::string formatMessage(const std::string& file, const std::string& message, i
 InputError::InputError(const std::string& file, const std::string& message, int line, int column)
     : std::runtime_error(formatMessage(file, message, line, column)),
       file_(file),
+      message_(message),
       line_(line),
       column_(column) {}
 

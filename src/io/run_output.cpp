@@ -7,6 +7,7 @@
 
 #include "discoverage/io/atomic_file.hpp"
 #include "discoverage/io/errors.hpp"
+#include "scenario_json.hpp"
 
 namespace dc::io {
 namespace {
@@ -18,43 +19,18 @@ void appendNumber(std::string& out, double v) {
   out.append(buf, static_cast<std::size_t>(n));
 }
 
+// The run's configuration as it really ran: the resolved starts, and the strategy's name and
+// values from the strategy object itself, so the summary names what decided the run.
 nlohmann::json configJson(const Simulation& sim, const RunInfo& info) {
-  const SimConfig& c = sim.config();
-  nlohmann::json j;
+  Scenario s;
+  s.config = sim.config();
+  s.config.strategy = std::string(sim.strategy().name());
+  s.config.strategy_parameters = namedParameterValues(sim.strategy());
   // Absolute, so that the summary can be replayed from any directory.
   std::error_code ec;
   const std::filesystem::path absolute = std::filesystem::absolute(info.map_path, ec);
-  j["map"] = (ec ? info.map_path : absolute.lexically_normal()).string();
-  nlohmann::json starts = nlohmann::json::array();
-  for (std::size_t i = 0; i < c.starts.size(); ++i) {
-    const double h = c.start_headings.empty() ? 0.0 : c.start_headings[i];
-    starts.push_back({c.starts[i].x, c.starts[i].y, h});
-  }
-  j["robots"] = {
-      {"count", c.starts.size()},
-      {"starts", starts},
-      {"dynamics", std::string(toString(c.dynamics))},
-      {"range", c.sensor_range},
-      {"speed", c.speed},
-      {"radius", c.robot_radius},
-      {"unicycle",
-       {{"turn_rate", c.unicycle.turn_rate},
-        {"heading_tolerance", c.unicycle.heading_tolerance},
-        {"gain", c.unicycle.gain},
-        {"heading_noise", c.unicycle.heading_noise},
-        {"position_noise", c.unicycle.position_noise}}},
-  };
-  // From the strategy object itself, so the summary names what really decided the run.
-  nlohmann::json strategy;
-  strategy["name"] = std::string(sim.strategy().name());
-  for (const auto& [name, value] : namedParameterValues(sim.strategy())) strategy[name] = value;
-  j["strategy"] = strategy;
-  j["geodesic"] = std::string(toString(c.distance_mode));
-  j["seed"] = c.seed;
-  j["limits"] = {{"max_iterations", c.max_iterations},
-                 {"stall_iterations", c.stall_iterations},
-                 {"coverage_iterations", c.coverage_iterations}};
-  return j;
+  // The summary's objects keep their keys sorted, as they always have.
+  return nlohmann::json::parse(scenarioJson(s, ec ? info.map_path : absolute.lexically_normal()).dump());
 }
 
 }  // namespace

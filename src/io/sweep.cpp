@@ -98,7 +98,7 @@ void readStrategies(std::string_view file, const YAML::Node& n, SweepSpec& spec)
     std::vector<Axis> axes;
     if (item.IsMap()) {
       for (const auto& kv : item) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = yaml::key(file, kv.first, "strategies");
         if (key == "name") continue;
         const std::string qualified = "strategies." + key;
         bool known = false;
@@ -168,9 +168,16 @@ Sweep parseSweep(std::string_view yaml_text, std::string_view name,
   }
   if (!root.IsDefined() || root.IsNull())
     throw InputError(std::string(name), "the sweep file is empty");
+  if (root.IsMap())
+    for (const char* moved : {"robot_radius", "dynamics", "unicycle"})
+      if (const YAML::Node n = root[moved])
+        fail(name, n, moved,
+             std::string("moved under robots: (robots: {") +
+                 (std::string_view(moved) == "robot_radius" ? "radius" : moved) +
+                 ": ...}), as in scenario files");
   checkKeys(name, root, "",
-            {"maps", "strategies", "team_sizes", "ranges", "speeds", "starts", "seed",
-             "robot_radius", "dynamics", "unicycle", "geodesic", "limits"});
+            {"maps", "strategies", "team_sizes", "ranges", "speeds", "starts", "seed", "robots",
+             "geodesic", "limits"});
   for (const char* key : {"maps", "strategies", "team_sizes"})
     if (!root[key]) throw InputError(std::string(name), std::string(key) + ": missing (required)");
   Sweep s;
@@ -195,10 +202,11 @@ Sweep parseSweep(std::string_view yaml_text, std::string_view name,
     spec.seed =
         scalar<unsigned long long>(name, root["seed"], "seed", "a non-negative whole number");
   SimConfig& c = spec.base;
-  if (root["robot_radius"])
-    c.robot_radius = number(name, root["robot_radius"], "robot_radius", true);
-  if (const YAML::Node d = root["dynamics"]) c.dynamics = yaml::readDynamics(name, d, "dynamics");
-  if (const YAML::Node u = root["unicycle"]) yaml::readUnicycle(name, u, "unicycle", c.unicycle);
+  if (const YAML::Node robots = root["robots"]) {
+    // Team size, range and speed are the sweep's axes (team_sizes, ranges, speeds).
+    checkKeys(name, robots, "robots", {"dynamics", "radius", "unicycle"});
+    yaml::readRobotMotion(name, robots, "robots", c);
+  }
   if (const YAML::Node g = root["geodesic"]) c.distance_mode = yaml::readDistanceMode(name, g, "geodesic");
   if (const YAML::Node l = root["limits"]) yaml::readLimits(name, l, "limits", c);
   if (const Status valid = validateConfig(c); !valid) throw InputError(std::string(name), valid.error().message);

@@ -19,19 +19,25 @@ namespace dc::io::yaml {
   throw InputError(std::string(file), std::string(key) + ": " + std::string(what), line);
 }
 
+/// The text of a mapping key; keys must be plain names (`? [a]` is an error, not a crash).
+inline std::string key(std::string_view file, const YAML::Node& k, std::string_view where) {
+  if (!k.IsScalar()) fail(file, k, where.empty() ? "key" : where, "keys must be plain names");
+  return k.as<std::string>();
+}
+
 inline void checkKeys(std::string_view file, const YAML::Node& map, std::string_view what,
                std::initializer_list<std::string_view> allowed) {
   if (!map.IsMap()) fail(file, map, what, "expected a mapping of keys");
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string name = key(file, kv.first, what);
     bool ok = false;
     std::string list;
     for (const auto a : allowed) {
-      ok = ok || a == key;
+      ok = ok || a == name;
       list += (list.empty() ? "" : ", ") + std::string(a);
     }
     if (!ok)
-      fail(file, kv.first, what.empty() ? key : std::string(what) + "." + key,
+      fail(file, kv.first, what.empty() ? name : std::string(what) + "." + name,
            "unknown key (expected one of: " + list + ")");
   }
 }

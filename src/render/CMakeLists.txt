@@ -3,7 +3,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(GIF REQUIRED)
 
-add_library(discoverage_render
+discoverage_layer(render
+  SOURCES
   canvas.cpp
   chart.cpp
   colours.cpp
@@ -16,13 +17,6 @@ add_library(discoverage_render
   report_figures.cpp
   scenes.cpp
   star_picture.cpp
-)
-target_include_directories(discoverage_render PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(discoverage_render
   PUBLIC discoverage::study
-  PRIVATE $<BUILD_INTERFACE:discoverage_warnings> PkgConfig::CAIRO GIF::GIF)
-target_compile_features(discoverage_render PUBLIC cxx_std_20)
-set_target_properties(discoverage_render PROPERTIES EXPORT_NAME render)
-add_library(discoverage::render ALIAS discoverage_render)
+  PRIVATE PkgConfig::CAIRO GIF::GIF
+)

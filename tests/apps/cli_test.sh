@@ -27,6 +27,12 @@ check "zero speed" expect_exit 2 "speed" run --map "$map" --speed 0 --out "$tmp/
 check "zero robots" expect_exit 2 "robots" run --map "$map" --robots 0 --out "$tmp/e"
 check "bad sigma" expect_exit 2 "sigma" run --map "$map" --sigma fast --out "$tmp/e"
 check "unknown strategy" expect_exit 2 "strategy" run --map "$map" --strategy wander --out "$tmp/e"
+check "flag errors read as the file's" expect_exit 2 "^discoverage: error: --range: robots.range: must be > 0$" run --map "$map" --range 0 --out "$tmp/e"
+check "negative seed" expect_exit 2 "--seed: seed: expected a whole number from 0 to 18446744073709551615" run --map "$map" --seed -1 --out "$tmp/e"
+check "seed beyond 2^64-1" expect_exit 2 "--seed: seed: expected a whole number" run --map "$map" --seed 18446744073709551616 --out "$tmp/e"
+check "unknown --set key" expect_exit 2 "--set: robots.rnage: unknown key" run --map "$map" --set robots.rnage=1 --out "$tmp/e"
+check "empty --out" expect_exit 2 "--out: the output directory is empty" run --map "$map" --out ""
+check "--set reaches any key" bash -c "'$bin' run --map '$map' --range 0.4 --start '0.55,0.25' --dynamics unicycle --set robots.unicycle.turn_rate=0.8 --set limits.max_iterations=7 --out '$tmp/set' -q && grep -q '\"turn_rate\": 0.8' '$tmp/set/summary.json' && grep -q '\"iterations\": 7' '$tmp/set/summary.json'"
 check "missing map" expect_exit 2 "" run --map "$tmp/nope.yaml" --out "$tmp/e"
 check "nothing written on error" test ! -e "$tmp/e"
 check "help" expect_exit 0 "--strategy" run --help

@@ -85,19 +85,134 @@ TEST(Scenario, YamlSyntaxErrorsCarryTheLine) {
   EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
 }
 
+std::string setErrorOf(Scenario& s, std::string_view key, std::string_view value) {
+  try {
+    setScenarioKey(s, key, value, "--flag");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(Scenario, StartListsAndSigma) {
-  SimConfig c;
-  parseStartList("1,2; 3.5,4,0.25", "--start", c);
-  ASSERT_EQ(c.starts.size(), 2u);
-  EXPECT_EQ(c.starts[1], (Vec2{3.5, 4.0}));
-  EXPECT_DOUBLE_EQ(c.start_headings[1], 0.25);
-  EXPECT_EQ(c.robot_count, 2);
-  EXPECT_THROW(parseStartList("1;2", "--start", c), InputError);
-  EXPECT_THROW(parseStartList("1,x", "--start", c), InputError);
+  Scenario s;
+  setScenarioKey(s, "robots.starts", startListYaml("1,2; 3.5,4,0.25"), "--start");
+  ASSERT_EQ(s.config.starts.size(), 2u);
+  EXPECT_EQ(s.config.starts[1], (Vec2{3.5, 4.0}));
+  EXPECT_DOUBLE_EQ(s.config.start_headings[1], 0.25);
+  EXPECT_EQ(s.config.robot_count, 2);
+  EXPECT_EQ(setErrorOf(s, "robots.starts", startListYaml("1;2")),
+            "--flag: robots.starts: expected [x, y] or [x, y, heading] numbers");
+  EXPECT_EQ(setErrorOf(s, "robots.starts", startListYaml("1,x")),
+            "--flag: robots.starts: expected [x, y] or [x, y, heading] numbers");
+  EXPECT_EQ(s.config.starts.size(), 2u);
   EXPECT_EQ(parseSigma("auto"), 0.0);
   EXPECT_EQ(parseSigma("1.5"), 1.5);
   EXPECT_FALSE(parseSigma("-1"));
   EXPECT_FALSE(parseSigma("abc"));
+}
+
+TEST(Scenario, KeysSetOneByOneReadAsInAFile) {
+  Scenario s = parseScenario("map: a.txt\nrobots: {starts: [[1, 2]]}\nstrategy: {name: discoverage, theta: 0.3}\n",
+                             "test.yaml", "/base");
+  setScenarioKey(s, "robots.range", "3.5", "--range");
+  setScenarioKey(s, "robots.unicycle.turn_rate", "0.8", "--set");
+  setScenarioKey(s, "strategy.sigma", "auto", "--sigma");
+  setScenarioKey(s, "limits.max_iterations", "77", "--set");
+  setScenarioKey(s, "geodesic", "any-angle", "--geodesic");
+  setScenarioKey(s, "seed", "18446744073709551615", "--seed");
+  EXPECT_DOUBLE_EQ(s.config.sensor_range, 3.5);
+  EXPECT_DOUBLE_EQ(s.config.unicycle.turn_rate, 0.8);
+  EXPECT_EQ(s.config.strategy_parameters, (ParameterOverrides{{"theta", 0.3}, {"sigma", 0.0}}));
+  EXPECT_EQ(s.config.max_iterations, 77);
+  EXPECT_EQ(s.config.distance_mode, DistanceMode::AnyAngle);
+  EXPECT_EQ(s.config.seed, 18446744073709551615ull);
+  // A tunable given again replaces its value; a different strategy drops the old tunables.
+  setScenarioKey(s, "strategy.theta", "0.6", "--theta");
+  EXPECT_EQ(s.config.strategy_parameters, (ParameterOverrides{{"theta", 0.6}, {"sigma", 0.0}}));
+  setScenarioKey(s, "strategy", "mindist", "--strategy");
+  EXPECT_EQ(s.config.strategy, "mindist");
+  EXPECT_TRUE(s.config.strategy_parameters.empty());
+  // A count alone asks for random starts.
+  setScenarioKey(s, "robots.count", "3", "--robots");
+  EXPECT_TRUE(s.config.starts.empty());
+  EXPECT_EQ(s.config.robot_count, 3);
+  setScenarioKey(s, "map", "m.txt", "--set", "/here");
+  EXPECT_EQ(s.map_path, std::filesystem::path("/here/m.txt"));
+}
+
+TEST(Scenario, KeySetErrorsNameTheSourceAndTheKeyWithoutALine) {
+  Scenario s;
+  EXPECT_EQ(setErrorOf(s, "robots.range", "0"), "--flag: robots.range: must be > 0");
+  EXPECT_EQ(setErrorOf(s, "robots.range", "fast"), "--flag: robots.range: expected a number");
+  EXPECT_EQ(setErrorOf(s, "robots.count", "0"), "--flag: robots.count: need at least one robot");
+  EXPECT_EQ(setErrorOf(s, "seed", "-1"), "--flag: seed: expected a whole number from 0 to 18446744073709551615");
+  EXPECT_EQ(setErrorOf(s, "seed", "18446744073709551616"),
+            "--flag: seed: expected a whole number from 0 to 18446744073709551615");
+  EXPECT_EQ(setErrorOf(s, "robots.dynamics", "car"), "--flag: robots.dynamics: expected integrator or unicycle, got 'car'");
+  EXPECT_EQ(setErrorOf(s, "robots.rnage", "1"),
+            "--flag: robots.rnage: unknown key (expected one of: count, starts, dynamics, range, speed, radius, unicycle)");
+  EXPECT_NE(setErrorOf(s, "strategy.thetta", "1").find("--flag: strategy.thetta: "), std::string::npos);
+  EXPECT_NE(setErrorOf(s, "strategy", "wander").find("unknown strategy"), std::string::npos);
+  EXPECT_EQ(setErrorOf(s, "robots..range", "1"), "--flag: 'robots..range' is not a key (e.g. robots.range)");
+  EXPECT_EQ(setErrorOf(s, "seed", ""), "--flag: seed: missing value");
+  EXPECT_NE(setErrorOf(s, "seed", "[1").find("--flag: seed: '[1' is not a value"), std::string::npos);
+  // Nothing was changed by the failed calls.
+  EXPECT_EQ(formatScenario(s), formatScenario(Scenario{}));
+}
+
+TEST(Scenario, NonScalarKeysAreErrors) {
+  EXPECT_EQ(errorOf("? [a]\n: 1\n"), "test.yaml:1: key: keys must be plain names");
+  EXPECT_EQ(errorOf("robots:\n  ? [a]\n  : 1\n"), "test.yaml:2: robots: keys must be plain names");
+  EXPECT_EQ(errorOf("strategy:\n  name: discoverage\n  ? {a: 1}\n  : 2\n"),
+            "test.yaml:3: strategy: keys must be plain names");
+  EXPECT_EQ(errorOf("- 1\n- 2\n"), "test.yaml:1: scenario: expected a mapping of keys");
+}
+
+TEST(Scenario, FormattedScenarioReadsBackBitForBit) {
+  Scenario s;
+  s.map_path = "/maps/lab/lab.yaml";
+  s.config.starts = {{0.1, 1.0 / 3.0}, {2.5, 1e-7}};
+  s.config.start_headings = {0.3, -2.0};
+  s.config.robot_count = 2;
+  s.config.dynamics = DynamicsKind::Unicycle;
+  s.config.unicycle.turn_rate = 0.7;
+  s.config.unicycle.position_noise = 0.001;
+  s.config.sensor_range = 2.0 / 3.0;
+  s.config.speed = 0.05;
+  s.config.robot_radius = 0.035;
+  s.config.strategy = "discoverage";
+  s.config.strategy_parameters = {{"theta", 0.1 + 0.2}, {"sigma", 0.0}};
+  s.config.distance_mode = DistanceMode::AnyAngle;
+  s.config.seed = 12345678901234567ull;
+  s.config.max_iterations = 500;
+  s.config.stall_iterations = 40;
+  s.config.coverage_iterations = 3;
+  s.output_dir = "runs/lab";
+  const std::string text = formatScenario(s, "/maps");
+  EXPECT_NE(text.find("map: lab/lab.yaml"), std::string::npos) << text;
+  const Scenario back = parseScenario(text, "saved.yaml", "/maps");
+  EXPECT_EQ(back.map_path, s.map_path);
+  EXPECT_EQ(back.config.starts, s.config.starts);
+  EXPECT_EQ(back.config.start_headings, s.config.start_headings);
+  EXPECT_EQ(back.config.dynamics, s.config.dynamics);
+  EXPECT_EQ(back.config.unicycle.turn_rate, s.config.unicycle.turn_rate);
+  EXPECT_EQ(back.config.unicycle.position_noise, s.config.unicycle.position_noise);
+  EXPECT_EQ(back.config.sensor_range, s.config.sensor_range);
+  EXPECT_EQ(back.config.speed, s.config.speed);
+  EXPECT_EQ(back.config.robot_radius, s.config.robot_radius);
+  EXPECT_EQ(back.config.strategy_parameters, s.config.strategy_parameters);
+  EXPECT_EQ(back.config.distance_mode, s.config.distance_mode);
+  EXPECT_EQ(back.config.seed, s.config.seed);
+  EXPECT_EQ(back.config.max_iterations, s.config.max_iterations);
+  EXPECT_EQ(back.config.stall_iterations, s.config.stall_iterations);
+  EXPECT_EQ(back.config.coverage_iterations, s.config.coverage_iterations);
+  EXPECT_EQ(back.output_dir, s.output_dir);
+  EXPECT_EQ(formatScenario(back, "/maps"), text);
+  // Random starts are written as a count.
+  Scenario random;
+  random.config.robot_count = 4;
+  EXPECT_EQ(parseScenario(formatScenario(random), "r.yaml", "/").config.robot_count, 4);
 }
 
 }  // namespace

@@ -29,9 +29,10 @@ ranges: 1.5
 speeds: [0.05, 0.1]
 starts: 20
 seed: 9
-robot_radius: 0.035
-dynamics: unicycle
-unicycle: {turn_rate: 0.3, heading_noise: 0.01}
+robots:
+  radius: 0.035
+  dynamics: unicycle
+  unicycle: {turn_rate: 0.3, heading_noise: 0.01}
 geodesic: any-angle
 limits: {max_iterations: 500, stall_iterations: 50, coverage_iterations: 3}
 )",
@@ -78,8 +79,7 @@ TEST(Sweep, ErrorsNameFileLineAndKey) {
   const std::string base = "maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: [1]\n";
   EXPECT_EQ(errorOf(base + "speed: 0.1\n"),
             "sweep.yaml:4: speed: unknown key (expected one of: maps, strategies, "
-            "team_sizes, ranges, speeds, starts, seed, robot_radius, dynamics, "
-            "unicycle, geodesic, limits)");
+            "team_sizes, ranges, speeds, starts, seed, robots, geodesic, limits)");
   EXPECT_EQ(errorOf(base + "ranges: [1, -2]\n"), "sweep.yaml:4: ranges: must be > 0");
   EXPECT_EQ(errorOf(base + "ranges: [1, 1]\n"), "sweep.yaml:4: ranges: value listed twice");
   EXPECT_EQ(errorOf(base + "starts: 0\n"), "sweep.yaml:4: starts: must be between 1 and 1000000");
@@ -88,8 +88,15 @@ TEST(Sweep, ErrorsNameFileLineAndKey) {
             "sweep.yaml:4: limits.max_iters: unknown key (expected one of: max_iterations, "
             "stall_iterations, "
             "coverage_iterations)");
-  EXPECT_EQ(errorOf(base + "dynamics: car\n"),
-            "sweep.yaml:4: dynamics: expected integrator or unicycle, got 'car'");
+  EXPECT_EQ(errorOf(base + "robots: {dynamics: car}\n"),
+            "sweep.yaml:4: robots.dynamics: expected integrator or unicycle, got 'car'");
+  EXPECT_EQ(errorOf(base + "robots: {range: 2}\n"),
+            "sweep.yaml:4: robots.range: unknown key (expected one of: dynamics, radius, unicycle)");
+  EXPECT_EQ(errorOf(base + "robot_radius: 0.1\n"),
+            "sweep.yaml:4: robot_radius: moved under robots: (robots: {radius: ...}), as in scenario files");
+  EXPECT_EQ(errorOf(base + "? [a]\n: 1\n"), "sweep.yaml:4: key: keys must be plain names");
+  EXPECT_EQ(errorOf("maps: [m.txt]\nstrategies:\n  - name: mindist\n    ? [a]\n    : 1\nteam_sizes: [1]\n"),
+            "sweep.yaml:4: strategies: keys must be plain names");
   EXPECT_EQ(errorOf("maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: [1, 0]\n"),
             "sweep.yaml:3: team_sizes: must be between 1 and 100000");
   EXPECT_EQ(errorOf("maps: [m.txt]\nteam_sizes: [1]\n"),

@@ -24,11 +24,13 @@ class InputError : public std::runtime_error {
   InputError(const std::string& file, const std::string& message, int line = 0, int column = 0);
 
   const std::string& file() const { return file_; }
+  const std::string& message() const { return message_; }  ///< without the file and line
   int line() const { return line_; }      ///< 1-based, 0 when not applicable
   int column() const { return column_; }  ///< 1-based, 0 when not applicable
 
  private:
   std::string file_;
+  std::string message_;
   int line_;
   int column_;
 };

@@ -46,9 +46,29 @@ Scenario parseScenario(std::string_view yaml_text, std::string_view name,
 /// Reads and parses a scenario file. Throws InputError.
 Scenario loadScenario(const std::filesystem::path& path);
 
+/// Sets one key of `scenario` by its name in the file format above, dotted (`robots.range`,
+/// `robots.unicycle.turn_rate`, `strategy`, `strategy.theta`, `seed`, `limits.max_iterations`,
+/// `map`, `output.dir`, ...), from YAML value text (`3`, `auto`, `unicycle`, `[[1, 2], [3, 4]]`),
+/// with the checks and ranges of the file reader; this is how the command line's flags apply.
+/// As in a file, `robots.count` alone replaces the starts by random ones, and a different
+/// `strategy` drops the previous strategy's tunables. Does not run validateConfig (the caller
+/// does, once all keys are set). Throws InputError "where: key: what is wrong"; `where` names
+/// the source (e.g. the flag), and leaves `scenario` unchanged. A relative `map` is resolved against `base_dir`.
+void setScenarioKey(Scenario& scenario, std::string_view key, std::string_view value,
+                    std::string_view where, const std::filesystem::path& base_dir = {});
+
+/// The scenario as YAML in the format above, every key written, numbers in shortest round-trip
+/// form: parseScenario of the text gives the same configuration bit for bit. The map path is
+/// written relative to `base_dir` when that is given, else as stored.
+std::string formatScenario(const Scenario& scenario, const std::filesystem::path& base_dir = {});
+/// Writes formatScenario atomically to `path` (map path relative to the file's directory).
+/// Throws OutputError.
+void saveScenario(const std::filesystem::path& path, const Scenario& scenario);
+
 /// Parses "auto" or a number for DisCoverage's sigma: "auto" gives 0 (adaptive).
 std::optional<double> parseSigma(std::string_view text);
-/// Parses "x,y;x,y;..." (optionally "x,y,heading"). Throws InputError naming `what`.
-void parseStartList(std::string_view text, std::string_view what, SimConfig& config);
+/// The command line's start list "x,y;x,y" (optionally "x,y,heading") as the YAML value of
+/// `robots.starts`: "[[x,y], [x,y]]". Checked when set.
+std::string startListYaml(std::string_view text);
 
 }  // namespace dc::io

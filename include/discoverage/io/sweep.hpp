@@ -14,16 +14,17 @@
 //   speeds: [0.1]                   # v [m/iteration]; a number or a list
 //   starts: 10                      # seeded random start configurations per (map, team size)
 //   seed: 1                         # base seed
-//   robot_radius: 0.0               # [m]
-//   dynamics: integrator            # integrator | unicycle
-//   unicycle: {turn_rate: 0.5, heading_tolerance: 0.2, gain: 0.5,
-//              heading_noise: 0, position_noise: 0}
+//   robots:                         # as in scenario files, but only these keys:
+//     radius: 0.0                   # [m]
+//     dynamics: integrator          # integrator | unicycle
+//     unicycle: {turn_rate: 0.5, heading_tolerance: 0.2, gain: 0.5,
+//                heading_noise: 0, position_noise: 0}
 //   geodesic: octile                # octile | any-angle
 //   limits: {max_iterations: 20000, stall_iterations: 0, coverage_iterations: 0}
 //
-// The sections unicycle, geodesic and limits and the names of dynamics read exactly as in scenario
-// files (one reader); the robot settings sit at the top level because ranges, speeds and team
-// sizes are lists here (the axes of the sweep), where a scenario has one robots: value each.
+// The robots, geodesic and limits sections read exactly as in scenario files (one reader, the
+// same key names); team size, range and speed are lists here (the axes of the sweep), so they
+// are team_sizes, ranges and speeds, and robots: holds the rest.
 //
 // Required: maps, strategies, team_sizes. Defaults: ranges 2, speeds 0.1, starts 1, seed 1, and
 // the SimConfig defaults for the rest. Variant label: the name alone without tunables, else
