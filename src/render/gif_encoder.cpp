@@ -6,7 +6,9 @@
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
-#include <stdexcept>
+#include <cstdio>
+#include <exception>
+#include <new>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -63,15 +65,33 @@ int distance2(std::uint32_t a, std::uint32_t b) {
   return dr * dr + dg * dg + db * db;
 }
 
+// What giflib writes through: the caller's sink, and the exception it threw, kept here because an
+// exception must not unwind through giflib's C frames.
+struct SinkState {
+  GifEncoder::Sink sink;
+  std::exception_ptr error;
+};
+
 int giflibOutput(GifFileType* gif, const GifByteType* data, int length) {
-  auto* sink = static_cast<GifEncoder::Sink*>(gif->UserData);
-  (*sink)(std::span<const std::uint8_t>(data, static_cast<std::size_t>(length)));
+  auto* state = static_cast<SinkState*>(gif->UserData);
+  if (state->error) return 0;
+  try {
+    state->sink(std::span<const std::uint8_t>(data, static_cast<std::size_t>(length)));
+  } catch (...) {
+    state->error = std::current_exception();
+    return 0;  // a short write: giflib reports E_GIF_ERR_WRITE_FAILED
+  }
   return length;
 }
 
-[[noreturn]] void fail(const char* what, int code) {
+// The sink's own exception goes on to the caller; giflib's only other failure with valid
+// arguments is memory. Anything else is a bug here, not an outcome a caller could handle.
+[[noreturn]] void fail(const SinkState& state, const char* what, int code) {
+  if (state.error) std::rethrow_exception(state.error);
+  if (code == E_GIF_ERR_NOT_ENOUGH_MEM) throw std::bad_alloc();
   const char* msg = GifErrorString(code);
-  throw std::runtime_error(std::string("GIF encoder: ") + what + ": " + (msg ? msg : "unknown error"));
+  std::fprintf(stderr, "GIF encoder: %s: %s\n", what, msg ? msg : "unknown error");
+  std::abort();
 }
 
 }  // namespace
@@ -99,7 +119,7 @@ std::uint32_t gifPaletteColour(int index) {
 }
 
 struct GifEncoder::Impl {
-  Sink sink;
+  SinkState out;
   GifFileType* gif = nullptr;
   int width = 0, height = 0;
   std::vector<GifByteType> previous, current;
@@ -109,12 +129,12 @@ struct GifEncoder::Impl {
 
 GifEncoder::GifEncoder(int width, int height, Sink sink) : impl_(std::make_unique<Impl>()) {
   assert(width > 0 && height > 0 && width <= 65535 && height <= 65535 && sink);
-  impl_->sink = std::move(sink);
+  impl_->out.sink = std::move(sink);
   impl_->width = width;
   impl_->height = height;
   int err = 0;
-  impl_->gif = EGifOpen(&impl_->sink, giflibOutput, &err);
-  if (!impl_->gif) fail("open", err);
+  impl_->gif = EGifOpen(&impl_->out, giflibOutput, &err);
+  if (!impl_->gif) fail(impl_->out, "open", err);
   EGifSetGifVersion(impl_->gif, true);
   std::array<GifColorType, 256> map{};
   for (int i = 0; i < 256; ++i) {
@@ -124,13 +144,13 @@ GifEncoder::GifEncoder(int width, int height, Sink sink) : impl_(std::make_uniqu
   ColorMapObject* cmap = GifMakeMapObject(256, map.data());
   const int ok = EGifPutScreenDesc(impl_->gif, width, height, 8, gifPaletteIndex(colours::kBackground), cmap);
   GifFreeMapObject(cmap);
-  if (ok != GIF_OK) fail("screen descriptor", impl_->gif->Error);
+  if (ok != GIF_OK) fail(impl_->out, "screen descriptor", impl_->gif->Error);
   // NETSCAPE2.0 application extension: loop for ever.
   const GifByteType loop[3] = {1, 0, 0};
   if (EGifPutExtensionLeader(impl_->gif, APPLICATION_EXT_FUNC_CODE) != GIF_OK ||
       EGifPutExtensionBlock(impl_->gif, 11, "NETSCAPE2.0") != GIF_OK ||
       EGifPutExtensionBlock(impl_->gif, 3, loop) != GIF_OK || EGifPutExtensionTrailer(impl_->gif) != GIF_OK)
-    fail("loop extension", impl_->gif->Error);
+    fail(impl_->out, "loop extension", impl_->gif->Error);
 }
 
 GifEncoder::~GifEncoder() {
@@ -171,12 +191,12 @@ void GifEncoder::addFrame(const Raster& frame, int delay_cs) {
   GifByteType ext[4];
   const std::size_t len = EGifGCBToExtension(&gcb, ext);
   if (EGifPutExtension(m.gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(len), ext) != GIF_OK)
-    fail("graphics control", m.gif->Error);
+    fail(impl_->out, "graphics control", m.gif->Error);
   const int w = x1 - x0 + 1, h = y1 - y0 + 1;
-  if (EGifPutImageDesc(m.gif, x0, y0, w, h, false, nullptr) != GIF_OK) fail("image descriptor", m.gif->Error);
+  if (EGifPutImageDesc(m.gif, x0, y0, w, h, false, nullptr) != GIF_OK) fail(impl_->out, "image descriptor", m.gif->Error);
   for (int y = y0; y <= y1; ++y)
     if (EGifPutLine(m.gif, &m.current[static_cast<std::size_t>(y) * m.width + x0], w) != GIF_OK)
-      fail("image data", m.gif->Error);
+      fail(impl_->out, "image data", m.gif->Error);
   m.previous.swap(m.current);
   ++frames_;
 }
@@ -188,7 +208,7 @@ void GifEncoder::finish() {
   int err = 0;
   GifFileType* gif = m.gif;
   m.gif = nullptr;
-  if (EGifCloseFile(gif, &err) != GIF_OK) fail("close", err);
+  if (EGifCloseFile(gif, &err) != GIF_OK) fail(impl_->out, "close", err);
 }
 
 }  // namespace dc::render

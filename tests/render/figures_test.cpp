@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "discoverage/core/sensor.hpp"
 #include "discoverage/render/figures.hpp"
 #include "discoverage/render/gif_encoder.hpp"
@@ -76,6 +78,22 @@ TEST(Gif, StreamsValidFramesWithAFixedPalette) {
   EXPECT_EQ(out[6] | out[7] << 8, 5);
   EXPECT_EQ(out[8] | out[9] << 8, 3);
   EXPECT_EQ(out.back(), 0x3B);
+}
+
+struct DiskFull : std::runtime_error {
+  DiskFull() : std::runtime_error("disk full") {}
+};
+
+TEST(Gif, TheSinksExceptionReachesTheCaller) {
+  bool full = false;
+  GifEncoder gif(4, 4, [&](std::span<const std::uint8_t>) {
+    if (full) throw DiskFull();
+  });
+  Raster frame{4, 4, std::vector<std::uint32_t>(16, 0xFFFFFFFF)};
+  gif.addFrame(frame, 5);
+  full = true;
+  frame.argb[5] = 0xFF000000;
+  EXPECT_THROW(gif.addFrame(frame, 5), DiskFull);
 }
 
 }  // namespace

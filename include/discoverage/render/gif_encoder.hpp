@@ -14,6 +14,9 @@
 
 namespace dc::render {
 
+/// An exception thrown by the sink (e.g. a full disk) leaves the call that was writing — the
+/// constructor, addFrame or finish — as that same exception; running out of memory throws
+/// std::bad_alloc. After either, the encoder may only be destroyed.
 class GifEncoder {
  public:
   using Sink = std::function<void(std::span<const std::uint8_t>)>;
