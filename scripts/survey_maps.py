@@ -17,7 +17,7 @@ import sys
 def run_one(binary, yaml, robots, strategy, out_root, extra):
     out = out_root / f"{yaml.stem}-{strategy}-{robots}r"
     cmd = [binary, "run", "--map", str(yaml), "--robots", str(robots), "--strategy", strategy,
-           "--seed", "1", "--out", str(out), "-q"] + extra
+           "--seed", "1", "--out", str(out), "--overwrite", "-q"] + extra
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         return dict(map=yaml.stem, robots=robots, strategy=strategy, error=proc.stderr.strip())

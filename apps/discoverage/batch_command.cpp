@@ -11,6 +11,7 @@
 #include <unordered_set>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "report_plots.hpp"
 #include "discoverage/io/batch_output.hpp"
 #include "discoverage/io/batch_report.hpp"
@@ -40,7 +41,12 @@ struct ReportOptions {
 
 // Writes report.md / report.csv and the plots of `dir` from its runs.csv and curves; returns the
 // number of runs reported.
-std::size_t writeDirectoryReport(const std::filesystem::path& dir) {
+struct ReportWritten {
+  std::size_t runs = 0;
+  std::size_t plot_groups = 0;
+};
+
+ReportWritten writeDirectoryReport(const std::filesystem::path& dir) {
   const io::RunsTable table = io::readRunsCsv(io::runsCsvPath(dir));
   io::ReportContext context;
   context.title = dir.string();
@@ -51,7 +57,7 @@ std::size_t writeDirectoryReport(const std::filesystem::path& dir) {
         sweepSize(io::parseSweep(io::readFileText(sweep), sweep.string(), dir).spec);
   const std::vector<io::ReportPlotLinks> plots = writeReportPlots(dir, table.records);
   io::writeReport(dir, summarizeBatch(table.records), context, plots);
-  return table.records.size();
+  return {table.records.size(), plots.size()};
 }
 
 std::string duration(double seconds) {
@@ -123,7 +129,7 @@ int executeBatch(const BatchOptions& o) {
   });
   if (progress && !todo.empty()) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::size_t reported = writeDirectoryReport(o.out);
+  const std::size_t reported = writeDirectoryReport(o.out).runs;
   if (!o.quiet) {
     std::printf(
         "batch: %zu run(s) done in %s on %d thread(s), %zu already done; shard %d/%d has %zu of "
@@ -212,7 +218,7 @@ std::function<int()> addBatchCommands(CLI::App& app) {
   batch->add_option("--out", b->out, "Output directory (must be new or empty unless --resume)")
       ->required();
   batch->add_option("--jobs,-j", b->jobs, "Worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveWhole());
   batch->add_option("--shard", b->shard,
                     "Run only slice K of N (1-based), runs with index mod N = K - 1");
   batch->add_flag("--resume", b->resume,
@@ -246,10 +252,14 @@ std::function<int()> addBatchCommands(CLI::App& app) {
     if (batch->parsed()) return executeBatch(*b);
     if (merge->parsed()) return executeMerge(*m);
     if (report->parsed()) {
-      const std::size_t n = writeDirectoryReport(r->dir);
+      std::error_code ec;
+      if (!std::filesystem::exists(io::runsCsvPath(r->dir), ec) &&
+          !std::filesystem::exists(io::sweepCopyPath(r->dir), ec))
+        throw io::InputError(r->dir, "not a batch output directory (it has no runs.csv and no sweep.yaml)");
+      const ReportWritten w = writeDirectoryReport(r->dir);
       if (!r->quiet)
-        std::printf("report: %zu runs, wrote %s/report.md, report.csv and plots/\n", n,
-                    r->dir.c_str());
+        std::printf("report: %zu runs, wrote %s/report.md and report.csv%s\n", w.runs, r->dir.c_str(),
+                    w.plot_groups > 0 ? " and plots/" : "");
       return 0;
     }
     return -1;

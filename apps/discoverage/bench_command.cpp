@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/scenario.hpp"
@@ -77,12 +78,12 @@ std::function<int()> addBenchCommand(CLI::App& app) {
   cmd->add_option("--strategy", opts->strategy, "Exploration strategy")
       ->check(CLI::IsMember(names));
   cmd->add_option("--robots", opts->robots, "Number of robots at random seeded starts")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveWhole());
   cmd->add_option("--iterations", opts->iterations,
                   "Iteration cap per run (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveWhole());
   cmd->add_option("--repeat", opts->repeat, "Complete runs (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveWhole());
   cmd->add_option("--seed", opts->seed, "Seed for random starts and noise");
   cmd->add_flag("--json", opts->json, "Print one JSON object instead of the table");
   return [cmd, opts] { return executeBench(cmd, *opts); };

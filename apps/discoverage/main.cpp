@@ -1,6 +1,9 @@
 // discoverage: command line entry point.
 
 #include <iostream>
+#include <regex>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "render_command.hpp"
@@ -27,7 +30,23 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::string what = e.what();
+    // CLI11 reports an unknown command as a missing one.
+    if (what == "A subcommand is required" && argc > 1 && argv[1][0] != '-')
+      what = std::string("unknown command '") + argv[1] + "'";
+    else if (what == "A subcommand is required")
+      what = "a command is required";
+    // "--range: 1 required METRES missing"
+    if (std::smatch found; std::regex_match(what, found, std::regex(R"((\S+): \d+ required (\S+) missing)")))
+      what = found[1].str() + ": expected a value (" + found[2].str() + ")";
+    std::cerr << "discoverage: error: " << what << "\n";
+    if (const std::vector<CLI::App*> given = app.get_subcommands(); !given.empty()) {
+      std::cerr << "(`discoverage " << given.front()->get_name() << " --help` lists its options)\n";
+    } else {
+      std::string commands;
+      for (const CLI::App* sub : app.get_subcommands({})) commands += (commands.empty() ? "" : ", ") + sub->get_name();
+      std::cerr << "(commands: " << commands << "; `discoverage COMMAND --help` describes each)\n";
+    }
     return 2;
   }
   try {

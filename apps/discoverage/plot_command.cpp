@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "discoverage/io/atomic_file.hpp"
 #include "discoverage/io/csv_table.hpp"
 #include "discoverage/io/errors.hpp"
@@ -126,9 +127,9 @@ std::function<int()> addPlotCommand(CLI::App& app) {
   points->excludes(both);
   cmd->add_option("--width", o->width,
                   "Image width [px] (default 800; 200..8000; a pdf page is measured in pt)")
-      ->check(CLI::Range(200, 8000));
+      ->check(wholeBetween(200, 8000));
   cmd->add_option("--height", o->height, "Image height [px] (default 500; 200..8000)")
-      ->check(CLI::Range(200, 8000));
+      ->check(wholeBetween(200, 8000));
   cmd->add_option("--out", o->out,
                   "Output file; its extension picks the format: .png, .svg or .pdf (missing "
                   "directories are\n"

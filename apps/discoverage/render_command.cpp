@@ -2,6 +2,8 @@
 
 #include "render_command.hpp"
 
+#include "option_checks.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -154,13 +156,13 @@ std::shared_ptr<RunRenderHooks> addRunRenderOptions(CLI::App* run) {
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
   run->add_option("--snapshots", o.snapshots,
                   "Write snapshots/iter_NNNNNN.<format> (map picture) every K iterations, and of the final state")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveWhole());
   run->add_flag("--animate", o.animate,
                 "Write run.gif, an animated GIF of the map (frames encoded as the run goes; the final frame is held 2 s)");
   run->add_option("--animate-every", o.animate_every,
                   "A GIF frame every K iterations (default: chosen from the theoretical optimum so that a typical "
                   "run has at most ~300 frames; longer runs then double the step at 300 frames and every 100 after)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveWhole());
   return hooks;
 }
 
@@ -187,6 +189,10 @@ int executeRender(const RenderOptions& o) {
       throw io::InputError(map_path.string(), "the run's trajectory leaves the free cells of this map: wrong --map?");
   if (o.robot < 0 || o.robot >= run.robot_count)
     throw io::InputError("--robot", "expected 0.." + std::to_string(run.robot_count - 1));
+  const int last_iteration = static_cast<int>(run.metrics.size()) - 1;
+  if (o.iteration > last_iteration)
+    throw io::InputError("--iteration", "the run has iterations 0 to " + std::to_string(last_iteration) + ", got " +
+                                            std::to_string(o.iteration));
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   if (progress) std::fprintf(stderr, "replaying %zu iterations...", run.metrics.size());
   const ReplayedState state = replayState(truth, run.config, run.trajectory, run.robot_count, o.iteration);
@@ -256,14 +262,14 @@ std::function<int()> addRenderCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Directory for the pictures (default: RUN_DIR)");
   cmd->add_option("--iteration", o->iteration,
                   "Draw the state after this iteration (default: the last; the progress plot stops there too)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeWhole());
   cmd->add_flag("--objective", o->objective,
                 "Also write objective_iterNNNNNN_robotR.<format>: DisCoverage's H*(delta) of --robot at that "
                 "iteration, with the heading it chose (discoverage runs only)");
   cmd->add_flag("--star", o->star,
                 "Also write star_iterNNNNNN_robotR.<format>: --robot's frontier cells, their geodesic paths and "
                 "their star-shaped transforms q* = T_p(q)");
-  cmd->add_option("--robot", o->robot, "Robot of --objective and --star (default 0)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--robot", o->robot, "Robot of --objective and --star (default 0)")->check(nonNegativeWhole());
   cmd->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   return [o] { return executeRender(*o); };
 }

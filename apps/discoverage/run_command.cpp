@@ -56,10 +56,18 @@ struct RunOptions {
   std::vector<std::string> params, sets;
   std::string out;
   bool out_given = false;
+  bool overwrite = false;
   bool quiet = false;
 };
 
 bool given(CLI::App* cmd, const char* name) { return cmd->count(name) > 0; }
+
+bool holdsRunOutputs(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const char* name : {"summary.json", "metrics.csv", "trajectories.csv"})
+    if (std::filesystem::exists(dir / name, ec)) return true;
+  return false;
+}
 
 // "KEY=VALUE" of --param and --set.
 std::pair<std::string, std::string> keyValue(const std::string& text, const char* flag, const char* example) {
@@ -107,13 +115,17 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   Simulation& sim = *made.value();
 
   std::filesystem::path out_dir = o.out;
-  if (!o.out_given) {
-    if (scenario.output_dir) {
-      out_dir = *scenario.output_dir;
-    } else {
-      out_dir = std::filesystem::path("runs") /
-                (scenario.map_path.stem().string() + "-" + c.strategy + "-seed" + std::to_string(c.seed));
-    }
+  if (!o.out_given && scenario.output_dir) out_dir = *scenario.output_dir;
+  if (out_dir.empty()) {
+    // The default name never replaces an earlier run: the next free "-2", "-3", ... is taken.
+    const std::string stem =
+        "runs/" + scenario.map_path.stem().string() + "-" + c.strategy + "-seed" + std::to_string(c.seed);
+    out_dir = stem;
+    for (int k = 2; holdsRunOutputs(out_dir); ++k) out_dir = stem + "-" + std::to_string(k);
+  } else if (!o.overwrite && holdsRunOutputs(out_dir)) {
+    throw io::InputError(o.out_given ? "--out" : scenario_path.string() + ": output.dir",
+                         out_dir.string() + " holds an earlier run; pass --overwrite to replace it, or choose "
+                                            "another directory");
   }
 
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
@@ -173,8 +185,13 @@ std::function<int()> addRunCommand(CLI::App& app) {
                   "see README); "
                   "applied after the other flags, in order")
       ->type_name("KEY=VALUE");
-  cmd->add_option("--out", opts->out, "Output directory (default runs/<map>-<strategy>-seed<seed>)")
+  cmd->add_option("--out", opts->out,
+                  "Output directory (default runs/<map>-<strategy>-seed<seed>, or the next free "
+                  "runs/<map>-<strategy>-seed<seed>-N when that holds an earlier run)")
       ->each([opts](const std::string&) { opts->out_given = true; });
+  cmd->add_flag("--overwrite", opts->overwrite,
+                "Replace the run in --out (or the scenario's output.dir); without it, a directory holding "
+                "an earlier run is an error");
   cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success");
   auto render = addRunRenderOptions(cmd);
   return [cmd, opts, render] { return execute(cmd, *opts, *render); };

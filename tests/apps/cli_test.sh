@@ -33,6 +33,14 @@ check "seed beyond 2^64-1" expect_exit 2 "--seed: seed: expected a whole number"
 check "unknown --set key" expect_exit 2 "--set: robots.rnage: unknown key" run --map "$map" --set robots.rnage=1 --out "$tmp/e"
 check "empty --out" expect_exit 2 "--out: the output directory is empty" run --map "$map" --out ""
 check "--set reaches any key" bash -c "'$bin' run --map '$map' --range 0.4 --start '0.55,0.25' --dynamics unicycle --set robots.unicycle.turn_rate=0.8 --set limits.max_iterations=7 --out '$tmp/set' -q && grep -q '\"turn_rate\": 0.8' '$tmp/set/summary.json' && grep -q '\"iterations\": 7' '$tmp/set/summary.json'"
+check "an earlier run is not replaced" expect_exit 2 "--out: $tmp/a holds an earlier run; pass --overwrite" run --map "$map" --range 0.4 --start "0.55,0.25" --out "$tmp/a" -q
+check "--overwrite replaces it" "$bin" run --map "$map" --range 0.4 --start "0.55,0.25" --max-iterations 3 --out "$tmp/a" --overwrite -q
+check "the default name takes the next free one" bash -c "mkdir -p '$tmp/cwd' && cd '$tmp/cwd' && '$bin' run --map '$map' --range 0.4 --max-iterations 2 -q && '$bin' run --map '$map' --range 0.4 --max-iterations 2 -q && test -s runs/two_rooms-discoverage-seed1/summary.json && test -s runs/two_rooms-discoverage-seed1-2/summary.json"
+check "unknown command" expect_exit 2 "^discoverage: error: unknown command 'frobnicate'$" frobnicate
+check "option errors in words" expect_exit 2 "^discoverage: error: --iterations: expected a whole number >= 1, got '0'$" bench --iterations 0
+check "option value missing" expect_exit 2 "^discoverage: error: --range: expected a value (METRES)$" run --range
+check "render beyond the last iteration" expect_exit 2 "--iteration: the run has iterations 0 to" render "$tmp/a" --iteration 99999999 --out "$tmp/e"
+check "report of a directory that is no batch" bash -c "mkdir -p '$tmp/empty' && ! '$bin' report '$tmp/empty' 2>'$tmp/report.err'; grep -q 'not a batch output directory' '$tmp/report.err' && test ! -e '$tmp/empty/report.md'"
 check "missing map" expect_exit 2 "" run --map "$tmp/nope.yaml" --out "$tmp/e"
 check "nothing written on error" test ! -e "$tmp/e"
 check "help" expect_exit 0 "--strategy" run --help
