@@ -32,7 +32,7 @@ AtomicFileStream::AtomicFileStream(const std::filesystem::path& path) : path_(pa
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
   static std::atomic<unsigned> counter{0};
   for (int attempt = 0; fd_ < 0; ++attempt) {
-    tmp_ = dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + ".s" +
+    tmp_ = dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
                   std::to_string(counter.fetch_add(1)));
     fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd_ < 0 && (errno != EEXIST || attempt > 100)) {
@@ -70,6 +70,15 @@ void AtomicFileStream::commit() {
   if (::close(fd) != 0) fail(path_, "close failed", errno);
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) fail(path_, "rename failed", errno);
   committed_ = true;
+  // The new directory entry must survive a crash too. The file is already visible under its
+  // name, so a failure here is reported but undoes nothing.
+  const std::filesystem::path dir = path_.has_parent_path() ? path_.parent_path() : ".";
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd < 0) fail(dir, "cannot open the directory to fsync it", errno);
+  const int synced = ::fsync(dir_fd);
+  const int err = errno;
+  ::close(dir_fd);
+  if (synced != 0) fail(dir, "fsync of the directory failed", err);
 }
 
 }  // namespace dc::io

@@ -12,7 +12,8 @@ namespace dc::io {
 void createDirectories(const std::filesystem::path& dir);
 
 /// A file written in pieces to a temporary file next to `path` and renamed over `path` by commit()
-/// (after fsync), so readers never see a partial file. Destroyed without commit(), the temporary
+/// (after fsync of the file; the directory is fsynced after the rename), so readers never see a
+/// partial file and a committed file survives a crash. Destroyed without commit(), the temporary
 /// file is removed and `path` stays as it was. Throws OutputError naming `path` on any failure.
 class AtomicFileStream {
  public:
