@@ -72,11 +72,12 @@ struct Window {
 };
 
 // Cells whose square can meet the closed disk of radius rg (grid units) around pg.
+// Clamped in floating point before the conversion: a range of many more cells than an int holds
+// (a huge range on a fine map) must give the whole grid, not an overflow.
 Window windowAround(Vec2 pg, double rg, int w, int h) {
-  return {std::max(0, static_cast<int>(std::floor(pg.x - rg)) - 1),
-          std::max(0, static_cast<int>(std::floor(pg.y - rg)) - 1),
-          std::min(w - 1, static_cast<int>(std::floor(pg.x + rg)) + 1),
-          std::min(h - 1, static_cast<int>(std::floor(pg.y + rg)) + 1)};
+  const auto cell = [](double v, int max) { return v <= 0.0 ? 0 : v >= max ? max : static_cast<int>(v); };
+  return {cell(std::floor(pg.x - rg) - 1.0, w - 1), cell(std::floor(pg.y - rg) - 1.0, h - 1),
+          cell(std::floor(pg.x + rg) + 1.0, w - 1), cell(std::floor(pg.y + rg) + 1.0, h - 1)};
 }
 
 bool observeSeen(const TruthMap& truth, int index, BeliefMap& belief) {
@@ -253,7 +254,7 @@ int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 
   }
   ++scratch.table_calls;
 
-  const int bins = std::clamp(static_cast<int>(std::ceil(kBinsPerRangeCell * rg)), kMinBins, kMaxBins);
+  const int bins = static_cast<int>(std::clamp(std::ceil(kBinsPerRangeCell * rg), double(kMinBins), double(kMaxBins)));
   // The margins kEps dwarf the rounding of a product by the inverse instead of a division.
   const double inv_bin_width = bins / 4.0;
   buf.clear_dist.assign(static_cast<std::size_t>(bins), kInf);

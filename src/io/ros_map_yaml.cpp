@@ -146,12 +146,14 @@ RosMapMetadata parseRosMapYaml(std::string_view yaml_text, const std::string& na
       m.image = value.Scalar();
     } else if (key == "resolution") {
       m.resolution = r.number(value, key);
-      if (!(m.resolution > 0.0))
-        r.fail(value, "'resolution' must be > 0 [m per pixel], got " + value.Scalar());
+      if (!(m.resolution >= kMinResolution && m.resolution <= kMaxResolution))
+        r.fail(value, "'resolution' must be from 1e-06 to 1e+06 [m per pixel], got " + value.Scalar());
     } else if (key == "origin") {
       if (!value.IsSequence() || value.size() != 3)
         r.fail(value, "'origin' must be a list [x, y, yaw] of 3 numbers");
       m.origin = {r.number(value[0], "origin x"), r.number(value[1], "origin y")};
+      if (std::abs(m.origin.x) > kMaxOriginMagnitude || std::abs(m.origin.y) > kMaxOriginMagnitude)
+        r.fail(value, "'origin' must lie within 1e9 m of (0, 0) in x and y");
       if (r.number(value[2], "origin yaw") != 0.0)
         r.fail(value[2], "'origin' yaw must be 0: rotated maps are not supported (got " +
                              value[2].Scalar() + " rad; see docs/conventions.md)");

@@ -197,6 +197,12 @@ Sweep parseSweep(std::string_view yaml_text, std::string_view name,
     spec.speeds = list<double>(name, root["speeds"], "speeds", [&](const YAML::Node& n) {
       return number(name, n, "speeds", false);
     });
+  for (const double speed : spec.speeds)
+    for (const double range : spec.ranges)
+      if (speed > range)
+        fail(name, root["speeds"] ? root["speeds"] : root["ranges"], "speeds",
+             "speed " + detail::formatDouble(speed) + " m per iteration exceeds the sensing range " +
+                 detail::formatDouble(range) + " m: a robot would pass cells it never senses");
   if (root["starts"]) spec.starts = whole(name, root["starts"], "starts", 1, 1'000'000);
   if (root["seed"])
     spec.seed =

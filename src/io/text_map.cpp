@@ -1,5 +1,6 @@
 #include "discoverage/io/text_map.hpp"
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -68,8 +69,8 @@ TruthMap parseTextMap(std::string_view text, const std::string& name) {
       if (key == "resolution") {
         if (resolution) throw InputError(name, "duplicate key 'resolution'", line_no, 1);
         const auto v = detail::parseFiniteDouble(value);
-        if (!v || !(*v > 0.0))
-          throw InputError(name, "'resolution' must be a number > 0 [m], got '" +
+        if (!v || !(*v >= kMinResolution && *v <= kMaxResolution))
+          throw InputError(name, "'resolution' must be a number from 1e-06 to 1e+06 [m], got '" +
                                      std::string(value) + "'", line_no);
         resolution = *v;
       } else if (key == "origin") {
@@ -80,8 +81,8 @@ TruthMap parseTextMap(std::string_view text, const std::string& name) {
           x = detail::parseFiniteDouble(value.substr(0, split));
           y = detail::parseFiniteDouble(trim(value.substr(split)));
         }
-        if (!x || !y)
-          throw InputError(name, "'origin' must be two numbers 'x y' [m], got '" +
+        if (!x || !y || std::abs(*x) > kMaxOriginMagnitude || std::abs(*y) > kMaxOriginMagnitude)
+          throw InputError(name, "'origin' must be two numbers 'x y' [m] within 1e9 m of 0, got '" +
                                      std::string(value) + "'", line_no);
         origin = Vec2{*x, *y};
       } else {

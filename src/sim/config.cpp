@@ -14,6 +14,9 @@ Status validateConfig(const SimConfig& c) {
     e << "range: sensing range must be a positive number of metres (got " << c.sensor_range << ")";
   else if (!(c.speed > 0.0 && std::isfinite(c.speed)))
     e << "speed: must be a positive number of metres per iteration (got " << c.speed << ")";
+  else if (c.speed > c.sensor_range)
+    e << "speed: must not exceed the sensing range (" << c.speed << " m per iteration > range " << c.sensor_range
+      << " m): the robot would pass cells it never senses";
   else if (!(c.robot_radius >= 0.0 && std::isfinite(c.robot_radius)))
     e << "robot_radius: must be >= 0 m (got " << c.robot_radius << ")";
   else if (c.max_iterations < 0)
@@ -25,14 +28,15 @@ Status validateConfig(const SimConfig& c) {
   else if (!c.start_headings.empty() && c.start_headings.size() != c.starts.size())
     e << "start headings: " << c.start_headings.size() << " given for " << c.starts.size()
       << " start positions";
-  else if (!(c.unicycle.turn_rate > 0.0))
+  else if (!(c.unicycle.turn_rate > 0.0 && std::isfinite(c.unicycle.turn_rate)))
     e << "unicycle.turn_rate: must be > 0 rad/iteration (got " << c.unicycle.turn_rate << ")";
-  else if (!(c.unicycle.heading_tolerance >= 0.0))
+  else if (!(c.unicycle.heading_tolerance >= 0.0 && std::isfinite(c.unicycle.heading_tolerance)))
     e << "unicycle.heading_tolerance: must be >= 0 rad";
-  else if (!(c.unicycle.gain > 0.0))
+  else if (!(c.unicycle.gain > 0.0 && std::isfinite(c.unicycle.gain)))
     e << "unicycle.gain: must be > 0";
-  else if (!(c.unicycle.heading_noise >= 0.0) || !(c.unicycle.position_noise >= 0.0))
-    e << "unicycle noise: standard deviations must be >= 0";
+  else if (!(c.unicycle.heading_noise >= 0.0 && std::isfinite(c.unicycle.heading_noise)) ||
+           !(c.unicycle.position_noise >= 0.0 && std::isfinite(c.unicycle.position_noise)))
+    e << "unicycle noise: standard deviations must be finite and >= 0";
   if (e.str().empty()) return {};
   return Error{"configuration", e.str()};
 }
@@ -52,7 +56,9 @@ ControllerConfig controllerConfig(const SimConfig& c) {
 
 int effectiveStallLimit(const SimConfig& c, double w, double h) {
   if (c.stall_iterations > 0) return c.stall_iterations;
-  return std::max(200, static_cast<int>(std::ceil(2.0 * (w + h) / c.speed)));
+  // In floating point first: a tiny speed on a large map needs more iterations than an int holds.
+  const double crossing = std::ceil(2.0 * (w + h) / c.speed);
+  return crossing >= 1e9 ? 1'000'000'000 : std::max(200, static_cast<int>(crossing));
 }
 
 }  // namespace dc

@@ -31,6 +31,7 @@ namespace {
 // Resolves the starts and constructs; `config` has been validated, `strategy` is non-null.
 Result<std::unique_ptr<Simulation>> construct(TruthMap truth, const SimConfig& config,
                                               std::unique_ptr<Strategy> strategy) {
+  if (Status g = validateGeometry(truth.geometry); !g) return g.error();
   Result<std::vector<Vec2>> starts = resolveStarts(truth, config);
   if (!starts) return starts.error();
   return std::make_unique<Simulation>(std::move(truth), config, std::move(starts).value(),

@@ -174,6 +174,25 @@ TEST(Sensor, WallHidesTheRoomBehindIt) {
   EXPECT_EQ(belief.knownFreeCount(), 9);
 }
 
+TEST(Sensor, ARangeOfMoreCellsThanAnIntHoldsSeesTheWholeRoom) {
+  // 1e12 m on 1 µm cells is 1e18 cells of range: the window is clamped before any conversion.
+  TruthMap truth = test::drawTruth({
+      "#####",
+      "#...#",
+      "#...#",
+      "#####",
+  });
+  truth.geometry.resolution = 1e-6;
+  const auto blocking = blockingMask(truth);
+  BeliefMap belief(truth.geometry), reference(truth.geometry);
+  SensorScratch scratch;
+  sense(truth, blocking, truth.geometry.cellCentre(Cell{2, 1}), 1e12, belief, scratch);
+  sense(truth, blocking, truth.geometry.cellCentre(Cell{2, 1}), 1e-5, reference, scratch);  // 10 cells
+  EXPECT_TRUE(belief.knowledge() == reference.knowledge());
+  EXPECT_EQ(belief.knownCount(), 16);  // all but the four corners, hidden behind the walls
+  EXPECT_EQ(belief.knownFreeCount(), 6);
+}
+
 TEST(Sensor, VoidBlocksAndBecomesObstacle) {
   const TruthMap truth = test::drawTruth({
       "#######",

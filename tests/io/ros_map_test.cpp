@@ -74,9 +74,15 @@ TEST(RosYaml, ErrorsNameFileKeyAndLine) {
   expectInputError(parse(replaceLine("resolution", "resolutoin: 0.05")),
                    {"bad.yaml:2", "unknown key 'resolutoin'", "did you mean 'resolution'"});
   expectInputError(parse(replaceLine("resolution", "resolution: -0.05")),
-                   {"bad.yaml:2", "'resolution' must be > 0"});
+                   {"bad.yaml:2", "'resolution' must be from 1e-06 to 1e+06 [m per pixel]"});
   expectInputError(parse(replaceLine("resolution", "resolution: 0")),
-                   {"bad.yaml:2", "'resolution' must be > 0"});
+                   {"bad.yaml:2", "'resolution' must be from 1e-06 to 1e+06"});
+  expectInputError(parse(replaceLine("resolution", "resolution: 1e-300")),
+                   {"bad.yaml:2", "'resolution' must be from 1e-06 to 1e+06"});
+  expectInputError(parse(replaceLine("resolution", "resolution: 1e300")),
+                   {"bad.yaml:2", "'resolution' must be from 1e-06 to 1e+06"});
+  expectInputError(parse(replaceLine("origin", "origin: [1e308, 1e308, 0]")),
+                   {"bad.yaml:", "'origin' must lie within 1e9 m of (0, 0)"});
   expectInputError(parse(replaceLine("resolution", "resolution: fine")),
                    {"bad.yaml:2", "'resolution' must be a finite number", "fine"});
   expectInputError(parse(replaceLine("resolution", "resolution: .inf")),

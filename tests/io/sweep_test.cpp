@@ -82,6 +82,9 @@ TEST(Sweep, ErrorsNameFileLineAndKey) {
             "team_sizes, ranges, speeds, starts, seed, robots, geodesic, limits)");
   EXPECT_EQ(errorOf(base + "ranges: [1, -2]\n"), "sweep.yaml:4: ranges: must be > 0");
   EXPECT_EQ(errorOf(base + "ranges: [1, 1]\n"), "sweep.yaml:4: ranges: value listed twice");
+  EXPECT_EQ(errorOf(base + "ranges: [1, 0.3]\nspeeds: [0.5]\n"),
+            "sweep.yaml:5: speeds: speed 0.5 m per iteration exceeds the sensing range 0.3 m: a robot would "
+            "pass cells it never senses");
   EXPECT_EQ(errorOf(base + "starts: 0\n"), "sweep.yaml:4: starts: must be between 1 and 1000000");
   EXPECT_EQ(errorOf(base + "starts: many\n"), "sweep.yaml:4: starts: expected a whole number");
   EXPECT_EQ(errorOf(base + "limits: {max_iters: 3}\n"),

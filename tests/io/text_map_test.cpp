@@ -69,7 +69,9 @@ TEST(TextMap, ErrorsNameLineAndColumn) {
   expectInputError(parse("; c\n###\n#..#\n"),
                    {"bad.txt:3", "row has 4 cells, expected 3", "line 2"});
   expectInputError(parse("resolutoin: 0.1\n#\n"), {"bad.txt:1", "unknown header key 'resolutoin'"});
-  expectInputError(parse("resolution: -1\n#\n"), {"bad.txt:1", "'resolution' must be a number > 0"});
+  expectInputError(parse("resolution: -1\n#\n"), {"bad.txt:1", "'resolution' must be a number from 1e-06 to 1e+06"});
+  expectInputError(parse("resolution: 1e300\n#\n"), {"bad.txt:1", "'resolution' must be a number from 1e-06"});
+  expectInputError(parse("origin: 1e308 0\n#\n"), {"bad.txt:1", "'origin' must be two numbers 'x y' [m] within 1e9 m"});
   expectInputError(parse("resolution: abc\n#\n"), {"bad.txt:1", "abc"});
   expectInputError(parse("origin: 1\n#\n"), {"bad.txt:1", "'origin' must be two numbers"});
   expectInputError(parse("origin: 1 2 3\n#\n"), {"bad.txt:1", "'origin'"});

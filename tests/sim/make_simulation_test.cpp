@@ -73,6 +73,37 @@ TEST(MakeSimulation, ErrorsSayWhere) {
   EXPECT_EQ(makeSimulation(room(), threeRobots(), nullptr).error().where, "strategy");
 }
 
+TEST(MakeSimulation, NumbersOutsideWhatTheTypesHoldAreRefused) {
+  SimConfig fast = threeRobots();
+  fast.speed = 0.5;  // > range 0.3
+  Result<std::unique_ptr<Simulation>> made = makeSimulation(room(), fast);
+  ASSERT_FALSE(made.ok());
+  EXPECT_NE(made.error().message.find("speed: must not exceed the sensing range"), std::string::npos)
+      << made.error().message;
+  for (const double resolution : {1e-300, 1e300}) {
+    TruthMap odd = room();
+    odd.geometry.resolution = resolution;
+    made = makeSimulation(std::move(odd), threeRobots());
+    ASSERT_FALSE(made.ok());
+    EXPECT_EQ(made.error().where, "map");
+  }
+  TruthMap far = room();
+  far.geometry.origin = {1e308, 0.0};
+  made = makeSimulation(std::move(far), threeRobots());
+  ASSERT_FALSE(made.ok());
+  EXPECT_EQ(made.error().message, "origin must lie within 1e9 m of (0, 0) in x and y");
+}
+
+TEST(MakeSimulation, TheAutomaticStallLimitIsBoundedNotWrapped) {
+  SimConfig slow;
+  slow.speed = 1e-8;
+  EXPECT_EQ(effectiveStallLimit(slow, 20.0, 10.0), 1'000'000'000);
+  slow.speed = 1e-6;
+  EXPECT_EQ(effectiveStallLimit(slow, 20.0, 10.0), 60'000'000);
+  slow.speed = 10.0;
+  EXPECT_EQ(effectiveStallLimit(slow, 20.0, 10.0), 200);
+}
+
 TEST(MakeSimulation, TheRunNamesTheStrategyObjectNotTheConfig) {
   SimConfig c = threeRobots();
   c.strategy = "mindist";  // ignored: the object below decides

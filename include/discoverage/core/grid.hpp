@@ -15,9 +15,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "discoverage/core/geometry.hpp"
+#include "discoverage/core/result.hpp"
 
 namespace dc {
 
@@ -88,6 +90,12 @@ class Grid {
 
 /// Placement of a grid in the world: size in cells, cell edge length [m] and the world position
 /// [m] of the lower-left corner of cell (0, 0).
+/// Bounds every map satisfies (validateGeometry), so that areas, distances and cell coordinates
+/// stay finite and within int range: cell edges from 1 µm to 1000 km, origins within 1e9 m.
+inline constexpr double kMinResolution = 1e-6;  ///< [m]
+inline constexpr double kMaxResolution = 1e6;   ///< [m]
+inline constexpr double kMaxOriginMagnitude = 1e9;  ///< |origin.x|, |origin.y| [m]
+
 struct GridGeometry {
   int width = 0;
   int height = 0;
@@ -123,5 +131,18 @@ struct GridGeometry {
 
   friend bool operator==(const GridGeometry&, const GridGeometry&) = default;
 };
+
+/// Checks a map's geometry against the bounds above (size >= 1 x 1, at most 2^31 - 1 cells);
+/// the error (Error::where "map") names the value and the bound.
+inline Status validateGeometry(const GridGeometry& g) {
+  if (g.width < 1 || g.height < 1 || static_cast<std::int64_t>(g.width) * g.height > INT32_MAX)
+    return Error{"map", "the grid must have between 1 and 2^31 - 1 cells (" + std::to_string(g.width) + " x " +
+                            std::to_string(g.height) + ")"};
+  if (!(g.resolution >= kMinResolution && g.resolution <= kMaxResolution))
+    return Error{"map", "resolution must be from 1e-06 to 1e+06 m per cell (got " + std::to_string(g.resolution) + ")"};
+  if (!(std::abs(g.origin.x) <= kMaxOriginMagnitude && std::abs(g.origin.y) <= kMaxOriginMagnitude))
+    return Error{"map", "origin must lie within 1e9 m of (0, 0) in x and y"};
+  return {};
+}
 
 }  // namespace dc

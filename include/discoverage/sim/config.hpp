@@ -21,7 +21,7 @@ struct SimConfig {
   DynamicsKind dynamics = DynamicsKind::Integrator;
   UnicycleParams unicycle;
   double sensor_range = 2.0;  ///< r [m], > 0
-  double speed = 0.1;         ///< v [m/iteration], > 0
+  double speed = 0.1;         ///< v [m/iteration], > 0 and <= sensor_range (longer steps skip unsensed cells)
   double robot_radius = 0.0;  ///< [m] >= 0; obstacles are inflated by it for planning and motion
   DistanceMode distance_mode = DistanceMode::Octile;
   std::string strategy = "discoverage";
@@ -40,7 +40,7 @@ Status validateConfig(const SimConfig& config);
 ControllerConfig controllerConfig(const SimConfig& config);
 
 /// The stall limit actually used: `stall_iterations`, or when 0 twice the iterations needed to
-/// cross the map's width plus height at `speed`, at least 200.
+/// cross the map's width plus height at `speed`, at least 200 and at most 1e9.
 int effectiveStallLimit(const SimConfig& config, double map_width_m, double map_height_m);
 
 }  // namespace dc
