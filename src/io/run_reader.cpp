@@ -1,5 +1,6 @@
 #include "discoverage/io/run_reader.hpp"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
@@ -21,8 +22,8 @@ struct Csv {
   std::vector<std::vector<std::string_view>> rows;  // without the header
 };
 
-Csv readCsv(const std::filesystem::path& path, std::string_view header) {
-  Csv csv{path.string(), readFileText(path), {}};
+Csv readCsv(std::string name, std::string_view text, std::string_view header) {
+  Csv csv{std::move(name), std::string(text), {}};
   std::string_view rest = csv.text;
   int line = 0;
   bool first = true;
@@ -54,16 +55,18 @@ double number(const Csv& csv, std::size_t row, std::size_t col) {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
-    throw InputError(csv.name, "expected a number in column " + std::to_string(col + 1) + ", got '" + s + "'",
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
+    throw InputError(csv.name, "expected a finite number in column " + std::to_string(col + 1) + ", got '" + s + "'",
                      static_cast<int>(row) + 2, 0);
   return v;
 }
 
 int integer(const Csv& csv, std::size_t row, std::size_t col) {
   const double v = number(csv, row, col);
-  if (v != static_cast<double>(static_cast<int>(v)))
-    throw InputError(csv.name, "expected an integer in column " + std::to_string(col + 1), static_cast<int>(row) + 2);
+  // Range first: converting a double outside int's range is undefined.
+  if (!(v >= 0.0 && v <= 2147483647.0) || v != std::floor(v))
+    throw InputError(csv.name, "expected a whole number >= 0 in column " + std::to_string(col + 1),
+                     static_cast<int>(row) + 2);
   return static_cast<int>(v);
 }
 
@@ -83,12 +86,21 @@ RobotMode parseMode(const Csv& csv, std::size_t row) {
 }  // namespace
 
 RunOutputs loadRunOutputs(const std::filesystem::path& dir) {
-  RunOutputs out;
   const std::filesystem::path summary_path = dir / "summary.json";
   if (!std::filesystem::exists(summary_path))
     throw InputError(summary_path.string(), "not found: is " + dir.string() + " the output directory of a finished run?");
+  const std::string summary = readFileText(summary_path);
+  const std::string metrics = readFileText(dir / "metrics.csv");
+  const std::string trajectories = readFileText(dir / "trajectories.csv");
+  return parseRunOutputs(summary, metrics, trajectories, dir);
+}
+
+RunOutputs parseRunOutputs(std::string_view summary, std::string_view metrics, std::string_view trajectories,
+                           const std::filesystem::path& dir) {
+  RunOutputs out;
+  const std::filesystem::path summary_path = dir / "summary.json";
   {
-    const std::string text = readFileText(summary_path);
+    const std::string_view text = summary;
     try {
       const nlohmann::json j = nlohmann::json::parse(text);
       out.status = j.at("status").get<std::string>();
@@ -110,7 +122,7 @@ RunOutputs loadRunOutputs(const std::filesystem::path& dir) {
     throw InputError(summary_path.string(), "robots.count does not match robots.starts");
 
   const std::filesystem::path metrics_path = dir / "metrics.csv";
-  const Csv m = readCsv(metrics_path,
+  const Csv m = readCsv(metrics_path.string(), metrics,
                         "iteration,explored_m2,explored_fraction,optimum_m2,frontier_cells,unemployed_robots,path_length_m");
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
     checkColumns(m, i, 7);
@@ -129,7 +141,7 @@ RunOutputs loadRunOutputs(const std::filesystem::path& dir) {
   if (out.metrics.empty()) throw InputError(m.name, "no rows");
 
   const std::filesystem::path traj_path = dir / "trajectories.csv";
-  const Csv t = readCsv(traj_path, "iteration,robot,x,y,heading,mode");
+  const Csv t = readCsv(traj_path.string(), trajectories, "iteration,robot,x,y,heading,mode");
   const auto n = static_cast<std::size_t>(out.robot_count);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     checkColumns(t, i, 6);

@@ -59,6 +59,24 @@ TEST(RunReader, ReadsBackWhatARunWrote) {
   fs::remove_all(dir);
 }
 
+TEST(RunReader, NumbersOutsideTheirTypesAreErrorsNotConversions) {
+  const std::string summary = R"({"status": "complete", "config": {"robots": {"starts": [[0.15, 0.15]]}}})";
+  const std::string header = "iteration,explored_m2,explored_fraction,optimum_m2,frontier_cells,unemployed_robots,path_length_m\n";
+  const std::string trajectories = "iteration,robot,x,y,heading,mode\n0,0,0.15,0.15,0,idle\n";
+  auto errorOf = [&](const std::string& metrics_row) {
+    try {
+      parseRunOutputs(summary, header + metrics_row, trajectories, "/run");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(errorOf("0,1,0.5,1,3,0,0\n"), "");
+  EXPECT_EQ(errorOf("1e300,1,0.5,1,3,0,0\n"), "/run/metrics.csv:2: expected a whole number >= 0 in column 1");
+  EXPECT_EQ(errorOf("0,1,0.5,1,-3,0,0\n"), "/run/metrics.csv:2: expected a whole number >= 0 in column 5");
+  EXPECT_EQ(errorOf("0,nan,0.5,1,3,0,0\n"), "/run/metrics.csv:2: expected a finite number in column 2, got 'nan'");
+}
+
 TEST(RunReader, MissingSummaryNamesTheDirectory) {
   const fs::path dir = freshDir("run_reader_missing");
   createDirectories(dir);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "discoverage/sim/config.hpp"
@@ -28,5 +29,9 @@ struct RunOutputs {
 /// InputError naming the file and line when a file is missing or malformed (e.g. rows out of order,
 /// missing robots, a header that does not match).
 RunOutputs loadRunOutputs(const std::filesystem::path& dir);
+
+/// The same from the three files' texts; `dir` names them in messages. Throws InputError.
+RunOutputs parseRunOutputs(std::string_view summary_json, std::string_view metrics_csv,
+                           std::string_view trajectories_csv, const std::filesystem::path& dir);
 
 }  // namespace dc::io
