@@ -204,8 +204,13 @@ std::function<int()> addStrategiesCommand(CLI::App& app) {
       std::printf("%s  (%s)\n", std::string(s.name).c_str(), std::string(s.citation).c_str());
       if (s.parameters.empty()) std::printf("    no tunables\n");
       for (const ParameterSpec& p : s.parameters)
-        std::printf("    %-22s default %-8g [%g, %g] %s\n        %s\n", std::string(p.name).c_str(), p.default_value,
+      {
+        char fallback[32];
+        std::snprintf(fallback, sizeof fallback, "%g", p.default_value);
+        const std::string shown = p.default_value == 0.0 && !p.zero_word.empty() ? std::string(p.zero_word) : fallback;
+        std::printf("    %-22s default %-8s [%g, %g] %s\n        %s\n", std::string(p.name).c_str(), shown.c_str(),
                     p.min_value, p.max_value, std::string(p.unit).c_str(), std::string(p.doc).c_str());
+      }
     }
     return 0;
   };

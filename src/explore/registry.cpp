@@ -138,6 +138,7 @@ Status registerStrategy(StrategyRegistration reg) {
     p.max_value = d.max_value;
     p.unit = e->texts.emplace_back(d.unit);
     p.doc = e->texts.emplace_back(d.doc);
+    p.zero_word = e->texts.emplace_back(d.zero_word);
     e->parameters.push_back(p);
   }
   if (auto err = checkSpecs(e->name, e->parameters)) return *err;

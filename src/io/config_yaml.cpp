@@ -45,6 +45,14 @@ void readRobotMotion(std::string_view file, const YAML::Node& n, std::string_vie
   if (const YAML::Node u = n["unicycle"]) readUnicycle(file, u, qualified(key, "unicycle"), c.unicycle);
 }
 
+double parameterValue(std::string_view file, const YAML::Node& n, std::string_view key, const ParameterSpec& spec) {
+  if (!spec.zero_word.empty() && n.IsScalar() && n.Scalar() == spec.zero_word) return 0.0;
+  std::string expected = "a number";
+  if (!spec.unit.empty() && spec.unit != "-" && spec.unit != "bool") expected += " [" + std::string(spec.unit) + "]";
+  if (!spec.zero_word.empty()) expected += " or " + std::string(spec.zero_word);
+  return scalar<double>(file, n, key, expected);
+}
+
 void readLimits(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c) {
   checkKeys(file, n, key, {"max_iterations", "stall_iterations", "coverage_iterations"});
   constexpr long long kMax = 1'000'000'000;

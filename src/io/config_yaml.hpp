@@ -20,6 +20,8 @@ void readUnicycle(std::string_view file, const YAML::Node& n, std::string_view k
 /// The keys `dynamics`, `radius` and `unicycle` of a robots section `n` (named `key`); the
 /// caller checks which keys the section may hold. Missing keys keep `c`.
 void readRobotMotion(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c);
+/// One value of a strategy tunable: a number, or the spec's zero word ("auto") for 0.
+double parameterValue(std::string_view file, const YAML::Node& n, std::string_view key, const ParameterSpec& spec);
 /// {max_iterations, stall_iterations, coverage_iterations}; missing keys keep `c`.
 void readLimits(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c);
 

@@ -66,12 +66,6 @@ void readRobots(std::string_view file, const YAML::Node& n, SimConfig& c) {
   if (const YAML::Node v = n["speed"]) c.speed = number(file, v, "robots.speed", false);
 }
 
-double parameterValue(std::string_view file, const YAML::Node& v, const std::string& key) {
-  const std::string qualified = "strategy." + key;
-  if (key == "sigma" && v.IsScalar() && v.as<std::string>() == "auto") return 0.0;
-  return scalar<double>(file, v, qualified, key == "sigma" ? "a number [m] or auto" : "a number");
-}
-
 // A name alone, or a mapping with the name and tunables. A different name drops the tunables of
 // the previous strategy; the tunables given replace those set before.
 void readStrategy(std::string_view file, const YAML::Node& n, SimConfig& c) {
@@ -87,10 +81,11 @@ void readStrategy(std::string_view file, const YAML::Node& n, SimConfig& c) {
   for (const auto& kv : n) {
     const std::string param = yaml::key(file, kv.first, "strategy");
     if (param == "name") continue;
-    bool known = false;
-    for (const auto& p : info->parameters) known = known || p.name == param;
-    if (!known) fail(file, kv.first, "strategy." + param, makeStrategy(chosen, {{param, 0.0}}).error().message);
-    const double value = parameterValue(file, kv.second, param);
+    const ParameterSpec* spec = nullptr;
+    for (const auto& p : info->parameters)
+      if (p.name == param) spec = &p;
+    if (!spec) fail(file, kv.first, "strategy." + param, makeStrategy(chosen, {{param, 0.0}}).error().message);
+    const double value = yaml::parameterValue(file, kv.second, "strategy." + param, *spec);
     if (const auto built = makeStrategy(chosen, {{param, value}}); !built)
       fail(file, kv.second, "strategy." + param, built.error().message);
     bool replaced = false;

@@ -101,22 +101,17 @@ void readStrategies(std::string_view file, const YAML::Node& n, SweepSpec& spec)
         const std::string key = yaml::key(file, kv.first, "strategies");
         if (key == "name") continue;
         const std::string qualified = "strategies." + key;
-        bool known = false;
-        for (const auto& p : info->parameters) known = known || p.name == key;
-        if (!known) fail(file, kv.first, qualified, makeStrategy(name, {{key, 0.0}}).error().message);
+        const ParameterSpec* tunable = nullptr;
+        for (const auto& p : info->parameters)
+          if (p.name == key) tunable = &p;
+        if (!tunable) fail(file, kv.first, qualified, makeStrategy(name, {{key, 0.0}}).error().message);
         Axis axis{key, {}};
         for (const YAML::Node& v : items(file, kv.second, qualified)) {
-          const std::string text = v.IsScalar() ? v.as<std::string>() : std::string();
-          double value = 0.0;
-          if (key == "sigma" && text == "auto") {
-            axis.values.emplace_back(0.0, "auto");
-            continue;
-          }
-          value = scalar<double>(file, v, qualified,
-                                 key == "sigma" ? "a number [m] or auto" : "a number");
+          const double value = yaml::parameterValue(file, v, qualified, *tunable);
           if (const auto built = makeStrategy(name, {{key, value}}); !built)
             fail(file, v, qualified, built.error().message);
-          axis.values.emplace_back(value, detail::formatDouble(value));
+          const bool word = !tunable->zero_word.empty() && v.IsScalar() && v.Scalar() == tunable->zero_word;
+          axis.values.emplace_back(value, word ? std::string(tunable->zero_word) : detail::formatDouble(value));
         }
         axes.push_back(std::move(axis));
       }

@@ -161,6 +161,15 @@ TEST(Scenario, KeySetErrorsNameTheSourceAndTheKeyWithoutALine) {
   EXPECT_EQ(formatScenario(s), formatScenario(Scenario{}));
 }
 
+TEST(Scenario, TheZeroWordOfATunableStandsForZero) {
+  Scenario s;
+  setScenarioKey(s, "strategy", "coordinated", "--strategy");
+  setScenarioKey(s, "strategy.utility_range", "auto", "--set");
+  EXPECT_EQ(s.config.strategy_parameters, (ParameterOverrides{{"utility_range", 0.0}}));
+  EXPECT_EQ(setErrorOf(s, "strategy.beta", "auto"), "--flag: strategy.beta: expected a number");
+  EXPECT_EQ(setErrorOf(s, "strategy.utility_range", "far"), "--flag: strategy.utility_range: expected a number [m] or auto");
+}
+
 TEST(Scenario, NonScalarKeysAreErrors) {
   EXPECT_EQ(errorOf("? [a]\n: 1\n"), "test.yaml:1: key: keys must be plain names");
   EXPECT_EQ(errorOf("robots:\n  ? [a]\n  : 1\n"), "test.yaml:2: robots: keys must be plain names");

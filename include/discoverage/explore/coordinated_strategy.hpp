@@ -44,7 +44,8 @@ class CoordinatedStrategy final : public Strategy {
        "divided by the largest robot-target distance of the iteration (paper: beta = 1)"},
       {"utility_range", 0.0, 0.0, 1e6, "m",
        "range r of the utility reduction P(d) = max(0, 1 - d/r) around an assigned target; "
-       "0 = the sensor range"},
+       "0 = the sensor range",
+       "auto"},
   }};
 
   /// One step of the greedy assignment.

@@ -41,7 +41,8 @@ class DisCoverageStrategy final : public Strategy {
        "standard deviation of the angular component exp(-alpha^2/2theta^2)"},
       {"sigma", 0.0, 0.0, 1e6, "m",
        "standard deviation of the distance component; 0 = adaptive: the geodesic distance to the "
-       "nearest frontier cell (paper V-A), at least one cell"},
+       "nearest frontier cell (paper V-A), at least one cell",
+       "auto"},
       {"follow_local_optimum", 1.0, 0.0, 1.0, "bool",
        "1 = climb to the local optimum from the previous heading (paper eq. 8, the default: it "
        "keeps a robot from flip-flopping between two nearly equal peaks); 0 = global argmax"},

@@ -44,20 +44,23 @@ struct ParameterDeclaration {
   double max_value = 0.0;
   std::string unit;  ///< e.g. "rad", "m", "-" (dimensionless), "bool"
   std::string doc;
+  std::string zero_word;  ///< see ParameterSpec::zero_word
 
   ParameterDeclaration() = default;
   ParameterDeclaration(std::string name_, double default_value_, double min_value_,
-                       double max_value_, std::string unit_, std::string doc_)
+                       double max_value_, std::string unit_, std::string doc_,
+                       std::string zero_word_ = {})
       : name(std::move(name_)),
         default_value(default_value_),
         min_value(min_value_),
         max_value(max_value_),
         unit(std::move(unit_)),
-        doc(std::move(doc_)) {}
+        doc(std::move(doc_)),
+        zero_word(std::move(zero_word_)) {}
   /// A copy of a spec (e.g. of a strategy's constexpr kParameters).
   ParameterDeclaration(const ParameterSpec& s)  // NOLINT(google-explicit-constructor)
       : ParameterDeclaration(std::string(s.name), s.default_value, s.min_value, s.max_value,
-                             std::string(s.unit), std::string(s.doc)) {}
+                             std::string(s.unit), std::string(s.doc), std::string(s.zero_word)) {}
 };
 
 /// What registerStrategy() takes.

@@ -92,6 +92,9 @@ struct ParameterSpec {
   double max_value;
   std::string_view unit;  ///< e.g. "rad", "m", "-" (dimensionless), "bool"
   std::string_view doc;
+  /// A word that stands for 0 where 0 selects an automatic value ("auto" for DisCoverage's
+  /// adaptive sigma): files and flags accept it, listings show it. Empty when 0 is just 0.
+  std::string_view zero_word = {};
 };
 
 /// Values of a strategy's tunables, in the order of its ParameterSpec list.
