@@ -13,6 +13,8 @@ endif()
 option(DISCOVERAGE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_BUILD_EXAMPLES "Build examples/embed (run by the test suite)" ${PROJECT_IS_TOP_LEVEL})
+option(DISCOVERAGE_BUILD_PYTHON "Build the Python module (python/; skipped when pybind11 or NumPy is missing)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)
 
@@ -53,4 +55,8 @@ if(DISCOVERAGE_BUILD_BENCH)
 endif()
 if(DISCOVERAGE_BUILD_EXAMPLES)
   add_subdirectory(examples/embed)
+endif()
+# After tests/: the module registers its pytest suite with ctest.
+if(DISCOVERAGE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -9,7 +9,9 @@ PACKAGES=(
   libyaml-cpp-dev libpng-dev nlohmann-json3-dev libcli11-dev
   libcairo2-dev libgif-dev fonts-dejavu-core
   diffutils coreutils grep sed mawk
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-venv
 )
+# Optional, for python/examples/explore_office.py only: python3-matplotlib
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -58,6 +58,7 @@ dc_add_test(explore_tests
     explore/strategy_test.cpp
     explore/coordinated_strategy_test.cpp
     explore/registry_test.cpp
+    explore/frontier_targets_test.cpp
   LIBS discoverage::explore)
 
 dc_add_test(control_tests

@@ -39,6 +39,7 @@ BeliefMap::BeliefMap(const GridGeometry& geometry, double inflation_radius)
       traversable_(geometry.width, geometry.height, 0),
       inflated_(geometry.width, geometry.height, 0),
       frontier_pos_(static_cast<std::size_t>(geometry.cellCount()), -1),
+      frontier_mask_(geometry.width, geometry.height, 0),
       inflation_offsets_(diskOffsets(inflation_radius, geometry.resolution)) {
   assert(geometry.width >= 0 && geometry.height >= 0 && geometry.resolution > 0.0);
   assert(inflation_radius >= 0.0);
@@ -76,6 +77,7 @@ void BeliefMap::updateFrontier(int index) {
                       hasOpenUnknownNeighbour(index);
   int& pos = frontier_pos_[static_cast<std::size_t>(index)];
   if (should == (pos >= 0)) return;
+  frontier_mask_[index] = should ? 1 : 0;
   if (should) {
     pos = static_cast<int>(frontier_list_.size());
     frontier_list_.push_back(index);

@@ -4,6 +4,7 @@ discoverage_layer(explore
   coordinated_strategy.cpp
   coverage_fallback.cpp
   discoverage_strategy.cpp
+  frontier_targets.cpp
   heading_objective.cpp
   mindist_strategy.cpp
   registry.cpp

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "discoverage/explore/frontier_targets.hpp"
+
 namespace dc {
 
 int MinDistStrategy::nearestFrontier(const TeamView& view, int robot) {
@@ -22,17 +24,9 @@ void MinDistStrategy::decide(const TeamView& view, std::span<Decision> decisions
   const int n = view.robotCount();
   assert(static_cast<int>(decisions.size()) == n);
   needs_coverage_.assign(n, 0);
-  const GridGeometry& geo = view.geometry;
   for (int i = 0; i < n; ++i) {
     const int q = nearestFrontier(view, i);
-    const Vec2 p = view.positions[i];
-    const Vec2 e = q >= 0 ? firstSegmentDirection(geo, p, view.directions, q) : Vec2{};
-    if (q < 0 || squaredNorm(e) == 0.0) {
-      needs_coverage_[i] = 1;
-      continue;
-    }
-    const int corner = view.directions.first_corner[q];
-    decisions[i] = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner))};
+    if (q < 0 || !steerToward(view, i, q, decisions[i])) needs_coverage_[i] = 1;
   }
   coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);
 }

@@ -39,7 +39,12 @@ void expectFrontiersMatchRescan(const BeliefMap& b) {
   const std::set<int> listed(list.begin(), list.end());
   ASSERT_EQ(listed.size(), list.size()) << "duplicates in the frontier list";
   ASSERT_EQ(listed, expected);
-  for (int i = 0; i < b.knowledge().size(); ++i) ASSERT_EQ(b.isFrontier(i), expected.count(i) == 1) << i;
+  ASSERT_EQ(b.frontierMask().width(), b.knowledge().width());
+  ASSERT_EQ(b.frontierMask().height(), b.knowledge().height());
+  for (int i = 0; i < b.knowledge().size(); ++i) {
+    ASSERT_EQ(b.isFrontier(i), expected.count(i) == 1) << i;
+    ASSERT_EQ(b.frontierMask()[i], expected.count(i) == 1 ? 1 : 0) << i;
+  }
   int free = 0, obstacle = 0;
   for (Knowledge k : b.knowledge()) {
     free += k == Knowledge::Free;

@@ -59,7 +59,7 @@ struct CellBox {
 std::vector<Cell> diskOffsets(double radius, double resolution);
 
 /// A team's shared knowledge of the environment with incremental frontiers and traversability.
-/// Memory: about 8 bytes per cell. Not thread-safe for concurrent writes.
+/// Memory: about 9 bytes per cell. Not thread-safe for concurrent writes.
 class BeliefMap {
  public:
   BeliefMap() = default;
@@ -82,6 +82,9 @@ class BeliefMap {
   /// Indices of all frontier cells, without duplicates. Order is deterministic (depends only on the
   /// sequence of observe calls); a removal moves the last element into the removed slot.
   const std::vector<int>& frontierCells() const { return frontier_list_; }
+  /// 1 where isFrontier(), else 0: the frontier as a grid, kept up to date by observe() (for
+  /// pictures and array views of the belief; the grid's storage never moves).
+  const Grid<std::uint8_t>& frontierMask() const { return frontier_mask_; }
 
   /// 1 where a robot centre may be: known free and not inflated-blocked; 0 elsewhere.
   const Grid<std::uint8_t>& traversable() const { return traversable_; }
@@ -131,6 +134,7 @@ class BeliefMap {
   Grid<std::uint8_t> traversable_;
   Grid<std::uint8_t> inflated_;
   std::vector<int> frontier_pos_;  // position in frontier_list_, or -1
+  Grid<std::uint8_t> frontier_mask_;
   std::vector<int> frontier_list_;
   std::vector<Cell> inflation_offsets_;
   int known_free_ = 0;

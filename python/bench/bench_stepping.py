@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Cost of driving the engine from Python, on the bundled office (paper Fig. 4 setting).
+
+  1. the C++ loop: `discoverage run` (its own ms/iteration line) and Simulation.run() (the loop runs
+     inside C++ with the GIL released);
+  2. stepping from Python: `while sim.step(): pass`, one Python call per iteration;
+  3. a strategy written in Python: MinDist in Python against the built-in MinDist, the difference
+     per robot per iteration is the call overhead (building the robot's arrays, the call, reading
+     the answer).
+
+Every figure is the median of --repeats runs of the whole exploration (same run every time: same
+scenario and seed). Usage, from the repository root after building build/release:
+
+  PYTHONPATH=build/release/python /usr/bin/python3 python/bench/bench_stepping.py [--repeats 5]
+"""
+
+import argparse
+import math
+import pathlib
+import re
+import statistics
+import subprocess
+import tempfile
+import time
+
+import discoverage as dc
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+OFFICE = str(ROOT / "data" / "scenarios" / "office.yaml")
+
+
+def cli_ms_per_iteration(program, strategy):
+    with tempfile.TemporaryDirectory() as out:
+        line = subprocess.run([program, "run", OFFICE, "--strategy", strategy, "--out", out],
+                              capture_output=True, text=True, check=True).stdout
+    return float(re.search(r"\(([0-9.]+) ms/iteration\)", line).group(1))
+
+
+def python_run(strategy, per_step):
+    sim = dc.Simulation(OFFICE, strategy=strategy)
+    t0 = time.perf_counter()
+    if per_step:
+        while sim.step():
+            pass
+    else:
+        sim.run()
+    return 1000.0 * (time.perf_counter() - t0) / sim.iteration, sim.iteration, sim.robot_count
+
+
+def py_mindist(robot):
+    if len(robot.cells) == 0:
+        return None
+    heading = robot.headings[int(np.argmin(robot.distances))]
+    return None if math.isnan(heading) else float(heading)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--cli", default=str(ROOT / "build" / "release" / "apps" / "discoverage"))
+    args = parser.parse_args()
+    dc.register_strategy("bench_py_mindist", py_mindist)
+    median = lambda f: statistics.median(f() for _ in range(args.repeats))
+
+    print(f"office, {args.repeats} repeats, median ms/iteration")
+    for strategy in ("discoverage", "mindist"):
+        cli = median(lambda: cli_ms_per_iteration(args.cli, strategy)) if pathlib.Path(args.cli).exists() else float("nan")
+        loop = median(lambda: python_run(strategy, per_step=False)[0])
+        stepped = median(lambda: python_run(strategy, per_step=True)[0])
+        print(f"  {strategy:12s} discoverage run {cli:7.4f}   Simulation.run() {loop:7.4f}   "
+              f"while sim.step() {stepped:7.4f}   stepping vs C++ loop {100.0 * (stepped / loop - 1.0):+5.1f} %")
+
+    builtin = median(lambda: python_run("mindist", per_step=True)[0])
+    python, iterations, robots = python_run("bench_py_mindist", per_step=True)
+    python = median(lambda: python_run("bench_py_mindist", per_step=True)[0])
+    overhead_us = 1000.0 * (python - builtin) / robots
+    print(f"  Python MinDist vs built-in MinDist: {python:.4f} vs {builtin:.4f} ms/iteration over {iterations} "
+          f"iterations -> {overhead_us:.1f} us per robot per iteration")
+
+
+if __name__ == "__main__":
+    main()

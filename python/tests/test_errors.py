@@ -1,0 +1,92 @@
+"""Bad input raises ValueError / FileNotFoundError with the message `discoverage run` prints."""
+
+import discoverage as dc
+import pytest
+
+from conftest import OFFICE, OFFICE_MAP, cli_error
+
+CASES = [
+    # (keywords of Simulation, flags of `discoverage run`)
+    ({"range": -1}, ["--range", "-1"]),
+    ({"speed": "fast"}, ["--speed", "fast"]),
+    ({"strategy": "nosuch"}, ["--strategy", "nosuch"]),
+    ({"dynamics": "hovercraft"}, ["--dynamics", "hovercraft"]),
+    ({"theta": 0}, ["--theta", "0"]),
+    ({"sigma": "often"}, ["--sigma", "often"]),
+    ({"start": "1,2;x"}, ["--start", "1,2;x"]),
+    ({"start": "0.05,0.05"}, ["--start", "0.05,0.05"]),  # inside the outer wall
+    ({"robots": 0}, ["--robots", "0"]),
+    ({"params": {"nosuch": 1}}, ["--param", "nosuch=1"]),
+    ({"set": {"robots.unicycle.turn_rate": -2}}, ["--set", "robots.unicycle.turn_rate=-2"]),
+    ({"set": {"limits.nosuch": 1}}, ["--set", "limits.nosuch=1"]),
+]
+
+
+@pytest.mark.parametrize("keywords,flags", CASES, ids=[" ".join(f) for _, f in CASES])
+def test_bad_options_raise_the_clis_message(cli, keywords, flags, tmp_path):
+    expected = cli_error(cli("run", OFFICE, *flags, "--out", tmp_path, check=False))
+    # The CLI knows the built-in strategies; this process also those other tests registered.
+    builtin = {"discoverage", "mindist", "coordinated"}
+    registered = [s["name"] for s in dc.strategies() if s["name"] not in builtin]
+    if "(available: " in expected and registered:
+        expected = expected[:-1] + ", " + ", ".join(registered) + ")"
+    with pytest.raises(ValueError) as raised:
+        dc.Simulation(str(OFFICE), **keywords)
+    assert str(raised.value) == expected
+
+
+def test_missing_files_raise_file_not_found(cli, tmp_path):
+    missing = tmp_path / "nosuch.yaml"
+    with pytest.raises(FileNotFoundError, match="file does not exist"):
+        dc.load_scenario(missing)
+    with pytest.raises(FileNotFoundError, match="nosuch.yaml: file does not exist"):
+        dc.load_map(missing)
+    with pytest.raises(FileNotFoundError):
+        dc.Simulation(map=tmp_path / "nosuch.txt")
+
+
+def test_a_broken_scenario_file_raises_the_clis_message(cli, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(f"map: {OFFICE_MAP}\nrobots:\n  range: [1, 2]\n")
+    expected = cli_error(cli("run", bad, "--out", tmp_path / "out", check=False))
+    with pytest.raises(ValueError) as raised:
+        dc.Simulation(bad)
+    assert str(raised.value) == expected
+    with pytest.raises(ValueError) as raised:
+        dc.load_scenario(bad)
+    assert str(raised.value) == expected
+
+
+def test_a_broken_map_raises_the_clis_message(cli, tmp_path):
+    bad = tmp_path / "bad.txt"
+    bad.write_text("this is not a map\n")
+    expected = cli_error(cli("run", "--map", bad, "--out", tmp_path / "out", check=False))
+    with pytest.raises(ValueError) as raised:
+        dc.Simulation(map=bad)
+    assert str(raised.value) == expected
+
+
+def test_unknown_keywords_and_values_are_type_errors():
+    with pytest.raises(TypeError, match="unknown option 'ranges'"):
+        dc.Simulation(str(OFFICE), ranges=2)
+    with pytest.raises(TypeError):
+        dc.Simulation(str(OFFICE), range=object())
+
+
+def test_scenario_set_rejects_and_keeps_the_value():
+    s = dc.Scenario(str(OFFICE))
+    with pytest.raises(ValueError, match="robots.range"):
+        s.set("robots.range", -3)
+    assert s.sensor_range == 2.0
+    s.set("robots.range", 3.5)
+    assert s.sensor_range == 3.5
+
+
+def test_bad_arrays_raise_value_errors():
+    import numpy as np
+    with pytest.raises(ValueError, match="expected -1"):
+        dc.Map.from_array(np.full((3, 3), 101, np.int16), 0.1)
+    with pytest.raises(ValueError, match="resolution"):
+        dc.Map.from_array(np.zeros((3, 3), np.int8), 0.0)
+    with pytest.raises(ValueError, match="convention"):
+        dc.Map.from_array(np.zeros((3, 3), np.int8), 0.1, convention="png")
