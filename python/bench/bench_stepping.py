@@ -61,6 +61,7 @@ def main():
     parser.add_argument("--cli", default=str(ROOT / "build" / "release" / "apps" / "discoverage"))
     args = parser.parse_args()
     dc.register_strategy("bench_py_mindist", py_mindist)
+    dc.register_strategy("bench_py_mindist_bounded", py_mindist, field_demand=(1.0, 0.0))
     median = lambda f: statistics.median(f() for _ in range(args.repeats))
 
     print(f"office, {args.repeats} repeats, median ms/iteration")
@@ -71,13 +72,34 @@ def main():
         print(f"  {strategy:12s} discoverage run {cli:7.4f}   Simulation.run() {loop:7.4f}   "
               f"while sim.step() {stepped:7.4f}   stepping vs C++ loop {100.0 * (stepped / loop - 1.0):+5.1f} %")
 
-    builtin = median(lambda: python_run("mindist", per_step=True)[0])
-    python, iterations, robots = python_run("bench_py_mindist", per_step=True)
-    python = median(lambda: python_run("bench_py_mindist", per_step=True)[0])
-    overhead_us = 1000.0 * (python - builtin) / robots
-    print(f"  Python MinDist vs built-in MinDist: {python:.4f} vs {builtin:.4f} ms/iteration over {iterations} "
-          f"iterations -> {overhead_us:.1f} us per robot per iteration")
+    # Bounded like the built-in MinDist (its field demand), so only the call differs; and on the
+    # complete field (the default of register_strategy), which adds the rest of the geodesic search.
+    # Runs alternate with the built-in one and the paired differences are taken (the machine is
+    # shared: single timings drift by more than the overhead).
+    _, iterations, robots = python_run("bench_py_mindist", per_step=True)
+    for name, what in (("bench_py_mindist_bounded", "field_demand=(1, 0)"), ("bench_py_mindist", "complete field")):
+        diffs, pys, builtins = [], [], []
+        for _ in range(2 * args.repeats):
+            builtin = python_run("mindist", per_step=True)[0]
+            python = python_run(name, per_step=True)[0]
+            diffs.append(python - builtin)
+            pys.append(python)
+            builtins.append(builtin)
+        overhead_us = 1000.0 * statistics.median(diffs) / robots
+        print(f"  Python MinDist ({what}): {statistics.median(pys):.4f} vs built-in {statistics.median(builtins):.4f} "
+              f"ms/iteration over {iterations} iterations -> {overhead_us:+.1f} us per robot per iteration "
+              f"(median of {len(diffs)} paired runs)")
+    calls = []
 
+    def timed(robot):
+        t0 = time.perf_counter()
+        answer = py_mindist(robot)
+        calls.append(time.perf_counter() - t0)
+        return answer
+
+    dc.register_strategy("bench_py_timed", timed, field_demand=(1.0, 0.0))
+    python_run("bench_py_timed", per_step=True)
+    print(f"  of which inside the Python function (argmin, NaN check): {1e6 * statistics.median(calls):.1f} us per call")
 
 if __name__ == "__main__":
     main()

@@ -7,7 +7,10 @@ The rule ("centroid"): head for the weighted mean of the robot's star-transforme
 T_p(q), weights exp(-d^2 / 2 sigma^2) with d the geodesic distance and sigma the nearest frontier's
 distance (DisCoverage's adaptive sigma), so it uses the same information as DisCoverage but replaces
 its angular objective by a centroid. Each seed gives both strategies the same random starts; the
-table lists iterations to 90 % and 99 % of the reachable free area.
+table lists how many runs completed, the median explored fraction at the end, and how many runs
+reached 90 % and 99 % of the reachable free area with the median iteration at which they did. The
+centroid can stall where frontier lies on two sides of a robot (the centroid falls between them),
+which DisCoverage's angular objective avoids.
 """
 
 import math
@@ -45,14 +48,18 @@ def main():
         for seed in range(1, 11):
             sim = dc.Simulation(OFFICE, robots=2, seed=seed, strategy=strategy, max_iterations=3000)
             sim.run()
-            rows.setdefault(strategy, []).append((sim.status, iterations_to(sim, 0.9), iterations_to(sim, 0.99)))
-    print("strategy      seeds complete  median it90  median it99")
+            rows.setdefault(strategy, []).append(
+                (sim.status, sim.metrics["explored_fraction"][-1], iterations_to(sim, 0.9), iterations_to(sim, 0.99)))
+    print("strategy     runs complete  median explored  it90: reached, median  it99: reached, median")
     for strategy, runs in rows.items():
-        complete = sum(status == "complete" for status, _, _ in runs)
-        it90 = statistics.median(r[1] for r in runs)
-        it99 = statistics.median(r[2] for r in runs)
-        print(f"{strategy:12s} {len(runs):6d} {complete:8d} {it90:12.0f} {it99:12.0f}")
-
+        complete = sum(status == "complete" for status, *_ in runs)
+        explored = statistics.median(r[1] for r in runs)
+        cells = []
+        for k in (2, 3):
+            reached = [r[k] for r in runs if not math.isnan(r[k])]
+            cells.append(f"{len(reached):2d}, {statistics.median(reached):6.0f}" if reached else " 0,      -")
+        print(f"{strategy:12s} {len(runs):4d} {complete:8d} {100 * explored:14.1f} % "
+              f"{cells[0]:>18s} {cells[1]:>20s}")
 
 if __name__ == "__main__":
     main()

@@ -90,3 +90,18 @@ def test_bad_arrays_raise_value_errors():
         dc.Map.from_array(np.zeros((3, 3), np.int8), 0.0)
     with pytest.raises(ValueError, match="convention"):
         dc.Map.from_array(np.zeros((3, 3), np.int8), 0.1, convention="png")
+
+
+def test_every_scenario_flag_of_run_is_a_keyword(cli, tmp_path):
+    """Each `discoverage run` flag that sets a scenario key is a keyword setting the same key."""
+    import re
+    flags = re.findall(r"^\s+--([a-z-]+) \S+\s.*\[scenario key ([a-z_.]+)\]", cli("run", "--help").stdout, re.M)
+    assert len(flags) >= 14
+    for flag, key in flags:
+        keyword = flag.replace("-", "_")
+        expected = cli_error(cli("run", OFFICE, f"--{flag}", "%bad%", "--out", tmp_path, check=False))
+        with pytest.raises(ValueError) as raised:
+            dc.Simulation(str(OFFICE), **{keyword: "%bad%"})
+        assert str(raised.value).startswith(f"--{flag}:"), (flag, str(raised.value))
+        if "(available: " not in expected:
+            assert str(raised.value) == expected

@@ -26,6 +26,8 @@ def test_views_are_read_only_and_shaped_like_the_map(sim):
         assert not view.flags.writeable, name
         with pytest.raises(ValueError):
             view[0, 0] = 1
+        with pytest.raises(ValueError):
+            view.setflags(write=True)  # NumPy refuses: the base is not a writeable array
     assert sim.distance.dtype == np.float32 and sim.owner.dtype == np.int32
 
 
