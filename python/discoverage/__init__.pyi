@@ -106,6 +106,9 @@ class Simulation:
     @property
     def wall_time_s(self) -> float: ...
     @property
+    def scenario(self) -> Scenario:
+        """the resolved configuration (starts, strategy, tunables); save() it to repeat the run"""
+    @property
     def strategy(self) -> str: ...
     @property
     def parameters(self) -> dict[str, float]: ...

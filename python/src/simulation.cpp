@@ -18,6 +18,9 @@
 namespace dcpy {
 namespace {
 
+// run() gives Python a chance to handle signals (Ctrl-C) after this many steps.
+constexpr int kStepsPerChunk = 64;
+
 struct PySimulation {
   std::unique_ptr<dc::Simulation> sim;
   std::filesystem::path map_path;  // as summary.json records it
@@ -242,10 +245,20 @@ after every robot has sensed once. ValueError/FileNotFoundError carry the CLI's 
              PySimulation& s = simOf(self);
              long long done = 0;
              if (callback.is_none()) {
-               const py::gil_scoped_release release;
-               const auto t0 = std::chrono::steady_clock::now();
-               while ((!max_iterations || done < *max_iterations) && s.sim->step()) ++done;
-               s.wall_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+               // Chunks of steps without the GIL, with a look for Ctrl-C in between.
+               bool more = true;
+               while (more && (!max_iterations || done < *max_iterations)) {
+                 {
+                   const py::gil_scoped_release release;
+                   const auto t0 = std::chrono::steady_clock::now();
+                   for (int k = 0; k < kStepsPerChunk && (!max_iterations || done < *max_iterations); ++k) {
+                     if (!(more = s.sim->step())) break;
+                     ++done;
+                   }
+                   s.wall_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                 }
+                 if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+               }
              } else {
                while ((!max_iterations || done < *max_iterations) && stepOnce(s)) {
                  ++done;
@@ -283,6 +296,13 @@ end the run; returning False stops. Returns status.)doc")
                                return d;
                              },
                              "the strategy's tunables {name: value} as this run uses them")
+      .def_property_readonly("scenario",
+                             [](const py::object& self) {
+                               const PySimulation& s = simOf(self);
+                               return dc::io::Scenario{s.map_path, s.sim->config(), std::nullopt};
+                             },
+                             "the resolved configuration of this run as a Scenario (its starts, strategy and "
+                             "tunables as summary.json records them); save() it to repeat the run")
       .def_property_readonly("resolution", [](const py::object& self) { return simOf(self).sim->truth().geometry.resolution; },
                              "cell edge [m]")
       .def_property_readonly("origin",

@@ -3,6 +3,7 @@
 import json
 
 import discoverage as dc
+import numpy as np
 import pytest
 
 from conftest import OFFICE, ROOMS_MAP
@@ -76,3 +77,32 @@ def test_metrics_and_trajectory_are_the_csv_columns(tmp_path):
     assert list(sim.trajectory) == traj[0].split(",")
     assert len(traj) - 1 == len(sim.trajectory["x"])
     assert traj[-1].split(",")[-1] == sim.trajectory["mode"][-1]
+
+
+def test_saved_scenario_of_a_run_repeats_it(tmp_path):
+    first = dc.Simulation(str(OFFICE), robots=2, seed=11, max_iterations=80)
+    first.run()
+    first.scenario.save(tmp_path / "again.yaml")
+    again = dc.Simulation(tmp_path / "again.yaml")
+    again.run()
+    assert np.array_equal(first.trajectory["x"], again.trajectory["x"])
+    assert np.array_equal(first.metrics["explored_m2"], again.metrics["explored_m2"])
+
+
+def test_simulations_step_in_parallel_threads_without_interference():
+    import threading
+
+    def make():
+        return dc.Simulation(map=str(ROOMS_MAP), robots=2, seed=4, max_iterations=300)
+
+    alone = make()
+    alone.run()
+    sims = [make(), make()]
+    threads = [threading.Thread(target=s.run) for s in sims]  # run() releases the GIL
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for s in sims:
+        assert np.array_equal(s.metrics["explored_m2"], alone.metrics["explored_m2"])
+        assert np.array_equal(s.trajectory["y"], alone.trajectory["y"])
