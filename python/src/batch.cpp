@@ -20,14 +20,17 @@ namespace dcpy {
 namespace {
 
 // As executeBatch in apps/discoverage/batch_command.cpp; returns the runs done by this call.
-std::size_t runSweep(const std::filesystem::path& sweep_path, const std::filesystem::path& out, int jobs,
-                     bool resume, const std::optional<std::string>& shard_text) {
+std::size_t runSweep(const std::filesystem::path& sweep_path, const std::filesystem::path& out,
+                     int jobs, bool resume, const std::optional<std::string>& shard_text) {
   const std::string sweep_text = dc::io::readFileText(sweep_path);
-  const dc::io::Sweep sweep = dc::io::parseSweep(sweep_text, sweep_path.string(), sweep_path.parent_path());
+  const dc::io::Sweep sweep =
+      dc::io::parseSweep(sweep_text, sweep_path.string(), sweep_path.parent_path());
   dc::Shard shard;
   if (shard_text) {
     const auto s = dc::parseShard(*shard_text);
-    if (!s) throw dc::io::InputError("--shard", "expected K/N with 1 <= K <= N, e.g. 2/8; got '" + *shard_text + "'");
+    if (!s)
+      throw dc::io::InputError(
+          "--shard", "expected K/N with 1 <= K <= N, e.g. 2/8; got '" + *shard_text + "'");
     shard = *s;
   }
   if (jobs <= 0) jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -44,7 +47,8 @@ std::size_t runSweep(const std::filesystem::path& sweep_path, const std::filesys
     if (!done_ids.count(r.id)) todo.push_back(r);
   {
     const py::gil_scoped_release release;  // Python strategies take it back while they decide
-    dc::runBatch(sweep.spec, todo, maps, jobs, [&](dc::RunResult&& result) { dc::io::appendRun(out, result); });
+    dc::runBatch(sweep.spec, todo, maps, jobs,
+                 [&](dc::RunResult&& result) { dc::io::appendRun(out, result); });
   }
   const dc::io::RunsTable table = dc::io::readRunsCsv(dc::io::runsCsvPath(out));
   dc::io::ReportContext context;
@@ -58,7 +62,8 @@ std::size_t runSweep(const std::filesystem::path& sweep_path, const std::filesys
 template <class T, class F>
 py::array_t<T> column(const std::vector<dc::RunRecord>& rows, F get) {
   py::array_t<T> out(static_cast<py::ssize_t>(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) out.mutable_at(static_cast<py::ssize_t>(i)) = static_cast<T>(get(rows[i]));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    out.mutable_at(static_cast<py::ssize_t>(i)) = static_cast<T>(get(rows[i]));
   return out;
 }
 
@@ -97,10 +102,12 @@ py::dict readRuns(const py::object& where) {
   d["iterations"] = column<std::int64_t>(rows, [](const R& r) { return r.iterations; });
   static constexpr const char* kMilestoneColumns[] = {"it50", "it90", "it95", "it99", "it100"};
   for (std::size_t k = 0; k < dc::kMilestones.size(); ++k)  // -1: never reached (empty in the file)
-    d[kMilestoneColumns[k]] = column<std::int64_t>(rows, [k](const R& r) { return r.iterations_to[k]; });
+    d[kMilestoneColumns[k]] =
+        column<std::int64_t>(rows, [k](const R& r) { return r.iterations_to[k]; });
   d["explored_fraction"] = column<double>(rows, [](const R& r) { return r.explored_fraction; });
   d["path_length_m"] = column<double>(rows, [](const R& r) { return r.path_length_m; });
-  d["unemployed_robot_iterations"] = column<std::int64_t>(rows, [](const R& r) { return r.unemployed_robot_iterations; });
+  d["unemployed_robot_iterations"] =
+      column<std::int64_t>(rows, [](const R& r) { return r.unemployed_robot_iterations; });
   d["wall_time_s"] = column<double>(rows, [](const R& r) { return r.wall_time_s; });
   return d;
 }
@@ -108,13 +115,15 @@ py::dict readRuns(const py::object& where) {
 }  // namespace
 
 void bindBatch(py::module_& m) {
-  m.def("batch",
-        [](const py::object& sweep, const py::object& out, int jobs, bool resume, const std::optional<std::string>& shard) {
-          return runSweep(toPath(sweep), toPath(out), jobs, resume, shard);
-        },
-        py::arg("sweep"), py::arg("out"), py::kw_only(), py::arg("jobs") = 0, py::arg("resume") = false,
-        py::arg("shard") = py::none(),
-        R"doc(batch(sweep, out, *, jobs=0, resume=False, shard=None) -> int
+  m.def(
+      "batch",
+      [](const py::object& sweep, const py::object& out, int jobs, bool resume,
+         const std::optional<std::string>& shard) {
+        return runSweep(toPath(sweep), toPath(out), jobs, resume, shard);
+      },
+      py::arg("sweep"), py::arg("out"), py::kw_only(), py::arg("jobs") = 0,
+      py::arg("resume") = false, py::arg("shard") = py::none(),
+      R"doc(batch(sweep, out, *, jobs=0, resume=False, shard=None) -> int
 
 Runs the sweep file `sweep` (docs/batch.md) into directory `out` as `discoverage batch` does:
 sweep.yaml, runs.csv, curves/, report.md and report.csv (no plots). jobs: worker threads (0 = one
@@ -122,7 +131,8 @@ per core); resume: continue an interrupted batch; shard: "K/N". Runs on threads 
 released; Python strategies take it while they decide. Returns the number of runs done by this
 call. ValueError/FileNotFoundError carry the CLI's messages.)doc");
   m.def("read_runs", &readRuns, py::arg("path"),
-        "read_runs(path) -> dict: runs.csv (or a batch directory's) as columns: NumPy arrays for numbers "
+        "read_runs(path) -> dict: runs.csv (or a batch directory's) as columns: NumPy arrays for "
+        "numbers "
         "(it50..it100 -1 when never reached), lists for strings and starts.");
 }
 

@@ -6,8 +6,9 @@
 #include "discoverage/io/errors.hpp"
 
 PYBIND11_MODULE(_discoverage, m) {
-  m.doc() = "DisCoverage multi-robot exploration: maps, scenarios, simulations, the controller, "
-            "strategies and batch sweeps (units: metres, radians, iterations).";
+  m.doc() =
+      "DisCoverage multi-robot exploration: maps, scenarios, simulations, the controller, "
+      "strategies and batch sweeps (units: metres, radians, iterations).";
   // The messages are those `discoverage` prints after "discoverage: error: ".
   py::register_exception_translator([](std::exception_ptr p) {
     try {

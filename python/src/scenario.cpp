@@ -1,12 +1,11 @@
 // Scenarios from Python: load, parse, set keys, save; and the keyword options of `discoverage run`.
 
-#include <cstdlib>
-#include <iterator>
-#include <string_view>
-
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <iterator>
+#include <string_view>
 
 #include "common.hpp"
 #include "discoverage/io/errors.hpp"
@@ -47,19 +46,22 @@ std::string keywordList() {
 }  // namespace
 
 std::filesystem::path toPath(const py::handle& value) {
-  return std::filesystem::path(py::str(py::module_::import("os").attr("fspath")(value)).cast<std::string>());
+  return std::filesystem::path(
+      py::str(py::module_::import("os").attr("fspath")(value)).cast<std::string>());
 }
 
 std::string yamlText(const py::handle& value) {
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  if (py::hasattr(value, "__index__")) return py::str(py::int_(py::reinterpret_borrow<py::object>(value)));
+  if (py::hasattr(value, "__index__"))
+    return py::str(py::int_(py::reinterpret_borrow<py::object>(value)));
   if (py::isinstance<py::float_>(value) || py::hasattr(value, "__float__"))
     return py::repr(py::float_(py::reinterpret_borrow<py::object>(value)));  // shortest round trip
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) ||
       py::hasattr(value, "tolist")) {
-    const py::object items = py::hasattr(value, "tolist") ? value.attr("tolist")()
-                                                         : py::reinterpret_borrow<py::object>(value);
+    const py::object items = py::hasattr(value, "tolist")
+                                 ? value.attr("tolist")()
+                                 : py::reinterpret_borrow<py::object>(value);
     std::string out = "[";
     for (const py::handle item : items) out += (out.size() > 1 ? ", " : "") + yamlText(item);
     return out + "]";
@@ -85,13 +87,14 @@ void applyRunOptions(dc::io::Scenario& scenario, const py::dict& options) {
     if (!options.contains(k.name)) continue;
     const py::object value = options[k.name];
     const bool start_text = std::string_view(k.name) == "start" && py::isinstance<py::str>(value);
-    const std::string text = start_text ? dc::io::startListYaml(value.cast<std::string>()) : yamlText(value);
+    const std::string text =
+        start_text ? dc::io::startListYaml(value.cast<std::string>()) : yamlText(value);
     dc::io::setScenarioKey(scenario, k.key, text, k.flag);
   }
   if (options.contains("params"))
     for (const auto& [name, value] : options["params"].cast<py::dict>())
-      dc::io::setScenarioKey(scenario, "strategy." + py::str(name).cast<std::string>(), yamlText(value),
-                             "--param");
+      dc::io::setScenarioKey(scenario, "strategy." + py::str(name).cast<std::string>(),
+                             yamlText(value), "--param");
   if (options.contains("set"))
     for (const auto& [key, value] : options["set"].cast<py::dict>())
       dc::io::setScenarioKey(scenario, py::str(key).cast<std::string>(), yamlText(value), "--set",
@@ -125,47 +128,64 @@ strategy, robots (count), start ("x,y;x,y" or [[x, y], [x, y, heading]] in m/rad
 speed [m/iteration], robot_radius [m], dynamics, theta [rad], sigma [m] or "auto", geodesic, seed,
 max_iterations, stall_iterations, coverage_iterations, params={name: value} (strategy tunables)
 and set={"robots.unicycle.turn_rate": 0.8} (any key). Raises ValueError with the CLI's message.)doc")
-      .def("set",
-           [](dc::io::Scenario& s, const std::string& key, const py::object& value) {
-             dc::io::setScenarioKey(s, key, yamlText(value), "--set", std::filesystem::current_path());
-           },
-           py::arg("key"), py::arg("value"),
-           "set(key, value): sets one key by its dotted name (e.g. 'robots.range', 3.0) with the "
-           "scenario file's checks; ValueError leaves the scenario unchanged.")
-      .def("save", [](const dc::io::Scenario& s, const py::object& path) { dc::io::saveScenario(toPath(path), s); },
-           py::arg("path"), "save(path): writes the scenario as YAML (atomically; map path relative to the file).")
-      .def("to_yaml", [](const dc::io::Scenario& s) { return dc::io::formatScenario(s); },
-           "to_yaml() -> str: every key as YAML; parse_scenario of it gives the same configuration.")
+      .def(
+          "set",
+          [](dc::io::Scenario& s, const std::string& key, const py::object& value) {
+            dc::io::setScenarioKey(s, key, yamlText(value), "--set",
+                                   std::filesystem::current_path());
+          },
+          py::arg("key"), py::arg("value"),
+          "set(key, value): sets one key by its dotted name (e.g. 'robots.range', 3.0) with the "
+          "scenario file's checks; ValueError leaves the scenario unchanged.")
+      .def(
+          "save",
+          [](const dc::io::Scenario& s, const py::object& path) {
+            dc::io::saveScenario(toPath(path), s);
+          },
+          py::arg("path"),
+          "save(path): writes the scenario as YAML (atomically; map path relative to the file).")
+      .def(
+          "to_yaml", [](const dc::io::Scenario& s) { return dc::io::formatScenario(s); },
+          "to_yaml() -> str: every key as YAML; parse_scenario of it gives the same configuration.")
       .def_property(
           "map_path", [](const dc::io::Scenario& s) { return s.map_path.string(); },
           [](dc::io::Scenario& s, const py::object& p) { s.map_path = toPath(p); },
           "map file (str), resolved against the scenario's directory")
-      .def_property_readonly("strategy", [](const dc::io::Scenario& s) { return s.config.strategy; },
-                             "strategy name")
-      .def_property_readonly("seed", [](const dc::io::Scenario& s) { return s.config.seed; }, "seed")
-      .def_property_readonly("robot_count", [](const dc::io::Scenario& s) { return s.config.robot_count; },
-                             "number of robots")
-      .def_property_readonly("sensor_range", [](const dc::io::Scenario& s) { return s.config.sensor_range; },
-                             "sensing radius r [m]")
-      .def_property_readonly("speed", [](const dc::io::Scenario& s) { return s.config.speed; },
-                             "speed v [m/iteration]")
-      .def_property_readonly("max_iterations", [](const dc::io::Scenario& s) { return s.config.max_iterations; },
-                             "iteration cap")
+      .def_property_readonly(
+          "strategy", [](const dc::io::Scenario& s) { return s.config.strategy; }, "strategy name")
+      .def_property_readonly(
+          "seed", [](const dc::io::Scenario& s) { return s.config.seed; }, "seed")
+      .def_property_readonly(
+          "robot_count", [](const dc::io::Scenario& s) { return s.config.robot_count; },
+          "number of robots")
+      .def_property_readonly(
+          "sensor_range", [](const dc::io::Scenario& s) { return s.config.sensor_range; },
+          "sensing radius r [m]")
+      .def_property_readonly(
+          "speed", [](const dc::io::Scenario& s) { return s.config.speed; },
+          "speed v [m/iteration]")
+      .def_property_readonly(
+          "max_iterations", [](const dc::io::Scenario& s) { return s.config.max_iterations; },
+          "iteration cap")
       .def("__repr__", [](const dc::io::Scenario& s) {
-        return "<discoverage.Scenario map='" + s.map_path.string() + "' strategy=" + s.config.strategy +
+        return "<discoverage.Scenario map='" + s.map_path.string() +
+               "' strategy=" + s.config.strategy +
                " robots=" + std::to_string(s.config.robot_count) + ">";
       });
 
-  m.def("load_scenario", [](const py::object& path) { return dc::io::loadScenario(toPath(path)); },
-        py::arg("path"), "load_scenario(path) -> Scenario: reads a scenario YAML or a run's summary.json.");
-  m.def("parse_scenario",
-        [](const std::string& text, const std::string& name, const py::object& base_dir) {
-          return dc::io::parseScenario(text, name, base_dir.is_none() ? std::filesystem::current_path()
-                                                                      : toPath(base_dir));
-        },
-        py::arg("text"), py::arg("name") = "<string>", py::arg("base_dir") = py::none(),
-        "parse_scenario(text, name='<string>', base_dir=None) -> Scenario: parses scenario YAML; "
-        "relative paths resolve against base_dir (default: the working directory).");
+  m.def(
+      "load_scenario", [](const py::object& path) { return dc::io::loadScenario(toPath(path)); },
+      py::arg("path"),
+      "load_scenario(path) -> Scenario: reads a scenario YAML or a run's summary.json.");
+  m.def(
+      "parse_scenario",
+      [](const std::string& text, const std::string& name, const py::object& base_dir) {
+        return dc::io::parseScenario(
+            text, name, base_dir.is_none() ? std::filesystem::current_path() : toPath(base_dir));
+      },
+      py::arg("text"), py::arg("name") = "<string>", py::arg("base_dir") = py::none(),
+      "parse_scenario(text, name='<string>', base_dir=None) -> Scenario: parses scenario YAML; "
+      "relative paths resolve against base_dir (default: the working directory).");
 }
 
 }  // namespace dcpy

@@ -27,7 +27,9 @@ struct PySimulation {
   double wall_time_s = 0.0;        // time spent in step(), as `discoverage run` measures its loop
 };
 
-PySimulation& simOf(const py::object& self) { return self.cast<PySimulation&>(); }
+PySimulation& simOf(const py::object& self) {
+  return self.cast<PySimulation&>();
+}
 
 // The fields exist once a step (or currentView) computed them; before the first step they are
 // computed for the starts, which the run recomputes anyway (no effect on it).
@@ -56,13 +58,17 @@ PySimulation makeSim(const py::object& scenario, const py::object& map, const py
   applyRunOptions(s, options);
   // From here on as apps/discoverage/run_command.cpp, with the same messages.
   if (!given && s.map_path.empty())
-    throw dc::io::InputError(scenario.is_none() ? std::string("scenario") : std::string(py::str(scenario)),
-                             "no map given (add 'map:' to the scenario or pass --map)");
+    throw dc::io::InputError(
+        scenario.is_none() ? std::string("scenario") : std::string(py::str(scenario)),
+        "no map given (add 'map:' to the scenario or pass --map)");
   const dc::SimConfig& c = s.config;
-  if (const dc::Status st = dc::validateConfig(c); !st) throw dc::io::InputError("configuration", st.error().message);
-  dc::Result<std::unique_ptr<dc::Strategy>> strategy = dc::makeStrategy(c.strategy, c.strategy_parameters);
+  if (const dc::Status st = dc::validateConfig(c); !st)
+    throw dc::io::InputError("configuration", st.error().message);
+  dc::Result<std::unique_ptr<dc::Strategy>> strategy =
+      dc::makeStrategy(c.strategy, c.strategy_parameters);
   if (!strategy) throw dc::io::InputError("strategy", strategy.error().message);
-  auto made = dc::makeSimulation(given ? given->map : dc::io::loadMap(s.map_path), c, std::move(strategy).value());
+  auto made = dc::makeSimulation(given ? given->map : dc::io::loadMap(s.map_path), c,
+                                 std::move(strategy).value());
   if (!made) {
     const dc::Error& e = made.error();
     throw dc::io::InputError(e.where == "starts" ? s.map_path.string() : e.where, e.message);
@@ -70,7 +76,9 @@ PySimulation makeSim(const py::object& scenario, const py::object& map, const py
   return PySimulation{std::move(made).value(), s.map_path, 0.0};
 }
 
-py::array_t<double> points(std::size_t n) { return py::array_t<double>({static_cast<py::ssize_t>(n), py::ssize_t{2}}); }
+py::array_t<double> points(std::size_t n) {
+  return py::array_t<double>({static_cast<py::ssize_t>(n), py::ssize_t{2}});
+}
 
 py::list modeNames(auto&& range) {
   py::list out;
@@ -81,7 +89,8 @@ py::list modeNames(auto&& range) {
 py::dict robotsDict(const dc::Simulation& sim) {
   const auto robots = sim.robots();
   auto pos = points(robots.size());
-  py::array_t<double> heading(static_cast<py::ssize_t>(robots.size())), path(static_cast<py::ssize_t>(robots.size()));
+  py::array_t<double> heading(static_cast<py::ssize_t>(robots.size())),
+      path(static_cast<py::ssize_t>(robots.size()));
   auto p = pos.mutable_unchecked<2>();
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const auto k = static_cast<py::ssize_t>(i);
@@ -129,7 +138,8 @@ py::dict decisionsDict(const dc::Simulation& sim) {
 template <class T, class F>
 py::array_t<T> column(const std::vector<dc::IterationMetrics>& rows, F get) {
   py::array_t<T> out(static_cast<py::ssize_t>(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) out.mutable_at(static_cast<py::ssize_t>(i)) = static_cast<T>(get(rows[i]));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    out.mutable_at(static_cast<py::ssize_t>(i)) = static_cast<T>(get(rows[i]));
   return out;
 }
 
@@ -176,11 +186,12 @@ py::dict trajectoryDict(const dc::Simulation& sim) {
 py::dict targetsDict(PySimulation& s, int robot) {
   const dc::Simulation& sim = withFields(s);
   if (robot < 0 || robot >= sim.robotCount())
-    throw py::index_error("robot " + std::to_string(robot) + " of " + std::to_string(sim.robotCount()));
+    throw py::index_error("robot " + std::to_string(robot) + " of " +
+                          std::to_string(sim.robotCount()));
   std::vector<dc::FrontierTarget> targets;
   const auto r = static_cast<std::size_t>(robot);
-  dc::frontierTargets(sim.truth().geometry, sim.decisionPositions()[r], sim.field(), sim.directions(),
-                      sim.frontierPartition().of(robot), targets);
+  dc::frontierTargets(sim.truth().geometry, sim.decisionPositions()[r], sim.field(),
+                      sim.directions(), sim.frontierPartition().of(robot), targets);
   const auto n = static_cast<py::ssize_t>(targets.size());
   py::array_t<std::int64_t> cell(n);
   py::array_t<double> distance(n), heading(n);
@@ -229,7 +240,8 @@ visible) are read-only NumPy views of the simulation's own grids without copying
 a reference to the simulation, so it stays valid (and the simulation alive) as long as the view
 exists, even after `del sim`; its values change with every step(). Copy (np.array(view)) to keep a
 snapshot. Dict properties (robots, decisions, metrics, trajectory) are fresh copies.)doc")
-      .def(py::init(&makeSim), py::arg("scenario") = py::none(), py::kw_only(), py::arg("map") = py::none(),
+      .def(py::init(&makeSim), py::arg("scenario") = py::none(), py::kw_only(),
+           py::arg("map") = py::none(),
            R"doc(Simulation(scenario=None, *, map=None, **options)
 
 scenario: a Scenario, a scenario file (YAML or a run's summary.json) or None (the bundled office
@@ -238,133 +250,205 @@ when no map is given). map: a map file or a Map. options: the keywords of discov
 robot_radius [m], dynamics, theta [rad], sigma [m]|"auto", geodesic, seed, max_iterations,
 stall_iterations, coverage_iterations, params={...}, set={...}). Returns the run at iteration 0,
 after every robot has sensed once. ValueError/FileNotFoundError carry the CLI's messages.)doc")
-      .def("step", [](const py::object& self) { return stepOnce(simOf(self)); },
-           "step() -> bool: runs one iteration (GIL released); False once the run has ended.")
-      .def("run",
-           [](const py::object& self, std::optional<long long> max_iterations, const py::object& callback) {
-             PySimulation& s = simOf(self);
-             long long done = 0;
-             if (callback.is_none()) {
-               // Chunks of steps without the GIL, with a look for Ctrl-C in between.
-               bool more = true;
-               while (more && (!max_iterations || done < *max_iterations)) {
-                 {
-                   const py::gil_scoped_release release;
-                   const auto t0 = std::chrono::steady_clock::now();
-                   for (int k = 0; k < kStepsPerChunk && (!max_iterations || done < *max_iterations); ++k) {
-                     if (!(more = s.sim->step())) break;
-                     ++done;
-                   }
-                   s.wall_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                 }
-                 if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-               }
-             } else {
-               while ((!max_iterations || done < *max_iterations) && stepOnce(s)) {
-                 ++done;
-                 const py::object answer = callback(self);
-                 if (py::isinstance<py::bool_>(answer) && !answer.cast<bool>()) break;
-               }
-             }
-             return std::string(dc::toString(s.sim->status()));
-           },
-           py::arg("max_iterations") = py::none(), py::arg("callback") = py::none(),
-           R"doc(run(max_iterations=None, callback=None) -> str
+      .def(
+          "step", [](const py::object& self) { return stepOnce(simOf(self)); },
+          "step() -> bool: runs one iteration (GIL released); False once the run has ended.")
+      .def(
+          "run",
+          [](const py::object& self, std::optional<long long> max_iterations,
+             const py::object& callback) {
+            PySimulation& s = simOf(self);
+            long long done = 0;
+            if (callback.is_none()) {
+              // Chunks of steps without the GIL, with a look for Ctrl-C in between.
+              bool more = true;
+              while (more && (!max_iterations || done < *max_iterations)) {
+                {
+                  const py::gil_scoped_release release;
+                  const auto t0 = std::chrono::steady_clock::now();
+                  for (int k = 0; k < kStepsPerChunk && (!max_iterations || done < *max_iterations);
+                       ++k) {
+                    if (!(more = s.sim->step())) break;
+                    ++done;
+                  }
+                  s.wall_time_s +=
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                }
+                if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+              }
+            } else {
+              while ((!max_iterations || done < *max_iterations) && stepOnce(s)) {
+                ++done;
+                const py::object answer = callback(self);
+                if (py::isinstance<py::bool_>(answer) && !answer.cast<bool>()) break;
+              }
+            }
+            return std::string(dc::toString(s.sim->status()));
+          },
+          py::arg("max_iterations") = py::none(), py::arg("callback") = py::none(),
+          R"doc(run(max_iterations=None, callback=None) -> str
 
 Steps until the run ends, or at most max_iterations steps of this call (the scenario's
 limits.max_iterations still ends the run). callback(sim) is called after every step that did not
 end the run; returning False stops. Returns status.)doc")
-      .def_property_readonly("status", [](const py::object& self) { return std::string(dc::toString(simOf(self).sim->status())); },
-                             "'running', 'complete', 'max_iterations' or 'stalled'")
-      .def_property_readonly("iteration", [](const py::object& self) { return simOf(self).sim->iteration(); },
-                             "iterations run so far (0 after construction)")
-      .def_property_readonly("completed_at", [](const py::object& self) { return simOf(self).sim->completedAt(); },
-                             "iteration at which no reachable frontier was left, or -1")
-      .def_property_readonly("robot_count", [](const py::object& self) { return simOf(self).sim->robotCount(); },
-                             "number of robots")
-      .def_property_readonly("reachable_free_area",
-                             [](const py::object& self) { return simOf(self).sim->reachableFreeArea(); },
-                             "free area reachable from the starts [m^2]")
-      .def_property_readonly("wall_time_s", [](const py::object& self) { return simOf(self).wall_time_s; },
-                             "time spent stepping so far [s] (written to summary.json)")
-      .def_property_readonly("strategy", [](const py::object& self) { return std::string(simOf(self).sim->strategy().name()); },
-                             "name of the strategy deciding this run")
-      .def_property_readonly("parameters",
-                             [](const py::object& self) {
-                               py::dict d;
-                               for (const auto& [name, value] : dc::namedParameterValues(simOf(self).sim->strategy())) d[py::str(name)] = value;
-                               return d;
-                             },
-                             "the strategy's tunables {name: value} as this run uses them")
-      .def_property_readonly("scenario",
-                             [](const py::object& self) {
-                               const PySimulation& s = simOf(self);
-                               return dc::io::Scenario{s.map_path, s.sim->config(), std::nullopt};
-                             },
-                             "the resolved configuration of this run as a Scenario (its starts, strategy and "
-                             "tunables as summary.json records them); save() it to repeat the run")
-      .def_property_readonly("resolution", [](const py::object& self) { return simOf(self).sim->truth().geometry.resolution; },
-                             "cell edge [m]")
-      .def_property_readonly("origin",
-                             [](const py::object& self) {
-                               const dc::Vec2 o = simOf(self).sim->truth().geometry.origin;
-                               return std::pair<double, double>{o.x, o.y};
-                             },
-                             "world position (x, y) [m] of the lower-left corner of cell (0, 0)")
-      .def_property_readonly("shape",
-                             [](const py::object& self) {
-                               const dc::GridGeometry& g = simOf(self).sim->truth().geometry;
-                               return std::pair<int, int>{g.height, g.width};
-                             },
-                             "(rows, columns) of every grid")
-      .def_property_readonly("robots", [](const py::object& self) { return robotsDict(*simOf(self).sim); },
-                             "dict: position (n, 2) [m], heading (n,) [rad], path_length (n,) [m], mode (list of "
-                             "'explore'|'cover'|'idle'); state after the last move")
-      .def_property_readonly("decisions", [](const py::object& self) { return decisionsDict(*simOf(self).sim); },
-                             "dict of the last step's decisions: mode, heading [rad], goal_distance [m], position "
-                             "(n, 2) [m] where each robot decided, goal (n, 2) [m] its intermediate goal point")
-      .def_property_readonly("metrics", [](const py::object& self) { return metricsDict(*simOf(self).sim); },
-                             "dict of arrays, the columns of metrics.csv, one entry per iteration so far")
-      .def_property_readonly("trajectory", [](const py::object& self) { return trajectoryDict(*simOf(self).sim); },
-                             "dict of arrays, the columns of trajectories.csv (iteration, robot, x, y [m], heading "
-                             "[rad], mode)")
-      .def("frontier_targets", [](const py::object& self, int robot) { return targetsDict(simOf(self), robot); },
-           py::arg("robot"),
-           "frontier_targets(robot) -> dict: the reachable frontier cells of the robot's geodesic Voronoi cell at "
-           "the last step (its own cell left out): cell (index y*width+x), distance (geodesic [m]), transformed "
-           "(n, 2) the star-transformed points T_p(q) [m], heading (first path segment [rad], NaN if none). Copies.")
-      .def("write_outputs",
-           [](const py::object& self, const py::object& dir, std::optional<double> wall_time_s) {
-             PySimulation& s = simOf(self);
-             dc::io::writeRunOutputs(toPath(dir), *s.sim, {s.map_path, wall_time_s.value_or(s.wall_time_s)});
-           },
-           py::arg("dir"), py::arg("wall_time_s") = py::none(),
-           "write_outputs(dir, wall_time_s=None): writes metrics.csv, trajectories.csv and summary.json as "
-           "`discoverage run` does (wall time: the time spent stepping unless given).")
-      .def_property_readonly("truth", viewProperty([](const dc::Simulation& s) -> auto& { return s.truth().cells; }, false),
-                             (std::string("uint8 ground truth (FREE 0, OBSTACLE 1, VOID 2).") + kViewNote).c_str())
-      .def_property_readonly("belief", viewProperty([](const dc::Simulation& s) -> auto& { return s.belief().knowledge(); }, false),
-                             (std::string("uint8 shared belief (UNKNOWN 0, KNOWN_FREE 1, KNOWN_OBSTACLE 2).") + kViewNote).c_str())
-      .def_property_readonly("frontier_mask", viewProperty([](const dc::Simulation& s) -> auto& { return s.belief().frontierMask(); }, false),
-                             (std::string("uint8, 1 on the belief's frontier cells.") + kViewNote).c_str())
-      .def_property_readonly("traversable", viewProperty([](const dc::Simulation& s) -> auto& { return s.belief().traversable(); }, false),
-                             (std::string("uint8, 1 where a robot centre may be (known free, not inflated).") + kViewNote).c_str())
-      .def_property_readonly("distance", viewProperty([](const dc::Simulation& s) -> auto& { return s.field().distance; }, true),
-                             (std::string("float32 geodesic distance [m] from the nearest robot, inf where unreached "
-                                          "(the last step's field, which may be bounded, see field_complete).") + kViewNote).c_str())
-      .def_property_readonly("owner", viewProperty([](const dc::Simulation& s) -> auto& { return s.field().owner; }, true),
-                             (std::string("int32 geodesic Voronoi owner (robot index), -1 where unreached.") + kViewNote).c_str())
-      .def_property_readonly("first_corner", viewProperty([](const dc::Simulation& s) -> auto& { return s.directions().first_corner; }, true),
-                             (std::string("int32 cell index of the first corner of each cell's geodesic path from its "
-                                          "owner (first-segment direction = toward its centre), -1 where unreached.") + kViewNote).c_str())
-      .def_property_readonly("visible", viewProperty([](const dc::Simulation& s) -> auto& { return s.directions().visible; }, true),
-                             (std::string("uint8, 1 where the cell is visible from its owner.") + kViewNote).c_str())
-      .def_property_readonly("field_complete", [](const py::object& self) { return withFields(simOf(self)).field().complete; },
-                             "False when the last step computed the geodesic field only as far as the strategy needed")
+      .def_property_readonly(
+          "status",
+          [](const py::object& self) {
+            return std::string(dc::toString(simOf(self).sim->status()));
+          },
+          "'running', 'complete', 'max_iterations' or 'stalled'")
+      .def_property_readonly(
+          "iteration", [](const py::object& self) { return simOf(self).sim->iteration(); },
+          "iterations run so far (0 after construction)")
+      .def_property_readonly(
+          "completed_at", [](const py::object& self) { return simOf(self).sim->completedAt(); },
+          "iteration at which no reachable frontier was left, or -1")
+      .def_property_readonly(
+          "robot_count", [](const py::object& self) { return simOf(self).sim->robotCount(); },
+          "number of robots")
+      .def_property_readonly(
+          "reachable_free_area",
+          [](const py::object& self) { return simOf(self).sim->reachableFreeArea(); },
+          "free area reachable from the starts [m^2]")
+      .def_property_readonly(
+          "wall_time_s", [](const py::object& self) { return simOf(self).wall_time_s; },
+          "time spent stepping so far [s] (written to summary.json)")
+      .def_property_readonly(
+          "strategy",
+          [](const py::object& self) { return std::string(simOf(self).sim->strategy().name()); },
+          "name of the strategy deciding this run")
+      .def_property_readonly(
+          "parameters",
+          [](const py::object& self) {
+            py::dict d;
+            for (const auto& [name, value] : dc::namedParameterValues(simOf(self).sim->strategy()))
+              d[py::str(name)] = value;
+            return d;
+          },
+          "the strategy's tunables {name: value} as this run uses them")
+      .def_property_readonly(
+          "scenario",
+          [](const py::object& self) {
+            const PySimulation& s = simOf(self);
+            return dc::io::Scenario{s.map_path, s.sim->config(), std::nullopt};
+          },
+          "the resolved configuration of this run as a Scenario (its starts, strategy and "
+          "tunables as summary.json records them); save() it to repeat the run")
+      .def_property_readonly(
+          "resolution",
+          [](const py::object& self) { return simOf(self).sim->truth().geometry.resolution; },
+          "cell edge [m]")
+      .def_property_readonly(
+          "origin",
+          [](const py::object& self) {
+            const dc::Vec2 o = simOf(self).sim->truth().geometry.origin;
+            return std::pair<double, double>{o.x, o.y};
+          },
+          "world position (x, y) [m] of the lower-left corner of cell (0, 0)")
+      .def_property_readonly(
+          "shape",
+          [](const py::object& self) {
+            const dc::GridGeometry& g = simOf(self).sim->truth().geometry;
+            return std::pair<int, int>{g.height, g.width};
+          },
+          "(rows, columns) of every grid")
+      .def_property_readonly(
+          "robots", [](const py::object& self) { return robotsDict(*simOf(self).sim); },
+          "dict: position (n, 2) [m], heading (n,) [rad], path_length (n,) [m], mode (list of "
+          "'explore'|'cover'|'idle'); state after the last move")
+      .def_property_readonly(
+          "decisions", [](const py::object& self) { return decisionsDict(*simOf(self).sim); },
+          "dict of the last step's decisions: mode, heading [rad], goal_distance [m], position "
+          "(n, 2) [m] where each robot decided, goal (n, 2) [m] its intermediate goal point")
+      .def_property_readonly(
+          "metrics", [](const py::object& self) { return metricsDict(*simOf(self).sim); },
+          "dict of arrays, the columns of metrics.csv, one entry per iteration so far")
+      .def_property_readonly(
+          "trajectory", [](const py::object& self) { return trajectoryDict(*simOf(self).sim); },
+          "dict of arrays, the columns of trajectories.csv (iteration, robot, x, y [m], heading "
+          "[rad], mode)")
+      .def(
+          "frontier_targets",
+          [](const py::object& self, int robot) { return targetsDict(simOf(self), robot); },
+          py::arg("robot"),
+          "frontier_targets(robot) -> dict: the reachable frontier cells of the robot's geodesic "
+          "Voronoi cell at "
+          "the last step (its own cell left out): cell (index y*width+x), distance (geodesic [m]), "
+          "transformed "
+          "(n, 2) the star-transformed points T_p(q) [m], heading (first path segment [rad], NaN "
+          "if none). Copies.")
+      .def(
+          "write_outputs",
+          [](const py::object& self, const py::object& dir, std::optional<double> wall_time_s) {
+            PySimulation& s = simOf(self);
+            dc::io::writeRunOutputs(toPath(dir), *s.sim,
+                                    {s.map_path, wall_time_s.value_or(s.wall_time_s)});
+          },
+          py::arg("dir"), py::arg("wall_time_s") = py::none(),
+          "write_outputs(dir, wall_time_s=None): writes metrics.csv, trajectories.csv and "
+          "summary.json as "
+          "`discoverage run` does (wall time: the time spent stepping unless given).")
+      .def_property_readonly(
+          "truth",
+          viewProperty(
+              [](const dc::Simulation& s) -> auto& { return s.truth().cells; }, false),
+          (std::string("uint8 ground truth (FREE 0, OBSTACLE 1, VOID 2).") + kViewNote).c_str())
+      .def_property_readonly(
+          "belief",
+          viewProperty(
+              [](const dc::Simulation& s) -> auto& { return s.belief().knowledge(); }, false),
+          (std::string("uint8 shared belief (UNKNOWN 0, KNOWN_FREE 1, KNOWN_OBSTACLE 2).") +
+           kViewNote)
+              .c_str())
+      .def_property_readonly(
+          "frontier_mask",
+          viewProperty(
+              [](const dc::Simulation& s) -> auto& { return s.belief().frontierMask(); }, false),
+          (std::string("uint8, 1 on the belief's frontier cells.") + kViewNote).c_str())
+      .def_property_readonly(
+          "traversable",
+          viewProperty(
+              [](const dc::Simulation& s) -> auto& { return s.belief().traversable(); }, false),
+          (std::string("uint8, 1 where a robot centre may be (known free, not inflated).") +
+           kViewNote)
+              .c_str())
+      .def_property_readonly(
+          "distance",
+          viewProperty(
+              [](const dc::Simulation& s) -> auto& { return s.field().distance; }, true),
+          (std::string("float32 geodesic distance [m] from the nearest robot, inf where unreached "
+                       "(the last step's field, which may be bounded, see field_complete).") +
+           kViewNote)
+              .c_str())
+      .def_property_readonly(
+          "owner",
+          viewProperty(
+              [](const dc::Simulation& s) -> auto& { return s.field().owner; }, true),
+          (std::string("int32 geodesic Voronoi owner (robot index), -1 where unreached.") +
+           kViewNote)
+              .c_str())
+      .def_property_readonly(
+          "first_corner",
+          viewProperty(
+              [](const dc::Simulation& s) -> auto& { return s.directions().first_corner; }, true),
+          (std::string("int32 cell index of the first corner of each cell's geodesic path from its "
+                       "owner (first-segment direction = toward its centre), -1 where unreached.") +
+           kViewNote)
+              .c_str())
+      .def_property_readonly(
+          "visible",
+          viewProperty(
+              [](const dc::Simulation& s) -> auto& { return s.directions().visible; }, true),
+          (std::string("uint8, 1 where the cell is visible from its owner.") + kViewNote).c_str())
+      .def_property_readonly(
+          "field_complete",
+          [](const py::object& self) { return withFields(simOf(self)).field().complete; },
+          "False when the last step computed the geodesic field only as far as the strategy needed")
       .def("__repr__", [](const py::object& self) {
         const dc::Simulation& sim = *simOf(self).sim;
-        return "<discoverage.Simulation " + std::string(sim.strategy().name()) + " robots=" +
-               std::to_string(sim.robotCount()) + " iteration=" + std::to_string(sim.iteration()) + " " +
+        return "<discoverage.Simulation " + std::string(sim.strategy().name()) +
+               " robots=" + std::to_string(sim.robotCount()) +
+               " iteration=" + std::to_string(sim.iteration()) + " " +
                std::string(dc::toString(sim.status())) + ">";
       });
 }

@@ -24,7 +24,8 @@ struct RobotView {
   int width = 0, height = 0;
 };
 
-py::dict parameterDict(std::span<const dc::ParameterSpec> specs, const dc::ParameterValues& values) {
+py::dict parameterDict(std::span<const dc::ParameterSpec> specs,
+                       const dc::ParameterValues& values) {
   py::dict d;
   for (std::size_t i = 0; i < specs.size(); ++i) d[py::str(std::string(specs[i].name))] = values[i];
   return d;
@@ -32,9 +33,13 @@ py::dict parameterDict(std::span<const dc::ParameterSpec> specs, const dc::Param
 
 class PythonStrategy final : public dc::Strategy {
  public:
-  PythonStrategy(std::string_view name, std::span<const dc::ParameterSpec> specs, dc::ParameterValues values,
-                 dc::FieldDemand demand, py::object decider)
-      : name_(name), specs_(specs), values_(std::move(values)), demand_(demand), decider_(std::move(decider)) {}
+  PythonStrategy(std::string_view name, std::span<const dc::ParameterSpec> specs,
+                 dc::ParameterValues values, dc::FieldDemand demand, py::object decider)
+      : name_(name),
+        specs_(specs),
+        values_(std::move(values)),
+        demand_(demand),
+        decider_(std::move(decider)) {}
   ~PythonStrategy() override {
     const py::gil_scoped_acquire gil;  // batch workers destroy their strategies without the GIL
     decider_ = py::object();
@@ -101,22 +106,25 @@ class PythonStrategy final : public dc::Strategy {
     if (py::hasattr(answer, "__index__") && !py::isinstance<py::bool_>(answer)) {
       const long long q = answer.cast<long long>();
       if (q < 0 || q >= view.geometry.cellCount() || view.field.owner[static_cast<int>(q)] < 0)
-        throw py::value_error(name_ + ": goal cell " + std::to_string(q) + " of robot " + std::to_string(i) +
-                              " is not a cell the geodesic field reached");
+        throw py::value_error(name_ + ": goal cell " + std::to_string(q) + " of robot " +
+                              std::to_string(i) + " is not a cell the geodesic field reached");
       return dc::steerToward(view, i, static_cast<int>(q), out);
     }
     double heading = 0.0, goal_distance = view.sensor_range;
     if (py::isinstance<py::tuple>(answer) || py::isinstance<py::list>(answer)) {
       const py::sequence pair = answer;
-      if (pair.size() != 2) throw py::value_error(name_ + ": expected (heading, goal_distance), got " + std::string(py::repr(answer)));
+      if (pair.size() != 2)
+        throw py::value_error(name_ + ": expected (heading, goal_distance), got " +
+                              std::string(py::repr(answer)));
       heading = pair[0].cast<double>();
       goal_distance = pair[1].cast<double>();
     } else {
       heading = answer.cast<double>();
     }
     if (!std::isfinite(heading) || !std::isfinite(goal_distance) || goal_distance < 0.0)
-      throw py::value_error(name_ + ": robot " + std::to_string(i) + " got heading " + std::to_string(heading) +
-                            " and goal distance " + std::to_string(goal_distance) + " (finite, distance >= 0)");
+      throw py::value_error(name_ + ": robot " + std::to_string(i) + " got heading " +
+                            std::to_string(heading) + " and goal distance " +
+                            std::to_string(goal_distance) + " (finite, distance >= 0)");
     out = {dc::RobotMode::Explore, heading, goal_distance};
     return true;
   }
@@ -135,31 +143,46 @@ class PythonStrategy final : public dc::Strategy {
 dc::ParameterDeclaration declaration(const py::handle& item) {
   if (py::isinstance<py::dict>(item)) {
     const py::dict d = py::reinterpret_borrow<py::dict>(item);
-    auto get = [&](const char* key, py::object fallback) { return d.contains(key) ? d[key] : fallback; };
-    return {get("name", py::str("")).cast<std::string>(), get("default", py::float_(0.0)).cast<double>(),
-            get("min", py::float_(0.0)).cast<double>(), get("max", py::float_(0.0)).cast<double>(),
-            get("unit", py::str("-")).cast<std::string>(), get("doc", py::str("")).cast<std::string>()};
+    auto get = [&](const char* key, py::object fallback) {
+      return d.contains(key) ? d[key] : fallback;
+    };
+    return {get("name", py::str("")).cast<std::string>(),
+            get("default", py::float_(0.0)).cast<double>(),
+            get("min", py::float_(0.0)).cast<double>(),
+            get("max", py::float_(0.0)).cast<double>(),
+            get("unit", py::str("-")).cast<std::string>(),
+            get("doc", py::str("")).cast<std::string>()};
   }
   const py::sequence s = py::reinterpret_borrow<py::sequence>(item);
   if (s.size() < 4 || s.size() > 6)
-    throw py::value_error("a parameter is (name, default, min, max[, unit[, doc]]) or a dict, got " + std::string(py::repr(item)));
-  return {s[0].cast<std::string>(), s[1].cast<double>(), s[2].cast<double>(), s[3].cast<double>(),
-          s.size() > 4 ? s[4].cast<std::string>() : std::string("-"), s.size() > 5 ? s[5].cast<std::string>() : std::string()};
+    throw py::value_error(
+        "a parameter is (name, default, min, max[, unit[, doc]]) or a dict, got " +
+        std::string(py::repr(item)));
+  return {s[0].cast<std::string>(),
+          s[1].cast<double>(),
+          s[2].cast<double>(),
+          s[3].cast<double>(),
+          s.size() > 4 ? s[4].cast<std::string>() : std::string("-"),
+          s.size() > 5 ? s[5].cast<std::string>() : std::string()};
 }
 
-void registerPython(const std::string& name, const py::object& strategy, const std::string& citation,
-                    const py::iterable& parameters, std::optional<std::pair<double, double>> field_demand) {
-  if (!PyCallable_Check(strategy.ptr())) throw py::type_error("strategy must be a callable or a class");
+void registerPython(const std::string& name, const py::object& strategy,
+                    const std::string& citation, const py::iterable& parameters,
+                    std::optional<std::pair<double, double>> field_demand) {
+  if (!PyCallable_Check(strategy.ptr()))
+    throw py::type_error("strategy must be a callable or a class");
   dc::StrategyRegistration r;
   r.name = name;
   r.citation = citation.empty() ? "Python strategy" : citation;
   for (const py::handle item : parameters) r.parameters.push_back(declaration(item));
-  const dc::FieldDemand demand = field_demand ? dc::FieldDemand{field_demand->first, field_demand->second} : dc::FieldDemand{};
+  const dc::FieldDemand demand =
+      field_demand ? dc::FieldDemand{field_demand->first, field_demand->second} : dc::FieldDemand{};
   // The registry keeps its entries until the program ends, after the interpreter is gone, so the
   // Python object it refers to must never be released by a C++ destructor: it is kept for ever.
   auto* target = new py::object(strategy);
   const bool is_class = py::isinstance<py::type>(strategy);
-  r.factory = [name, target, is_class, demand](const dc::ParameterValues& values) -> std::unique_ptr<dc::Strategy> {
+  r.factory = [name, target, is_class,
+               demand](const dc::ParameterValues& values) -> std::unique_ptr<dc::Strategy> {
     const py::gil_scoped_acquire gil;  // batch workers build strategies without the GIL
     const std::span<const dc::ParameterSpec> specs = dc::findStrategy(name)->parameters;
     py::object decider = *target;
@@ -203,33 +226,37 @@ T_p(q) [m]), `headings` (first path segment toward each cell [rad], NaN if none)
       .def_readonly("width", &RobotView::width)
       .def_readonly("height", &RobotView::height);
 
-  m.def("strategies",
-        [] {
-          py::list out;
-          for (const dc::StrategyInfo& s : dc::strategies()) {
-            py::list params;
-            for (const dc::ParameterSpec& p : s.parameters) {
-              py::dict d;
-              d["name"] = std::string(p.name);
-              d["default"] = p.default_value;
-              d["min"] = p.min_value;
-              d["max"] = p.max_value;
-              d["unit"] = std::string(p.unit);
-              d["doc"] = std::string(p.doc);
-              params.append(d);
-            }
+  m.def(
+      "strategies",
+      [] {
+        py::list out;
+        for (const dc::StrategyInfo& s : dc::strategies()) {
+          py::list params;
+          for (const dc::ParameterSpec& p : s.parameters) {
             py::dict d;
-            d["name"] = std::string(s.name);
-            d["citation"] = std::string(s.citation);
-            d["parameters"] = params;
-            out.append(d);
+            d["name"] = std::string(p.name);
+            d["default"] = p.default_value;
+            d["min"] = p.min_value;
+            d["max"] = p.max_value;
+            d["unit"] = std::string(p.unit);
+            d["doc"] = std::string(p.doc);
+            params.append(d);
           }
-          return out;
-        },
-        "strategies() -> list of dict: every registered strategy (name, citation, parameters: list of "
-        "{name, default, min, max, unit, doc}), built-in ones first, as `discoverage strategies` lists them.");
+          py::dict d;
+          d["name"] = std::string(s.name);
+          d["citation"] = std::string(s.citation);
+          d["parameters"] = params;
+          out.append(d);
+        }
+        return out;
+      },
+      "strategies() -> list of dict: every registered strategy (name, citation, parameters: list "
+      "of "
+      "{name, default, min, max, unit, doc}), built-in ones first, as `discoverage strategies` "
+      "lists them.");
   m.def("register_strategy", &registerPython, py::arg("name"), py::arg("strategy"), py::kw_only(),
-        py::arg("citation") = "", py::arg("parameters") = py::list(), py::arg("field_demand") = py::none(),
+        py::arg("citation") = "", py::arg("parameters") = py::list(),
+        py::arg("field_demand") = py::none(),
         R"doc(register_strategy(name, strategy, *, citation="", parameters=(), field_demand=None)
 
 Adds a strategy written in Python to the registry; from then on `name` works wherever a built-in

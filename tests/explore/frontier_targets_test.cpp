@@ -77,7 +77,8 @@ TEST(FrontierTargets, SteeringTowardTheNearestCellIsMinDist) {
     for (int i = 0; i < 2; ++i) {
       if (expected[i].mode != RobotMode::Explore) continue;
       Decision d;
-      ASSERT_TRUE(steerToward(scene.view(), i, MinDistStrategy::nearestFrontier(scene.view(), i), d));
+      ASSERT_TRUE(
+          steerToward(scene.view(), i, MinDistStrategy::nearestFrontier(scene.view(), i), d));
       EXPECT_EQ(d.mode, RobotMode::Explore);
       EXPECT_EQ(d.heading, expected[i].heading);
       EXPECT_EQ(d.goal_distance, expected[i].goal_distance);

@@ -15,9 +15,9 @@ namespace dc {
 
 /// One reachable frontier cell q of a robot at p, in the robot's geodesic Voronoi cell.
 struct FrontierTarget {
-  int cell = -1;           ///< cell index q (row-major, row 0 at the bottom)
-  double distance = 0.0;   ///< geodesic distance d_g(p, q) [m] (field.distance[q])
-  Vec2 transformed;        ///< T_p(q) = p + d_g(p, q) e(p, q) [m] (starTransform)
+  int cell = -1;          ///< cell index q (row-major, row 0 at the bottom)
+  double distance = 0.0;  ///< geodesic distance d_g(p, q) [m] (field.distance[q])
+  Vec2 transformed;       ///< T_p(q) = p + d_g(p, q) e(p, q) [m] (starTransform)
   /// Direction of the first path segment e(p, q) [rad]; NaN when e(p, q) = (0, 0) (the first
   /// corner's centre is p itself), where steerToward() gives no decision.
   double heading = 0.0;
