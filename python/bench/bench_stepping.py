@@ -9,7 +9,8 @@
      the answer).
 
 Every figure is the median of --repeats runs of the whole exploration (same run every time: same
-scenario and seed). Usage, from the repository root after building build/release:
+scenario and seed), the variants interleaved; on a machine shared with other jobs single runs
+drift by tens of percent, so use enough repeats. Usage, from the repository root after building build/release:
 
   PYTHONPATH=build/release/python /usr/bin/python3 python/bench/bench_stepping.py [--repeats 5]
 """
@@ -62,15 +63,31 @@ def main():
     args = parser.parse_args()
     dc.register_strategy("bench_py_mindist", py_mindist)
     dc.register_strategy("bench_py_mindist_bounded", py_mindist, field_demand=(1.0, 0.0))
-    median = lambda f: statistics.median(f() for _ in range(args.repeats))
 
     print(f"office, {args.repeats} repeats, median ms/iteration")
+    have_cli = pathlib.Path(args.cli).exists()
     for strategy in ("discoverage", "mindist"):
-        cli = median(lambda: cli_ms_per_iteration(args.cli, strategy)) if pathlib.Path(args.cli).exists() else float("nan")
-        loop = median(lambda: python_run(strategy, per_step=False)[0])
-        stepped = median(lambda: python_run(strategy, per_step=True)[0])
+        # Interleaved, so that a load change on the machine hits all three alike.
+        cli, loop, stepped = [], [], []
+        for _ in range(args.repeats):
+            cli.append(cli_ms_per_iteration(args.cli, strategy) if have_cli else float("nan"))
+            loop.append(python_run(strategy, per_step=False)[0])
+            stepped.append(python_run(strategy, per_step=True)[0])
+        cli, loop, stepped = (statistics.median(x) for x in (cli, loop, stepped))
         print(f"  {strategy:12s} discoverage run {cli:7.4f}   Simulation.run() {loop:7.4f}   "
               f"while sim.step() {stepped:7.4f}   stepping vs C++ loop {100.0 * (stepped / loop - 1.0):+5.1f} %")
+
+    # What one step() call from Python adds, without the iteration itself: step() on a finished run
+    # returns at once, so this is the call, the GIL release and re-acquisition, and the clock.
+    done = dc.Simulation(OFFICE, strategy="mindist")
+    done.run()
+    calls = 200000
+    t0 = time.perf_counter()
+    for _ in range(calls):
+        done.step()
+    per_call_us = 1e6 * (time.perf_counter() - t0) / calls
+    print(f"  one step() call from Python on a finished run: {per_call_us:.2f} us "
+          f"({100.0 * per_call_us / (1000.0 * loop):.2f} % of a MinDist office iteration)")
 
     # Bounded like the built-in MinDist (its field demand), so only the call differs; and on the
     # complete field (the default of register_strategy), which adds the rest of the geodesic search.
