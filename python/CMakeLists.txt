@@ -51,4 +51,15 @@ if(DISCOVERAGE_BUILD_TESTS)
       TIMEOUT 600
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};DISCOVERAGE_CLI=$<TARGET_FILE:discoverage>;DISCOVERAGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};DISCOVERAGE_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
   endif()
+  # Memory check of views outliving their simulation, where valgrind is installed: the asan and
+  # clang presets build no Python module (CI builds it once, in release).
+  find_program(DISCOVERAGE_VALGRIND valgrind)
+  if(DISCOVERAGE_VALGRIND)
+    add_test(NAME python_views_memcheck
+             COMMAND ${DISCOVERAGE_VALGRIND} --error-exitcode=9 --leak-check=no -q
+                     ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/lifetime_check.py)
+    set_tests_properties(python_views_memcheck PROPERTIES
+      TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONMALLOC=malloc;DISCOVERAGE_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  endif()
 endif()

@@ -119,3 +119,35 @@ def test_robots_and_decisions(sim):
             assert np.hypot(*step) == pytest.approx(0.1, abs=1e-9)
             assert math.atan2(step[1], step[0]) == pytest.approx(decisions["heading"][i], abs=1e-9)
     assert (robots["path_length"] > 0).all()
+
+
+class Tracked:
+    """A strategy whose instances report their deletion: the simulation owns its instance."""
+
+    deleted = []
+
+    def __init__(self):
+        self.id = len(Tracked.deleted) + 1000
+
+    def __call__(self, robot):
+        return None if len(robot.cells) == 0 else int(robot.cells[0])
+
+    def __del__(self):
+        Tracked.deleted.append(self.id)
+
+
+dc.register_strategy("tracked_views", Tracked)
+
+
+def test_the_last_view_frees_the_simulation():
+    sim = dc.Simulation(str(OFFICE), strategy="tracked_views", max_iterations=5)
+    sim.run()
+    view = sim.distance
+    before = len(Tracked.deleted)
+    del sim
+    gc.collect()
+    assert len(Tracked.deleted) == before  # the view keeps the simulation (and its strategy) alive
+    assert np.isfinite(view).any()
+    del view
+    gc.collect()
+    assert len(Tracked.deleted) == before + 1  # no leak: gone with the last view
