@@ -210,21 +210,27 @@ T_p(q) [m]), `headings` (first path segment toward each cell [rad], NaN if none)
 (x, y) [m], `heading` (previous commanded heading [rad]), `speed` [m/iteration], `sensor_range`
 [m], `robot`, `robot_count`, `parameters` {name: value}, grid `width`, `height`, `resolution`
 [m], `origin` (x, y) [m].)doc")
-      .def_readonly("robot", &RobotView::robot)
-      .def_readonly("robot_count", &RobotView::robot_count)
-      .def_readonly("position", &RobotView::position)
-      .def_readonly("cells", &RobotView::cells)
-      .def_readonly("distances", &RobotView::distances)
-      .def_readonly("transformed", &RobotView::transformed)
-      .def_readonly("headings", &RobotView::headings)
-      .def_readonly("parameters", &RobotView::parameters)
-      .def_readonly("origin", &RobotView::origin)
-      .def_readonly("heading", &RobotView::heading)
-      .def_readonly("speed", &RobotView::speed)
-      .def_readonly("sensor_range", &RobotView::sensor_range)
-      .def_readonly("resolution", &RobotView::resolution)
-      .def_readonly("width", &RobotView::width)
-      .def_readonly("height", &RobotView::height);
+      .def_readonly("robot", &RobotView::robot, "index of this robot in the team")
+      .def_readonly("robot_count", &RobotView::robot_count, "team size")
+      .def_readonly("position", &RobotView::position, "(x, y) [m] where the robot decides")
+      .def_readonly("cells", &RobotView::cells,
+                    "int64 cell indices y*width+x of its reachable frontier cells (own cell left "
+                    "out), sorted")
+      .def_readonly("distances", &RobotView::distances,
+                    "float64 geodesic distances d_g(p, q) [m] of `cells`")
+      .def_readonly("transformed", &RobotView::transformed,
+                    "(n, 2) star-transformed points T_p(q) [m] of `cells`")
+      .def_readonly("headings", &RobotView::headings,
+                    "first path segment toward each of `cells` [rad], NaN if none")
+      .def_readonly("parameters", &RobotView::parameters, "the strategy's tunables {name: value}")
+      .def_readonly("origin", &RobotView::origin,
+                    "(x, y) [m] of the lower-left corner of cell (0, 0)")
+      .def_readonly("heading", &RobotView::heading, "previous commanded heading [rad]")
+      .def_readonly("speed", &RobotView::speed, "v [m/iteration]")
+      .def_readonly("sensor_range", &RobotView::sensor_range, "r [m]")
+      .def_readonly("resolution", &RobotView::resolution, "cell edge [m]")
+      .def_readonly("width", &RobotView::width, "grid columns")
+      .def_readonly("height", &RobotView::height, "grid rows");
 
   m.def(
       "strategies",

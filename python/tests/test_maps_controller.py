@@ -67,3 +67,16 @@ def test_the_controller_decides_as_the_simulation():
     assert (controller.belief == sim.belief).any() and controller.has_map
     with pytest.raises(ValueError, match="poses"):
         controller.decide(np.array([[1e9, 1e9, 0.0]]))
+
+
+def test_the_controller_runs_a_python_strategy():
+    dc.register_strategy("py_controller_nearest",
+                         lambda robot: int(robot.cells[robot.distances.argmin()]) if len(robot.cells) else None)
+    sim = dc.Simulation(str(OFFICE), strategy="mindist")
+    sim.run(max_iterations=10)
+    controller = dc.Controller(strategy="py_controller_nearest")
+    controller.set_map(ros_grid(sim.belief), sim.resolution, sim.origin)
+    commands = controller.decide(np.column_stack([sim.robots["position"], sim.decisions["heading"]]))
+    sim.step()
+    assert commands["mode"] == sim.decisions["mode"] == ["explore"]
+    assert commands["heading"][0] == sim.decisions["heading"][0]  # the goal cell steered as MinDist
