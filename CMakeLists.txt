@@ -13,6 +13,7 @@ endif()
 option(DISCOVERAGE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_BUILD_EXAMPLES "Build examples/embed (run by the test suite)" ${PROJECT_IS_TOP_LEVEL})
+option(DISCOVERAGE_BUILD_STUDIO "Build discoverage-studio (Qt6 Widgets; skipped when Qt6 is not found)" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)
 

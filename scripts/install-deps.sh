@@ -8,6 +8,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libpng-dev nlohmann-json3-dev libcli11-dev
   libcairo2-dev libgif-dev fonts-dejavu-core
+  qt6-base-dev qt6-svg-dev xvfb
   diffutils coreutils grep sed mawk
 )
 

@@ -125,3 +125,8 @@ if(NOT DISCOVERAGE_SANITIZE AND dc_relative_install_dirs)
                    ${PROJECT_SOURCE_DIR}/data/maps/office.txt)
   set_tests_properties(downstream_package PROPERTIES TIMEOUT 300)
 endif()
+
+# The studio's QtTest suite, when the studio is built (apps/CMakeLists.txt).
+if(TARGET discoverage_studio_lib)
+  add_subdirectory(studio)
+endif()

@@ -1,0 +1,242 @@
+#include "frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include "discoverage/core/direction_field.hpp"
+#include "discoverage/render/colours.hpp"
+
+namespace dc::studio {
+
+namespace {
+
+constexpr std::array<std::string_view, kLayerCount> kNames{
+    "truth", "frontiers", "partition", "disks", "trajectories", "headings", "distance", "star", "directions"};
+constexpr std::array<std::string_view, kLayerCount> kTitles{
+    "Ground truth (instead of belief)", "Frontier cells per robot", "Voronoi partition", "Sensing disks",
+    "Trajectories", "Headings and goal points", "Selected robot: geodesic distance",
+    "Selected robot: transformed frontier T_p(q)", "Selected robot: first-segment directions"};
+
+// The ground truth as a fully known belief (Void and Obstacle known as obstacle), so that the
+// render layer draws it with the belief's colours.
+BeliefMap revealedTruth(const TruthMap& truth, double inflation) {
+  BeliefMap b(truth.geometry, inflation);
+  for (int i = 0; i < truth.cells.size(); ++i)
+    b.observe(i, truth.cells[i] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle);
+  return b;
+}
+
+// Everything a scene points to, kept alive while it is drawn.
+struct SceneData {
+  std::optional<BeliefMap> own_belief;
+  std::vector<RobotState> starts;
+  std::optional<TeamView> view;
+  render::MapScene scene;
+  render::MapStyle style;
+};
+
+void buildScene(Document& doc, const LayerSet& layers, bool want_view, int max_image_px, SceneData& d) {
+  Simulation* sim = doc.simulation();
+  const SimConfig& c = sim ? sim->config() : doc.scenario().config;
+  if (sim && want_view) d.view.emplace(sim->currentView());
+  if (layers[Layer::Truth] || !sim) {
+    d.own_belief.emplace(revealedTruth(doc.truth(), c.robot_radius));
+    d.scene.belief = &*d.own_belief;
+  } else {
+    d.scene.belief = &sim->belief();
+  }
+  d.scene.truth = &doc.truth().cells;
+  if (sim) {
+    d.scene.trajectory = sim->trajectory();
+    d.scene.robot_count = sim->robotCount();
+    if (d.view) d.scene.owner = &d.view->field.owner;
+  } else {
+    for (const StartPose& s : doc.starts()) d.starts.push_back(RobotState{s.position, s.heading, 0.0, RobotMode::Idle});
+    d.scene.trajectory = d.starts;
+    d.scene.robot_count = static_cast<int>(d.starts.size());
+  }
+  d.scene.sensor_range = c.sensor_range;
+  d.scene.robot_radius = c.robot_radius;
+  d.style.min_cell_px = 1;
+  d.style.max_image_px = max_image_px;
+  d.style.partition = layers[Layer::Partition];
+  d.style.trajectories = layers[Layer::Trajectories];
+  d.style.sensing_disks = layers[Layer::Disks];
+}
+
+QImage toQImage(const render::Raster& r) {
+  QImage img(r.width, r.height, QImage::Format_RGB32);
+  // Raster pixels are 0xFFRRGGBB words, which is exactly Format_RGB32's per-pixel layout.
+  for (int y = 0; y < r.height; ++y)
+    std::memcpy(img.scanLine(y), r.argb.data() + static_cast<std::size_t>(y) * r.width,
+                static_cast<std::size_t>(r.width) * sizeof(std::uint32_t));
+  return img;
+}
+
+void arrow(QPainter& p, QPointF from, QPointF to, double head_px) {
+  p.drawLine(from, to);
+  const double a = std::atan2(to.y() - from.y(), to.x() - from.x());
+  for (double s : {-1.0, 1.0}) {
+    const double b = a + std::numbers::pi - s * 0.45;
+    p.drawLine(to, to + QPointF(head_px * std::cos(b), head_px * std::sin(b)));
+  }
+}
+
+}  // namespace
+
+std::string_view layerName(Layer layer) { return kNames[static_cast<std::size_t>(layer)]; }
+std::string_view layerTitle(Layer layer) { return kTitles[static_cast<std::size_t>(layer)]; }
+std::optional<Layer> parseLayer(std::string_view name) {
+  for (int i = 0; i < kLayerCount; ++i)
+    if (kNames[static_cast<std::size_t>(i)] == name) return static_cast<Layer>(i);
+  return std::nullopt;
+}
+
+QColor qColour(render::Rgb c, int alpha) {
+  return QColor::fromRgbF(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
+                          static_cast<float>(alpha / 255.0));
+}
+
+QPointF Frame::toPixel(Vec2 p) const {
+  const Vec2 g = geometry.toGridUnits(p);
+  return {layout.map_left + g.x * layout.cell_px, layout.map_top + layout.map_height - g.y * layout.cell_px};
+}
+
+Vec2 Frame::toWorld(QPointF px) const {
+  const double gx = (px.x() - layout.map_left) / layout.cell_px;
+  const double gy = (layout.map_top + layout.map_height - px.y()) / layout.cell_px;
+  return {geometry.origin.x + gx * geometry.resolution, geometry.origin.y + gy * geometry.resolution};
+}
+
+Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_image_px) {
+  Simulation* sim = doc.simulation();
+  const bool sel_layers = layers[Layer::Distance] || layers[Layer::StarTransform] || layers[Layer::Directions];
+  const bool want_view = layers[Layer::Partition] || layers[Layer::Frontiers] || sel_layers;
+  SceneData d;
+  buildScene(doc, layers, want_view, max_image_px, d);
+
+  Frame f;
+  f.geometry = doc.truth().geometry;
+  f.layout = render::mapLayout(f.geometry, d.style);
+  f.image = toQImage(render::renderMapRaster(d.scene, d.style));
+  if (!sim) return f;
+
+  QPainter p(&f.image);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setClipRect(QRect(f.layout.map_left, f.layout.map_top, f.layout.map_width, f.layout.map_height));
+  const GridGeometry& g = f.geometry;
+  const double cell = f.layout.cell_px;
+  const int robots = sim->robotCount();
+  const bool has_sel = selected >= 0 && selected < robots && d.view;
+
+  if (has_sel && layers[Layer::Distance]) {
+    // Inside its own Voronoi cell the team's multi-source distance is the robot's own distance.
+    const GeodesicField& field = d.view->field;
+    float far = 0.0f;
+    for (int i = 0; i < field.owner.size(); ++i)
+      if (field.owner[i] == selected && std::isfinite(field.distance[i])) far = std::max(far, field.distance[i]);
+    const render::Rgb near_c = render::robotColour(selected);
+    const render::Rgb far_c = render::hexColour(0xFFF5B0);
+    p.setPen(Qt::NoPen);
+    for (int i = 0; i < field.owner.size(); ++i) {
+      if (field.owner[i] != selected || !std::isfinite(field.distance[i])) continue;
+      const double t = far > 0.0f ? field.distance[i] / far : 0.0;
+      const QPointF corner = f.toPixel(g.cellCentre(i)) - QPointF(cell / 2, cell / 2);
+      p.fillRect(QRectF(corner, QSizeF(cell, cell)), qColour(render::mix(near_c, far_c, t), 190));
+    }
+  }
+
+  if (layers[Layer::Frontiers] && d.view) {
+    const double r = std::max(1.5, cell * 0.3);
+    p.setPen(Qt::NoPen);
+    for (int k = 0; k < robots; ++k) {
+      p.setBrush(qColour(render::robotColour(k)));
+      for (int q : d.view->frontiers.of(k)) p.drawEllipse(f.toPixel(g.cellCentre(q)), r, r);
+    }
+  }
+
+  if (has_sel && layers[Layer::Directions]) {
+    const int stride = std::max(2, std::max(g.width, g.height) / 40);
+    const GeodesicField& field = d.view->field;
+    const Vec2 rp = d.view->positions[static_cast<std::size_t>(selected)];
+    p.setPen(QPen(qColour(render::hexColour(render::colours::kInk), 200), 1.2));
+    for (int y = stride / 2; y < g.height; y += stride)
+      for (int x = stride / 2; x < g.width; x += stride) {
+        const int q = g.index(Cell{x, y});
+        if (field.owner[q] != selected) continue;
+        const Vec2 e = firstSegmentDirection(g, rp, d.view->directions, q);
+        if (e.x == 0.0 && e.y == 0.0) continue;
+        const QPointF a = f.toPixel(g.cellCentre(q));
+        // e(p, q) is where a robot at p heads to reach q; drawn at q, as in the paper.
+        const double len = 0.7 * stride * cell;
+        arrow(p, a, a + QPointF(e.x * len, -e.y * len), std::min(6.0, 0.3 * len));
+      }
+  }
+
+  if (has_sel && layers[Layer::StarTransform]) {
+    const std::span<const int> fr = d.view->frontiers.of(selected);
+    const Vec2 rp = d.view->positions[static_cast<std::size_t>(selected)];
+    const std::size_t stride = std::max<std::size_t>(1, fr.size() / 400);
+    const QColor rc = qColour(render::robotColour(selected));
+    const QColor fc = qColour(render::hexColour(render::colours::kFrontier));
+    for (std::size_t k = 0; k < fr.size(); k += stride) {
+      const int q = fr[k];
+      const QPointF qp = f.toPixel(g.cellCentre(q));
+      const QPointF sp = f.toPixel(starTransform(g, rp, d.view->field, d.view->directions, q));
+      p.setPen(QPen(qColour(render::hexColour(render::colours::kInk), 130), 1.0));
+      p.drawLine(qp, sp);
+      p.setPen(QPen(fc.darker(130), 1.0));
+      p.setBrush(fc);
+      p.drawEllipse(qp, 2.5, 2.5);
+      p.setPen(Qt::NoPen);
+      p.setBrush(rc);
+      p.drawEllipse(sp, 3.0, 3.0);
+    }
+  }
+
+  if (layers[Layer::Headings] && sim->iteration() > 0) {
+    const auto decisions = sim->decisions();
+    const auto from = sim->decisionPositions();
+    const auto now = sim->robots();
+    for (int k = 0; k < robots; ++k) {
+      const auto ks = static_cast<std::size_t>(k);
+      const QColor rc = qColour(render::robotColour(k));
+      const QPointF a = f.toPixel(now[ks].position);
+      const QPointF goal = f.toPixel(goalPoint(from[ks], decisions[ks]));
+      p.setPen(QPen(rc, 1.5, Qt::DashLine));
+      p.drawLine(a, goal);
+      p.setPen(QPen(rc, 2.5));
+      const Vec2 h = unitVector(decisions[ks].heading);
+      const double len = std::max(18.0, 0.5 * sim->config().sensor_range / g.resolution * cell);
+      arrow(p, a, a + QPointF(h.x * len, -h.y * len), 7.0);
+      p.setPen(QPen(qColour(render::hexColour(render::colours::kInk)), 1.0));
+      p.setBrush(rc);
+      p.drawEllipse(goal, 3.5, 3.5);
+    }
+  }
+
+  if (has_sel) {
+    // Ring around the selected robot.
+    const QPointF a = f.toPixel(sim->robots()[static_cast<std::size_t>(selected)].position);
+    p.setBrush(Qt::NoBrush);
+    p.setPen(QPen(qColour(render::hexColour(render::colours::kInk)), 2.0));
+    const double r = std::max(10.0, 0.6 * cell);
+    p.drawEllipse(a, r, r);
+  }
+  return f;
+}
+
+render::EncodedImage renderMapFile(Document& doc, const LayerSet& layers, render::ImageFormat format) {
+  SceneData d;
+  buildScene(doc, layers, layers[Layer::Partition], 1600, d);
+  d.style.min_cell_px = 4;
+  return render::renderMap(d.scene, format, d.style);
+}
+
+}  // namespace dc::studio

@@ -1,0 +1,74 @@
+#pragma once
+// One picture of the document: the render layer's map picture (the same cells, partition tint,
+// trajectories, robots and sensing disks as `discoverage render`) as a QImage, with the studio's
+// overlays drawn on top in the render layer's colours. No widgets: the map view shows it, the
+// headless screenshot and the tests look at it.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <QColor>
+#include <QImage>
+
+#include "discoverage/render/colours.hpp"
+#include "discoverage/render/map_picture.hpp"
+#include "document.hpp"
+
+namespace dc::studio {
+
+/// The layers, each a toggle. Number key k+1 toggles layer k.
+enum class Layer : std::uint8_t {
+  Truth,          ///< draw the ground truth instead of the team's belief
+  Frontiers,      ///< each robot's reachable frontier cells marked in its colour
+  Partition,      ///< geodesic Voronoi partition tinted per robot
+  Disks,          ///< sensing disks
+  Trajectories,   ///< trajectories so far
+  Headings,       ///< decided heading and intermediate goal point of every robot
+  Distance,       ///< selected robot: geodesic distance over its Voronoi cell (heat map)
+  StarTransform,  ///< selected robot: T_p(q) of its frontier cells with the segments from q
+  Directions,     ///< selected robot: first-segment directions e(p, q), decimated arrows
+};
+inline constexpr int kLayerCount = 9;
+
+/// Short name of a layer ("truth", "frontiers", "partition", "disks", "trajectories", "headings",
+/// "distance", "star", "directions"): the --layers names of the headless mode.
+std::string_view layerName(Layer layer);
+/// Display name for menus.
+std::string_view layerTitle(Layer layer);
+std::optional<Layer> parseLayer(std::string_view name);
+
+struct LayerSet {
+  /// Default: frontiers, partition, disks, trajectories and headings on.
+  std::array<bool, kLayerCount> on{false, true, true, true, true, true, false, false, false};
+  bool operator[](Layer l) const { return on[static_cast<std::size_t>(l)]; }
+  void set(Layer l, bool value) { on[static_cast<std::size_t>(l)] = value; }
+};
+
+/// A rendered picture and where the map lies in it.
+struct Frame {
+  QImage image;               ///< RGB32
+  render::MapLayout layout;   ///< pixel layout of the map inside `image`
+  GridGeometry geometry;      ///< the map's geometry
+  /// Pixel position of world point p [m] (fractional).
+  QPointF toPixel(Vec2 p) const;
+  /// World position [m] of pixel position `px`.
+  Vec2 toWorld(QPointF px) const;
+};
+
+/// Renders the document's current state. `selected_robot` (or -1) picks the robot of the
+/// Distance, StarTransform and Directions layers. The map area's longer side is at most
+/// `max_image_px` [px]. With a simulation, the partition and the selected-robot layers use the
+/// complete fields of the current positions (Simulation::currentView), as `discoverage render`
+/// does; without one (a rejected configuration) the map and the starts are drawn.
+Frame renderFrame(Document& document, const LayerSet& layers, int selected_robot, int max_image_px = 1600);
+
+/// The map picture alone as PNG or SVG bytes (render::renderMap of the same scene, no overlays).
+render::EncodedImage renderMapFile(Document& document, const LayerSet& layers, render::ImageFormat format);
+
+/// Qt colour of a render-layer colour.
+QColor qColour(render::Rgb c, int alpha = 255);
+
+}  // namespace dc::studio

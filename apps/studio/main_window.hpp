@@ -1,0 +1,125 @@
+#pragma once
+// The studio's main window: menus and tool bar (open, recent files, save, export, run controls,
+// edit tools, layers), the map view, the settings panel, the progress and objective charts and the
+// status bar. It owns the document and the undo stack and wires them to the widgets; everything
+// it shows is computed by the libraries (see document.hpp and frame.hpp).
+
+#include <chrono>
+#include <functional>
+#include <vector>
+
+#include <QMainWindow>
+#include <QTimer>
+#include <QUndoStack>
+
+#include "document.hpp"
+#include "frame.hpp"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QSpinBox;
+class QDoubleSpinBox;
+
+namespace dc::studio {
+
+class MapView;
+class ParameterPanel;
+
+enum class Tool : std::uint8_t { Pan, Obstacle, Erase, Robot };
+
+class MainWindow final : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+
+  Document& document() { return doc_; }
+  QUndoStack& undoStack() { return undo_; }
+  MapView* mapView() { return view_; }
+
+  /// Opens a map, scenario or run directory; false (after reporting the message) on a bad file,
+  /// the document is then unchanged.
+  bool openPath(const QString& path);
+  /// Where error messages go: a modal dialog by default; tests and the headless mode replace it.
+  void setErrorHandler(std::function<void(const QString&)> handler) { report_error_ = std::move(handler); }
+
+  void setLayer(Layer layer, bool on);
+  const LayerSet& layers() const { return layers_; }
+  /// Robot whose fields the selected-robot layers and the objective chart show (-1 = none).
+  void selectRobot(int robot);
+  int selectedRobot() const { return selected_; }
+  void setTool(Tool tool);
+
+  /// Synchronous steps (the headless mode and tests); the window's buttons step on a timer.
+  void stepNow(int iterations);
+  /// Rebuilds the simulation from the scenario; reports a rejected configuration.
+  void resetSimulation();
+  /// Re-renders the view, the charts and the status bar.
+  void refresh();
+  /// The last rendered picture of the map view.
+  const Frame& currentFrame() const;
+
+ private:
+  void buildActions();
+  void buildDocks();
+  void reportError(const QString& message);
+  void documentReplaced();
+  void setKey(const QString& key, const QString& value);
+  void updateStatus(double ms_per_iteration);
+  void updateCharts();
+  void tick();
+  void setPlaying(bool playing, bool to_end = false);
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
+
+  // Edit tools, from the map view's mouse signals [m].
+  void pressed(Vec2 p, Qt::MouseButton button);
+  void dragged(Vec2 p);
+  void released(Vec2 p);
+  void rotateSelected(double by);
+  void deleteSelected();
+
+  // File actions.
+  void newMap();
+  void openDialog();
+  void saveScenarioDialog();
+  void saveMapDialog();
+  void exportPicture();
+  void exportRun();
+
+  Document doc_;
+  QUndoStack undo_;
+  LayerSet layers_;
+  int selected_ = -1;
+  Tool tool_ = Tool::Pan;
+
+  MapView* view_ = nullptr;
+  ParameterPanel* panel_ = nullptr;
+  QLabel* progress_chart_ = nullptr;
+  QLabel* objective_chart_ = nullptr;
+  QLabel* robot_info_ = nullptr;
+  QLabel* status_run_ = nullptr;
+  QLabel* status_cursor_ = nullptr;
+  QSpinBox* per_frame_ = nullptr;
+  QSpinBox* step_n_ = nullptr;
+  QDoubleSpinBox* brush_ = nullptr;
+  QAction* play_action_ = nullptr;
+  std::vector<QAction*> layer_actions_;
+  std::vector<QAction*> tool_actions_;
+  QMenu* recent_menu_ = nullptr;
+
+  QTimer timer_;
+  bool to_end_ = false;
+  double last_ms_per_iteration_ = 0.0;
+  std::chrono::steady_clock::time_point last_chart_;
+
+  // An edit in progress (a brush stroke or a robot drag).
+  std::vector<CellChange> stroke_;
+  bool stroking_ = false;
+  std::vector<StartPose> drag_before_;
+  int dragging_ = -1;
+
+  std::function<void(const QString&)> report_error_;
+};
+
+}  // namespace dc::studio

@@ -1,0 +1,345 @@
+// QtTest suite of discoverage-studio (issue 18): the document model and its undo commands, the
+// equality of the studio's runs with the library's and with `discoverage run`, bad input, every
+// layer on a stepped state, and the headless screenshot. Run off screen (QT_QPA_PLATFORM=offscreen,
+// set by ctest).
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "commands.hpp"
+#include "discoverage/io/errors.hpp"
+#include "discoverage/io/map_loader.hpp"
+#include "discoverage/io/run_reader.hpp"
+#include "discoverage/io/scenario.hpp"
+#include "discoverage/render/colours.hpp"
+#include "discoverage/sim/experiment.hpp"
+#include "discoverage/sim/replay.hpp"
+#include "document.hpp"
+#include "frame.hpp"
+#include "main_window.hpp"
+
+namespace fs = std::filesystem;
+using namespace dc;
+using namespace dc::studio;
+
+namespace {
+
+const fs::path kData = DISCOVERAGE_DATA_DIR;
+const fs::path kOffice = kData / "scenarios" / "office.yaml";
+
+struct ProcessResult {
+  int exit_code = -1;
+  QString out;
+  QString err;
+};
+
+// Runs a program to its end (killed, by its own handle, if it takes longer than two minutes).
+ProcessResult runProgram(const QString& program, const QStringList& args) {
+  QProcess p;
+  p.start(program, args);
+  if (!p.waitForStarted(10000)) return {};
+  if (!p.waitForFinished(120000)) {
+    p.kill();
+    p.waitForFinished(5000);
+    return {};
+  }
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+          QString::fromUtf8(p.readAllStandardError())};
+}
+
+QString q(const fs::path& p) { return QString::fromStdString(p.string()); }
+
+// The CLI's run of `scenario` for `iterations` iterations, read back from its output directory.
+io::RunOutputs cliRun(const fs::path& scenario, const fs::path& out, int iterations) {
+  const ProcessResult r = runProgram(DISCOVERAGE_CLI, {"run", q(scenario), "--out", q(out), "--max-iterations",
+                                                       QString::number(iterations), "--quiet"});
+  if (r.exit_code != 0) qWarning() << "discoverage run failed:" << r.exit_code << r.err;
+  return io::loadRunOutputs(out);
+}
+
+bool samePositions(std::span<const RobotState> a, std::span<const RobotState> b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].position.x != b[i].position.x || a[i].position.y != b[i].position.y || a[i].heading != b[i].heading)
+      return false;
+  return true;
+}
+
+// Pixels of colour 0xRRGGBB inside `area` (default: the whole image).
+int countPixels(const QImage& image, std::uint32_t rgb, QRect area = {}) {
+  if (area.isNull()) area = image.rect();
+  int n = 0;
+  for (int y = area.top(); y <= area.bottom(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(image.constScanLine(y));
+    for (int x = area.left(); x <= area.right(); ++x) n += (line[x] & 0xFFFFFFu) == rgb;
+  }
+  return n;
+}
+
+QRect mapArea(const Frame& f) {
+  return QRect(f.layout.map_left, f.layout.map_top, f.layout.map_width, f.layout.map_height);
+}
+
+}  // namespace
+
+class StudioTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }  // recent files stay out of ~/.config
+
+  // Painting, erasing and robot edits through the undo commands, undone and redone exactly.
+  void editsUndoAndRedo() {
+    Document doc;
+    doc.open(kOffice);
+    const Grid<Truth> original = doc.truth().cells;
+    QUndoStack stack;
+    std::vector<CellChange> ch = doc.paint(Vec2{10.0, 5.0}, 0.25, Truth::Obstacle);
+    QVERIFY(ch.size() >= 9);  // a disk of radius 2.5 cells
+    stack.push(new PaintCommand(doc, ch, "paint", true));
+    const Grid<Truth> painted = doc.truth().cells;
+    QVERIFY(!(painted == original));
+    QCOMPARE(doc.truth().cells.at(doc.truth().geometry.cellAt(Vec2{10.0, 5.0})), Truth::Obstacle);
+    QVERIFY(doc.mapModified());
+    stack.undo();
+    QVERIFY(doc.truth().cells == original);
+    stack.redo();
+    QVERIFY(doc.truth().cells == painted);
+    // Erasing the same spot again is another command.
+    std::vector<CellChange> erased = doc.paint(Vec2{10.0, 5.0}, 0.25, Truth::Free);
+    QCOMPARE(erased.size(), ch.size());
+    stack.push(new PaintCommand(doc, erased, "erase", true));
+    QVERIFY(doc.truth().cells == original);
+    stack.undo();
+    QVERIFY(doc.truth().cells == painted);
+
+    // Robots: place, move, rotate, delete; the simulation at iteration 0 follows each edit.
+    const std::vector<StartPose> one = doc.starts();
+    QCOMPARE(one.size(), std::size_t{1});
+    std::vector<StartPose> two = one;
+    two.push_back({Vec2{15.0, 5.0}, 0.5});
+    stack.push(new StartsCommand(doc, one, two, "place", false));
+    QCOMPARE(doc.starts(), two);
+    QVERIFY(doc.simulation() != nullptr);
+    QCOMPARE(doc.simulation()->robotCount(), 2);
+    QCOMPARE(doc.simulation()->robots()[1].position.x, 15.0);
+    std::vector<StartPose> moved = two;
+    moved[1].position = Vec2{16.0, 4.0};
+    moved[1].heading = -1.0;
+    stack.push(new StartsCommand(doc, two, moved, "move", false));
+    QCOMPARE(doc.startAt(Vec2{16.05, 4.0}, 0.2), 1);
+    QCOMPARE(doc.startAt(Vec2{12.0, 4.0}, 0.2), -1);
+    stack.push(new StartsCommand(doc, moved, one, "delete", false));
+    QCOMPARE(doc.simulation()->robotCount(), 1);
+    stack.undo();
+    QCOMPARE(doc.starts(), moved);
+    stack.undo();
+    QCOMPARE(doc.starts(), two);
+    stack.undo();
+    QCOMPARE(doc.starts(), one);
+    stack.redo();
+    QCOMPARE(doc.starts(), two);
+  }
+
+  // After steps, an edit waits for reset; reset runs the edited scenario from iteration 0.
+  void editsWhileRunningTakeEffectOnReset() {
+    Document doc;
+    doc.open(kOffice);
+    QCOMPARE(doc.step(5), 5);
+    doc.setKey("robots.range", "3");
+    QVERIFY(doc.pendingEdits());
+    QCOMPARE(doc.simulation()->config().sensor_range, 2.0);
+    doc.reset();
+    QVERIFY(!doc.pendingEdits());
+    QCOMPARE(doc.simulation()->iteration(), 0);
+    QCOMPARE(doc.simulation()->config().sensor_range, 3.0);
+    // A rejected value names the key as the scenario reader does and changes nothing.
+    try {
+      doc.setKey("robots.range", "-1", "test");
+      QFAIL("a negative range was accepted");
+    } catch (const io::InputError& e) {
+      QVERIFY(std::string(e.what()).find("robots.range") != std::string::npos);
+    }
+    QCOMPARE(doc.scenario().config.sensor_range, 3.0);
+  }
+
+  // The studio's 200 iterations of the office scenario equal the library's and `discoverage run`'s:
+  // belief and robot states bit for bit.
+  void steppingEqualsLibraryAndCli() {
+    Document doc;
+    doc.open(kOffice);
+    QCOMPARE(doc.step(200), 200);
+    const Simulation& studio = *doc.simulation();
+
+    const io::Scenario scenario = io::loadScenario(kOffice);
+    auto made = makeSimulation(io::loadMap(scenario.map_path), scenario.config);
+    QVERIFY(made.ok());
+    Simulation& lib = *made.value();
+    for (int i = 0; i < 200; ++i) lib.step();
+    QVERIFY(studio.belief().knowledge() == lib.belief().knowledge());
+    QVERIFY(samePositions(studio.trajectory(), lib.trajectory()));
+
+    QTemporaryDir tmp;
+    const io::RunOutputs cli = cliRun(kOffice, fs::path(tmp.path().toStdString()) / "run", 200);
+    QCOMPARE(cli.robot_count, 1);
+    QCOMPARE(cli.trajectory.size(), studio.trajectory().size());
+    QVERIFY(samePositions(cli.trajectory, studio.trajectory()));
+    const BeliefMap replayed = replayBelief(doc.truth(), scenario.config.sensor_range, scenario.config.robot_radius,
+                                            cli.trajectory, cli.robot_count, 200);
+    QVERIFY(replayed.knowledge() == studio.belief().knowledge());
+  }
+
+  // An edited scenario saved by the studio reads back as the same scenario, and `discoverage run`
+  // of it gives the trajectories of the studio's own simulation.
+  void savedScenarioRunsIdenticallyUnderTheCli() {
+    QTemporaryDir tmp;
+    const fs::path dir = tmp.path().toStdString();
+    Document doc;
+    doc.open(kOffice);
+    QVERIFY(!doc.paint(Vec2{6.0, 3.0}, 0.4, Truth::Obstacle).empty());
+    std::vector<StartPose> starts = doc.starts();
+    starts.push_back({Vec2{18.0, 5.0}, 2.0});
+    doc.setStarts(starts);
+    doc.setKey("strategy.theta", "0.4");
+    doc.setKey("seed", "7");
+    QVERIFY(doc.simulation() != nullptr);
+    doc.saveScenario(dir / "edited.yaml");
+    QVERIFY(fs::exists(dir / "edited_map.yaml"));
+    QVERIFY(fs::exists(dir / "edited_map.pgm"));
+    QVERIFY(!doc.mapModified());
+
+    Document back;
+    back.open(dir / "edited.yaml");
+    QVERIFY(back.truth().cells == doc.truth().cells);
+    QVERIFY(back.truth().geometry == doc.truth().geometry);
+    QCOMPARE(back.scenarioText(dir), doc.scenarioText(dir));
+    QCOMPARE(back.starts(), starts);
+
+    QCOMPARE(doc.step(150), 150);
+    const io::RunOutputs cli = cliRun(dir / "edited.yaml", dir / "run", 150);
+    QCOMPARE(cli.robot_count, 2);
+    QVERIFY(samePositions(cli.trajectory, doc.simulation()->trajectory()));
+    QVERIFY(doc.step(0) == 0);
+  }
+
+  // A bad file is reported with the message `discoverage run` prints, and the studio goes on with
+  // what it had.
+  void badFileShowsTheCliMessage() {
+    QTemporaryDir tmp;
+    const fs::path dir = tmp.path().toStdString();
+    const fs::path bad_map = dir / "bad.txt";
+    std::ofstream(bad_map) << "resolution 0.1\n#..#\n#.x#\n";
+    const fs::path bad_scenario = dir / "bad.yaml";
+    std::ofstream(bad_scenario) << "map: ../nowhere/office.txt\nrobots:\n  range: -2\n";
+
+    MainWindow window;
+    QStringList shown;
+    window.setErrorHandler([&shown](const QString& m) { shown << m; });
+    QVERIFY(window.openPath(q(kOffice)));
+    window.stepNow(3);
+    const std::uint64_t before = window.document().revision();
+
+    const ProcessResult map_cli = runProgram(DISCOVERAGE_CLI, {"run", "--map", q(bad_map), "--quiet", "--out", q(dir / "x")});
+    QCOMPARE(map_cli.exit_code, 2);
+    QVERIFY(!window.openPath(q(bad_map)));
+    QCOMPARE(shown.size(), 1);
+    QCOMPARE("discoverage: error: " + shown.back() + "\n", map_cli.err);
+
+    const ProcessResult sc_cli = runProgram(DISCOVERAGE_CLI, {"run", q(bad_scenario), "--quiet", "--out", q(dir / "y")});
+    QCOMPARE(sc_cli.exit_code, 2);
+    QVERIFY(!window.openPath(q(bad_scenario)));
+    QCOMPARE(shown.size(), 2);
+    QCOMPARE("discoverage: error: " + shown.back() + "\n", sc_cli.err);
+    QVERIFY(shown.back().contains("robots.range"));
+
+    QVERIFY(!window.openPath(q(dir / "missing.txt")));
+    QVERIFY(!window.openPath(q(dir)));  // a directory without summary.json
+    QCOMPARE(shown.size(), 4);
+
+    // Unchanged, and it still runs.
+    QCOMPARE(window.document().revision(), before);
+    QCOMPARE(window.document().simulation()->iteration(), 3);
+    window.stepNow(2);
+    QCOMPARE(window.document().simulation()->iteration(), 5);
+  }
+
+  // A run directory written by `discoverage run` opens and replays that run.
+  void runDirectoryReplaysTheRun() {
+    QTemporaryDir tmp;
+    const fs::path dir = fs::path(tmp.path().toStdString()) / "run";
+    const io::RunOutputs cli = cliRun(kOffice, dir, 120);
+    Document doc;
+    doc.open(dir);
+    QCOMPARE(doc.source(), SourceKind::RunDirectory);
+    doc.step(1000);
+    QVERIFY(samePositions(cli.trajectory, doc.simulation()->trajectory()));
+  }
+
+  // Every layer toggles on a stepped three-robot state without a crash, and the picture holds the
+  // frontier and robot colours of the render layer.
+  void everyLayerTogglesAndTheFrameShowsTheState() {
+    MainWindow window;
+    window.setErrorHandler([](const QString& m) { QFAIL(qPrintable(m)); });
+    window.resize(1200, 800);
+    QVERIFY(window.openPath(q(kOffice)));
+    window.document().setKey("robots.count", "3");
+    window.resetSimulation();
+    window.stepNow(60);
+    window.selectRobot(1);
+    QCOMPARE(window.document().simulation()->robotCount(), 3);
+    for (int i = 0; i < kLayerCount; ++i) {
+      const auto layer = static_cast<Layer>(i);
+      const bool was = window.layers()[layer];
+      window.setLayer(layer, !was);
+      QVERIFY(!window.currentFrame().image.isNull());
+      window.setLayer(layer, was);
+    }
+    for (int i = 0; i < kLayerCount; ++i) window.setLayer(static_cast<Layer>(i), i != static_cast<int>(Layer::Truth));
+    const QImage all = window.currentFrame().image;
+    QVERIFY(all.width() > 400 && all.height() > 200);
+    QVERIFY(countPixels(all, render::colours::kFrontier) > 20);
+    for (int r = 0; r < 3; ++r) QVERIFY(countPixels(all, render::toHex(render::robotColour(r))) > 20);
+
+    // The truth layer shows obstacles the team has not seen yet: more black pixels.
+    const int seen = countPixels(all, render::colours::kObstacle);
+    window.setLayer(Layer::Truth, true);
+    QVERIFY(countPixels(window.currentFrame().image, render::colours::kObstacle) > seen);
+    // ... and no unknown cells (the legend below the map still has its grey swatch).
+    QCOMPARE(countPixels(window.currentFrame().image, render::colours::kUnknown, mapArea(window.currentFrame())), 0);
+
+    // The selected-robot layers draw robot 2's colour over a picture without the partition tint.
+    for (int i = 0; i < kLayerCount; ++i) window.setLayer(static_cast<Layer>(i), false);
+    const int plain = countPixels(window.currentFrame().image, render::toHex(render::robotColour(1)));
+    window.setLayer(Layer::StarTransform, true);
+    QVERIFY(countPixels(window.currentFrame().image, render::toHex(render::robotColour(1))) > plain);
+  }
+
+  // The headless mode writes a picture of the window and exits 0; bad input exits 2 with the message.
+  void headlessScreenshot() {
+    QTemporaryDir tmp;
+    const QString png = tmp.filePath("studio.png");
+    const ProcessResult ok = runProgram(DISCOVERAGE_STUDIO, {q(kOffice), "--steps", "40", "--screenshot", png,
+                                                            "--select-robot", "1", "--size", "1000x700"});
+    QCOMPARE(ok.exit_code, 0);
+    QImage shot(png);
+    QCOMPARE(shot.size(), QSize(1000, 700));
+    QVERIFY(countPixels(shot, render::colours::kFrontier) > 0);
+
+    const QString bad = tmp.filePath("bad.txt");
+    std::ofstream(bad.toStdString()) << "not a map\n";
+    const ProcessResult fail = runProgram(DISCOVERAGE_STUDIO, {bad, "--screenshot", tmp.filePath("x.png")});
+    QCOMPARE(fail.exit_code, 2);
+    QVERIFY2(fail.err.contains("discoverage-studio: error: " + bad + ":1:"), qPrintable(fail.err));
+    QVERIFY(!QFile::exists(tmp.filePath("x.png")));
+  }
+};
+
+QTEST_MAIN(StudioTest)
+#include "studio_test.moc"
