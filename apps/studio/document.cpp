@@ -63,6 +63,7 @@ void Document::newMap(int width, int height, double resolution) {
 void Document::setMap(TruthMap truth, io::Scenario scenario, SourceKind kind, const fs::path& from,
                       bool modified) {
   truth_ = std::move(truth);
+  truth_belief_.reset();
   scenario_ = std::move(scenario);
   source_ = kind;
   source_path_ = from;
@@ -71,6 +72,15 @@ void Document::setMap(TruthMap truth, io::Scenario scenario, SourceKind kind, co
   sim_error_.clear();
   pending_ = false;
   ++revision_;
+}
+
+const BeliefMap& Document::truthAsBelief() const {
+  if (!truth_belief_) {
+    truth_belief_ = std::make_unique<BeliefMap>(truth_.geometry);
+    for (int i = 0; i < truth_.cells.size(); ++i)
+      truth_belief_->observe(i, truth_.cells[i] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle);
+  }
+  return *truth_belief_;
 }
 
 void Document::open(const fs::path& path) {
@@ -138,6 +148,7 @@ std::vector<CellChange> Document::paint(Vec2 centre, double radius, Truth value)
     }
   }
   if (!changes.empty()) {
+    truth_belief_.reset();
     map_modified_ = true;
     edited();
   }
@@ -149,6 +160,7 @@ void Document::applyCells(std::span<const CellChange> changes, bool forward) {
     assert(ch.index >= 0 && ch.index < truth_.cells.size());
     truth_.cells[ch.index] = forward ? ch.after : ch.before;
   }
+  truth_belief_.reset();
   map_modified_ = true;
   edited();
 }

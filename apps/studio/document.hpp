@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "discoverage/core/belief_map.hpp"
 #include "discoverage/core/cell_state.hpp"
 #include "discoverage/io/scenario.hpp"
 #include "discoverage/sim/simulation.hpp"
@@ -59,6 +60,9 @@ class Document {
   const std::filesystem::path& sourcePath() const { return source_path_; }
   const io::Scenario& scenario() const { return scenario_; }
   const TruthMap& truth() const { return truth_; }
+  /// The ground truth as a fully known belief (Void and Obstacle known as obstacle), for drawing
+  /// the truth with the belief's colours. Built on first use after a map change, then cached.
+  const BeliefMap& truthAsBelief() const;
   /// Whether the map differs from scenario().map_path's file (edited, or never saved).
   bool mapModified() const { return map_modified_; }
 
@@ -129,6 +133,7 @@ class Document {
   TruthMap truth_;
   bool map_modified_ = true;
   std::unique_ptr<Simulation> sim_;
+  mutable std::unique_ptr<BeliefMap> truth_belief_;  // truthAsBelief(); null = stale
   std::string sim_error_;
   bool pending_ = false;
   std::uint64_t revision_ = 0;

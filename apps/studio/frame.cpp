@@ -23,18 +23,8 @@ constexpr std::array<std::string_view, kLayerCount> kTitles{
     "Trajectories", "Headings and goal points", "Selected robot: geodesic distance",
     "Selected robot: transformed frontier T_p(q)", "Selected robot: first-segment directions"};
 
-// The ground truth as a fully known belief (Void and Obstacle known as obstacle), so that the
-// render layer draws it with the belief's colours.
-BeliefMap revealedTruth(const TruthMap& truth, double inflation) {
-  BeliefMap b(truth.geometry, inflation);
-  for (int i = 0; i < truth.cells.size(); ++i)
-    b.observe(i, truth.cells[i] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle);
-  return b;
-}
-
 // Everything a scene points to, kept alive while it is drawn.
 struct SceneData {
-  std::optional<BeliefMap> own_belief;
   std::vector<RobotState> starts;
   std::optional<TeamView> view;
   render::MapScene scene;
@@ -46,8 +36,7 @@ void buildScene(Document& doc, const LayerSet& layers, bool want_view, int max_i
   const SimConfig& c = sim ? sim->config() : doc.scenario().config;
   if (sim && want_view) d.view.emplace(sim->currentView());
   if (layers[Layer::Truth] || !sim) {
-    d.own_belief.emplace(revealedTruth(doc.truth(), c.robot_radius));
-    d.scene.belief = &*d.own_belief;
+    d.scene.belief = &doc.truthAsBelief();
   } else {
     d.scene.belief = &sim->belief();
   }

@@ -3,7 +3,12 @@
 //                      [--select-robot K] [--size WxH]
 // opens the window (QT_QPA_PLATFORM=offscreen works), steps N iterations, writes the window's
 // picture and exits 0; bad input exits 2 with the message the CLI prints.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -36,22 +41,45 @@ int main(int argc, char** argv) {
                                             "distance, star, directions", "LIST");
   const QCommandLineOption robot("select-robot", "select robot K (1-based) for the selected-robot layers", "K");
   const QCommandLineOption size("size", "window size in pixels", "WxH", "1400x860");
-  parser.addOptions({steps, shot, layers, robot, size});
+  const QCommandLineOption time_frames("time-frames", "play N iterations one per frame as Play does, print "
+                                                      "the frame times and exit", "N");
+  const QCommandLineOption set("set", "set a scenario key before running, as `discoverage run --set` "
+                                      "(repeatable), e.g. robots.count=3", "KEY=VALUE");
+  parser.addOptions({steps, shot, layers, robot, size, time_frames, set});
   parser.process(app);
 
   dc::studio::MainWindow window;
   const bool headless = parser.isSet(shot);
   // Headless, a message goes to stderr with exit code 2 instead of a dialog.
   QString error;
-  if (headless) window.setErrorHandler([&error](const QString& message) { error = message; });
   const QRegularExpressionMatch wh = QRegularExpression("^(\\d+)x(\\d+)$").match(parser.value(size));
   if (!wh.hasMatch()) return fail("--size: expected WxH, got '" + parser.value(size) + "'");
   window.resize(wh.captured(1).toInt(), wh.captured(2).toInt());
 
-  const QStringList inputs = parser.positionalArguments();
+  QStringList inputs = parser.positionalArguments();
   if (inputs.size() > 1) return fail("expected at most one input, got " + QString::number(inputs.size()));
-  if (!inputs.isEmpty()) {
-    if (!window.openPath(inputs.front()) && headless) return fail(error);
+  // Without an input, the bundled office scenario, as `discoverage run` does.
+  const char* data_env = std::getenv("DISCOVERAGE_DATA_DIR");
+  const std::filesystem::path office =
+      std::filesystem::path(data_env ? data_env : DISCOVERAGE_DATA_DIR) / "scenarios" / "office.yaml";
+  if (inputs.isEmpty() && std::filesystem::exists(office)) inputs << QString::fromStdString(office.string());
+  const bool batch = headless || parser.isSet(time_frames);
+  if (batch) window.setErrorHandler([&error](const QString& message) { error = message; });
+  if (!inputs.isEmpty() && !window.openPath(inputs.front()) && batch) return fail(error);
+  for (const QString& kv : parser.values(set)) {
+    const qsizetype eq = kv.indexOf('=');
+    if (eq <= 0) return fail("--set: expected KEY=VALUE, e.g. robots.unicycle.turn_rate=0.8, got '" + kv + "'");
+    try {
+      window.document().setKey(kv.left(eq).toStdString(), kv.mid(eq + 1).toStdString(), "--set");
+    } catch (const std::exception& e) {
+      return fail(QString::fromStdString(dc::studio::cliMessage(e)));
+    }
+  }
+  if (!parser.values(set).isEmpty()) {
+    window.reloadSettings();
+    window.resetSimulation();
+    if (window.document().simulation() == nullptr && batch)
+      return fail(QString::fromStdString(window.document().simulationError()));
   }
   if (parser.isSet(layers)) {
     for (int i = 0; i < dc::studio::kLayerCount; ++i) window.setLayer(static_cast<dc::studio::Layer>(i), false);
@@ -71,6 +99,20 @@ int main(int argc, char** argv) {
   }
   window.show();
   if (n > 0) window.stepNow(n);
+  if (parser.isSet(time_frames)) {
+    const int frames = parser.value(time_frames).toInt(&ok);
+    if (!ok || frames < 1) return fail("--time-frames: expected a number >= 1");
+    QApplication::processEvents();
+    std::vector<double> ms = window.timeFrames(frames);
+    if (ms.empty()) return fail("--time-frames: the run has already ended");
+    std::sort(ms.begin(), ms.end());
+    double sum = 0.0;
+    for (double m : ms) sum += m;
+    const double mean = sum / static_cast<double>(ms.size());
+    std::printf("%zu frames (one iteration each): mean %.2f ms (%.1f frames/s), median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+                ms.size(), mean, 1000.0 / mean, ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back());
+    if (!headless) return 0;
+  }
   if (!headless) return QApplication::exec();
 
   window.refresh();

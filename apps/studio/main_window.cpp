@@ -107,12 +107,21 @@ void MainWindow::buildActions() {
   edit->addAction(redo);
   edit->addSeparator();
   auto* tools = new QActionGroup(this);
-  const std::pair<Tool, QString> tool_names[] = {{Tool::Pan, tr("Pan / select robot")},
-                                                 {Tool::Obstacle, tr("Paint obstacles")},
-                                                 {Tool::Erase, tr("Erase obstacles")},
-                                                 {Tool::Robot, tr("Place / drag robots (right click deletes)")}};
-  for (const auto& [tool, name] : tool_names) {
+  struct ToolName {
+    Tool tool;
+    QString name;
+    QString tip;
+  };
+  const ToolName tool_names[] = {
+      {Tool::Pan, tr("Pan"), tr("Drag to pan (also with the middle button in any tool), click a robot to select it")},
+      {Tool::Obstacle, tr("Obstacle"), tr("Paint obstacles with the brush")},
+      {Tool::Erase, tr("Erase"), tr("Erase obstacles (paint free space) with the brush")},
+      {Tool::Robot, tr("Robot"), tr("Click to place a robot's start, drag one to move it, right click deletes; "
+                                    "Q/E rotate the selected start")}};
+  for (const auto& [tool, name, tip] : tool_names) {
     QAction* a = edit->addAction(name);
+    a->setToolTip(tip);
+    a->setStatusTip(tip);
     a->setCheckable(true);
     a->setChecked(tool == Tool::Pan);
     tools->addAction(a);
@@ -135,9 +144,11 @@ void MainWindow::buildActions() {
   step->setShortcut(Qt::Key_S);
   QAction* stepn = run->addAction(tr("Step N"), this, [this] { stepNow(step_n_->value()); });
   stepn->setShortcut(Qt::Key_N);
-  QAction* to_end = run->addAction(tr("Run to completion"), this, [this] { setPlaying(true, true); });
+  QAction* to_end = run->addAction(tr("Run to end"), this, [this] { setPlaying(true, true); });
+  to_end->setToolTip(tr("Run to completion without blocking the window"));
   to_end->setShortcut(Qt::Key_C);
-  QAction* reset = run->addAction(tr("Reset to the starts"), this, &MainWindow::resetSimulation);
+  QAction* reset = run->addAction(tr("Reset"), this, &MainWindow::resetSimulation);
+  reset->setToolTip(tr("Reset to the starts (applies pending edits)"));
   reset->setShortcut(Qt::Key_R);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -177,8 +188,10 @@ void MainWindow::buildActions() {
   per_frame_->setSuffix(tr(" it/frame"));
   per_frame_->setToolTip(tr("iterations per drawn frame while playing"));
   bar->addWidget(per_frame_);
-  bar->addSeparator();
-  for (QAction* a : tool_actions_) bar->addAction(a);
+  QToolBar* edit_bar = addToolBar(tr("Edit"));
+  edit_bar->setObjectName("edit");
+  for (QAction* a : tool_actions_) edit_bar->addAction(a);
+  bar = edit_bar;
   bar->addWidget(new QLabel(tr(" brush "), bar));
   brush_ = new QDoubleSpinBox(bar);
   brush_->setRange(0.0, 100.0);
@@ -202,6 +215,8 @@ void MainWindow::buildDocks() {
   auto* scroll = new QScrollArea(this);
   scroll->setWidget(panel_);
   scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(panel_->sizeHint().width() + 24);
   auto* settings = new QDockWidget(tr("Settings"), this);
   settings->setObjectName("settings");
   settings->setWidget(scroll);
@@ -334,12 +349,33 @@ void MainWindow::tick() {
 
 const Frame& MainWindow::currentFrame() const { return view_->frame(); }
 
+std::vector<double> MainWindow::timeFrames(int frames) {
+  std::vector<double> ms;
+  animating_ = true;
+  for (int k = 0; k < frames && doc_.running(); ++k) {
+    // What one tick of Play does with one iteration per frame, plus painting the window now.
+    const auto t0 = std::chrono::steady_clock::now();
+    doc_.step(1);
+    refresh();
+    repaint();
+    QApplication::processEvents();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  animating_ = false;
+  return ms;
+}
+
+void MainWindow::reloadSettings() { panel_->load(doc_.scenario(), true); }
+
 void MainWindow::refresh() {
+  // Undoing a placement can remove the selected robot.
+  const int robots = doc_.simulation() ? doc_.simulation()->robotCount() : static_cast<int>(doc_.starts().size());
+  if (selected_ >= robots) selected_ = -1;
   view_->setFrame(renderFrame(doc_, layers_, selected_));
   updateStatus(last_ms_per_iteration_);
   // The charts are pictures of the render layer; while playing, redraw them a few times a second.
   const auto now = std::chrono::steady_clock::now();
-  if (!timer_.isActive() || now - last_chart_ > std::chrono::milliseconds(300)) {
+  if (!(timer_.isActive() || animating_) || now - last_chart_ > std::chrono::milliseconds(300)) {
     last_chart_ = now;
     updateCharts();
   }
@@ -370,7 +406,7 @@ void MainWindow::updateCharts() {
     robot_info_->clear();
     return;
   }
-  const render::PlotStyle style{440, 280, 11.0};
+  const render::PlotStyle style{380, 240, 10.0};
   const render::ProgressRun run{sim->config().strategy, sim->history()};
   progress_chart_->setPixmap(pixmapOf(
       render::renderLinePlot(render::progressPlot(std::span(&run, 1)), render::ImageFormat::Png, style)));

@@ -54,8 +54,13 @@ class MainWindow final : public QMainWindow {
   void stepNow(int iterations);
   /// Rebuilds the simulation from the scenario; reports a rejected configuration.
   void resetSimulation();
+  /// Shows the document's settings in the panel again (after changing them through document()).
+  void reloadSettings();
   /// Re-renders the view, the charts and the status bar.
   void refresh();
+  /// Plays `frames` iterations one per frame as Play does (step, render, paint the window) and
+  /// returns each frame's wall time [ms]: the studio's frame-rate figure. Stops early when the run ends.
+  std::vector<double> timeFrames(int frames);
   /// The last rendered picture of the map view.
   const Frame& currentFrame() const;
 
@@ -110,6 +115,7 @@ class MainWindow final : public QMainWindow {
 
   QTimer timer_;
   bool to_end_ = false;
+  bool animating_ = false;  // timeFrames() is playing
   double last_ms_per_iteration_ = 0.0;
   std::chrono::steady_clock::time_point last_chart_;
 

@@ -21,6 +21,8 @@ class MapView final : public QWidget {
   void fit();
   /// With the pan tool the left button pans; otherwise it is reported to the edit tools.
   void setPanTool(bool pan) { pan_tool_ = pan; }
+  /// Widget position of picture pixel position `px`.
+  QPointF toWidget(QPointF px) const { return offset_ + px * scale_; }
   /// Zoom factor [widget px per picture px].
   double zoom() const { return scale_; }
 

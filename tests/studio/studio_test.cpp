@@ -24,6 +24,7 @@
 #include "document.hpp"
 #include "frame.hpp"
 #include "main_window.hpp"
+#include "map_view.hpp"
 
 namespace fs = std::filesystem;
 using namespace dc;
@@ -321,15 +322,61 @@ class StudioTest : public QObject {
     QVERIFY(countPixels(window.currentFrame().image, render::toHex(render::robotColour(1))) > plain);
   }
 
+  // The mouse tools of the window: a brush stroke and a placed robot are undoable commands, a
+  // click with the pan tool selects the robot under it.
+  void mouseEditsGoThroughTheUndoStack() {
+    MainWindow window;
+    window.setErrorHandler([](const QString& m) { QFAIL(qPrintable(m)); });
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(window.openPath(q(kOffice)));
+    QApplication::processEvents();
+    Document& doc = window.document();
+    MapView* view = window.mapView();
+    const auto widgetAt = [&](Vec2 p) { return view->toWidget(window.currentFrame().toPixel(p)).toPoint(); };
+    const Cell target = doc.truth().geometry.cellAt(Vec2{10.0, 5.0});
+    QCOMPARE(doc.truth().cells.at(target), Truth::Free);
+
+    window.setTool(Tool::Obstacle);
+    QTest::mousePress(view, Qt::LeftButton, {}, widgetAt(Vec2{10.0, 5.0}));
+    QTest::mouseMove(view, widgetAt(Vec2{10.5, 5.0}));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, widgetAt(Vec2{11.0, 5.0}));
+    QCOMPARE(window.undoStack().count(), 1);
+    QCOMPARE(doc.truth().cells.at(target), Truth::Obstacle);
+    QCOMPARE(doc.truth().cells.at(doc.truth().geometry.cellAt(Vec2{11.0, 5.0})), Truth::Obstacle);
+    window.undoStack().undo();
+    QCOMPARE(doc.truth().cells.at(target), Truth::Free);
+
+    window.setTool(Tool::Robot);
+    QTest::mouseClick(view, Qt::LeftButton, {}, widgetAt(Vec2{15.0, 5.0}));
+    QCOMPARE(doc.starts().size(), std::size_t{2});
+    QVERIFY(std::abs(doc.starts()[1].position.x - 15.0) < 0.1);
+    QCOMPARE(doc.simulation()->robotCount(), 2);
+    // Dragging it moves its start.
+    QTest::mousePress(view, Qt::LeftButton, {}, widgetAt(doc.starts()[1].position));
+    QTest::mouseMove(view, widgetAt(Vec2{16.0, 4.0}));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, widgetAt(Vec2{16.0, 4.0}));
+    QVERIFY(std::abs(doc.starts()[1].position.x - 16.0) < 0.1);
+    window.undoStack().undo();
+    QVERIFY(std::abs(doc.starts()[1].position.x - 15.0) < 0.1);
+    window.undoStack().undo();
+    QCOMPARE(doc.starts().size(), std::size_t{1});
+
+    window.setTool(Tool::Pan);
+    QCOMPARE(window.selectedRobot(), -1);
+    QTest::mouseClick(view, Qt::LeftButton, {}, widgetAt(doc.simulation()->robots()[0].position));
+    QCOMPARE(window.selectedRobot(), 0);
+  }
+
   // The headless mode writes a picture of the window and exits 0; bad input exits 2 with the message.
   void headlessScreenshot() {
     QTemporaryDir tmp;
     const QString png = tmp.filePath("studio.png");
     const ProcessResult ok = runProgram(DISCOVERAGE_STUDIO, {q(kOffice), "--steps", "40", "--screenshot", png,
-                                                            "--select-robot", "1", "--size", "1000x700"});
+                                                            "--select-robot", "1", "--size", "1500x900"});
     QCOMPARE(ok.exit_code, 0);
     QImage shot(png);
-    QCOMPARE(shot.size(), QSize(1000, 700));
+    QCOMPARE(shot.size(), QSize(1500, 900));
     QVERIFY(countPixels(shot, render::colours::kFrontier) > 0);
 
     const QString bad = tmp.filePath("bad.txt");
