@@ -10,6 +10,7 @@
 #include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/map_writer.hpp"
 #include "discoverage/io/read_file.hpp"
+#include "discoverage/io/run_output.hpp"
 #include "discoverage/io/run_reader.hpp"
 #include "discoverage/sim/experiment.hpp"
 
@@ -270,6 +271,11 @@ void Document::saveScenario(const fs::path& path) {
     saveMap(dir / (path.stem().string() + "_map.yaml"));
   }
   io::saveScenario(path, scenario_);
+}
+
+void Document::writeRun(const fs::path& dir) const {
+  assert(sim_);
+  io::writeRunOutputs(dir, *sim_, io::RunInfo{scenario_.map_path, 0.0});
 }
 
 std::string Document::scenarioText(const fs::path& base_dir) const {

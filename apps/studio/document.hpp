@@ -117,6 +117,10 @@ class Document {
   /// Writes the map as a ROS map_server pair (YAML at `yaml_path`, PGM next to it) and makes it the
   /// scenario's map. Throws io::OutputError.
   void saveMap(const std::filesystem::path& yaml_path);
+  /// Writes the run so far as `discoverage run` writes its outputs (metrics.csv, trajectories.csv,
+  /// summary.json via io::writeRunOutputs; wall_time_s is 0). Contract: a simulation exists.
+  /// Throws io::OutputError.
+  void writeRun(const std::filesystem::path& dir) const;
   /// The scenario as YAML text, as saveScenario() would write it next to `base_dir`.
   std::string scenarioText(const std::filesystem::path& base_dir = {}) const;
 

@@ -30,7 +30,6 @@
 #include "discoverage/explore/discoverage_strategy.hpp"
 #include "discoverage/io/atomic_file.hpp"
 #include "discoverage/io/errors.hpp"
-#include "discoverage/io/run_output.hpp"
 #include "discoverage/render/figures.hpp"
 #include "map_view.hpp"
 #include "parameter_panel.hpp"
@@ -342,8 +341,16 @@ void MainWindow::tick() {
   } else {
     done = doc_.step(per_frame_->value());
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const auto t1 = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   if (done > 0) last_ms_per_iteration_ = ms / done;
+  // Running to the end draws a few frames a second (large maps take long to draw); playing draws
+  // every frame.
+  if (to_end_ && doc_.running() && t1 - last_draw_ < std::chrono::milliseconds(250)) {
+    updateStatus(last_ms_per_iteration_);
+    return;
+  }
+  last_draw_ = t1;
   refresh();
 }
 
@@ -631,7 +638,7 @@ void MainWindow::exportRun() {
   const QString dir = QFileDialog::getExistingDirectory(this, tr("Export run to directory"));
   if (dir.isEmpty()) return;
   try {
-    io::writeRunOutputs(toPath(dir), *sim, io::RunInfo{doc_.scenario().map_path, 0.0});
+    doc_.writeRun(toPath(dir));
     statusBar()->showMessage(tr("wrote metrics.csv, trajectories.csv and summary.json to %1").arg(dir), 5000);
   } catch (const io::OutputError& e) {
     reportError(QString::fromStdString(e.what()));

@@ -118,6 +118,7 @@ class MainWindow final : public QMainWindow {
   bool animating_ = false;  // timeFrames() is playing
   double last_ms_per_iteration_ = 0.0;
   std::chrono::steady_clock::time_point last_chart_;
+  std::chrono::steady_clock::time_point last_draw_;
 
   // An edit in progress (a brush stroke or a robot drag).
   std::vector<CellChange> stroke_;

@@ -271,6 +271,41 @@ class StudioTest : public QObject {
     QCOMPARE(window.document().simulation()->iteration(), 5);
   }
 
+  // The studio's export of a run is what `discoverage run` writes: metrics.csv and
+  // trajectories.csv byte for byte, summary.json apart from the wall time.
+  void exportedRunEqualsTheCliOutputs() {
+    QTemporaryDir tmp;
+    const fs::path dir = tmp.path().toStdString();
+    Document doc;
+    doc.open(kOffice);
+    doc.setKey("limits.max_iterations", "90");
+    doc.step(1000);
+    QCOMPARE(doc.simulation()->iteration(), 90);
+    doc.writeRun(dir / "studio");
+    cliRun(kOffice, dir / "cli", 90);
+    const auto text = [](const fs::path& p) {
+      std::ifstream in(p);
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    for (const char* name : {"metrics.csv", "trajectories.csv"}) {
+      const std::string a = text(dir / "studio" / name);
+      QVERIFY(a.size() > 1000);
+      QVERIFY2(a == text(dir / "cli" / name), name);
+    }
+    // summary.json: equal once the wall time is left out.
+    const auto withoutVarying = [&](const fs::path& p) {
+      std::string s = text(p);
+      for (const char* key : {"\"wall_time_s\""}) {
+        const std::size_t at = s.find(key);
+        if (at != std::string::npos) s.erase(at, s.find_first_of(",\n}", at) - at);
+      }
+      return s;
+    };
+    const std::string studio_summary = withoutVarying(dir / "studio" / "summary.json");
+    QVERIFY(studio_summary.size() > 200);
+    QCOMPARE(studio_summary, withoutVarying(dir / "cli" / "summary.json"));
+  }
+
   // A run directory written by `discoverage run` opens and replays that run.
   void runDirectoryReplaysTheRun() {
     QTemporaryDir tmp;
