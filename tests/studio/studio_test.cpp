@@ -222,6 +222,12 @@ class StudioTest : public QObject {
     QVERIFY(back.truth().geometry == doc.truth().geometry);
     QCOMPARE(back.scenarioText(dir), doc.scenarioText(dir));
     QCOMPARE(back.starts(), starts);
+    // The map alone (ROS YAML + PGM) opens as a map with the default configuration.
+    Document map_only;
+    map_only.open(dir / "edited_map.yaml");
+    QCOMPARE(map_only.source(), SourceKind::Map);
+    QVERIFY(map_only.truth().cells == doc.truth().cells);
+    QVERIFY(map_only.simulation() != nullptr);
 
     QCOMPARE(doc.step(150), 150);
     const io::RunOutputs cli = cliRun(dir / "edited.yaml", dir / "run", 150);
