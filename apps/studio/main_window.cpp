@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <span>
 
@@ -141,9 +142,10 @@ void MainWindow::buildActions() {
   play_action_->setShortcut(Qt::Key_Space);
   QAction* step = run->addAction(tr("Step"), this, [this] { stepNow(1); });
   step->setShortcut(Qt::Key_S);
-  QAction* stepn = run->addAction(tr("Step N"), this, [this] { stepNow(step_n_->value()); });
+  QAction* stepn = run->addAction(tr("Step N"), this, [this] { setPlaying(true, step_n_->value()); });
   stepn->setShortcut(Qt::Key_N);
-  QAction* to_end = run->addAction(tr("Run to end"), this, [this] { setPlaying(true, true); });
+  QAction* to_end = run->addAction(tr("Run to end"), this,
+                                   [this] { setPlaying(true, std::numeric_limits<int>::max()); });
   to_end->setToolTip(tr("Run to completion without blocking the window"));
   to_end->setShortcut(Qt::Key_C);
   QAction* reset = run->addAction(tr("Reset"), this, &MainWindow::resetSimulation);
@@ -317,8 +319,8 @@ void MainWindow::resetSimulation() {
   refresh();
 }
 
-void MainWindow::setPlaying(bool playing, bool to_end) {
-  to_end_ = playing && to_end;
+void MainWindow::setPlaying(bool playing, int batch) {
+  batch_left_ = playing ? batch : 0;
   if (playing && doc_.running()) {
     timer_.start();
   } else {
@@ -335,18 +337,24 @@ void MainWindow::tick() {
   }
   const auto t0 = std::chrono::steady_clock::now();
   int done = 0;
-  if (to_end_) {
-    // As many iterations as fit in the tick's budget, then back to the event loop.
-    while (doc_.running() && std::chrono::steady_clock::now() - t0 < kTickBudget) done += doc_.step(1);
+  const bool batch = batch_left_ > 0;
+  if (batch) {
+    // As many iterations as fit in the tick's budget, then back to the event loop: Step N and
+    // Run to end never hold the window for longer than one iteration plus the budget.
+    while (batch_left_ > 0 && doc_.running() && std::chrono::steady_clock::now() - t0 < kTickBudget) {
+      done += doc_.step(1);
+      --batch_left_;
+    }
   } else {
     done = doc_.step(per_frame_->value());
   }
   const auto t1 = std::chrono::steady_clock::now();
   const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   if (done > 0) last_ms_per_iteration_ = ms / done;
-  // Running to the end draws a few frames a second (large maps take long to draw); playing draws
-  // every frame.
-  if (to_end_ && doc_.running() && t1 - last_draw_ < std::chrono::milliseconds(250)) {
+  const bool finished = !doc_.running() || (batch && batch_left_ == 0);
+  if (finished) setPlaying(false);
+  // A batch draws a few frames a second (large maps take long to draw); playing draws every frame.
+  if (batch && !finished && t1 - last_draw_ < std::chrono::milliseconds(250)) {
     updateStatus(last_ms_per_iteration_);
     return;
   }

@@ -52,6 +52,10 @@ class MainWindow final : public QMainWindow {
 
   /// Synchronous steps (the headless mode and tests); the window's buttons step on a timer.
   void stepNow(int iterations);
+  /// Steps `iterations` on the timer, as the Step N button does (the window stays responsive).
+  void runBatch(int iterations) { setPlaying(true, iterations); }
+  /// Whether the timer is stepping (Play, Step N or Run to end).
+  bool busy() const { return timer_.isActive(); }
   /// Rebuilds the simulation from the scenario; reports a rejected configuration.
   void resetSimulation();
   /// Shows the document's settings in the panel again (after changing them through document()).
@@ -73,7 +77,9 @@ class MainWindow final : public QMainWindow {
   void updateStatus(double ms_per_iteration);
   void updateCharts();
   void tick();
-  void setPlaying(bool playing, bool to_end = false);
+  /// Starts or stops the timer. `batch` > 0: step that many iterations (Step N, Run to end) as fast
+  /// as the tick budget allows, drawing a few frames a second; 0: play `per_frame_` per frame.
+  void setPlaying(bool playing, int batch = 0);
   void addRecent(const QString& path);
   void rebuildRecentMenu();
 
@@ -114,7 +120,7 @@ class MainWindow final : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
 
   QTimer timer_;
-  bool to_end_ = false;
+  int batch_left_ = 0;  // iterations left of Step N / Run to end; 0 = playing (or stopped)
   bool animating_ = false;  // timeFrames() is playing
   double last_ms_per_iteration_ = 0.0;
   std::chrono::steady_clock::time_point last_chart_;

@@ -2,6 +2,7 @@
 // equality of the studio's runs with the library's and with `discoverage run`, bad input, every
 // layer on a stepped state, and the headless screenshot. Run off screen (QT_QPA_PLATFORM=offscreen,
 // set by ctest).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -407,6 +408,28 @@ class StudioTest : public QObject {
     QCOMPARE(window.selectedRobot(), -1);
     QTest::mouseClick(view, Qt::LeftButton, {}, widgetAt(doc.simulation()->robots()[0].position));
     QCOMPARE(window.selectedRobot(), 0);
+  }
+
+  // Step N runs on the timer: the event loop turns while it steps, and it stops after N iterations
+  // with the state of N synchronous steps.
+  void stepNRunsOnTheTimer() {
+    MainWindow window;
+    window.setErrorHandler([](const QString& m) { QFAIL(qPrintable(m)); });
+    QVERIFY(window.openPath(q(kOffice)));
+    window.runBatch(600);
+    QVERIFY(window.busy());
+    std::vector<int> seen;
+    for (int k = 0; k < 60000 && window.busy(); ++k) {
+      QTest::qWait(1);
+      seen.push_back(window.document().simulation()->iteration());
+    }
+    QVERIFY(!window.busy());
+    QCOMPARE(window.document().simulation()->iteration(), 600);
+    QVERIFY(std::any_of(seen.begin(), seen.end(), [](int i) { return i > 0 && i < 600; }));
+    Document sync;
+    sync.open(kOffice);
+    sync.step(600);
+    QVERIFY(samePositions(sync.simulation()->trajectory(), window.document().simulation()->trajectory()));
   }
 
   // The headless mode writes a picture of the window and exits 0; bad input exits 2 with the message.
