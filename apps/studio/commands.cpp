@@ -4,10 +4,13 @@
 
 namespace dc::studio {
 
-PaintCommand::PaintCommand(Document& document, std::vector<CellChange> changes, const QString& text, bool applied)
+PaintCommand::PaintCommand(Document& document, std::vector<CellChange> changes, const QString& text,
+                           bool applied)
     : QUndoCommand(text), document_(document), changes_(std::move(changes)), skip_redo_(applied) {}
 
-void PaintCommand::undo() { document_.applyCells(changes_, false); }
+void PaintCommand::undo() {
+  document_.applyCells(changes_, false);
+}
 
 void PaintCommand::redo() {
   if (skip_redo_) {
@@ -17,15 +20,17 @@ void PaintCommand::redo() {
   document_.applyCells(changes_, true);
 }
 
-StartsCommand::StartsCommand(Document& document, std::vector<StartPose> before, std::vector<StartPose> after,
-                             const QString& text, bool applied)
+StartsCommand::StartsCommand(Document& document, std::vector<StartPose> before,
+                             std::vector<StartPose> after, const QString& text, bool applied)
     : QUndoCommand(text),
       document_(document),
       before_(std::move(before)),
       after_(std::move(after)),
       skip_redo_(applied) {}
 
-void StartsCommand::undo() { document_.setStarts(before_); }
+void StartsCommand::undo() {
+  document_.setStarts(before_);
+}
 
 void StartsCommand::redo() {
   if (skip_redo_) {

@@ -3,9 +3,8 @@
 // undo and redo are exact. Edits made interactively (a brush stroke, a drag) are already applied
 // when the command is pushed: the first redo() then does nothing.
 
-#include <vector>
-
 #include <QUndoCommand>
+#include <vector>
 
 #include "document.hpp"
 
@@ -14,7 +13,8 @@ namespace dc::studio {
 /// Cells painted or erased by one brush stroke.
 class PaintCommand final : public QUndoCommand {
  public:
-  PaintCommand(Document& document, std::vector<CellChange> changes, const QString& text, bool applied);
+  PaintCommand(Document& document, std::vector<CellChange> changes, const QString& text,
+               bool applied);
   void undo() override;
   void redo() override;
 

@@ -21,7 +21,8 @@ namespace {
 
 std::string lowerExtension(const fs::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -40,9 +41,13 @@ bool isRosMapYaml(const fs::path& path) {
 
 }  // namespace
 
-std::string cliMessage(const std::exception& e) { return e.what(); }
+std::string cliMessage(const std::exception& e) {
+  return e.what();
+}
 
-Document::Document() { newMap(100, 100, 0.1); }
+Document::Document() {
+  newMap(100, 100, 0.1);
+}
 
 void Document::newMap(int width, int height, double resolution) {
   assert(width >= 1 && height >= 1 && resolution > 0.0);
@@ -79,7 +84,8 @@ const BeliefMap& Document::truthAsBelief() const {
   if (!truth_belief_) {
     truth_belief_ = std::make_unique<BeliefMap>(truth_.geometry);
     for (int i = 0; i < truth_.cells.size(); ++i)
-      truth_belief_->observe(i, truth_.cells[i] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle);
+      truth_belief_->observe(
+          i, truth_.cells[i] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle);
   }
   return *truth_belief_;
 }
@@ -216,13 +222,16 @@ void Document::reset() {
   try {
     // The checks, their order and their messages are those of `discoverage run`.
     const SimConfig& c = scenario_.config;
-    if (const Status s = validateConfig(c); !s) throw io::InputError("configuration", s.error().message);
+    if (const Status s = validateConfig(c); !s)
+      throw io::InputError("configuration", s.error().message);
     Result<std::unique_ptr<Strategy>> strategy = makeStrategy(c.strategy, c.strategy_parameters);
     if (!strategy) throw io::InputError("strategy", strategy.error().message);
-    Result<std::unique_ptr<Simulation>> made = makeSimulation(truth_, c, std::move(strategy).value());
+    Result<std::unique_ptr<Simulation>> made =
+        makeSimulation(truth_, c, std::move(strategy).value());
     if (!made) {
       const Error& e = made.error();
-      const std::string map = scenario_.map_path.empty() ? std::string("map") : scenario_.map_path.string();
+      const std::string map =
+          scenario_.map_path.empty() ? std::string("map") : scenario_.map_path.string();
       throw io::InputError(e.where == "starts" ? map : e.where, e.message);
     }
     sim_ = std::move(made).value();
@@ -244,7 +253,9 @@ int Document::step(int n) {
   return done;
 }
 
-bool Document::running() const { return sim_ && sim_->status() == RunStatus::Running; }
+bool Document::running() const {
+  return sim_ && sim_->status() == RunStatus::Running;
+}
 
 void Document::edited() {
   ++revision_;
@@ -252,7 +263,8 @@ void Document::edited() {
     try {
       reset();
     } catch (const io::InputError&) {
-      // Kept in simulationError(); the edit itself stands (e.g. a robot being dragged through a wall).
+      // Kept in simulationError(); the edit itself stands (e.g. a robot being dragged through a
+      // wall).
     }
   } else {
     pending_ = true;

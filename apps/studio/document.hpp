@@ -128,8 +128,8 @@ class Document {
   /// Called after every edit: resets at iteration 0 (an error stays in simulationError()),
   /// else marks the edit pending.
   void edited();
-  void setMap(TruthMap truth, io::Scenario scenario, SourceKind kind, const std::filesystem::path& from,
-              bool modified);
+  void setMap(TruthMap truth, io::Scenario scenario, SourceKind kind,
+              const std::filesystem::path& from, bool modified);
 
   SourceKind source_ = SourceKind::New;
   std::filesystem::path source_path_;

@@ -1,13 +1,13 @@
 #include "frame.hpp"
 
+#include <QPainter>
+#include <QPainterPath>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <vector>
-
-#include <QPainter>
-#include <QPainterPath>
 
 #include "discoverage/core/direction_field.hpp"
 #include "discoverage/render/colours.hpp"
@@ -17,11 +17,18 @@ namespace dc::studio {
 namespace {
 
 constexpr std::array<std::string_view, kLayerCount> kNames{
-    "truth", "frontiers", "partition", "disks", "trajectories", "headings", "distance", "star", "directions"};
+    "truth",    "frontiers", "partition", "disks",     "trajectories",
+    "headings", "distance",  "star",      "directions"};
 constexpr std::array<std::string_view, kLayerCount> kTitles{
-    "Ground truth (instead of belief)", "Frontier cells per robot", "Voronoi partition", "Sensing disks",
-    "Trajectories", "Headings and goal points", "Selected robot: geodesic distance",
-    "Selected robot: transformed frontier T_p(q)", "Selected robot: first-segment directions"};
+    "Ground truth (instead of belief)",
+    "Frontier cells per robot",
+    "Voronoi partition",
+    "Sensing disks",
+    "Trajectories",
+    "Headings and goal points",
+    "Selected robot: geodesic distance",
+    "Selected robot: transformed frontier T_p(q)",
+    "Selected robot: first-segment directions"};
 
 // Everything a scene points to, kept alive while it is drawn.
 struct SceneData {
@@ -31,7 +38,8 @@ struct SceneData {
   render::MapStyle style;
 };
 
-void buildScene(Document& doc, const LayerSet& layers, bool want_view, int max_image_px, SceneData& d) {
+void buildScene(Document& doc, const LayerSet& layers, bool want_view, int max_image_px,
+                SceneData& d) {
   Simulation* sim = doc.simulation();
   const SimConfig& c = sim ? sim->config() : doc.scenario().config;
   if (sim && want_view) d.view.emplace(sim->currentView());
@@ -46,7 +54,8 @@ void buildScene(Document& doc, const LayerSet& layers, bool want_view, int max_i
     d.scene.robot_count = sim->robotCount();
     if (d.view) d.scene.owner = &d.view->field.owner;
   } else {
-    for (const StartPose& s : doc.starts()) d.starts.push_back(RobotState{s.position, s.heading, 0.0, RobotMode::Idle});
+    for (const StartPose& s : doc.starts())
+      d.starts.push_back(RobotState{s.position, s.heading, 0.0, RobotMode::Idle});
     d.scene.trajectory = d.starts;
     d.scene.robot_count = static_cast<int>(d.starts.size());
   }
@@ -79,8 +88,12 @@ void arrow(QPainter& p, QPointF from, QPointF to, double head_px) {
 
 }  // namespace
 
-std::string_view layerName(Layer layer) { return kNames[static_cast<std::size_t>(layer)]; }
-std::string_view layerTitle(Layer layer) { return kTitles[static_cast<std::size_t>(layer)]; }
+std::string_view layerName(Layer layer) {
+  return kNames[static_cast<std::size_t>(layer)];
+}
+std::string_view layerTitle(Layer layer) {
+  return kTitles[static_cast<std::size_t>(layer)];
+}
 std::optional<Layer> parseLayer(std::string_view name) {
   for (int i = 0; i < kLayerCount; ++i)
     if (kNames[static_cast<std::size_t>(i)] == name) return static_cast<Layer>(i);
@@ -94,18 +107,21 @@ QColor qColour(render::Rgb c, int alpha) {
 
 QPointF Frame::toPixel(Vec2 p) const {
   const Vec2 g = geometry.toGridUnits(p);
-  return {layout.map_left + g.x * layout.cell_px, layout.map_top + layout.map_height - g.y * layout.cell_px};
+  return {layout.map_left + g.x * layout.cell_px,
+          layout.map_top + layout.map_height - g.y * layout.cell_px};
 }
 
 Vec2 Frame::toWorld(QPointF px) const {
   const double gx = (px.x() - layout.map_left) / layout.cell_px;
   const double gy = (layout.map_top + layout.map_height - px.y()) / layout.cell_px;
-  return {geometry.origin.x + gx * geometry.resolution, geometry.origin.y + gy * geometry.resolution};
+  return {geometry.origin.x + gx * geometry.resolution,
+          geometry.origin.y + gy * geometry.resolution};
 }
 
 Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_image_px) {
   Simulation* sim = doc.simulation();
-  const bool sel_layers = layers[Layer::Distance] || layers[Layer::StarTransform] || layers[Layer::Directions];
+  const bool sel_layers =
+      layers[Layer::Distance] || layers[Layer::StarTransform] || layers[Layer::Directions];
   const bool want_view = layers[Layer::Partition] || layers[Layer::Frontiers] || sel_layers;
   SceneData d;
   buildScene(doc, layers, want_view, max_image_px, d);
@@ -118,7 +134,8 @@ Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_i
 
   QPainter p(&f.image);
   p.setRenderHint(QPainter::Antialiasing);
-  p.setClipRect(QRect(f.layout.map_left, f.layout.map_top, f.layout.map_width, f.layout.map_height));
+  p.setClipRect(
+      QRect(f.layout.map_left, f.layout.map_top, f.layout.map_width, f.layout.map_height));
   const GridGeometry& g = f.geometry;
   const double cell = f.layout.cell_px;
   const int robots = sim->robotCount();
@@ -129,7 +146,8 @@ Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_i
     const GeodesicField& field = d.view->field;
     float far = 0.0f;
     for (int i = 0; i < field.owner.size(); ++i)
-      if (field.owner[i] == selected && std::isfinite(field.distance[i])) far = std::max(far, field.distance[i]);
+      if (field.owner[i] == selected && std::isfinite(field.distance[i]))
+        far = std::max(far, field.distance[i]);
     const render::Rgb near_c = render::robotColour(selected);
     const render::Rgb far_c = render::hexColour(0xFFF5B0);
     p.setPen(Qt::NoPen);
@@ -221,7 +239,8 @@ Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_i
   return f;
 }
 
-render::EncodedImage renderMapFile(Document& doc, const LayerSet& layers, render::ImageFormat format) {
+render::EncodedImage renderMapFile(Document& doc, const LayerSet& layers,
+                                   render::ImageFormat format) {
   SceneData d;
   buildScene(doc, layers, layers[Layer::Partition], 1600, d);
   d.style.min_cell_px = 4;

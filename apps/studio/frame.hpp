@@ -4,14 +4,13 @@
 // overlays drawn on top in the render layer's colours. No widgets: the map view shows it, the
 // headless screenshot and the tests look at it.
 
+#include <QColor>
+#include <QImage>
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <QColor>
-#include <QImage>
 
 #include "discoverage/render/colours.hpp"
 #include "discoverage/render/map_picture.hpp"
@@ -49,9 +48,9 @@ struct LayerSet {
 
 /// A rendered picture and where the map lies in it.
 struct Frame {
-  QImage image;               ///< RGB32
-  render::MapLayout layout;   ///< pixel layout of the map inside `image`
-  GridGeometry geometry;      ///< the map's geometry
+  QImage image;              ///< RGB32
+  render::MapLayout layout;  ///< pixel layout of the map inside `image`
+  GridGeometry geometry;     ///< the map's geometry
   /// Pixel position of world point p [m] (fractional).
   QPointF toPixel(Vec2 p) const;
   /// World position [m] of pixel position `px`.
@@ -63,10 +62,12 @@ struct Frame {
 /// `max_image_px` [px]. With a simulation, the partition and the selected-robot layers use the
 /// complete fields of the current positions (Simulation::currentView), as `discoverage render`
 /// does; without one (a rejected configuration) the map and the starts are drawn.
-Frame renderFrame(Document& document, const LayerSet& layers, int selected_robot, int max_image_px = 1600);
+Frame renderFrame(Document& document, const LayerSet& layers, int selected_robot,
+                  int max_image_px = 1600);
 
 /// The map picture alone as PNG or SVG bytes (render::renderMap of the same scene, no overlays).
-render::EncodedImage renderMapFile(Document& document, const LayerSet& layers, render::ImageFormat format);
+render::EncodedImage renderMapFile(Document& document, const LayerSet& layers,
+                                   render::ImageFormat format);
 
 /// Qt colour of a render-layer colour.
 QColor qColour(render::Rgb c, int alpha = 255);

@@ -3,17 +3,16 @@
 //                      [--select-robot K] [--size WxH]
 // opens the window (QT_QPA_PLATFORM=offscreen works), steps N iterations, writes the window's
 // picture and exits 0; bad input exits 2 with the message the CLI prints.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QPixmap>
+#include <QRegularExpression>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <vector>
-
-#include <QApplication>
-#include <QCommandLineParser>
-#include <QPixmap>
-#include <QRegularExpression>
 
 #include "main_window.hpp"
 #include "map_view.hpp"
@@ -33,18 +32,28 @@ int main(int argc, char** argv) {
   QCommandLineParser parser;
   parser.setApplicationDescription("Watch, steer and edit DisCoverage explorations.");
   parser.addHelpOption();
-  parser.addPositionalArgument("input", "a map (.yaml/.txt), a scenario (.yaml) or a run directory");
-  const QCommandLineOption steps({"n", "steps"}, "iterations to step before the screenshot", "N", "0");
-  const QCommandLineOption shot("screenshot", "write the window's picture to FILE.png and exit", "FILE");
-  const QCommandLineOption layers("layers", "layers to show, comma separated (replaces the default set): "
-                                            "truth, frontiers, partition, disks, trajectories, headings, "
-                                            "distance, star, directions", "LIST");
-  const QCommandLineOption robot("select-robot", "select robot K (1-based) for the selected-robot layers", "K");
+  parser.addPositionalArgument("input",
+                               "a map (.yaml/.txt), a scenario (.yaml) or a run directory");
+  const QCommandLineOption steps({"n", "steps"}, "iterations to step before the screenshot", "N",
+                                 "0");
+  const QCommandLineOption shot("screenshot", "write the window's picture to FILE.png and exit",
+                                "FILE");
+  const QCommandLineOption layers("layers",
+                                  "layers to show, comma separated (replaces the default set): "
+                                  "truth, frontiers, partition, disks, trajectories, headings, "
+                                  "distance, star, directions",
+                                  "LIST");
+  const QCommandLineOption robot("select-robot",
+                                 "select robot K (1-based) for the selected-robot layers", "K");
   const QCommandLineOption size("size", "window size in pixels", "WxH", "1400x860");
-  const QCommandLineOption time_frames("time-frames", "play N iterations one per frame as Play does, print "
-                                                      "the frame times and exit", "N");
-  const QCommandLineOption set("set", "set a scenario key before running, as `discoverage run --set` "
-                                      "(repeatable), e.g. robots.count=3", "KEY=VALUE");
+  const QCommandLineOption time_frames("time-frames",
+                                       "play N iterations one per frame as Play does, print "
+                                       "the frame times and exit",
+                                       "N");
+  const QCommandLineOption set("set",
+                               "set a scenario key before running, as `discoverage run --set` "
+                               "(repeatable), e.g. robots.count=3",
+                               "KEY=VALUE");
   parser.addOptions({steps, shot, layers, robot, size, time_frames, set});
   parser.process(app);
 
@@ -52,23 +61,29 @@ int main(int argc, char** argv) {
   const bool headless = parser.isSet(shot);
   // Headless, a message goes to stderr with exit code 2 instead of a dialog.
   QString error;
-  const QRegularExpressionMatch wh = QRegularExpression("^(\\d+)x(\\d+)$").match(parser.value(size));
+  const QRegularExpressionMatch wh =
+      QRegularExpression("^(\\d+)x(\\d+)$").match(parser.value(size));
   if (!wh.hasMatch()) return fail("--size: expected WxH, got '" + parser.value(size) + "'");
   window.resize(wh.captured(1).toInt(), wh.captured(2).toInt());
 
   QStringList inputs = parser.positionalArguments();
-  if (inputs.size() > 1) return fail("expected at most one input, got " + QString::number(inputs.size()));
+  if (inputs.size() > 1)
+    return fail("expected at most one input, got " + QString::number(inputs.size()));
   // Without an input, the bundled office scenario, as `discoverage run` does.
   const char* data_env = std::getenv("DISCOVERAGE_DATA_DIR");
   const std::filesystem::path office =
-      std::filesystem::path(data_env ? data_env : DISCOVERAGE_DATA_DIR) / "scenarios" / "office.yaml";
-  if (inputs.isEmpty() && std::filesystem::exists(office)) inputs << QString::fromStdString(office.string());
+      std::filesystem::path(data_env ? data_env : DISCOVERAGE_DATA_DIR) / "scenarios" /
+      "office.yaml";
+  if (inputs.isEmpty() && std::filesystem::exists(office))
+    inputs << QString::fromStdString(office.string());
   const bool batch = headless || parser.isSet(time_frames);
   if (batch) window.setErrorHandler([&error](const QString& message) { error = message; });
   if (!inputs.isEmpty() && !window.openPath(inputs.front()) && batch) return fail(error);
   for (const QString& kv : parser.values(set)) {
     const qsizetype eq = kv.indexOf('=');
-    if (eq <= 0) return fail("--set: expected KEY=VALUE, e.g. robots.unicycle.turn_rate=0.8, got '" + kv + "'");
+    if (eq <= 0)
+      return fail("--set: expected KEY=VALUE, e.g. robots.unicycle.turn_rate=0.8, got '" + kv +
+                  "'");
     try {
       window.document().setKey(kv.left(eq).toStdString(), kv.mid(eq + 1).toStdString(), "--set");
     } catch (const std::exception& e) {
@@ -82,7 +97,8 @@ int main(int argc, char** argv) {
       return fail(QString::fromStdString(window.document().simulationError()));
   }
   if (parser.isSet(layers)) {
-    for (int i = 0; i < dc::studio::kLayerCount; ++i) window.setLayer(static_cast<dc::studio::Layer>(i), false);
+    for (int i = 0; i < dc::studio::kLayerCount; ++i)
+      window.setLayer(static_cast<dc::studio::Layer>(i), false);
     for (const QString& name : parser.value(layers).split(',', Qt::SkipEmptyParts)) {
       const auto layer = dc::studio::parseLayer(name.trimmed().toStdString());
       if (!layer) return fail("--layers: unknown layer '" + name + "'");
@@ -91,7 +107,8 @@ int main(int argc, char** argv) {
   }
   bool ok = true;
   const int n = parser.value(steps).toInt(&ok);
-  if (!ok || n < 0) return fail("--steps: expected a number >= 0, got '" + parser.value(steps) + "'");
+  if (!ok || n < 0)
+    return fail("--steps: expected a number >= 0, got '" + parser.value(steps) + "'");
   if (parser.isSet(robot)) {
     const int k = parser.value(robot).toInt(&ok);
     if (!ok || k < 1) return fail("--select-robot: expected a robot number >= 1");
@@ -109,8 +126,10 @@ int main(int argc, char** argv) {
     double sum = 0.0;
     for (double m : ms) sum += m;
     const double mean = sum / static_cast<double>(ms.size());
-    std::printf("%zu frames (one iteration each): mean %.2f ms (%.1f frames/s), median %.2f ms, p95 %.2f ms, max %.2f ms\n",
-                ms.size(), mean, 1000.0 / mean, ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back());
+    std::printf(
+        "%zu frames (one iteration each): mean %.2f ms (%.1f frames/s), median %.2f ms, p95 %.2f "
+        "ms, max %.2f ms\n",
+        ms.size(), mean, 1000.0 / mean, ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back());
     if (!headless) return 0;
   }
   if (!headless) return QApplication::exec();
@@ -120,6 +139,7 @@ int main(int argc, char** argv) {
   window.mapView()->fit();
   QApplication::processEvents();
   const QPixmap picture = window.grab();
-  if (!picture.save(parser.value(shot), "PNG")) return fail(parser.value(shot) + ": could not be written");
+  if (!picture.save(parser.value(shot), "PNG"))
+    return fail(parser.value(shot) + ": could not be written");
   return 0;
 }

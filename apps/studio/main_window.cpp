@@ -1,11 +1,5 @@
 #include "main_window.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <numbers>
-#include <span>
-
 #include <QActionGroup>
 #include <QApplication>
 #include <QDialog>
@@ -26,6 +20,11 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <span>
 
 #include "commands.hpp"
 #include "discoverage/explore/discoverage_strategy.hpp"
@@ -44,8 +43,12 @@ constexpr int kRecentCount = 8;
 // Stepping on the timer keeps the event loop turning: one tick steps for at most this long.
 constexpr std::chrono::milliseconds kTickBudget{40};
 
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
-fs::path toPath(const QString& s) { return fs::path(s.toStdString()); }
+QString qs(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
+fs::path toPath(const QString& s) {
+  return fs::path(s.toStdString());
+}
 
 QPixmap pixmapOf(const render::EncodedImage& png) {
   QPixmap pm;
@@ -57,7 +60,9 @@ QPixmap pixmapOf(const render::EncodedImage& png) {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("discoverage studio"));
-  report_error_ = [this](const QString& message) { QMessageBox::critical(this, tr("discoverage studio"), message); };
+  report_error_ = [this](const QString& message) {
+    QMessageBox::critical(this, tr("discoverage studio"), message);
+  };
   view_ = new MapView(this);
   setCentralWidget(view_);
   buildActions();
@@ -72,7 +77,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                    : QString());
   });
   connect(view_, &MapView::pressed, this,
-          [this](double x, double y, Qt::MouseButton b, Qt::KeyboardModifiers) { pressed(Vec2{x, y}, b); });
+          [this](double x, double y, Qt::MouseButton b, Qt::KeyboardModifiers) {
+            pressed(Vec2{x, y}, b);
+          });
   connect(view_, &MapView::dragged, this, [this](double x, double y) { dragged(Vec2{x, y}); });
   connect(view_, &MapView::released, this, [this](double x, double y) { released(Vec2{x, y}); });
   connect(&timer_, &QTimer::timeout, this, &MainWindow::tick);
@@ -90,11 +97,13 @@ void MainWindow::buildActions() {
   recent_menu_ = file->addMenu(tr("Open &recent"));
   rebuildRecentMenu();
   file->addSeparator();
-  file->addAction(tr("&Save scenario..."), QKeySequence::Save, this, &MainWindow::saveScenarioDialog);
+  file->addAction(tr("&Save scenario..."), QKeySequence::Save, this,
+                  &MainWindow::saveScenarioDialog);
   file->addAction(tr("Save &map as ROS YAML+PGM..."), this, &MainWindow::saveMapDialog);
   file->addSeparator();
   file->addAction(tr("Export view as PNG/SVG..."), this, &MainWindow::exportPicture);
-  file->addAction(tr("Export run (metrics.csv, trajectories.csv, summary.json)..."), this, &MainWindow::exportRun);
+  file->addAction(tr("Export run (metrics.csv, trajectories.csv, summary.json)..."), this,
+                  &MainWindow::exportRun);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -113,11 +122,13 @@ void MainWindow::buildActions() {
     QString tip;
   };
   const ToolName tool_names[] = {
-      {Tool::Pan, tr("Pan"), tr("Drag to pan (also with the middle button in any tool), click a robot to select it")},
+      {Tool::Pan, tr("Pan"),
+       tr("Drag to pan (also with the middle button in any tool), click a robot to select it")},
       {Tool::Obstacle, tr("Obstacle"), tr("Paint obstacles with the brush")},
       {Tool::Erase, tr("Erase"), tr("Erase obstacles (paint free space) with the brush")},
-      {Tool::Robot, tr("Robot"), tr("Click to place a robot's start, drag one to move it, right click deletes; "
-                                    "Q/E rotate the selected start")}};
+      {Tool::Robot, tr("Robot"),
+       tr("Click to place a robot's start, drag one to move it, right click deletes; "
+          "Q/E rotate the selected start")}};
   for (const auto& [tool, name, tip] : tool_names) {
     QAction* a = edit->addAction(name);
     a->setToolTip(tip);
@@ -130,19 +141,24 @@ void MainWindow::buildActions() {
     tool_actions_.push_back(a);
   }
   edit->addSeparator();
-  QAction* rotl = edit->addAction(tr("Rotate selected start left"), this, [this] { rotateSelected(std::numbers::pi / 12); });
+  QAction* rotl = edit->addAction(tr("Rotate selected start left"), this,
+                                  [this] { rotateSelected(std::numbers::pi / 12); });
   rotl->setShortcut(Qt::Key_Q);
-  QAction* rotr = edit->addAction(tr("Rotate selected start right"), this, [this] { rotateSelected(-std::numbers::pi / 12); });
+  QAction* rotr = edit->addAction(tr("Rotate selected start right"), this,
+                                  [this] { rotateSelected(-std::numbers::pi / 12); });
   rotr->setShortcut(Qt::Key_E);
-  QAction* del = edit->addAction(tr("Delete selected robot's start"), this, &MainWindow::deleteSelected);
+  QAction* del =
+      edit->addAction(tr("Delete selected robot's start"), this, &MainWindow::deleteSelected);
   del->setShortcut(QKeySequence::Delete);
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
-  play_action_ = run->addAction(tr("Play / pause"), this, [this] { setPlaying(!timer_.isActive()); });
+  play_action_ =
+      run->addAction(tr("Play / pause"), this, [this] { setPlaying(!timer_.isActive()); });
   play_action_->setShortcut(Qt::Key_Space);
   QAction* step = run->addAction(tr("Step"), this, [this] { stepNow(1); });
   step->setShortcut(Qt::Key_S);
-  QAction* stepn = run->addAction(tr("Step N"), this, [this] { setPlaying(true, step_n_->value()); });
+  QAction* stepn =
+      run->addAction(tr("Step N"), this, [this] { setPlaying(true, step_n_->value()); });
   stepn->setShortcut(Qt::Key_N);
   QAction* to_end = run->addAction(tr("Run to end"), this,
                                    [this] { setPlaying(true, std::numeric_limits<int>::max()); });
@@ -251,6 +267,10 @@ bool MainWindow::openPath(const QString& path) {
   } catch (const io::InputError& e) {
     reportError(QString::fromStdString(cliMessage(e)));
     return false;
+  } catch (const std::exception& e) {
+    // E.g. a directory that cannot be listed: reported like the CLI's internal errors, not fatal.
+    reportError(tr("internal error: %1").arg(QString::fromStdString(e.what())));
+    return false;
   }
   addRecent(path);
   documentReplaced();
@@ -263,9 +283,12 @@ void MainWindow::documentReplaced() {
   stroking_ = false;
   dragging_ = -1;
   panel_->load(doc_.scenario(), true);
-  const QString name = doc_.sourcePath().empty() ? tr("new map") : QString::fromStdString(doc_.sourcePath().string());
+  const QString name = doc_.sourcePath().empty()
+                           ? tr("new map")
+                           : QString::fromStdString(doc_.sourcePath().string());
   setWindowTitle(tr("%1 - discoverage studio").arg(name));
-  if (!doc_.simulationError().empty()) statusBar()->showMessage(QString::fromStdString(doc_.simulationError()));
+  if (!doc_.simulationError().empty())
+    statusBar()->showMessage(QString::fromStdString(doc_.simulationError()));
   refresh();
   view_->fit();
 }
@@ -304,7 +327,8 @@ void MainWindow::setTool(Tool tool) {
 void MainWindow::stepNow(int iterations) {
   const auto t0 = std::chrono::steady_clock::now();
   const int done = doc_.step(iterations);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (done > 0) last_ms_per_iteration_ = ms / done;
   refresh();
 }
@@ -341,7 +365,8 @@ void MainWindow::tick() {
   if (batch) {
     // As many iterations as fit in the tick's budget, then back to the event loop: Step N and
     // Run to end never hold the window for longer than one iteration plus the budget.
-    while (batch_left_ > 0 && doc_.running() && std::chrono::steady_clock::now() - t0 < kTickBudget) {
+    while (batch_left_ > 0 && doc_.running() &&
+           std::chrono::steady_clock::now() - t0 < kTickBudget) {
       done += doc_.step(1);
       --batch_left_;
     }
@@ -362,7 +387,9 @@ void MainWindow::tick() {
   refresh();
 }
 
-const Frame& MainWindow::currentFrame() const { return view_->frame(); }
+const Frame& MainWindow::currentFrame() const {
+  return view_->frame();
+}
 
 std::vector<double> MainWindow::timeFrames(int frames) {
   std::vector<double> ms;
@@ -374,17 +401,21 @@ std::vector<double> MainWindow::timeFrames(int frames) {
     refresh();
     repaint();
     QApplication::processEvents();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   animating_ = false;
   return ms;
 }
 
-void MainWindow::reloadSettings() { panel_->load(doc_.scenario(), true); }
+void MainWindow::reloadSettings() {
+  panel_->load(doc_.scenario(), true);
+}
 
 void MainWindow::refresh() {
   // Undoing a placement can remove the selected robot.
-  const int robots = doc_.simulation() ? doc_.simulation()->robotCount() : static_cast<int>(doc_.starts().size());
+  const int robots =
+      doc_.simulation() ? doc_.simulation()->robotCount() : static_cast<int>(doc_.starts().size());
   if (selected_ >= robots) selected_ = -1;
   view_->setFrame(renderFrame(doc_, layers_, selected_));
   updateStatus(last_ms_per_iteration_);
@@ -399,7 +430,8 @@ void MainWindow::refresh() {
 void MainWindow::updateStatus(double ms) {
   const Simulation* sim = doc_.simulation();
   if (!sim) {
-    status_run_->setText(tr("not runnable: %1").arg(QString::fromStdString(doc_.simulationError())));
+    status_run_->setText(
+        tr("not runnable: %1").arg(QString::fromStdString(doc_.simulationError())));
     return;
   }
   const IterationMetrics& m = sim->history().back();
@@ -423,11 +455,12 @@ void MainWindow::updateCharts() {
   }
   const render::PlotStyle style{380, 240, 10.0};
   const render::ProgressRun run{sim->config().strategy, sim->history()};
-  progress_chart_->setPixmap(pixmapOf(
-      render::renderLinePlot(render::progressPlot(std::span(&run, 1)), render::ImageFormat::Png, style)));
+  progress_chart_->setPixmap(pixmapOf(render::renderLinePlot(
+      render::progressPlot(std::span(&run, 1)), render::ImageFormat::Png, style)));
 
   if (selected_ < 0 || selected_ >= sim->robotCount()) {
-    robot_info_->setText(tr("Select a robot (click it with the pan tool) to see its objective H(δ)."));
+    robot_info_->setText(
+        tr("Select a robot (click it with the pan tool) to see its objective H(δ)."));
     objective_chart_->clear();
     return;
   }
@@ -435,25 +468,30 @@ void MainWindow::updateCharts() {
   const RobotState& r = sim->robots()[sel];
   const TeamView view = sim->currentView();
   const std::size_t own = view.frontiers.of(selected_).size();
-  robot_info_->setText(tr("robot %1 at (%2, %3) m: %4, %5 frontier cells in its Voronoi cell%6")
-                           .arg(selected_ + 1)
-                           .arg(r.position.x, 0, 'f', 2)
-                           .arg(r.position.y, 0, 'f', 2)
-                           .arg(r.mode == RobotMode::Explore ? tr("exploring") : tr("unemployed (%1)").arg(qs(toString(r.mode))))
-                           .arg(own)
-                           .arg(sim->iteration() > 0 ? tr(", chosen heading %1 rad").arg(sim->decisions()[sel].heading, 0, 'f', 3)
-                                                      : QString()));
+  robot_info_->setText(
+      tr("robot %1 at (%2, %3) m: %4, %5 frontier cells in its Voronoi cell%6")
+          .arg(selected_ + 1)
+          .arg(r.position.x, 0, 'f', 2)
+          .arg(r.position.y, 0, 'f', 2)
+          .arg(r.mode == RobotMode::Explore ? tr("exploring")
+                                            : tr("unemployed (%1)").arg(qs(toString(r.mode))))
+          .arg(own)
+          .arg(sim->iteration() > 0
+                   ? tr(", chosen heading %1 rad").arg(sim->decisions()[sel].heading, 0, 'f', 3)
+                   : QString()));
   const auto* dis = dynamic_cast<const DisCoverageStrategy*>(&sim->strategy());
   std::vector<HeadingTerm> terms;
   if (dis) dis->objectiveTerms(view, selected_, terms);
   if (terms.empty()) {
-    objective_chart_->setText(dis ? tr("No frontier cells: no objective.")
-                                  : tr("The objective H(δ) is DisCoverage's; this strategy has none."));
+    objective_chart_->setText(
+        dis ? tr("No frontier cells: no objective.")
+            : tr("The objective H(δ) is DisCoverage's; this strategy has none."));
     return;
   }
   const double chosen = sim->decisions()[sel].heading;
   objective_chart_->setPixmap(pixmapOf(render::renderLinePlot(
-      render::objectivePlot(terms, dis->theta(), chosen, "H(δ) of robot " + std::to_string(selected_ + 1), 361),
+      render::objectivePlot(terms, dis->theta(), chosen,
+                            "H(δ) of robot " + std::to_string(selected_ + 1), 361),
       render::ImageFormat::Png, style)));
 }
 
@@ -461,7 +499,9 @@ void MainWindow::updateCharts() {
 
 void MainWindow::pressed(Vec2 p, Qt::MouseButton button) {
   const GridGeometry& g = doc_.truth().geometry;
-  const double pick = std::max(3.0 * g.resolution, 8.0 / std::max(view_->zoom() * currentFrame().layout.cell_px, 1e-9) * g.resolution);
+  const double pick =
+      std::max(3.0 * g.resolution,
+               8.0 / std::max(view_->zoom() * currentFrame().layout.cell_px, 1e-9) * g.resolution);
   if (tool_ == Tool::Pan) {
     // Select the robot nearest to the click (current positions of the simulation).
     const Simulation* sim = doc_.simulation();
@@ -505,7 +545,8 @@ void MainWindow::pressed(Vec2 p, Qt::MouseButton button) {
   std::vector<StartPose> after = before;
   after.push_back({p, 0.0});
   selected_ = static_cast<int>(after.size()) - 1;
-  undo_.push(new StartsCommand(doc_, std::move(before), std::move(after), tr("place robot"), false));
+  undo_.push(
+      new StartsCommand(doc_, std::move(before), std::move(after), tr("place robot"), false));
 }
 
 void MainWindow::dragged(Vec2 p) {
@@ -530,14 +571,16 @@ void MainWindow::released(Vec2 p) {
     dragged(p);
     stroking_ = false;
     if (!stroke_.empty())
-      undo_.push(new PaintCommand(doc_, std::move(stroke_), tool_ == Tool::Obstacle ? tr("paint") : tr("erase"), true));
+      undo_.push(new PaintCommand(doc_, std::move(stroke_),
+                                  tool_ == Tool::Obstacle ? tr("paint") : tr("erase"), true));
     stroke_.clear();
     return;
   }
   if (dragging_ >= 0) {
     dragging_ = -1;
     std::vector<StartPose> after = doc_.starts();
-    if (after != drag_before_) undo_.push(new StartsCommand(doc_, drag_before_, std::move(after), tr("move robot"), true));
+    if (after != drag_before_)
+      undo_.push(new StartsCommand(doc_, drag_before_, std::move(after), tr("move robot"), true));
   }
 }
 
@@ -547,7 +590,8 @@ void MainWindow::rotateSelected(double by) {
   std::vector<StartPose> after = before;
   double& h = after[static_cast<std::size_t>(selected_)].heading;
   h = std::remainder(h + by, 2.0 * std::numbers::pi);
-  undo_.push(new StartsCommand(doc_, std::move(before), std::move(after), tr("rotate robot"), false));
+  undo_.push(
+      new StartsCommand(doc_, std::move(before), std::move(after), tr("rotate robot"), false));
 }
 
 void MainWindow::deleteSelected() {
@@ -556,7 +600,8 @@ void MainWindow::deleteSelected() {
   std::vector<StartPose> after = before;
   after.erase(after.begin() + selected_);
   selected_ = -1;
-  undo_.push(new StartsCommand(doc_, std::move(before), std::move(after), tr("delete robot"), false));
+  undo_.push(
+      new StartsCommand(doc_, std::move(before), std::move(after), tr("delete robot"), false));
 }
 
 // ---- files ----
@@ -596,12 +641,14 @@ void MainWindow::openDialog() {
   if (path.isEmpty()) return;
   // A run directory is opened through its summary.json, so that one dialog serves all three.
   const QFileInfo info(path);
-  const bool run_dir = info.fileName() == "summary.json" && QFileInfo::exists(info.dir().filePath("trajectories.csv"));
+  const bool run_dir = info.fileName() == "summary.json" &&
+                       QFileInfo::exists(info.dir().filePath("trajectories.csv"));
   openPath(run_dir ? info.absolutePath() : path);
 }
 
 void MainWindow::saveScenarioDialog() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), QString(), tr("Scenario (*.yaml)"));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save scenario"), QString(), tr("Scenario (*.yaml)"));
   if (path.isEmpty()) return;
   try {
     doc_.saveScenario(toPath(path));
@@ -613,7 +660,8 @@ void MainWindow::saveScenarioDialog() {
 }
 
 void MainWindow::saveMapDialog() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save map"), QString(), tr("ROS map (*.yaml)"));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save map"), QString(), tr("ROS map (*.yaml)"));
   if (path.isEmpty()) return;
   try {
     doc_.saveMap(toPath(path));
@@ -624,8 +672,8 @@ void MainWindow::saveMapDialog() {
 }
 
 void MainWindow::exportPicture() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export view"), QString(),
-                                                    tr("PNG with overlays (*.png);;SVG map picture (*.svg)"));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export view"), QString(), tr("PNG with overlays (*.png);;SVG map picture (*.svg)"));
   if (path.isEmpty()) return;
   try {
     if (path.endsWith(".svg", Qt::CaseInsensitive)) {
@@ -647,7 +695,8 @@ void MainWindow::exportRun() {
   if (dir.isEmpty()) return;
   try {
     doc_.writeRun(toPath(dir));
-    statusBar()->showMessage(tr("wrote metrics.csv, trajectories.csv and summary.json to %1").arg(dir), 5000);
+    statusBar()->showMessage(
+        tr("wrote metrics.csv, trajectories.csv and summary.json to %1").arg(dir), 5000);
   } catch (const io::OutputError& e) {
     reportError(QString::fromStdString(e.what()));
   }

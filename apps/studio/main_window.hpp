@@ -4,13 +4,12 @@
 // status bar. It owns the document and the undo stack and wires them to the widgets; everything
 // it shows is computed by the libraries (see document.hpp and frame.hpp).
 
-#include <chrono>
-#include <functional>
-#include <vector>
-
 #include <QMainWindow>
 #include <QTimer>
 #include <QUndoStack>
+#include <chrono>
+#include <functional>
+#include <vector>
 
 #include "document.hpp"
 #include "frame.hpp"
@@ -41,7 +40,9 @@ class MainWindow final : public QMainWindow {
   /// the document is then unchanged.
   bool openPath(const QString& path);
   /// Where error messages go: a modal dialog by default; tests and the headless mode replace it.
-  void setErrorHandler(std::function<void(const QString&)> handler) { report_error_ = std::move(handler); }
+  void setErrorHandler(std::function<void(const QString&)> handler) {
+    report_error_ = std::move(handler);
+  }
 
   void setLayer(Layer layer, bool on);
   const LayerSet& layers() const { return layers_; }
@@ -63,7 +64,8 @@ class MainWindow final : public QMainWindow {
   /// Re-renders the view, the charts and the status bar.
   void refresh();
   /// Plays `frames` iterations one per frame as Play does (step, render, paint the window) and
-  /// returns each frame's wall time [ms]: the studio's frame-rate figure. Stops early when the run ends.
+  /// returns each frame's wall time [ms]: the studio's frame-rate figure. Stops early when the run
+  /// ends.
   std::vector<double> timeFrames(int frames);
   /// The last rendered picture of the map view.
   const Frame& currentFrame() const;
@@ -120,7 +122,7 @@ class MainWindow final : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
 
   QTimer timer_;
-  int batch_left_ = 0;  // iterations left of Step N / Run to end; 0 = playing (or stopped)
+  int batch_left_ = 0;      // iterations left of Step N / Run to end; 0 = playing (or stopped)
   bool animating_ = false;  // timeFrames() is playing
   double last_ms_per_iteration_ = 0.0;
   std::chrono::steady_clock::time_point last_chart_;

@@ -1,11 +1,10 @@
 #include "map_view.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
 
 namespace dc::studio {
 
@@ -27,12 +26,15 @@ void MapView::fit() {
   if (frame_.image.isNull() || width() <= 0 || height() <= 0) return;
   scale_ = std::min(static_cast<double>(width()) / frame_.image.width(),
                     static_cast<double>(height()) / frame_.image.height());
-  offset_ = QPointF((width() - scale_ * frame_.image.width()) / 2, (height() - scale_ * frame_.image.height()) / 2);
+  offset_ = QPointF((width() - scale_ * frame_.image.width()) / 2,
+                    (height() - scale_ * frame_.image.height()) / 2);
   fitted_ = true;
   update();
 }
 
-QPointF MapView::toPicture(QPointF p) const { return (p - offset_) / scale_; }
+QPointF MapView::toPicture(QPointF p) const {
+  return (p - offset_) / scale_;
+}
 
 void MapView::paintEvent(QPaintEvent*) {
   QPainter p(this);
@@ -88,7 +90,8 @@ void MapView::mouseReleaseEvent(QMouseEvent* event) {
     panning_ = false;
     unsetCursor();
     // A click without a drag in the pan tool selects (reported like an edit tool's press).
-    if (pan_tool_ && event->button() == Qt::LeftButton && (event->position() - press_).manhattanLength() < 4.0) {
+    if (pan_tool_ && event->button() == Qt::LeftButton &&
+        (event->position() - press_).manhattanLength() < 4.0) {
       const Vec2 w = toWorld(event->position());
       emit pressed(w.x, w.y, Qt::LeftButton, event->modifiers());
     }
@@ -101,6 +104,8 @@ void MapView::mouseReleaseEvent(QMouseEvent* event) {
   }
 }
 
-void MapView::resizeEvent(QResizeEvent*) { fit(); }
+void MapView::resizeEvent(QResizeEvent*) {
+  fit();
+}
 
 }  // namespace dc::studio

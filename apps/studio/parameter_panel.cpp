@@ -1,10 +1,5 @@
 #include "parameter_panel.hpp"
 
-#include <charconv>
-#include <cmath>
-#include <limits>
-#include <string>
-
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -13,6 +8,10 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string>
 
 #include "discoverage/control/motion_command.hpp"
 #include "discoverage/core/geodesic.hpp"
@@ -22,13 +21,17 @@ namespace dc::studio {
 
 namespace {
 
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+QString qs(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
 
 // Decimals that show a tunable's range and default: integral ranges as integers, tiny ranges
 // (cut-offs like 1e-9) with enough digits to tell their values apart.
 int decimalsFor(const ParameterSpec& s) {
   const auto integral = [](double v) { return std::floor(v) == v; };
-  if (integral(s.default_value) && integral(s.min_value) && integral(s.max_value) && s.max_value >= 16.0) return 0;
+  if (integral(s.default_value) && integral(s.min_value) && integral(s.max_value) &&
+      s.max_value >= 16.0)
+    return 0;
   if (s.max_value <= 1e-2) return 12;
   return 4;
 }
@@ -71,7 +74,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   seed_->setKeyboardTracking(false);
   seed_->setToolTip(tr("seed of the random starts and the unicycle noise"));
   form->addRow(tr("seed"), seed_);
-  connect(seed_, &QSpinBox::valueChanged, this, [this](int v) { emit keyChanged("seed", QString::number(v)); });
+  connect(seed_, &QSpinBox::valueChanged, this,
+          [this](int v) { emit keyChanged("seed", QString::number(v)); });
   count_ = new QSpinBox(robots);
   count_->setRange(1, 256);
   count_->setKeyboardTracking(false);
@@ -79,8 +83,10 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("robots"), count_);
   connect(count_, &QSpinBox::valueChanged, this,
           [this](int v) { emit keyChanged("robots.count", QString::number(v)); });
-  range_ = addDouble(form, tr("sensing range"), "robots.range", 0.01, 1e4, 3, "m", tr("sensing radius r"));
-  speed_ = addDouble(form, tr("speed"), "robots.speed", 0.001, 1e3, 3, "m/iteration", tr("v, travel per iteration"));
+  range_ = addDouble(form, tr("sensing range"), "robots.range", 0.01, 1e4, 3, "m",
+                     tr("sensing radius r"));
+  speed_ = addDouble(form, tr("speed"), "robots.speed", 0.001, 1e3, 3, "m/iteration",
+                     tr("v, travel per iteration"));
   radius_ = addDouble(form, tr("robot radius"), "robots.radius", 0.0, 1e3, 3, "m",
                       tr("body radius; known obstacles are inflated by it"));
   dynamics_ = new QComboBox(robots);
@@ -89,17 +95,20 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("dynamics"), dynamics_);
   connect(dynamics_, &QComboBox::currentTextChanged, this,
           [this](const QString& v) { emit keyChanged("robots.dynamics", v); });
-  turn_rate_ = addDouble(form, tr("turn rate"), "robots.unicycle.turn_rate", 1e-6, 10.0, 3, "rad/iteration",
-                         tr("unicycle: largest turn per iteration"));
-  heading_noise_ = addDouble(form, tr("heading noise"), "robots.unicycle.heading_noise", 0.0, 10.0, 4, "rad",
-                             tr("unicycle: standard deviation of heading noise per iteration (seeded)"));
-  position_noise_ = addDouble(form, tr("position noise"), "robots.unicycle.position_noise", 0.0, 10.0, 4, "m",
-                              tr("unicycle: standard deviation of position noise per axis (seeded)"));
+  turn_rate_ = addDouble(form, tr("turn rate"), "robots.unicycle.turn_rate", 1e-6, 10.0, 3,
+                         "rad/iteration", tr("unicycle: largest turn per iteration"));
+  heading_noise_ =
+      addDouble(form, tr("heading noise"), "robots.unicycle.heading_noise", 0.0, 10.0, 4, "rad",
+                tr("unicycle: standard deviation of heading noise per iteration (seeded)"));
+  position_noise_ =
+      addDouble(form, tr("position noise"), "robots.unicycle.position_noise", 0.0, 10.0, 4, "m",
+                tr("unicycle: standard deviation of position noise per axis (seeded)"));
   geodesic_ = new QComboBox(robots);
   for (const auto& e : kDistanceModeNames.entries) geodesic_->addItem(qs(e.second));
   geodesic_->setToolTip(tr("geodesic distance: octile (8-neighbour) or any-angle paths"));
   form->addRow(tr("geodesic"), geodesic_);
-  connect(geodesic_, &QComboBox::currentTextChanged, this, [this](const QString& v) { emit keyChanged("geodesic", v); });
+  connect(geodesic_, &QComboBox::currentTextChanged, this,
+          [this](const QString& v) { emit keyChanged("geodesic", v); });
   max_iterations_ = new QSpinBox(robots);
   max_iterations_->setRange(1, std::numeric_limits<int>::max());
   max_iterations_->setKeyboardTracking(false);
@@ -111,8 +120,9 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   outer->addStretch(1);
 }
 
-QDoubleSpinBox* ParameterPanel::addDouble(QFormLayout* form, const QString& label, const char* key, double lo,
-                                          double hi, int decimals, const QString& unit, const QString& doc) {
+QDoubleSpinBox* ParameterPanel::addDouble(QFormLayout* form, const QString& label, const char* key,
+                                          double lo, double hi, int decimals, const QString& unit,
+                                          const QString& doc) {
   auto* box = new QDoubleSpinBox(form->parentWidget());
   box->setRange(lo, hi);
   box->setDecimals(decimals);
@@ -122,7 +132,8 @@ QDoubleSpinBox* ParameterPanel::addDouble(QFormLayout* form, const QString& labe
   box->setToolTip(tooltip(doc, unit, lo, hi));
   form->addRow(label, box);
   const QString k = QString::fromLatin1(key);
-  connect(box, &QDoubleSpinBox::valueChanged, this, [this, k](double v) { emit keyChanged(k, numberText(v)); });
+  connect(box, &QDoubleSpinBox::valueChanged, this,
+          [this, k](double v) { emit keyChanged(k, numberText(v)); });
   return box;
 }
 
@@ -141,7 +152,8 @@ void ParameterPanel::rebuildStrategyParameters(const io::Scenario& scenario) {
       auto* box = new QCheckBox(tunables_);
       box->setChecked(value != 0.0);
       box->setToolTip(tip);
-      connect(box, &QCheckBox::toggled, this, [this, key](bool on) { emit keyChanged(key, on ? "1" : "0"); });
+      connect(box, &QCheckBox::toggled, this,
+              [this, key](bool on) { emit keyChanged(key, on ? "1" : "0"); });
       tunables_form_->addRow(qs(spec.name), box);
       continue;
     }
@@ -149,12 +161,15 @@ void ParameterPanel::rebuildStrategyParameters(const io::Scenario& scenario) {
     box->setDecimals(decimalsFor(spec));
     box->setRange(spec.min_value, spec.max_value);
     box->setValue(value);
-    box->setSingleStep(decimalsFor(spec) == 0 ? 1.0 : std::max((spec.max_value - spec.min_value) / 100.0, 1e-12));
+    box->setSingleStep(
+        decimalsFor(spec) == 0 ? 1.0 : std::max((spec.max_value - spec.min_value) / 100.0, 1e-12));
     box->setSuffix(spec.unit == "-" ? QString() : " " + qs(spec.unit));
-    if (spec.name == "sigma") box->setSpecialValueText(tr("auto"));  // 0 = adaptive (its doc says so)
+    if (spec.name == "sigma")
+      box->setSpecialValueText(tr("auto"));  // 0 = adaptive (its doc says so)
     box->setKeyboardTracking(false);
     box->setToolTip(tip);
-    connect(box, &QDoubleSpinBox::valueChanged, this, [this, key](double v) { emit keyChanged(key, numberText(v)); });
+    connect(box, &QDoubleSpinBox::valueChanged, this,
+            [this, key](double v) { emit keyChanged(key, numberText(v)); });
     tunables_form_->addRow(qs(spec.name), box);
   }
 }
@@ -170,7 +185,8 @@ void ParameterPanel::load(const io::Scenario& scenario, bool rebuild) {
     const QSignalBlocker b(w);
     w->setValue(value);
   };
-  set(seed_, static_cast<int>(std::min<std::uint64_t>(c.seed, static_cast<std::uint64_t>(std::numeric_limits<int>::max()))));
+  set(seed_, static_cast<int>(std::min<std::uint64_t>(
+                 c.seed, static_cast<std::uint64_t>(std::numeric_limits<int>::max()))));
   set(count_, c.starts.empty() ? c.robot_count : static_cast<int>(c.starts.size()));
   set(range_, c.sensor_range);
   set(speed_, c.speed);

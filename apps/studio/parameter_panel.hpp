@@ -5,10 +5,9 @@
 // is reported as a scenario key and YAML value (io::setScenarioKey's names), which the main window
 // applies to the document; load() shows the document's values again (also after a rejected value).
 
-#include <string>
-
 #include <QString>
 #include <QWidget>
+#include <string>
 
 #include "discoverage/io/scenario.hpp"
 
@@ -34,8 +33,8 @@ class ParameterPanel final : public QWidget {
 
  private:
   void rebuildStrategyParameters(const io::Scenario& scenario);
-  QDoubleSpinBox* addDouble(QFormLayout* form, const QString& label, const char* key, double lo, double hi,
-                            int decimals, const QString& unit, const QString& doc);
+  QDoubleSpinBox* addDouble(QFormLayout* form, const QString& label, const char* key, double lo,
+                            double hi, int decimals, const QString& unit, const QString& doc);
 
   std::string built_for_;  // the strategy whose tunables are shown
   QComboBox* strategy_ = nullptr;

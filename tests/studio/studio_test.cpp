@@ -2,17 +2,16 @@
 // equality of the studio's runs with the library's and with `discoverage run`, bad input, every
 // layer on a stepped state, and the headless screenshot. Run off screen (QT_QPA_PLATFORM=offscreen,
 // set by ctest).
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <string>
-#include <vector>
-
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "discoverage/io/errors.hpp"
@@ -52,16 +51,20 @@ ProcessResult runProgram(const QString& program, const QStringList& args) {
     p.waitForFinished(5000);
     return {};
   }
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+          QString::fromUtf8(p.readAllStandardOutput()),
           QString::fromUtf8(p.readAllStandardError())};
 }
 
-QString q(const fs::path& p) { return QString::fromStdString(p.string()); }
+QString q(const fs::path& p) {
+  return QString::fromStdString(p.string());
+}
 
 // The CLI's run of `scenario` for `iterations` iterations, read back from its output directory.
 io::RunOutputs cliRun(const fs::path& scenario, const fs::path& out, int iterations) {
-  const ProcessResult r = runProgram(DISCOVERAGE_CLI, {"run", q(scenario), "--out", q(out), "--max-iterations",
-                                                       QString::number(iterations), "--quiet"});
+  const ProcessResult r =
+      runProgram(DISCOVERAGE_CLI, {"run", q(scenario), "--out", q(out), "--max-iterations",
+                                   QString::number(iterations), "--quiet"});
   if (r.exit_code != 0) qWarning() << "discoverage run failed:" << r.exit_code << r.err;
   return io::loadRunOutputs(out);
 }
@@ -69,7 +72,8 @@ io::RunOutputs cliRun(const fs::path& scenario, const fs::path& out, int iterati
 bool samePositions(std::span<const RobotState> a, std::span<const RobotState> b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].position.x != b[i].position.x || a[i].position.y != b[i].position.y || a[i].heading != b[i].heading)
+    if (a[i].position.x != b[i].position.x || a[i].position.y != b[i].position.y ||
+        a[i].heading != b[i].heading)
       return false;
   return true;
 }
@@ -95,7 +99,9 @@ class StudioTest : public QObject {
   Q_OBJECT
 
  private slots:
-  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }  // recent files stay out of ~/.config
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+  }  // recent files stay out of ~/.config
 
   // Painting, erasing and robot edits through the undo commands, undone and redone exactly.
   void editsUndoAndRedo() {
@@ -193,8 +199,9 @@ class StudioTest : public QObject {
     QCOMPARE(cli.robot_count, 1);
     QCOMPARE(cli.trajectory.size(), studio.trajectory().size());
     QVERIFY(samePositions(cli.trajectory, studio.trajectory()));
-    const BeliefMap replayed = replayBelief(doc.truth(), scenario.config.sensor_range, scenario.config.robot_radius,
-                                            cli.trajectory, cli.robot_count, 200);
+    const BeliefMap replayed =
+        replayBelief(doc.truth(), scenario.config.sensor_range, scenario.config.robot_radius,
+                     cli.trajectory, cli.robot_count, 200);
     QVERIFY(replayed.knowledge() == studio.belief().knowledge());
   }
 
@@ -254,13 +261,15 @@ class StudioTest : public QObject {
     window.stepNow(3);
     const std::uint64_t before = window.document().revision();
 
-    const ProcessResult map_cli = runProgram(DISCOVERAGE_CLI, {"run", "--map", q(bad_map), "--quiet", "--out", q(dir / "x")});
+    const ProcessResult map_cli =
+        runProgram(DISCOVERAGE_CLI, {"run", "--map", q(bad_map), "--quiet", "--out", q(dir / "x")});
     QCOMPARE(map_cli.exit_code, 2);
     QVERIFY(!window.openPath(q(bad_map)));
     QCOMPARE(shown.size(), 1);
     QCOMPARE("discoverage: error: " + shown.back() + "\n", map_cli.err);
 
-    const ProcessResult sc_cli = runProgram(DISCOVERAGE_CLI, {"run", q(bad_scenario), "--quiet", "--out", q(dir / "y")});
+    const ProcessResult sc_cli =
+        runProgram(DISCOVERAGE_CLI, {"run", q(bad_scenario), "--quiet", "--out", q(dir / "y")});
     QCOMPARE(sc_cli.exit_code, 2);
     QVERIFY(!window.openPath(q(bad_scenario)));
     QCOMPARE(shown.size(), 2);
@@ -344,24 +353,30 @@ class StudioTest : public QObject {
       QVERIFY(!window.currentFrame().image.isNull());
       window.setLayer(layer, was);
     }
-    for (int i = 0; i < kLayerCount; ++i) window.setLayer(static_cast<Layer>(i), i != static_cast<int>(Layer::Truth));
+    for (int i = 0; i < kLayerCount; ++i)
+      window.setLayer(static_cast<Layer>(i), i != static_cast<int>(Layer::Truth));
     const QImage all = window.currentFrame().image;
     QVERIFY(all.width() > 400 && all.height() > 200);
     QVERIFY(countPixels(all, render::colours::kFrontier) > 20);
-    for (int r = 0; r < 3; ++r) QVERIFY(countPixels(all, render::toHex(render::robotColour(r))) > 20);
+    for (int r = 0; r < 3; ++r)
+      QVERIFY(countPixels(all, render::toHex(render::robotColour(r))) > 20);
 
     // The truth layer shows obstacles the team has not seen yet: more black pixels.
     const int seen = countPixels(all, render::colours::kObstacle);
     window.setLayer(Layer::Truth, true);
     QVERIFY(countPixels(window.currentFrame().image, render::colours::kObstacle) > seen);
     // ... and no unknown cells (the legend below the map still has its grey swatch).
-    QCOMPARE(countPixels(window.currentFrame().image, render::colours::kUnknown, mapArea(window.currentFrame())), 0);
+    QCOMPARE(countPixels(window.currentFrame().image, render::colours::kUnknown,
+                         mapArea(window.currentFrame())),
+             0);
 
     // The selected-robot layers draw robot 2's colour over a picture without the partition tint.
     for (int i = 0; i < kLayerCount; ++i) window.setLayer(static_cast<Layer>(i), false);
-    const int plain = countPixels(window.currentFrame().image, render::toHex(render::robotColour(1)));
+    const int plain =
+        countPixels(window.currentFrame().image, render::toHex(render::robotColour(1)));
     window.setLayer(Layer::StarTransform, true);
-    QVERIFY(countPixels(window.currentFrame().image, render::toHex(render::robotColour(1))) > plain);
+    QVERIFY(countPixels(window.currentFrame().image, render::toHex(render::robotColour(1))) >
+            plain);
   }
 
   // The mouse tools of the window: a brush stroke and a placed robot are undoable commands, a
@@ -375,7 +390,9 @@ class StudioTest : public QObject {
     QApplication::processEvents();
     Document& doc = window.document();
     MapView* view = window.mapView();
-    const auto widgetAt = [&](Vec2 p) { return view->toWidget(window.currentFrame().toPixel(p)).toPoint(); };
+    const auto widgetAt = [&](Vec2 p) {
+      return view->toWidget(window.currentFrame().toPixel(p)).toPoint();
+    };
     const Cell target = doc.truth().geometry.cellAt(Vec2{10.0, 5.0});
     QCOMPARE(doc.truth().cells.at(target), Truth::Free);
 
@@ -429,15 +446,18 @@ class StudioTest : public QObject {
     Document sync;
     sync.open(kOffice);
     sync.step(600);
-    QVERIFY(samePositions(sync.simulation()->trajectory(), window.document().simulation()->trajectory()));
+    QVERIFY(samePositions(sync.simulation()->trajectory(),
+                          window.document().simulation()->trajectory()));
   }
 
-  // The headless mode writes a picture of the window and exits 0; bad input exits 2 with the message.
+  // The headless mode writes a picture of the window and exits 0; bad input exits 2 with the
+  // message.
   void headlessScreenshot() {
     QTemporaryDir tmp;
     const QString png = tmp.filePath("studio.png");
-    const ProcessResult ok = runProgram(DISCOVERAGE_STUDIO, {q(kOffice), "--steps", "40", "--screenshot", png,
-                                                            "--select-robot", "1", "--size", "1500x900"});
+    const ProcessResult ok =
+        runProgram(DISCOVERAGE_STUDIO, {q(kOffice), "--steps", "40", "--screenshot", png,
+                                        "--select-robot", "1", "--size", "1500x900"});
     QCOMPARE(ok.exit_code, 0);
     QImage shot(png);
     QCOMPARE(shot.size(), QSize(1500, 900));
@@ -445,7 +465,8 @@ class StudioTest : public QObject {
 
     const QString bad = tmp.filePath("bad.txt");
     std::ofstream(bad.toStdString()) << "not a map\n";
-    const ProcessResult fail = runProgram(DISCOVERAGE_STUDIO, {bad, "--screenshot", tmp.filePath("x.png")});
+    const ProcessResult fail =
+        runProgram(DISCOVERAGE_STUDIO, {bad, "--screenshot", tmp.filePath("x.png")});
     QCOMPARE(fail.exit_code, 2);
     QVERIFY2(fail.err.contains("discoverage-studio: error: " + bad + ":1:"), qPrintable(fail.err));
     QVERIFY(!QFile::exists(tmp.filePath("x.png")));
