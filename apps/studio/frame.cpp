@@ -52,7 +52,11 @@ void buildScene(Document& doc, const LayerSet& layers, bool want_view, int max_i
   if (sim) {
     d.scene.trajectory = sim->trajectory();
     d.scene.robot_count = sim->robotCount();
-    if (d.view) d.scene.owner = &d.view->field.owner;
+    if (d.view) {
+      d.scene.owner = &d.view->field.owner;
+    } else if (sim->field().owner.size() == sim->belief().geometry().cellCount()) {
+      d.scene.owner = &sim->field().owner;  // the last step's field, as `discoverage run --render`
+    }
   } else {
     for (const StartPose& s : doc.starts())
       d.starts.push_back(RobotState{s.position, s.heading, 0.0, RobotMode::Idle});
@@ -118,11 +122,18 @@ Vec2 Frame::toWorld(QPointF px) const {
           geometry.origin.y + gy * geometry.resolution};
 }
 
-Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_image_px) {
+Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_image_px,
+                  bool exact) {
   Simulation* sim = doc.simulation();
   const bool sel_layers =
-      layers[Layer::Distance] || layers[Layer::StarTransform] || layers[Layer::Directions];
-  const bool want_view = layers[Layer::Partition] || layers[Layer::Frontiers] || sel_layers;
+      selected >= 0 &&
+      (layers[Layer::Distance] || layers[Layer::StarTransform] || layers[Layer::Directions]);
+  // The complete fields cost a geodesic search over the whole map: while playing, the partition
+  // and the frontiers come from the last step's own fields instead (until it has run, there are
+  // none).
+  const bool stepped_fields = !exact && sim && sim->iteration() > 0;
+  const bool want_view =
+      sel_layers || (!stepped_fields && (layers[Layer::Partition] || layers[Layer::Frontiers]));
   SceneData d;
   buildScene(doc, layers, want_view, max_image_px, d);
 
@@ -159,12 +170,13 @@ Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_i
     }
   }
 
-  if (layers[Layer::Frontiers] && d.view) {
+  const FrontierPartition* frontiers = d.view ? &d.view->frontiers : &sim->frontierPartition();
+  if (layers[Layer::Frontiers] && frontiers->robotCount() == robots) {
     const double r = std::max(1.5, cell * 0.3);
     p.setPen(Qt::NoPen);
     for (int k = 0; k < robots; ++k) {
       p.setBrush(qColour(render::robotColour(k)));
-      for (int q : d.view->frontiers.of(k)) p.drawEllipse(f.toPixel(g.cellCentre(q)), r, r);
+      for (int q : frontiers->of(k)) p.drawEllipse(f.toPixel(g.cellCentre(q)), r, r);
     }
   }
 

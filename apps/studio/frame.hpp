@@ -59,11 +59,14 @@ struct Frame {
 
 /// Renders the document's current state. `selected_robot` (or -1) picks the robot of the
 /// Distance, StarTransform and Directions layers. The map area's longer side is at most
-/// `max_image_px` [px]. With a simulation, the partition and the selected-robot layers use the
-/// complete fields of the current positions (Simulation::currentView), as `discoverage render`
-/// does; without one (a rejected configuration) the map and the starts are drawn.
+/// `max_image_px` [px]. With a simulation and `exact`, the partition, the frontiers and the
+/// selected-robot layers use the complete fields of the current positions
+/// (Simulation::currentView), as `discoverage render` does; without `exact` (while playing), the
+/// partition and the frontiers are the last step's (Simulation::field, frontierPartition), as
+/// `discoverage run --render` draws them, which costs no search. Without a simulation (a rejected
+/// configuration) the map and the starts are drawn.
 Frame renderFrame(Document& document, const LayerSet& layers, int selected_robot,
-                  int max_image_px = 1600);
+                  int max_image_px = 1600, bool exact = true);
 
 /// The map picture alone as PNG or SVG bytes (render::renderMap of the same scene, no overlays).
 render::EncodedImage renderMapFile(Document& document, const LayerSet& layers,

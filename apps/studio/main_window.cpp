@@ -152,8 +152,10 @@ void MainWindow::buildActions() {
   del->setShortcut(QKeySequence::Delete);
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
-  play_action_ =
-      run->addAction(tr("Play / pause"), this, [this] { setPlaying(!timer_.isActive()); });
+  play_action_ = run->addAction(tr("Play / pause"), this, [this] {
+    setPlaying(!timer_.isActive());
+    if (!timer_.isActive()) refresh();  // paused: the exact fields again
+  });
   play_action_->setShortcut(Qt::Key_Space);
   QAction* step = run->addAction(tr("Step"), this, [this] { stepNow(1); });
   step->setShortcut(Qt::Key_S);
@@ -417,7 +419,8 @@ void MainWindow::refresh() {
   const int robots =
       doc_.simulation() ? doc_.simulation()->robotCount() : static_cast<int>(doc_.starts().size());
   if (selected_ >= robots) selected_ = -1;
-  view_->setFrame(renderFrame(doc_, layers_, selected_));
+  const bool playing = timer_.isActive() || animating_;
+  view_->setFrame(renderFrame(doc_, layers_, selected_, 1600, !playing));
   updateStatus(last_ms_per_iteration_);
   // The charts are pictures of the render layer; while playing, redraw them a few times a second.
   const auto now = std::chrono::steady_clock::now();

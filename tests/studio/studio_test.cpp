@@ -361,6 +361,13 @@ class StudioTest : public QObject {
     for (int r = 0; r < 3; ++r)
       QVERIFY(countPixels(all, render::toHex(render::robotColour(r))) > 20);
 
+    // While playing, the partition and frontiers come from the last step's fields: the same robots'
+    // colours, drawn without a new search.
+    const Frame fast = renderFrame(window.document(), window.layers(), -1, 1600, false);
+    QCOMPARE(fast.image.size(), all.size());
+    for (int r = 0; r < 3; ++r)
+      QVERIFY(countPixels(fast.image, render::toHex(render::robotColour(r))) > 20);
+
     // The truth layer shows obstacles the team has not seen yet: more black pixels.
     const int seen = countPixels(all, render::colours::kObstacle);
     window.setLayer(Layer::Truth, true);
