@@ -120,7 +120,8 @@ int main(int argc, char** argv) {
     const int frames = parser.value(time_frames).toInt(&ok);
     if (!ok || frames < 1) return fail("--time-frames: expected a number >= 1");
     QApplication::processEvents();
-    std::vector<double> ms = window.timeFrames(frames);
+    double stepping = 0.0;
+    std::vector<double> ms = window.timeFrames(frames, &stepping);
     if (ms.empty()) return fail("--time-frames: the run has already ended");
     std::sort(ms.begin(), ms.end());
     double sum = 0.0;
@@ -128,8 +129,9 @@ int main(int argc, char** argv) {
     const double mean = sum / static_cast<double>(ms.size());
     std::printf(
         "%zu frames (one iteration each): mean %.2f ms (%.1f frames/s), median %.2f ms, p95 %.2f "
-        "ms, max %.2f ms\n",
-        ms.size(), mean, 1000.0 / mean, ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back());
+        "ms, max %.2f ms; stepping %.2f ms of the mean\n",
+        ms.size(), mean, 1000.0 / mean, ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back(),
+        stepping / static_cast<double>(ms.size()));
     if (!headless) return 0;
   }
   if (!headless) return QApplication::exec();

@@ -393,13 +393,16 @@ const Frame& MainWindow::currentFrame() const {
   return view_->frame();
 }
 
-std::vector<double> MainWindow::timeFrames(int frames) {
+std::vector<double> MainWindow::timeFrames(int frames, double* stepping_ms) {
   std::vector<double> ms;
+  double stepping = 0.0;
   animating_ = true;
   for (int k = 0; k < frames && doc_.running(); ++k) {
     // What one tick of Play does with one iteration per frame, plus painting the window now.
     const auto t0 = std::chrono::steady_clock::now();
     doc_.step(1);
+    stepping +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     refresh();
     repaint();
     QApplication::processEvents();
@@ -407,6 +410,7 @@ std::vector<double> MainWindow::timeFrames(int frames) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   animating_ = false;
+  if (stepping_ms) *stepping_ms = stepping;
   return ms;
 }
 

@@ -66,7 +66,8 @@ class MainWindow final : public QMainWindow {
   /// Plays `frames` iterations one per frame as Play does (step, render, paint the window) and
   /// returns each frame's wall time [ms]: the studio's frame-rate figure. Stops early when the run
   /// ends.
-  std::vector<double> timeFrames(int frames);
+  /// `stepping_ms`, when given, receives the total time spent in the simulation steps [ms].
+  std::vector<double> timeFrames(int frames, double* stepping_ms = nullptr);
   /// The last rendered picture of the map view.
   const Frame& currentFrame() const;
 
