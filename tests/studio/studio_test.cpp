@@ -156,6 +156,35 @@ class StudioTest : public QObject {
     QCOMPARE(doc.starts(), two);
   }
 
+  // Degenerate documents are reported, not fatal: tiny maps, no robots, a map painted full.
+  void degenerateDocumentsDoNotCrash() {
+    LayerSet all;
+    all.on.fill(true);
+    Document doc;
+    for (const auto& [w, h] : {std::pair{1, 1}, std::pair{3, 2}, std::pair{40, 7}}) {
+      doc.newMap(w, h, 0.5);
+      QCOMPARE(doc.truth().geometry.width, w);
+      QVERIFY(!renderFrame(doc, all, 0).image.isNull());
+      doc.step(5);
+    }
+    QVERIFY(doc.simulation() != nullptr);  // 40 x 7 leaves room for the robot
+    doc.setStarts({});
+    QVERIFY(doc.pendingEdits());  // stepped: the edit waits for reset
+    QVERIFY_THROWS_EXCEPTION(io::InputError, doc.reset());
+    QVERIFY(doc.simulation() == nullptr);
+    QVERIFY(doc.simulationError().find("robot") != std::string::npos);
+    QCOMPARE(doc.step(3), 0);
+    QVERIFY(!renderFrame(doc, all, 0).image.isNull());
+    // A start inside an obstacle: the CLI's starts message names the robot.
+    doc.setStarts(std::vector<StartPose>{{Vec2{10.0, 1.75}, 0.0}});
+    QVERIFY(doc.simulation() != nullptr);
+    QVERIFY(!doc.paint(Vec2{10.0, 1.75}, 100.0, Truth::Obstacle).empty());
+    QVERIFY(doc.simulation() == nullptr);
+    QVERIFY2(doc.simulationError().find("robot") != std::string::npos,
+             doc.simulationError().c_str());
+    QVERIFY(!renderFrame(doc, all, 0).image.isNull());
+  }
+
   // After steps, an edit waits for reset; reset runs the edited scenario from iteration 0.
   void editsWhileRunningTakeEffectOnReset() {
     Document doc;
