@@ -20,3 +20,4 @@ target_link_libraries(discoverage_studio_lib PUBLIC discoverage::io discoverage:
 
 add_executable(discoverage-studio main.cpp)
 target_link_libraries(discoverage-studio PRIVATE discoverage_studio_lib discoverage_warnings)
+install(TARGETS discoverage-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

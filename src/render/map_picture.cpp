@@ -31,7 +31,8 @@ struct Frame {
   }
 };
 
-std::uint32_t cellColour(const MapScene& s, const MapStyle& style, int i) {
+// `tints[k]` is free space owned by robot k; empty when free space is not tinted.
+std::uint32_t cellColour(const MapScene& s, const std::vector<std::uint32_t>& tints, int i) {
   if (s.truth && (*s.truth)[i] == Truth::Void) return colours::kVoid;
   switch (s.belief->at(i)) {
     case Knowledge::Unknown: return colours::kUnknown;
@@ -39,14 +40,19 @@ std::uint32_t cellColour(const MapScene& s, const MapStyle& style, int i) {
     case Knowledge::Free: break;
   }
   if (s.belief->isFrontier(i)) return colours::kFrontier;
-  // With one robot the partition is the whole map: no tint, so that free space stays white.
-  if (style.partition && s.owner && s.robot_count >= 2 && (*s.owner)[i] >= 0)
-    return toHex(mix(hexColour(colours::kFree), robotColour((*s.owner)[i]), kTintAmount));
+  if (!tints.empty() && (*s.owner)[i] >= 0)
+    return tints[static_cast<std::size_t>((*s.owner)[i] % static_cast<int>(tints.size()))];
   return colours::kFree;
 }
 
 void drawCells(cairo_t* cr, const MapScene& s, const MapStyle& style, const MapLayout& l) {
   const GridGeometry& geo = s.belief->geometry();
+  // The tint of each robot colour, mixed once per picture rather than once per cell (large maps).
+  // With one robot the partition is the whole map: no tint, so that free space stays white.
+  std::vector<std::uint32_t> tints;
+  if (style.partition && s.owner && s.robot_count >= 2)
+    for (int k = 0; k < kRobotColourCount; ++k)
+      tints.push_back(toHex(mix(hexColour(colours::kFree), robotColour(k), kTintAmount)));
   // Crisp cell edges in raster output (cells are whole pixels); vector output ignores this.
   cairo_save(cr);
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
@@ -55,9 +61,9 @@ void drawCells(cairo_t* cr, const MapScene& s, const MapStyle& style, const MapL
     int x = 0;
     while (x < geo.width) {
       // Runs of equal colour keep vector files small.
-      const std::uint32_t c = cellColour(s, style, y * geo.width + x);
+      const std::uint32_t c = cellColour(s, tints, y * geo.width + x);
       int end = x + 1;
-      while (end < geo.width && cellColour(s, style, y * geo.width + end) == c) ++end;
+      while (end < geo.width && cellColour(s, tints, y * geo.width + end) == c) ++end;
       setColour(cr, c);
       cairo_rectangle(cr, l.map_left + x * l.cell_px, top, (end - x) * l.cell_px, l.cell_px);
       cairo_fill(cr);
