@@ -484,7 +484,9 @@ void MainWindow::updateCharts() {
                                             : tr("unemployed (%1)").arg(qs(toString(r.mode))))
           .arg(own)
           .arg(sim->iteration() > 0
-                   ? tr(", chosen heading %1 rad").arg(sim->decisions()[sel].heading, 0, 'f', 3)
+                   ? tr(", last chosen heading %1 rad (marked; the curve is H(δ) at its "
+                        "current position)")
+                         .arg(sim->decisions()[sel].heading, 0, 'f', 3)
                    : QString()));
   const auto* dis = dynamic_cast<const DisCoverageStrategy*>(&sim->strategy());
   std::vector<HeadingTerm> terms;
