@@ -139,11 +139,25 @@ void Document::setKey(std::string_view key, std::string_view value, std::string_
 
 std::vector<CellChange> Document::paint(Vec2 centre, double radius, Truth value) {
   const GridGeometry& g = truth_.geometry;
+  // Nothing of a brush that does not reach the map changes; bounding the radius and the centre by
+  // the map's extent keeps the cell arithmetic far from integer overflow.
+  const double diagonal = std::hypot(g.widthMetres(), g.heightMetres()) + g.resolution;
+  radius = std::min(std::max(radius, 0.0), diagonal);
+  const Vec2 lo = g.origin, hi = g.origin + Vec2{g.widthMetres(), g.heightMetres()};
+  if (!(centre.x >= lo.x - radius - g.resolution && centre.x <= hi.x + radius + g.resolution &&
+        centre.y >= lo.y - radius - g.resolution && centre.y <= hi.y + radius + g.resolution))
+    return {};
   const Cell c = g.cellAt(centre);
-  const int reach = static_cast<int>(std::ceil(std::max(radius, 0.0) / g.resolution));
+  // The brush's bounding box, clipped to the grid (a huge brush must not loop over empty space).
+  const double reach = std::ceil(radius / g.resolution);
+  const auto clip = [](double v, int top) {
+    return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(top)));
+  };
+  const int x0 = clip(c.x - reach, g.width - 1), x1 = clip(c.x + reach, g.width - 1);
+  const int y0 = clip(c.y - reach, g.height - 1), y1 = clip(c.y + reach, g.height - 1);
   std::vector<CellChange> changes;
-  for (int y = c.y - reach; y <= c.y + reach; ++y) {
-    for (int x = c.x - reach; x <= c.x + reach; ++x) {
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
       const Cell cell{x, y};
       if (!g.contains(cell)) continue;
       const Vec2 d = g.cellCentre(cell) - centre;

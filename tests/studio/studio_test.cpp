@@ -178,7 +178,8 @@ class StudioTest : public QObject {
     // A start inside an obstacle: the CLI's starts message names the robot.
     doc.setStarts(std::vector<StartPose>{{Vec2{10.0, 1.75}, 0.0}});
     QVERIFY(doc.simulation() != nullptr);
-    QVERIFY(!doc.paint(Vec2{10.0, 1.75}, 100.0, Truth::Obstacle).empty());
+    QCOMPARE(doc.paint(Vec2{10.0, 1.75}, 1e9, Truth::Obstacle).size(), std::size_t{40 * 7});
+    QVERIFY(doc.paint(Vec2{-1e12, 1e12}, 0.0, Truth::Free).empty());  // far outside: nothing
     QVERIFY(doc.simulation() == nullptr);
     QVERIFY2(doc.simulationError().find("robot") != std::string::npos,
              doc.simulationError().c_str());
