@@ -15,6 +15,7 @@ option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_T
 option(DISCOVERAGE_BUILD_EXAMPLES "Build examples/embed (run by the test suite)" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_BUILD_PYTHON "Build the Python module (python/; skipped when pybind11 or NumPy is missing)"
        ${PROJECT_IS_TOP_LEVEL})
+option(DISCOVERAGE_BUILD_STUDIO "Build discoverage-studio (Qt6 Widgets; skipped when Qt6 is not found)" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DISCOVERAGE_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (Clang; see scripts/fuzz.sh)" OFF)
 option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)
