@@ -8,10 +8,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <type_traits>
 
 #include "discoverage/core/grid.hpp"
+#include "discoverage/explore/frontier_targets.hpp"
 #include "discoverage/io/scenario.hpp"
 
 namespace py = pybind11;
@@ -42,6 +44,14 @@ py::array gridView(const dc::Grid<T>& grid, py::handle owner) {
   view.attr("setflags")(py::arg("write") = false);
   return view;
 }
+
+/// A robot's frontier targets (dc::frontierTargets) as NumPy columns: cell indices, geodesic
+/// distances [m], first-segment headings [rad] and transformed points T_p(q) [m] (shape (n, 2)).
+struct TargetColumns {
+  py::array_t<std::int64_t> cells;
+  py::array_t<double> distances, headings, transformed;
+};
+TargetColumns targetColumns(std::span<const dc::FrontierTarget> targets);
 
 /// A filesystem path from a str or os.PathLike.
 std::filesystem::path toPath(const py::handle& value);

@@ -192,26 +192,34 @@ py::dict targetsDict(PySimulation& s, int robot) {
   const auto r = static_cast<std::size_t>(robot);
   dc::frontierTargets(sim.truth().geometry, sim.decisionPositions()[r], sim.field(),
                       sim.directions(), sim.frontierPartition().of(robot), targets);
+  TargetColumns columns = targetColumns(targets);
+  py::dict d;
+  d["cell"] = std::move(columns.cells);
+  d["distance"] = std::move(columns.distances);
+  d["transformed"] = std::move(columns.transformed);
+  d["heading"] = std::move(columns.headings);
+  return d;
+}
+
+}  // namespace
+
+TargetColumns targetColumns(std::span<const dc::FrontierTarget> targets) {
   const auto n = static_cast<py::ssize_t>(targets.size());
-  py::array_t<std::int64_t> cell(n);
-  py::array_t<double> distance(n), heading(n);
-  auto transformed = points(targets.size());
-  auto tp = transformed.mutable_unchecked<2>();
+  TargetColumns c{py::array_t<std::int64_t>(n), py::array_t<double>(n), py::array_t<double>(n),
+                  py::array_t<double>({n, py::ssize_t{2}})};
+  auto tp = c.transformed.mutable_unchecked<2>();
   for (py::ssize_t k = 0; k < n; ++k) {
     const dc::FrontierTarget& t = targets[static_cast<std::size_t>(k)];
-    cell.mutable_at(k) = t.cell;
-    distance.mutable_at(k) = t.distance;
-    heading.mutable_at(k) = t.heading;
+    c.cells.mutable_at(k) = t.cell;
+    c.distances.mutable_at(k) = t.distance;
+    c.headings.mutable_at(k) = t.heading;
     tp(k, 0) = t.transformed.x;
     tp(k, 1) = t.transformed.y;
   }
-  py::dict d;
-  d["cell"] = cell;
-  d["distance"] = distance;
-  d["transformed"] = transformed;
-  d["heading"] = heading;
-  return d;
+  return c;
 }
+
+namespace {
 
 // A read-only view of one of the simulation's grids (see gridView); `fields`: a grid of the last
 // step's fields, computed for the starts when no step has run yet.

@@ -68,27 +68,16 @@ class PythonStrategy final : public dc::Strategy {
 
  private:
   RobotView makeView(const dc::TeamView& view, int i) const {
-    const auto k = static_cast<py::ssize_t>(targets_.size());
-    py::array_t<std::int64_t> cells(k);
-    py::array_t<double> distances(k), headings(k), transformed({k, py::ssize_t{2}});
-    auto t = transformed.mutable_unchecked<2>();
-    for (py::ssize_t j = 0; j < k; ++j) {
-      const dc::FrontierTarget& f = targets_[static_cast<std::size_t>(j)];
-      cells.mutable_at(j) = f.cell;
-      distances.mutable_at(j) = f.distance;
-      headings.mutable_at(j) = f.heading;
-      t(j, 0) = f.transformed.x;
-      t(j, 1) = f.transformed.y;
-    }
+    TargetColumns columns = targetColumns(targets_);
     const dc::Vec2 p = view.positions[static_cast<std::size_t>(i)];
     RobotView v;
     v.robot = i;
     v.robot_count = view.robotCount();
     v.position = py::make_tuple(p.x, p.y);
-    v.cells = cells;
-    v.distances = distances;
-    v.transformed = transformed;
-    v.headings = headings;
+    v.cells = std::move(columns.cells);
+    v.distances = std::move(columns.distances);
+    v.transformed = std::move(columns.transformed);
+    v.headings = std::move(columns.headings);
     v.parameters = parameters_;
     v.origin = py::make_tuple(view.geometry.origin.x, view.geometry.origin.y);
     v.heading = view.headings[static_cast<std::size_t>(i)];
