@@ -13,6 +13,8 @@ endif()
 option(DISCOVERAGE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_BUILD_BENCH "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_BUILD_EXAMPLES "Build examples/embed (run by the test suite)" ${PROJECT_IS_TOP_LEVEL})
+# The ROS 1 node (apps/ros, docs/ros.md): built only when pkg-config also finds roscpp.
+option(DISCOVERAGE_BUILD_ROS "Build the ROS 1 exploration node when ROS is installed" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)
 
@@ -53,4 +55,8 @@ if(DISCOVERAGE_BUILD_BENCH)
 endif()
 if(DISCOVERAGE_BUILD_EXAMPLES)
   add_subdirectory(examples/embed)
+endif()
+# After the tests: its tests are registered with them.
+if(DISCOVERAGE_BUILD_ROS)
+  add_subdirectory(apps/ros)
 endif()

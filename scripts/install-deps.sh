@@ -9,6 +9,13 @@ PACKAGES=(
   libyaml-cpp-dev libpng-dev nlohmann-json3-dev libcli11-dev
   libcairo2-dev libgif-dev fonts-dejavu-core
   diffutils coreutils grep sed mawk
+  # The ROS 1 node (apps/ros) and its integration test (rosmaster, rospy and the Python messages
+  # of the fake world, /usr/bin/python3).
+  ros-core-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libmap-msgs-dev
+  libmove-base-msgs-dev libactionlib-dev libtf2-ros-dev libtf2-geometry-msgs-dev libstd-srvs-dev
+  python3-rospy python3-rosmaster python3-rostest python3-roslaunch python3-geometry-msgs
+  python3-std-msgs python3-nav-msgs python3-map-msgs python3-tf2-msgs python3-actionlib
+  python3-move-base-msgs python3-visualization-msgs
 )
 
 missing=()

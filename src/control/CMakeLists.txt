@@ -3,6 +3,7 @@
 discoverage_layer(control
   SOURCES
   controller.cpp
+  look_ahead.cpp
   team_planner.cpp
   PUBLIC discoverage::explore
 )

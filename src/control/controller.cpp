@@ -1,5 +1,6 @@
 #include "discoverage/control/controller.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -75,6 +76,56 @@ Knowledge Controller::classify(std::int8_t value) const {
   return Knowledge::Unknown;
 }
 
+Knowledge Controller::classifyAt(int index) const {
+  const Knowledge k = classify(occupancy_[static_cast<std::size_t>(index)]);
+  if (k == Knowledge::Unknown && !blacklisted_.empty() &&
+      blacklisted_[static_cast<std::size_t>(index)] != 0)
+    return Knowledge::Obstacle;
+  return k;
+}
+
+void Controller::markBlacklist() {
+  blacklisted_.clear();
+  if (blacklist_.empty() || !has_map_) return;
+  blacklisted_.assign(static_cast<std::size_t>(geometry_.cellCount()), 0);
+  const double r = blacklist_radius_ / geometry_.resolution;  // [cells]
+  for (const Vec2& centre : blacklist_) {
+    const Vec2 g = geometry_.toGridUnits(centre);
+    // Clamped in doubles first: a centre far off the grid never reaches an int conversion.
+    const auto lo = [](double v, int n) {
+      return static_cast<int>(std::clamp(std::floor(v), 0.0, static_cast<double>(n)));
+    };
+    const int x0 = lo(g.x - r, geometry_.width), x1 = lo(g.x + r + 1.0, geometry_.width);
+    const int y0 = lo(g.y - r, geometry_.height), y1 = lo(g.y + r + 1.0, geometry_.height);
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const double dx = x + 0.5 - g.x, dy = y + 0.5 - g.y;
+        if (dx * dx + dy * dy <= r * r)
+          blacklisted_[static_cast<std::size_t>(geometry_.index({x, y}))] = 1;
+      }
+  }
+}
+
+Status Controller::setBlacklist(std::span<const Vec2> centres, double radius) {
+  if (!(radius > 0.0 && std::isfinite(radius))) {
+    std::ostringstream e;
+    e << "radius: must be a positive number of metres (got " << radius << ")";
+    return Error{"blacklist", e.str()};
+  }
+  for (std::size_t i = 0; i < centres.size(); ++i)
+    if (!std::isfinite(centres[i].x) || !std::isfinite(centres[i].y)) {
+      std::ostringstream e;
+      e << "centre " << i << " (" << centres[i].x << ", " << centres[i].y << ") is not finite";
+      return Error{"blacklist", e.str()};
+    }
+  blacklist_.assign(centres.begin(), centres.end());
+  blacklist_radius_ = radius;
+  markBlacklist();
+  // Blacklisted cells turn back to unknown when the blacklist shrinks: knowledge is taken back.
+  if (has_map_) rebuildBelief();
+  return {};
+}
+
 Status Controller::checkValues(std::span<const std::int8_t> cells) const {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (cells[i] >= -1 && cells[i] <= 100) continue;
@@ -89,7 +140,7 @@ Status Controller::checkValues(std::span<const std::int8_t> cells) const {
 void Controller::rebuildBelief() {
   belief_ = BeliefMap(geometry_, config_.robot_radius);
   for (int i = 0; i < geometry_.cellCount(); ++i) {
-    const Knowledge k = classify(occupancy_[static_cast<std::size_t>(i)]);
+    const Knowledge k = classifyAt(i);
     if (k != Knowledge::Unknown) belief_.observe(i, k);
   }
   planner_.resetMasks();
@@ -101,7 +152,7 @@ void Controller::syncBelief(int x0, int y0, int width, int height) {
     for (int x = x0; x < x0 + width; ++x) {
       const int i = geometry_.index({x, y});
       const Knowledge now = belief_.at(i);
-      if (now != Knowledge::Unknown && classify(occupancy_[static_cast<std::size_t>(i)]) != now) {
+      if (now != Knowledge::Unknown && classifyAt(i) != now) {
         rebuildBelief();
         return;
       }
@@ -109,7 +160,7 @@ void Controller::syncBelief(int x0, int y0, int width, int height) {
   for (int y = y0; y < y0 + height; ++y)
     for (int x = x0; x < x0 + width; ++x) {
       const int i = geometry_.index({x, y});
-      const Knowledge k = classify(occupancy_[static_cast<std::size_t>(i)]);
+      const Knowledge k = classifyAt(i);
       if (k != Knowledge::Unknown) belief_.observe(i, k);
     }
 }
@@ -130,6 +181,7 @@ Status Controller::setMap(const OccupancyGridView& map) {
   if (same_grid) {
     syncBelief(0, 0, geometry_.width, geometry_.height);
   } else {
+    markBlacklist();
     rebuildBelief();
   }
   return {};

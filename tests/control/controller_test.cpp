@@ -189,6 +189,50 @@ TEST(Controller, ThresholdsAndMapsThatTakeKnowledgeBack) {
   EXPECT_EQ(c.decide(std::vector<Pose>{{{-0.75, 2.25}, 0.0}}).value().size(), 1u);
 }
 
+TEST(Controller, BlacklistedRegionsHoldNoFrontierUntilTheMapKnowsThem) {
+  Result<Controller> made = Controller::make(ControllerConfig{});
+  ASSERT_TRUE(made.ok());
+  Controller& c = made.value();
+  // tiny(): 4 x 3 cells of 0.5 m from (-1, 2). Left column free, the rest unknown.
+  std::vector<std::int8_t> cells(12, -1);
+  for (int y = 0; y < 3; ++y) cells[static_cast<std::size_t>(y * 4)] = 0;
+  EXPECT_EQ(c.setBlacklist({}, 0.0).error().where, "blacklist");
+  EXPECT_EQ(c.setBlacklist(std::vector<Vec2>{{std::nan(""), 0.0}}, 1.0).error().where, "blacklist");
+  // Set before the map: kept for it. Column 1 (centres x = -0.25) within 0.3 m of x = -0.2.
+  const std::vector<Vec2> column1{{-0.2, 2.25}, {-0.2, 2.75}, {-0.2, 3.25}};
+  ASSERT_TRUE(c.setBlacklist(column1, 0.3).ok());
+  ASSERT_TRUE(c.setMap({tiny(), cells}).ok());
+  EXPECT_EQ(c.blacklist().size(), 3u);
+  for (int y = 0; y < 3; ++y) {
+    EXPECT_EQ(c.belief().at(y * 4 + 1), Knowledge::Obstacle) << y;  // blacklisted, unknown
+    EXPECT_EQ(c.belief().at(y * 4 + 2), Knowledge::Unknown) << y;   // beyond the radius
+    EXPECT_EQ(c.belief().at(y * 4), Knowledge::Free) << y;          // known: unaffected
+  }
+  const std::vector<Pose> one{{{-0.75, 2.75}, 0.0}};
+  ASSERT_TRUE(c.decide(one).ok());
+  EXPECT_TRUE(c.explorationComplete());  // the only frontier faced column 1
+  EXPECT_NE(c.decide(one).value()[0].decision.mode, RobotMode::Explore);
+
+  // The map learns cell (1, 1) is free: known again, and its unknown neighbour (2, 1) is frontier.
+  ASSERT_TRUE(c.updateMap({1, 1, 1, 1, std::vector<std::int8_t>{0}}).ok());
+  EXPECT_EQ(c.belief().at(5), Knowledge::Free);
+  ASSERT_TRUE(c.decide(one).ok());
+  EXPECT_FALSE(c.explorationComplete());
+
+  // Cleared: the unknown cells are unknown again.
+  ASSERT_TRUE(c.setMap({tiny(), cells}).ok());
+  ASSERT_TRUE(c.setBlacklist({}, 0.3).ok());
+  EXPECT_TRUE(c.blacklist().empty());
+  for (int y = 0; y < 3; ++y) EXPECT_EQ(c.belief().at(y * 4 + 1), Knowledge::Unknown) << y;
+  const Result<std::span<const RobotCommand>> again = c.decide(one);
+  ASSERT_TRUE(again.ok());
+  EXPECT_FALSE(c.explorationComplete());
+  EXPECT_EQ(again.value()[0].decision.mode, RobotMode::Explore);
+  // A centre far off the grid blacklists nothing and converts nothing out of range.
+  ASSERT_TRUE(c.setBlacklist(std::vector<Vec2>{{1e300, -1e300}}, 0.5).ok());
+  for (int y = 0; y < 3; ++y) EXPECT_EQ(c.belief().at(y * 4 + 1), Knowledge::Unknown) << y;
+}
+
 TEST(MotionCommand, EnumNamesReadBack) {
   for (const auto& [value, name] : kDynamicsKindNames.entries) EXPECT_EQ(parseDynamicsKind(toString(value)), value);
   for (const auto& [value, name] : kRobotModeNames.entries) EXPECT_EQ(parseRobotMode(toString(value)), value);

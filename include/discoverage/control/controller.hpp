@@ -107,6 +107,17 @@ class Controller {
   /// window outside the grid, wrong cell count, bad values) leave the controller as it was.
   Status updateMap(const OccupancyGridPatch& patch);
 
+  /// Blacklisted regions, as exploration packages blacklist goals a navigation stack failed to
+  /// reach: every cell whose centre lies within `radius` [m] of one of `centres` [m, map frame]
+  /// and whose map value is not known (unknown, or between the thresholds) counts as an obstacle,
+  /// so no frontier lies there any more and no strategy sends a robot there; known cells keep
+  /// their knowledge, and a blacklisted cell the map learns later is known again. Replaces the
+  /// previous blacklist (empty: none) and, with a map, rebuilds the belief; it is kept across
+  /// setMap() calls, also with a new geometry. Errors ("blacklist": radius not > 0 or not finite,
+  /// a non-finite centre) change nothing.
+  Status setBlacklist(std::span<const Vec2> centres, double radius);
+  std::span<const Vec2> blacklist() const { return blacklist_; }
+
   /// The command of every robot at `poses` (one per robot, in the same order; the team size may
   /// change between calls). Errors ("map": no map yet; "poses": none, a non-finite value, a
   /// position outside the grid) change nothing. The span is valid until the next call.
@@ -128,6 +139,10 @@ class Controller {
  private:
   Controller(ControllerConfig config, std::unique_ptr<Strategy> strategy);
   Knowledge classify(std::int8_t value) const;
+  /// classify() of cell `index`, with unknown blacklisted cells as obstacles.
+  Knowledge classifyAt(int index) const;
+  /// Marks blacklisted_ for the current geometry.
+  void markBlacklist();
   Status checkValues(std::span<const std::int8_t> cells) const;
   /// Brings the belief up to `occupancy_`: incrementally when only unknown cells became known in
   /// the box, else from scratch.
@@ -140,6 +155,9 @@ class Controller {
   std::vector<std::int8_t> occupancy_;  // the latest map, row-major
   BeliefMap belief_;
   bool has_map_ = false;
+  std::vector<Vec2> blacklist_;
+  double blacklist_radius_ = 0.0;
+  std::vector<std::uint8_t> blacklisted_;  // per cell; empty when the blacklist is
   TeamPlanner planner_;
   std::vector<Vec2> positions_;
   std::vector<double> headings_;

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# End to end (registered in ctest with a TIMEOUT): run_office_test.sh SIM_NODE EXPLORE_NODE MAP
+# A rosmaster on a free port, discoverage_sim_node on the office with 3 robots and
+# discoverage_explore_node driving them by cmd_vel; passes when 99 % of the reachable area is
+# explored and the explore node's ~status says complete within the watcher's timeout. Every
+# process is started here and ended by its pid on exit.
+set -euo pipefail
+sim=$1 node=$2 map=$3
+here=$(cd "$(dirname "$0")" && pwd)
+py=/usr/bin/python3  # the Debian Python that has rospy
+
+work=$(mktemp -d)
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill -INT "$pid" 2>/dev/null || true; done
+  sleep 0.5
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+port=$("$py" -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOME=$work ROS_LOG_DIR=$work/log
+export PYTHONUNBUFFERED=1
+rosmaster --core -p "$port" >"$work/master.log" 2>&1 &
+pids+=($!)
+for _ in $(seq 100); do
+  if "$py" -c 'import rosgraph, sys; sys.exit(0 if rosgraph.is_master_online() else 1)' 2>/dev/null; then
+    break
+  fi
+  sleep 0.1
+done
+
+robots=robot_0,robot_1,robot_2
+"$sim" __name:=discoverage_sim _map_file:="$map" _robots:=$robots \
+  _starts:="1,5,0; 1.5,5.5,0; 1.5,4.5,0" _sensor_range:=2.0 _rate:=20.0 >"$work/sim.log" 2>&1 &
+pids+=($!)
+# The paper's office setting: r = 2 m, v = 0.1 m per decision (1 m/s at 10 Hz).
+"$node" __name:=discoverage_explore _robots:=$robots _output:=cmd_vel _sensor_range:=2.0 \
+  _planner_frequency:=10.0 _max_linear_speed:=1.0 _max_angular_speed:=5.0 \
+  _transform_tolerance:=0.5 >"$work/node.log" 2>&1 &
+pids+=($!)
+
+status=0
+"$py" "$here/watch_run.py" --target 0.99 --timeout 150 || status=$?
+if [ "$status" -ne 0 ]; then
+  echo "---- sim log"; tail -n 20 "$work/sim.log"
+  echo "---- explore log"; tail -n 20 "$work/node.log"
+fi
+exit "$status"
