@@ -303,11 +303,13 @@ class World:
             node = decisions[10 * i:10 * i + 10]
             expected = [mode, heading, dist, gx, gy, fwd * a.frequency, turn * a.frequency]
             got = node[3:10]
-            # Mode exact; the rest to 1e-6 (rad, m, m/s, rad/s). Not bit for bit: the heading is
-            # the maximiser of the heading objective refined to 1e-7 rad (heading_objective.hpp),
-            # and the node's controller, warm from ~40 decisions on a growing map, lands on another
-            # point of that last bracket than a cold one given only the final map (observed:
-            # differences below 1e-7 rad, goal points below 1e-7 m, equal modes and distances).
+            # Mode exact; the rest to 1e-6 (rad, m, m/s, rad/s). Not bit for bit: the node's
+            # controller has built its belief from ~40 update windows and whole maps (which may
+            # arrive out of order with the windows), the reference from the final map alone, and
+            # their headings differ in the last digits the heading search refines (1e-7 rad,
+            # heading_objective.hpp): observed below 1e-7 rad and 1e-7 m, modes and goal
+            # distances equal. The cause is not pinned down (a warm and a cold dc::Controller
+            # agree bit for bit along simulated runs).
             tolerances = [0.0, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6]
             if any(abs(e - g) > t for e, g, t in zip(expected, got, tolerances)):
                 return "robot %d: node decided %r, dc::Controller %r" % (i, got, expected)
