@@ -24,6 +24,13 @@ if(DISCOVERAGE_BUILD_TESTS)
   target_link_libraries(ros_adapter_tests PRIVATE discoverage_ros_adapter GTest::gtest
                                                   GTest::gtest_main discoverage_warnings)
   gtest_discover_tests(ros_adapter_tests DISCOVERY_TIMEOUT 60)
+  add_executable(ros_world_tests test/sim_world_test.cpp)
+  set_target_properties(ros_world_tests PROPERTIES CXX_STANDARD 17)
+  target_compile_definitions(ros_world_tests PRIVATE
+                             DISCOVERAGE_TEST_OFFICE="${PROJECT_SOURCE_DIR}/data/maps/office.txt")
+  target_link_libraries(ros_world_tests PRIVATE discoverage_ros_world GTest::gtest GTest::gtest_main
+                                                discoverage_warnings)
+  gtest_discover_tests(ros_world_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 find_package(PkgConfig)
