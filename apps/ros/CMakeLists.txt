@@ -72,12 +72,15 @@ if(DISCOVERAGE_BUILD_TESTS)
       # Serial: wall-clock driven, it must not compete with the rest of the suite for the cores.
       set_tests_properties(ros_explore_${mode} PROPERTIES TIMEOUT 180 RUN_SERIAL ON)
     endforeach()
-    # The whole loop: the sim node on the bundled office with 3 robots and the explore node.
-    add_test(NAME ros_office_end_to_end
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_office_test.sh
-                     $<TARGET_FILE:discoverage_sim_node> $<TARGET_FILE:discoverage_explore_node>
-                     ${PROJECT_SOURCE_DIR}/data/maps/office.txt)
-    set_tests_properties(ros_office_end_to_end PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
+    # The whole loop: the sim node on the bundled office with 3 robots and the explore node, one
+    # for the team or one per robot.
+    foreach(layout team per_robot)
+      add_test(NAME ros_office_${layout}
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_office_test.sh
+                       $<TARGET_FILE:discoverage_sim_node> $<TARGET_FILE:discoverage_explore_node>
+                       ${PROJECT_SOURCE_DIR}/data/maps/office.txt ${layout})
+      set_tests_properties(ros_office_${layout} PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
+    endforeach()
   else()
     message(STATUS "discoverage: /usr/bin/python3 or rosmaster missing: no ROS integration test")
   endif()
