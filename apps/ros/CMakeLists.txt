@@ -23,14 +23,14 @@ if(DISCOVERAGE_BUILD_TESTS)
   set_target_properties(ros_adapter_tests PROPERTIES CXX_STANDARD 17)
   target_link_libraries(ros_adapter_tests PRIVATE discoverage_ros_adapter GTest::gtest
                                                   GTest::gtest_main discoverage_warnings)
-  gtest_discover_tests(ros_adapter_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(ros_adapter_tests TEST_PREFIX "ros_adapter." DISCOVERY_TIMEOUT 60)
   add_executable(ros_world_tests test/sim_world_test.cpp)
   set_target_properties(ros_world_tests PROPERTIES CXX_STANDARD 17)
   target_compile_definitions(ros_world_tests PRIVATE
                              DISCOVERAGE_TEST_OFFICE="${PROJECT_SOURCE_DIR}/data/maps/office.txt")
   target_link_libraries(ros_world_tests PRIVATE discoverage_ros_world GTest::gtest GTest::gtest_main
                                                 discoverage_warnings)
-  gtest_discover_tests(ros_world_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(ros_world_tests TEST_PREFIX "ros_world." DISCOVERY_TIMEOUT 60)
 endif()
 
 find_package(PkgConfig)

@@ -21,9 +21,12 @@ struct ExploreAdapter::Impl {
 
 const char* modeName(Mode mode) {
   switch (mode) {
-    case Mode::Explore: return "explore";
-    case Mode::Cover: return "cover";
-    case Mode::Idle: return "idle";
+    case Mode::Explore:
+      return "explore";
+    case Mode::Cover:
+      return "cover";
+    case Mode::Idle:
+      return "idle";
   }
   return "idle";
 }
@@ -77,7 +80,9 @@ bool ExploreAdapter::updateMap(int x0, int y0, int width, int height, const std:
   return static_cast<bool>(s);
 }
 
-bool ExploreAdapter::hasMap() const { return impl_->controller.hasMap(); }
+bool ExploreAdapter::hasMap() const {
+  return impl_->controller.hasMap();
+}
 
 GridInfo ExploreAdapter::grid() const {
   const dc::GridGeometry& g = impl_->controller.belief().geometry();
@@ -103,10 +108,9 @@ bool ExploreAdapter::decide(const std::vector<Pose2D>& poses, std::vector<Comman
     c.goal_distance = rc.decision.goal_distance;
     c.goal_x = rc.goal.x;
     c.goal_y = rc.goal.y;
-    const dc::Vec2 clear =
-        dc::clearLookAhead(impl_->controller.planner().blocking(),
-                           impl_->controller.belief().geometry(),
-                           impl_->poses[commands.size()].position, rc.goal);
+    const dc::Vec2 clear = dc::clearLookAhead(impl_->controller.planner().blocking(),
+                                              impl_->controller.belief().geometry(),
+                                              impl_->poses[commands.size()].position, rc.goal);
     c.clear_goal_x = clear.x;
     c.clear_goal_y = clear.y;
     c.step = rc.step;

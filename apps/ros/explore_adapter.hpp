@@ -30,7 +30,7 @@ struct AdapterConfig {
   double robot_radius = 0.0;  ///< [m] >= 0: known obstacles are inflated by it
   bool any_angle = false;     ///< any-angle geodesic distances instead of octile ones
   bool unicycle = true;       ///< fill the bang-bang unicycle command (else the integrator step)
-  double turn_rate = 0.5;          ///< [rad/iteration] > 0, bang-bang maximum turn
+  double turn_rate = 0.5;     ///< [rad/iteration] > 0, bang-bang maximum turn
   double heading_tolerance = 0.2;  ///< [rad] >= 0, drive only when the heading error is below
   double gain = 0.5;               ///< [1/iteration] > 0, speed = min(v, gain * goal distance)
   int free_max = 19;               ///< [%] occupancy <= this is free
@@ -69,10 +69,10 @@ struct Command {
   /// through known free space (dc::clearLookAhead): what a navigation stack is sent.
   double clear_goal_x = 0.0;
   double clear_goal_y = 0.0;
-  double step = 0.0;           ///< integrator: travel this iteration [m]
-  bool turning = false;        ///< unicycle: turn in place by `turn` (else drive `forward`)
-  double forward = 0.0;        ///< unicycle: [m/iteration] >= 0
-  double turn = 0.0;           ///< unicycle: [rad/iteration]
+  double step = 0.0;     ///< integrator: travel this iteration [m]
+  bool turning = false;  ///< unicycle: turn in place by `turn` (else drive `forward`)
+  double forward = 0.0;  ///< unicycle: [m/iteration] >= 0
+  double turn = 0.0;     ///< unicycle: [rad/iteration]
 };
 
 class ExploreAdapter {
@@ -89,15 +89,14 @@ class ExploreAdapter {
               std::string& error);
   /// A changed window (map_msgs/OccupancyGridUpdate): cells (x0..x0+width-1, y0..y0+height-1),
   /// row-major from (x0, y0).
-  bool updateMap(int x0, int y0, int width, int height, const std::int8_t* cells,
-                 std::size_t count, std::string& error);
+  bool updateMap(int x0, int y0, int width, int height, const std::int8_t* cells, std::size_t count,
+                 std::string& error);
   bool hasMap() const;
   GridInfo grid() const;
 
   /// One command per pose, same order. False with `error` set when there is no map or a pose is
   /// off the grid.
-  bool decide(const std::vector<Pose2D>& poses, std::vector<Command>& commands,
-              std::string& error);
+  bool decide(const std::vector<Pose2D>& poses, std::vector<Command>& commands, std::string& error);
   /// True when the last decide() found no reachable, non-blacklisted frontier for any robot.
   bool explorationComplete() const;
 

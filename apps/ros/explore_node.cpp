@@ -75,8 +75,8 @@ class ExploreNode {
       return false;
     }
     ROS_INFO("discoverage: %zu robot(s), strategy %s, output %s, %.2f Hz", robots_.size(),
-             adapter_->describeStrategy().c_str(), output_ == Output::CmdVel ? "cmd_vel" : "move_base",
-             planner_frequency_);
+             adapter_->describeStrategy().c_str(),
+             output_ == Output::CmdVel ? "cmd_vel" : "move_base", planner_frequency_);
 
     map_sub_ = nh_.subscribe(map_topic_, 1, &ExploreNode::onMap, this);
     if (!updates_topic_.empty())
@@ -143,8 +143,8 @@ class ExploreNode {
       Robot r;
       r.name = n;
       r.base_frame = joinFrame(n, base);
-      r.controlled =
-          controlled.empty() || std::find(controlled.begin(), controlled.end(), n) != controlled.end();
+      r.controlled = controlled.empty() ||
+                     std::find(controlled.begin(), controlled.end(), n) != controlled.end();
       robots_.push_back(std::move(r));
     }
     for (const std::string& n : controlled)
@@ -170,7 +170,7 @@ class ExploreNode {
     goal_tolerance_ = param("goal_update_distance", 0.5);
 
     const std::string when = param<std::string>("when_complete", "stop");
-    when_complete_ = when == "cover" ? WhenComplete::Cover
+    when_complete_ = when == "cover"    ? WhenComplete::Cover
                      : when == "return" ? WhenComplete::Return
                                         : WhenComplete::Stop;
     if (param("return_to_init", false)) when_complete_ = WhenComplete::Return;
@@ -183,7 +183,7 @@ class ExploreNode {
         tunables.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
       for (auto it = tunables.begin(); it != tunables.end(); ++it) {
         XmlRpc::XmlRpcValue& v = it->second;
-        double value = v.getType() == XmlRpc::XmlRpcValue::TypeInt ? static_cast<int>(v)
+        double value = v.getType() == XmlRpc::XmlRpcValue::TypeInt      ? static_cast<int>(v)
                        : v.getType() == XmlRpc::XmlRpcValue::TypeDouble ? static_cast<double>(v)
                                                                         : std::nan("");
         config_.strategy_parameters.emplace_back(it->first, value);
@@ -269,7 +269,8 @@ class ExploreNode {
           all = false;
           continue;
         }
-        r.pose = {t.transform.translation.x, t.transform.translation.y, yawOf(t.transform.rotation)};
+        r.pose = {t.transform.translation.x, t.transform.translation.y,
+                  yawOf(t.transform.rotation)};
         if (!r.has_pose) r.last_heading = r.pose.yaw;
         r.has_pose = true;
         if (!r.has_start) {
@@ -453,8 +454,10 @@ class ExploreNode {
       const dc_ros::Command& c = commands_[i];
       const double linear = c.turning ? 0.0 : c.forward * planner_frequency_;
       const double angular = c.turning ? c.turn * planner_frequency_ : 0.0;
-      const double values[] = {poses[i].x, poses[i].y, poses[i].yaw, static_cast<double>(c.mode),
-                               c.heading, c.goal_distance, c.goal_x, c.goal_y, linear, angular};
+      const double values[] = {
+          poses[i].x, poses[i].y,      poses[i].yaw, static_cast<double>(c.mode),
+          c.heading,  c.goal_distance, c.goal_x,     c.goal_y,
+          linear,     angular};
       m.data.insert(m.data.end(), std::begin(values), std::end(values));
     }
     decisions_pub_.publish(m);

@@ -75,16 +75,23 @@ GridInfo SimWorld::grid() const {
   return {g.width, g.height, g.resolution, g.origin.x, g.origin.y};
 }
 
-const std::vector<std::int8_t>& SimWorld::belief() const { return impl_->occupancy; }
-int SimWorld::robotCount() const { return static_cast<int>(impl_->poses.size()); }
-Pose2D SimWorld::pose(int robot) const { return impl_->poses.at(static_cast<std::size_t>(robot)); }
+const std::vector<std::int8_t>& SimWorld::belief() const {
+  return impl_->occupancy;
+}
+int SimWorld::robotCount() const {
+  return static_cast<int>(impl_->poses.size());
+}
+Pose2D SimWorld::pose(int robot) const {
+  return impl_->poses.at(static_cast<std::size_t>(robot));
+}
 
 bool SimWorld::move(int robot, double forward, double turn) {
   Pose2D& p = impl_->poses.at(static_cast<std::size_t>(robot));
   p.yaw = dc::wrapAngle(p.yaw + turn);
   const dc::Vec2 step = forward * dc::unitVector(p.yaw);
   const dc::Vec2 to = dc::moveSafely(impl_->blocking, impl_->truth.geometry, {p.x, p.y}, step);
-  const bool full = std::abs(to.x - (p.x + step.x)) < 1e-12 && std::abs(to.y - (p.y + step.y)) < 1e-12;
+  const bool full =
+      std::abs(to.x - (p.x + step.x)) < 1e-12 && std::abs(to.y - (p.y + step.y)) < 1e-12;
   p.x = to.x;
   p.y = to.y;
   return full;
@@ -93,7 +100,8 @@ bool SimWorld::move(int robot, double forward, double turn) {
 BeliefWindow SimWorld::sense() {
   impl_->belief.clearChanges();
   for (const Pose2D& p : impl_->poses)
-    dc::sense(impl_->truth, impl_->blocking, {p.x, p.y}, impl_->range, impl_->belief, impl_->scratch);
+    dc::sense(impl_->truth, impl_->blocking, {p.x, p.y}, impl_->range, impl_->belief,
+              impl_->scratch);
   BeliefWindow w;
   const std::vector<int>& changed = impl_->belief.changedCells();
   if (changed.empty()) return w;
@@ -111,7 +119,8 @@ BeliefWindow SimWorld::sense() {
   }
   w = {x0, y0, x1 - x0 + 1, y1 - y0 + 1, {}};
   for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) w.cells.push_back(impl_->occupancy[static_cast<std::size_t>(g.index({x, y}))]);
+    for (int x = x0; x <= x1; ++x)
+      w.cells.push_back(impl_->occupancy[static_cast<std::size_t>(g.index({x, y}))]);
   return w;
 }
 

@@ -15,9 +15,9 @@
 namespace dc_ros {
 
 struct WorldConfig {
-  std::string map_path;         ///< a map file discoverage reads (.txt, .yaml + image, .pgm, .png)
-  std::vector<Pose2D> starts;   ///< [m, m, rad], one per robot, each on a free cell
-  double sensor_range = 2.0;    ///< [m] > 0
+  std::string map_path;        ///< a map file discoverage reads (.txt, .yaml + image, .pgm, .png)
+  std::vector<Pose2D> starts;  ///< [m, m, rad], one per robot, each on a free cell
+  double sensor_range = 2.0;   ///< [m] > 0
 };
 
 /// A changed window of the belief, row-major from (x0, y0) (map_msgs/OccupancyGridUpdate).
