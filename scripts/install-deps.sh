@@ -15,7 +15,7 @@ PACKAGES=(
   libmove-base-msgs-dev libactionlib-dev libtf2-ros-dev libtf2-geometry-msgs-dev libstd-srvs-dev
   python3-rospy python3-rosmaster python3-rostest python3-roslaunch python3-geometry-msgs
   python3-std-msgs python3-nav-msgs python3-map-msgs python3-tf2-msgs python3-actionlib
-  python3-move-base-msgs python3-visualization-msgs
+  python3-move-base-msgs python3-visualization-msgs python3-std-srvs
 )
 
 missing=()

@@ -15,8 +15,10 @@ Checks (exit status 0 only when all hold):
     "complete", within --timeout seconds;
   * no robot ever entered an obstacle cell (a move into one is refused and counted);
   * cmd_vel mode: while the world is frozen, the node's ~decisions equal those of dc::Controller
-    (the reference program) for the same map and poses (modes exactly, numbers to 1e-6);
-  * move_base mode: both failed goals show up in the node's blacklist markers.
+    (the reference program) for the same map and poses (modes exactly, numbers to 1e-6), and
+    ~resume false makes ~status 'paused' with every cmd_vel zero, ~resume true 'exploring' again;
+  * move_base mode: both failed goals show up in the node's blacklist markers, and after
+    ~clear_blacklist no region is blacklisted any more.
 """
 
 import argparse
@@ -30,7 +32,7 @@ import rospy
 from geometry_msgs.msg import TransformStamped, Twist
 from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import OccupancyGrid
-from std_msgs.msg import Float64MultiArray, String
+from std_msgs.msg import Bool, Float64MultiArray, String
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
@@ -69,12 +71,15 @@ class World:
         self.decisions = None
         self.decisions_stamp = rospy.Time(0)
         self.blacklisted = 0
+        self.blacklist_now = 0
         self.lock = threading.Lock()
         self.free_total = sum(1 for row in self.truth for v in row if v == 0)
 
         self.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
         self.update_pub = rospy.Publisher("map_updates", OccupancyGridUpdate, queue_size=10)
         self.tf_pub = rospy.Publisher("/tf", TFMessage, queue_size=10)
+        self.resume_pub = rospy.Publisher("discoverage_explore/resume", Bool, queue_size=1,
+                                          latch=True)
         rospy.Subscriber("discoverage_explore/status", String, self.on_status)
         rospy.Subscriber("discoverage_explore/decisions", Float64MultiArray, self.on_decisions)
         rospy.Subscriber("discoverage_explore/frontiers", MarkerArray, self.on_markers)
@@ -94,9 +99,12 @@ class World:
             self.decisions_stamp = rospy.Time.now()
 
     def on_markers(self, msg):
+        now = 0
         for m in msg.markers:
             if m.ns == "blacklist":
-                self.blacklisted = max(self.blacklisted, len(m.points))
+                now = len(m.points)
+        self.blacklisted = max(self.blacklisted, now)
+        self.blacklist_now = now
 
     def on_cmd(self, msg, i):
         with self.lock:
@@ -317,6 +325,47 @@ class World:
                       out.stdout.strip().replace("\n", " | "))
         return None
 
+    def wait_for(self, condition, seconds):
+        """Keeps the poses fresh while waiting up to `seconds` for condition(); its last value."""
+        deadline = rospy.Time.now() + rospy.Duration(seconds)
+        rate = rospy.Rate(RATE)
+        while not rospy.is_shutdown() and rospy.Time.now() < deadline and not condition():
+            self.publish_tf()
+            rate.sleep()
+        return condition()
+
+    def check_pause(self):
+        """~resume false stops every robot and says so; true goes on. An error text or None."""
+        self.frozen = True
+        self.resume_pub.publish(Bool(False))
+        if not self.wait_for(lambda: self.status == "paused", 5.0):
+            return "~resume false: status '%s', not 'paused'" % self.status
+        self.wait_for(lambda: False, 0.5)
+        with self.lock:
+            moving = [i for i, (v, w, _) in enumerate(self.cmd) if v != 0.0 or w != 0.0]
+        self.resume_pub.publish(Bool(True))
+        resumed = self.wait_for(lambda: self.status == "exploring", 5.0)
+        self.frozen = False
+        if moving:
+            return "paused, but robots %r still have a non-zero cmd_vel" % moving
+        if not resumed:
+            return "~resume true: status '%s', not 'exploring'" % self.status
+        rospy.loginfo("fake world: paused and resumed")
+        return None
+
+    def check_clear_blacklist(self):
+        """~clear_blacklist empties the blacklist (its markers go). An error text or None."""
+        from std_srvs.srv import Empty
+        try:
+            rospy.wait_for_service("discoverage_explore/clear_blacklist", timeout=5.0)
+            rospy.ServiceProxy("discoverage_explore/clear_blacklist", Empty)()
+        except (rospy.ROSException, rospy.ServiceException) as e:
+            return "~clear_blacklist failed: %s" % e
+        if not self.wait_for(lambda: self.blacklist_now == 0, 5.0):
+            return "after ~clear_blacklist %d regions are still blacklisted" % self.blacklist_now
+        rospy.loginfo("fake world: blacklist cleared")
+        return None
+
     def run(self):
         self.sense()
         self.map_pub.publish(self.grid_message())
@@ -328,7 +377,7 @@ class World:
         while not rospy.is_shutdown():
             elapsed = (rospy.Time.now() - start).to_sec()
             if not checked and elapsed > 4.0:
-                error = self.check_decisions()
+                error = self.check_decisions() or self.check_pause()
                 checked = True
                 if error:
                     failures.append(error)
@@ -350,6 +399,10 @@ class World:
                 break
             rate.sleep()
         elapsed = (rospy.Time.now() - start).to_sec()
+        if self.args.mode == "move_base" and not failures:
+            error = self.check_clear_blacklist()
+            if error:
+                failures.append(error)
         if self.collisions:
             failures.append("%d moves into obstacles" % self.collisions)
         if self.args.mode == "move_base" and self.blacklisted < 2:
