@@ -16,6 +16,8 @@ option(DISCOVERAGE_BUILD_EXAMPLES "Build examples/embed (run by the test suite)"
 option(DISCOVERAGE_BUILD_PYTHON "Build the Python module (python/; skipped when pybind11 or NumPy is missing)"
        ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_BUILD_STUDIO "Build discoverage-studio (Qt6 Widgets; skipped when Qt6 is not found)" ${PROJECT_IS_TOP_LEVEL})
+# The ROS 1 node (apps/ros, docs/ros.md): built only when pkg-config also finds roscpp.
+option(DISCOVERAGE_BUILD_ROS "Build the ROS 1 exploration node when ROS is installed" ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DISCOVERAGE_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (Clang; see scripts/fuzz.sh)" OFF)
 option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)
@@ -71,4 +73,8 @@ endif()
 # After tests/: the module registers its pytest suite with ctest.
 if(DISCOVERAGE_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+# After the tests: its tests are registered with them.
+if(DISCOVERAGE_BUILD_ROS)
+  add_subdirectory(apps/ros)
 endif()

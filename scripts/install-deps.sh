@@ -11,6 +11,13 @@ PACKAGES=(
   qt6-base-dev qt6-svg-dev xvfb
   diffutils coreutils grep sed mawk
   pybind11-dev python3-dev python3-numpy python3-pytest python3-venv
+  # The ROS 1 node (apps/ros) and its integration test (rosmaster, rospy and the Python messages
+  # of the fake world, /usr/bin/python3).
+  ros-core-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libmap-msgs-dev
+  libmove-base-msgs-dev libactionlib-dev libtf2-ros-dev libtf2-geometry-msgs-dev libstd-srvs-dev
+  python3-rospy python3-rosmaster python3-rostest python3-roslaunch python3-geometry-msgs
+  python3-std-msgs python3-nav-msgs python3-map-msgs python3-tf2-msgs python3-actionlib
+  python3-move-base-msgs python3-visualization-msgs python3-std-srvs
 )
 # Optional, for python/examples/explore_office.py only: python3-matplotlib
 
