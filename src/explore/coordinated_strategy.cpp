@@ -17,6 +17,15 @@ CoordinatedStrategy::CoordinatedStrategy(const ParameterValues& v)
 
 void CoordinatedStrategy::computeRobotFields(const TeamView& view) {
   const std::size_t n = view.positions.size();
+  field_of_.resize(n);
+  directions_of_.resize(n);
+  // This strategy asks for the complete shared field (default FieldDemand), and with one source
+  // that is exactly the field computed below: same mask, metric, source and direction rule.
+  if (n == 1) {
+    field_of_[0] = &view.field;
+    directions_of_[0] = &view.directions;
+    return;
+  }
   // Grows once for a team; resize keeps the existing fields' buffers.
   if (fields_.size() < n) {
     fields_.resize(n);
@@ -29,6 +38,8 @@ void CoordinatedStrategy::computeRobotFields(const TeamView& view) {
                          geodesic_scratch_);
     computeDirectionField(view.blocking, view.geometry, source, fields_[i], directions_[i],
                           direction_scratch_);
+    field_of_[i] = &fields_[i];
+    directions_of_[i] = &directions_[i];
   }
 }
 
@@ -50,8 +61,8 @@ void CoordinatedStrategy::computeCosts(const TeamView& view) {
       const int t = targets_[k];
       // Unreached cells give a zero direction; the robot's own cell is left out as in MinDist.
       if (view.isOwnCell(static_cast<int>(i), t)) continue;
-      if (squaredNorm(firstSegmentDirection(geo, p, directions_[i], t)) == 0.0) continue;
-      const double d = fields_[i].distance[t];
+      if (squaredNorm(firstSegmentDirection(geo, p, *directions_of_[i], t)) == 0.0) continue;
+      const double d = field_of_[i]->distance[t];
       cost_[i * count + k] = d;
       longest = std::max(longest, d);
     }
@@ -113,9 +124,9 @@ void CoordinatedStrategy::decide(const TeamView& view, std::span<Decision> decis
   for (const Assignment& a : assignments_) {
     const std::size_t i = static_cast<std::size_t>(a.robot);
     const Vec2 p = view.positions[i];
-    const Vec2 e = firstSegmentDirection(geo, p, directions_[i], a.target);
+    const Vec2 e = firstSegmentDirection(geo, p, *directions_of_[i], a.target);
     assert(squaredNorm(e) > 0.0);
-    const int corner = directions_[i].first_corner[a.target];
+    const int corner = directions_of_[i]->first_corner[a.target];
     decisions[i] = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner))};
     needs_coverage_[i] = 0;
   }

@@ -27,9 +27,9 @@ TruthMap smallRooms() {
       0.1);
 }
 
-Simulation makeRun(std::vector<Vec2> starts) {
+Simulation makeRun(std::vector<Vec2> starts, const char* strategy = "coordinated") {
   SimConfig c;
-  c.strategy = "coordinated";
+  c.strategy = strategy;
   c.sensor_range = 0.4;
   c.speed = 0.1;
   c.max_iterations = 3000;
@@ -59,6 +59,21 @@ TEST(CoordinatedSimulation, SameStartsSameRun) {
   ASSERT_EQ(a.trajectory().size(), b.trajectory().size());
   for (std::size_t k = 0; k < a.trajectory().size(); ++k)
     ASSERT_EQ(a.trajectory()[k].position, b.trajectory()[k].position) << k;
+}
+
+// One robot has nothing to coordinate: its best target, 1 - beta * d / d_max, is the nearest
+// frontier cell, and it steers to it as MinDist does. (It also uses the shared field as its own.)
+TEST(CoordinatedSimulation, ALoneRobotDrivesTheMinDistRun) {
+  for (const Vec2 start : {Vec2{0.15, 0.15}, Vec2{2.35, 0.75}, Vec2{1.25, 0.45}}) {
+    Simulation coordinated = makeRun({start});
+    Simulation mindist = makeRun({start}, "mindist");
+    coordinated.run();
+    mindist.run();
+    EXPECT_EQ(coordinated.status(), RunStatus::Complete);
+    ASSERT_EQ(coordinated.trajectory().size(), mindist.trajectory().size()) << start.x << "," << start.y;
+    for (std::size_t k = 0; k < coordinated.trajectory().size(); ++k)
+      ASSERT_EQ(coordinated.trajectory()[k].position, mindist.trajectory()[k].position) << k;
+  }
 }
 
 }  // namespace

@@ -23,7 +23,9 @@
 // reachable) fall back to geodesic Voronoi coverage.
 //
 // Cost per iteration: one geodesic field and one direction field per robot, O(N * cells), plus
-// the assignment, O(N^2 * T) for N robots and T frontier cells. T <= cells, so the per-robot fields
+// the assignment, O(N^2 * T) for N robots and T frontier cells. A lone robot's fields are the
+// view's own (the shared field of one source is its single-source field), so one robot costs no
+// field of its own. T <= cells, so the per-robot fields
 // dominate for the team sizes of interest and the targets are not downsampled.
 // Memory: about 17 bytes per cell per robot, grown once and reused.
 
@@ -66,8 +68,9 @@ class CoordinatedStrategy final : public Strategy {
   /// The assignment of the last decide(), in the order it was made; each robot at most once,
   /// robots that got no target are absent.
   std::span<const Assignment> assignments() const { return assignments_; }
-  /// Robot i's single-source geodesic field of the last decide() (for tests and plots).
-  const GeodesicField& robotField(int robot) const { return fields_[static_cast<std::size_t>(robot)]; }
+  /// Robot i's single-source geodesic field of the last decide() (for tests and plots); for a lone
+  /// robot the view's field, valid as long as that is.
+  const GeodesicField& robotField(int robot) const { return *field_of_[static_cast<std::size_t>(robot)]; }
   double beta() const { return beta_; }
 
  private:
@@ -81,6 +84,8 @@ class CoordinatedStrategy final : public Strategy {
   // Reused across iterations.
   std::vector<GeodesicField> fields_;
   std::vector<DirectionField> directions_;
+  std::vector<const GeodesicField*> field_of_;         // robot i's field: fields_[i] or the view's
+  std::vector<const DirectionField*> directions_of_;   // likewise
   GeodesicScratch geodesic_scratch_;
   DirectionScratch direction_scratch_;
   std::vector<int> targets_;       // frontier cells, ascending index
