@@ -5,12 +5,15 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential clang cmake ninja-build pkg-config
+  # libFuzzer and the sanitizer runtimes of Clang (scripts/fuzz.sh): only a recommendation of clang
+  libclang-rt-14-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libpng-dev nlohmann-json3-dev libcli11-dev
   libcairo2-dev libgif-dev fonts-dejavu-core
   qt6-base-dev qt6-svg-dev xvfb
   diffutils coreutils grep sed mawk
   pybind11-dev python3-dev python3-numpy python3-pytest python3-venv
+  python3-matplotlib  # python/examples/explore_office.py, run by the Python tests
   # The ROS 1 node (apps/ros) and its integration test (rosmaster, rospy and the Python messages
   # of the fake world, /usr/bin/python3).
   ros-core-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libmap-msgs-dev
@@ -19,7 +22,6 @@ PACKAGES=(
   python3-std-msgs python3-nav-msgs python3-map-msgs python3-tf2-msgs python3-actionlib
   python3-move-base-msgs python3-visualization-msgs python3-std-srvs
 )
-# Optional, for python/examples/explore_office.py only: python3-matplotlib
 
 missing=()
 for p in "${PACKAGES[@]}"; do
