@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "explore_adapter.hpp"
+#include "name_list.hpp"
 
 namespace {
 
@@ -119,17 +120,7 @@ class ExploreNode {
   std::vector<std::string> names(const std::string& key) {
     std::vector<std::string> out;
     if (pnh_.getParam(key, out)) return out;
-    const std::string list = param<std::string>(key, "");
-    std::string cur;
-    for (char ch : list + ",") {
-      if (ch == ',' || ch == ' ') {
-        if (!cur.empty()) out.push_back(cur);
-        cur.clear();
-      } else {
-        cur += ch;
-      }
-    }
-    return out;
+    return dcros::splitNameList(param<std::string>(key, ""));
   }
 
   void readParameters() {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "name_list.hpp"
 #include "sim_world.hpp"
 
 namespace {
@@ -27,19 +28,6 @@ struct Command {
   ros::Time stamp;
 };
 
-std::vector<std::string> splitNames(const std::string& list) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char ch : list + ",") {
-    if (ch == ',' || ch == ' ') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += ch;
-    }
-  }
-  return out;
-}
 
 // "x,y,yaw; x,y,yaw; ..." [m, m, rad]
 bool parseStarts(const std::string& text, std::vector<dc_ros::Pose2D>& out) {
@@ -78,7 +66,7 @@ class SimNode {
     pnh_.param<std::string>("global_frame", frame_, "map");
     pnh_.param<std::string>("robot_base_frame", base_frame_, "base_link");
     config_.map_path = map_file;
-    names_ = splitNames(robots_text);
+    names_ = dcros::splitNameList(robots_text);
     if (!parseStarts(starts_text, config_.starts)) {
       ROS_FATAL("discoverage_sim: ~starts must read \"x,y,yaw; x,y,yaw; ...\" (got \"%s\")",
                 starts_text.c_str());

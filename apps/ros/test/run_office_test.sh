@@ -9,29 +9,7 @@
 set -euo pipefail
 sim=$1 node=$2 map=$3 layout=${4:-team}
 here=$(cd "$(dirname "$0")" && pwd)
-py=/usr/bin/python3  # the Debian Python that has rospy
-
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill -INT "$pid" 2>/dev/null || true; done
-  sleep 0.5
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-
-port=$("$py" -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOME=$work ROS_LOG_DIR=$work/log
-export PYTHONUNBUFFERED=1
-rosmaster --core -p "$port" >"$work/master.log" 2>&1 &
-pids+=($!)
-for _ in $(seq 100); do
-  if "$py" -c 'import rosgraph, sys; sys.exit(0 if rosgraph.is_master_online() else 1)' 2>/dev/null; then
-    break
-  fi
-  sleep 0.1
-done
+source "$here/rosmaster_harness.sh"
 
 robots=robot_0,robot_1,robot_2
 "$sim" __name:=discoverage_sim _map_file:="$map" _robots:=$robots \
