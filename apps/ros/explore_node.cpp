@@ -467,6 +467,19 @@ class ExploreNode {
     return c;
   }
 
+  // A marker in the map frame with an identity pose, added (not deleted) under `ns`/`id`.
+  visualization_msgs::Marker marker(const char* ns, int id, int type, const ros::Time& stamp) const {
+    visualization_msgs::Marker m;
+    m.header.frame_id = map_frame_;
+    m.header.stamp = stamp;
+    m.ns = ns;
+    m.id = id;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    return m;
+  }
+
   void publishVisualization() {
     const ros::Time now = ros::Time::now();
     const dc_ros::GridInfo g = adapter_->grid();
@@ -475,14 +488,7 @@ class ExploreNode {
     clear.action = visualization_msgs::Marker::DELETEALL;
     frontiers.markers.push_back(clear);
     for (std::size_t i = 0; i < robots_.size(); ++i) {
-      visualization_msgs::Marker m;
-      m.header.frame_id = map_frame_;
-      m.header.stamp = now;
-      m.ns = "frontiers";
-      m.id = static_cast<int>(i);
-      m.type = visualization_msgs::Marker::POINTS;
-      m.action = visualization_msgs::Marker::ADD;
-      m.pose.orientation.w = 1.0;
+      visualization_msgs::Marker m = marker("frontiers", static_cast<int>(i), visualization_msgs::Marker::POINTS, now);
       m.scale.x = m.scale.y = g.resolution;
       m.color = colour(i, 1.0f);
       for (const auto& [x, y] : adapter_->frontierCells(static_cast<int>(i))) {
@@ -495,12 +501,7 @@ class ExploreNode {
     }
     const auto black = adapter_->blacklist();
     if (!black.empty()) {
-      visualization_msgs::Marker m;
-      m.header.frame_id = map_frame_;
-      m.header.stamp = now;
-      m.ns = "blacklist";
-      m.type = visualization_msgs::Marker::SPHERE_LIST;
-      m.pose.orientation.w = 1.0;
+      visualization_msgs::Marker m = marker("blacklist", 0, visualization_msgs::Marker::SPHERE_LIST, now);
       m.scale.x = m.scale.y = m.scale.z = 2.0 * config_.blacklist_radius;
       m.color.r = 1.0f;
       m.color.a = 0.4f;
@@ -516,14 +517,7 @@ class ExploreNode {
 
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       const dc_ros::Command& c = commands_[i];
-      visualization_msgs::Marker a;
-      a.header.frame_id = map_frame_;
-      a.header.stamp = now;
-      a.ns = "headings";
-      a.id = static_cast<int>(i);
-      a.type = visualization_msgs::Marker::ARROW;
-      a.action = visualization_msgs::Marker::ADD;
-      a.pose.orientation.w = 1.0;
+      visualization_msgs::Marker a = marker("headings", static_cast<int>(i), visualization_msgs::Marker::ARROW, now);
       a.scale.x = 0.05;
       a.scale.y = 0.1;
       a.scale.z = 0.1;
