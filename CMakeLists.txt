@@ -18,6 +18,8 @@ option(DISCOVERAGE_BUILD_PYTHON "Build the Python module (python/; skipped when 
 option(DISCOVERAGE_BUILD_STUDIO "Build discoverage-studio (Qt6 Widgets; skipped when Qt6 is not found)" ${PROJECT_IS_TOP_LEVEL})
 # The ROS 1 node (apps/ros, docs/ros.md): built only when pkg-config also finds roscpp.
 option(DISCOVERAGE_BUILD_ROS "Build the ROS 1 exploration node when ROS is installed" ${PROJECT_IS_TOP_LEVEL})
+option(DISCOVERAGE_TEST_SLURM "Test examples/slurm_array.sh on a private single-node Slurm cluster (skipped without slurm-wlm, munge or root)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(DISCOVERAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DISCOVERAGE_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (Clang; see scripts/fuzz.sh)" OFF)
 option(DISCOVERAGE_WERROR "Treat warnings as errors" OFF)

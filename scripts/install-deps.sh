@@ -21,6 +21,8 @@ PACKAGES=(
   python3-rospy python3-rosmaster python3-rostest python3-roslaunch python3-geometry-msgs
   python3-std-msgs python3-nav-msgs python3-map-msgs python3-tf2-msgs python3-actionlib
   python3-move-base-msgs python3-visualization-msgs python3-std-srvs
+  # tests/apps/slurm_test.sh: a private single-node cluster runs examples/slurm_array.sh
+  slurm-wlm munge
 )
 
 missing=()

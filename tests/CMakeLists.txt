@@ -109,6 +109,13 @@ add_test(NAME cli_demo_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/demo_cli_test.sh $<TARGET_FILE:discoverage>)
 add_test(NAME cli_plot_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/plot_cli_test.sh $<TARGET_FILE:discoverage>)
+if(DISCOVERAGE_TEST_SLURM)
+  # A private munged + slurmctld + slurmd runs examples/slurm_array.sh (exit 77: no Slurm here).
+  add_test(NAME slurm_array
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_test.sh $<TARGET_FILE:discoverage>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_array PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+endif()
 
 # The installed package as another project sees it: installs this build into a temporary prefix,
 # so it needs the whole build (ctest runs after one). Not with the sanitizers, whose static
