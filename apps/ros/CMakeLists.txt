@@ -74,13 +74,25 @@ if(DISCOVERAGE_BUILD_TESTS)
     endforeach()
     # The whole loop: the sim node on the bundled office with 3 robots and the explore node, one
     # for the team or one per robot.
-    foreach(layout team per_robot)
+    foreach(layout team per_robot goals)
       add_test(NAME ros_office_${layout}
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_office_test.sh
                        $<TARGET_FILE:discoverage_sim_node> $<TARGET_FILE:discoverage_explore_node>
                        ${PROJECT_SOURCE_DIR}/data/maps/office.txt ${layout})
       set_tests_properties(ros_office_${layout} PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
     endforeach()
+    # Lock-step: the sim node and the explore node give `discoverage run`'s run of the office
+    # scenario with 3 unicycle robots, pose for pose (about a minute here).
+    add_test(NAME ros_lockstep_office
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_lockstep_test.sh
+                     $<TARGET_FILE:discoverage_sim_node> $<TARGET_FILE:discoverage_explore_node>
+                     $<TARGET_FILE:discoverage> ${PROJECT_SOURCE_DIR}/data/scenarios/office.yaml)
+    set_tests_properties(ros_lockstep_office PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
+    # A map with a rotated origin is refused with an error and a latched ~status.
+    add_test(NAME ros_rotated_map
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_rotated_map_test.sh
+                     $<TARGET_FILE:discoverage_explore_node>)
+    set_tests_properties(ros_rotated_map PROPERTIES TIMEOUT 60 RUN_SERIAL ON)
   else()
     message(STATUS "discoverage: /usr/bin/python3 or rosmaster missing: no ROS integration test")
   endif()

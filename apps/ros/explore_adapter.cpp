@@ -13,8 +13,11 @@ namespace dc_ros {
 
 struct ExploreAdapter::Impl {
   explicit Impl(dc::Controller c) : controller(std::move(c)) {}
+  /// Engine commands to the adapter's, with the look-ahead goals pulled into known free space.
+  void convert(std::span<const dc::RobotCommand> from, std::vector<Command>& commands) const;
   dc::Controller controller;
   std::vector<dc::Pose> poses;
+  std::vector<dc::Vec2> goals;
   std::vector<dc::Vec2> blacklist;
   double blacklist_radius = 0.5;
 };
@@ -98,8 +101,31 @@ bool ExploreAdapter::decide(const std::vector<Pose2D>& poses, std::vector<Comman
     error = decided.error().where + ": " + decided.error().message;
     return false;
   }
+  impl_->convert(decided.value(), commands);
+  return true;
+}
+
+bool ExploreAdapter::commandsToward(const std::vector<Pose2D>& poses,
+                                    const std::vector<std::pair<double, double>>& goals,
+                                    double arrive_tolerance, std::vector<Command>& commands,
+                                    std::string& error) {
+  impl_->poses.clear();
+  for (const Pose2D& p : poses) impl_->poses.push_back({{p.x, p.y}, p.yaw});
+  impl_->goals.clear();
+  for (const auto& [x, y] : goals) impl_->goals.push_back({x, y});
+  auto made = impl_->controller.commandsToward(impl_->poses, impl_->goals, arrive_tolerance);
+  if (!made) {
+    error = made.error().where + ": " + made.error().message;
+    return false;
+  }
+  impl_->convert(made.value(), commands);
+  return true;
+}
+
+void ExploreAdapter::Impl::convert(std::span<const dc::RobotCommand> from,
+                                   std::vector<Command>& commands) const {
   commands.clear();
-  for (const dc::RobotCommand& rc : decided.value()) {
+  for (const dc::RobotCommand& rc : from) {
     Command c;
     c.mode = rc.decision.mode == dc::RobotMode::Explore ? Mode::Explore
              : rc.decision.mode == dc::RobotMode::Cover ? Mode::Cover
@@ -108,9 +134,9 @@ bool ExploreAdapter::decide(const std::vector<Pose2D>& poses, std::vector<Comman
     c.goal_distance = rc.decision.goal_distance;
     c.goal_x = rc.goal.x;
     c.goal_y = rc.goal.y;
-    const dc::Vec2 clear = dc::clearLookAhead(impl_->controller.planner().blocking(),
-                                              impl_->controller.belief().geometry(),
-                                              impl_->poses[commands.size()].position, rc.goal);
+    const dc::Vec2 clear = dc::clearLookAhead(controller.planner().blocking(),
+                                              controller.belief().geometry(),
+                                              poses[commands.size()].position, rc.goal);
     c.clear_goal_x = clear.x;
     c.clear_goal_y = clear.y;
     c.step = rc.step;
@@ -119,7 +145,6 @@ bool ExploreAdapter::decide(const std::vector<Pose2D>& poses, std::vector<Comman
     c.turn = rc.unicycle.turn;
     commands.push_back(c);
   }
-  return true;
 }
 
 bool ExploreAdapter::explorationComplete() const {

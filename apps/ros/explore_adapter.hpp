@@ -97,6 +97,12 @@ class ExploreAdapter {
   /// One command per pose, same order. False with `error` set when there is no map or a pose is
   /// off the grid.
   bool decide(const std::vector<Pose2D>& poses, std::vector<Command>& commands, std::string& error);
+  /// After decide() with the same poses: commands that drive robot i along its geodesic path
+  /// through known free space to goals[i] ([m], e.g. its start: return_to_init), Idle within
+  /// `arrive_tolerance` [m] of it or when it is unreachable (dc::Controller::commandsToward).
+  bool commandsToward(const std::vector<Pose2D>& poses,
+                      const std::vector<std::pair<double, double>>& goals, double arrive_tolerance,
+                      std::vector<Command>& commands, std::string& error);
   /// True when the last decide() found no reachable, non-blacklisted frontier for any robot.
   bool explorationComplete() const;
 

@@ -2,6 +2,9 @@
 // in, through the C++17 adapter to dc::Controller, commands out (cmd_vel or move_base goals).
 // Topics, parameters and frames: docs/ros.md. Compiled as C++17 (ROS 1 message headers do not
 // compile as C++20); no engine header is included here.
+// Lock-step (~lock_step, direct control only): instead of a timer, every message of the sim
+// node's `sim_step` topic triggers one decision, from the poses it carries, once the map updates
+// it counts have arrived; each controlled robot then gets exactly one cmd_vel (docs/ros.md).
 #include <actionlib/client/simple_action_client.h>
 #include <geometry_msgs/Twist.h>
 #include <map_msgs/OccupancyGridUpdate.h>
@@ -18,6 +21,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +61,20 @@ std::string joinFrame(const std::string& robot, const std::string& frame) {
 }
 std::string joinTopic(const std::string& robot, const std::string& topic) {
   return robot.empty() ? topic : robot + "/" + topic;
+}
+
+// nav_msgs/MapMetaData carries the resolution as float32, so 0.1 m arrives as 0.100000001490116
+// m and every cell centre would move by up to 1e-8 m against the map file's grid. Map files (and
+// the engine) state resolutions as decimals: take the shortest decimal whose float32 rounding is
+// the received value, the map file's number whenever it has at most 7 significant digits.
+double decimalResolution(float received) {
+  char text[32];
+  for (int digits = 1; digits <= 9; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(received));
+    const double decimal = std::strtod(text, nullptr);
+    if (static_cast<float>(decimal) == received) return decimal;
+  }
+  return static_cast<double>(received);
 }
 
 double yawOf(const geometry_msgs::Quaternion& q) {
@@ -102,7 +121,19 @@ class ExploreNode {
       }
     }
     setStatus("waiting for map");
-    timer_ = nh_.createTimer(ros::Duration(1.0 / planner_frequency_), &ExploreNode::onTimer, this);
+    if (lock_step_ && output_ != Output::CmdVel) {
+      ROS_WARN("discoverage: ~lock_step needs output cmd_vel; deciding on the planner timer");
+      lock_step_ = false;
+    }
+    if (lock_step_) {
+      step_sub_ = nh_.subscribe(step_topic_, 10, &ExploreNode::onStep, this);
+      // Retries a step that waits for connections (a cmd_vel sent before the sim node
+      // subscribed would be lost, and the sim node would wait for it forever).
+      timer_ = nh_.createTimer(ros::Duration(0.05), [this](const ros::TimerEvent&) { tryStep(); });
+    } else {
+      timer_ =
+          nh_.createTimer(ros::Duration(1.0 / planner_frequency_), &ExploreNode::onTimer, this);
+    }
     return true;
   }
 
@@ -159,6 +190,9 @@ class ExploreNode {
     max_linear_ = param("max_linear_speed", 0.2);
     max_angular_ = param("max_angular_speed", 1.0);
     goal_tolerance_ = param("goal_update_distance", 0.5);
+    return_tolerance_ = std::max(0.0, param("return_tolerance", 0.1));
+    lock_step_ = param("lock_step", false);
+    step_topic_ = param<std::string>("lock_step_topic", "sim_step");
 
     const std::string when = param<std::string>("when_complete", "stop");
     when_complete_ = when == "cover"    ? WhenComplete::Cover
@@ -203,25 +237,40 @@ class ExploreNode {
 
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     const auto& q = msg->info.origin.orientation;
-    if (std::abs(yawOf(q)) > 1e-6) {
-      ROS_ERROR_THROTTLE(10, "discoverage: the map's origin is rotated; only unrotated maps work");
+    const double yaw = yawOf(q);
+    if (std::abs(yaw) > 1e-6) {
+      // Refused, not approximated: every pose, heading and goal would be off by the rotation.
+      if (!map_refused_)
+        ROS_ERROR("discoverage: map refused: its origin is rotated by %.6f rad; only maps with an "
+                  "unrotated origin (orientation w = 1) are supported", yaw);
+      map_refused_ = true;
+      stopAll();
+      setStatus("map refused: rotated origin");
       return;
     }
+    map_refused_ = false;
     map_frame_ = msg->header.frame_id.empty() ? global_frame_ : msg->header.frame_id;
     const dc_ros::GridInfo info{static_cast<int>(msg->info.width),
-                                static_cast<int>(msg->info.height), msg->info.resolution,
+                                static_cast<int>(msg->info.height),
+                                decimalResolution(msg->info.resolution),
                                 msg->info.origin.position.x, msg->info.origin.position.y};
     std::string error;
     if (!adapter_->setMap(info, msg->data.data(), msg->data.size(), error))
       ROS_ERROR_THROTTLE(10, "discoverage: map rejected: %s", error.c_str());
+    if (lock_step_) tryStep();
   }
 
   void onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
+    ++updates_received_;
+    applyUpdate(*msg);
+    if (lock_step_) tryStep();
+  }
+
+  void applyUpdate(const map_msgs::OccupancyGridUpdate& u) {
     std::string error;
     if (!adapter_->hasMap()) return;  // the whole map comes first (latched)
-    if (!adapter_->updateMap(msg->x, msg->y, static_cast<int>(msg->width),
-                             static_cast<int>(msg->height), msg->data.data(), msg->data.size(),
-                             error))
+    if (!adapter_->updateMap(u.x, u.y, static_cast<int>(u.width), static_cast<int>(u.height),
+                             u.data.data(), u.data.size(), error))
       ROS_ERROR_THROTTLE(10, "discoverage: map update rejected: %s", error.c_str());
   }
 
@@ -234,6 +283,49 @@ class ExploreNode {
     } else {
       complete_ = false;
       ROS_INFO("discoverage: resumed");
+      if (lock_step_) tryStep();
+    }
+  }
+
+  // Lock-step: [iteration, map updates published so far, x, y, yaw per robot of ~robots].
+  void onStep(const std_msgs::Float64MultiArray::ConstPtr& msg) {
+    const std::vector<double>& d = msg->data;
+    if (d.size() != 2 + 3 * robots_.size()) {
+      ROS_ERROR_THROTTLE(5, "discoverage: %s has %zu values, expected 2 + 3 x %zu robots",
+                         step_topic_.c_str(), d.size(), robots_.size());
+      return;
+    }
+    const long iteration = std::lround(d[0]);
+    if (iteration <= decided_iteration_) return;  // the latched copy of one already answered
+    step_ = {iteration, std::lround(d[1]), {}};
+    for (std::size_t i = 0; i < robots_.size(); ++i)
+      step_.poses.push_back({d[2 + 3 * i], d[3 + 3 * i], d[4 + 3 * i]});
+    step_pending_ = true;
+    tryStep();
+  }
+
+  bool connected() const {
+    if (!updates_topic_.empty() && updates_sub_.getNumPublishers() == 0) return false;
+    for (const Robot& r : robots_)
+      if (r.controlled && r.cmd_vel.getNumSubscribers() == 0) return false;
+    return true;
+  }
+
+  void tryStep() {
+    if (!step_pending_ || paused_ || map_refused_ || !adapter_->hasMap()) return;
+    if (updates_received_ < step_.updates) return;  // the world's latest senses are on the way
+    if (!connected()) {
+      ROS_INFO_THROTTLE(5, "discoverage: lock-step: waiting for the cmd_vel and map_updates "
+                           "connections");
+      return;
+    }
+    step_pending_ = false;
+    decided_iteration_ = step_.iteration;
+    for (std::size_t i = 0; i < robots_.size(); ++i) setPose(robots_[i], step_.poses[i]);
+    if (!decideAndCommand()) {
+      // The world waits for one command per robot: the answer to a failed decision is to stand.
+      for (Robot& r : robots_)
+        if (r.controlled) r.cmd_vel.publish(geometry_msgs::Twist());
     }
   }
 
@@ -260,14 +352,8 @@ class ExploreNode {
           all = false;
           continue;
         }
-        r.pose = {t.transform.translation.x, t.transform.translation.y,
-                  yawOf(t.transform.rotation)};
-        if (!r.has_pose) r.last_heading = r.pose.yaw;
-        r.has_pose = true;
-        if (!r.has_start) {
-          r.start = r.pose;
-          r.has_start = true;
-        }
+        setPose(r, {t.transform.translation.x, t.transform.translation.y,
+                    yawOf(t.transform.rotation)});
       } catch (const tf2::TransformException& e) {
         ROS_WARN_THROTTLE(5, "discoverage: no pose for %s: %s", r.base_frame.c_str(), e.what());
         all = false;
@@ -276,9 +362,20 @@ class ExploreNode {
     return all;
   }
 
+  static void setPose(Robot& r, const dc_ros::Pose2D& pose) {
+    r.pose = pose;
+    if (!r.has_pose) r.last_heading = r.pose.yaw;
+    r.has_pose = true;
+    if (!r.has_start) {
+      r.start = r.pose;
+      r.has_start = true;
+    }
+  }
+
   void stopAll() {
     for (Robot& r : robots_) {
-      if (r.cmd_vel) r.cmd_vel.publish(geometry_msgs::Twist());
+      // Lock-step: a cmd_vel is the answer to one iteration, so only decideAndCommand() sends one.
+      if (r.cmd_vel && !lock_step_) r.cmd_vel.publish(geometry_msgs::Twist());
       if (r.move_base && r.goal_active) r.move_base->cancelGoal();
       r.goal_active = false;
     }
@@ -286,6 +383,7 @@ class ExploreNode {
 
   void onTimer(const ros::TimerEvent&) {
     if (paused_) return;
+    if (map_refused_) return;  // ~status keeps saying why
     if (!adapter_->hasMap()) {
       setStatus("waiting for map");
       return;
@@ -295,6 +393,11 @@ class ExploreNode {
       setStatus("waiting for poses");
       return;
     }
+    if (!decideAndCommand()) stopAll();
+  }
+
+  // One iteration from the robots' current poses; false (nothing sent) when the adapter refused.
+  bool decideAndCommand() {
     std::vector<dc_ros::Pose2D> poses;
     for (const Robot& r : robots_) {
       dc_ros::Pose2D p = r.pose;
@@ -304,8 +407,7 @@ class ExploreNode {
     std::string error;
     if (!adapter_->decide(poses, commands_, error)) {
       ROS_ERROR_THROTTLE(5, "discoverage: %s", error.c_str());
-      stopAll();
-      return;
+      return false;
     }
     const bool complete = adapter_->explorationComplete();
     if (complete && !complete_) {
@@ -314,6 +416,16 @@ class ExploreNode {
     }
     complete_ = complete;
     setStatus(complete ? "complete" : "exploring");
+    const bool drive_home =
+        complete && when_complete_ == WhenComplete::Return && output_ == Output::CmdVel;
+    if (drive_home) {
+      std::vector<std::pair<double, double>> homes;
+      for (const Robot& r : robots_) homes.emplace_back(r.start.x, r.start.y);
+      if (!adapter_->commandsToward(poses, homes, return_tolerance_, home_commands_, error)) {
+        ROS_ERROR_THROTTLE(5, "discoverage: return: %s", error.c_str());
+        home_commands_.assign(robots_.size(), dc_ros::Command{});  // idle: stand
+      }
+    }
     publishDecisions(poses);
     if (visualize_) publishVisualization();
 
@@ -329,14 +441,16 @@ class ExploreNode {
         continue;
       }
       if (complete && when_complete_ == WhenComplete::Return) {
-        if (output_ == Output::CmdVel) r.cmd_vel.publish(geometry_msgs::Twist());
-        continue;  // goals mode: the return goal was sent once
+        // Direct control: along the geodesic path home; goals mode: the return goal went once.
+        if (drive_home) driveCmdVel(r, home_commands_[i]);
+        continue;
       }
       if (output_ == Output::CmdVel)
         driveCmdVel(r, c);
       else
         driveMoveBase(r, c);
     }
+    return true;
   }
 
   void driveCmdVel(Robot& r, const dc_ros::Command& c) {
@@ -419,9 +533,9 @@ class ExploreNode {
   }
 
   void startReturn() {
-    if (output_ != Output::MoveBase) {
-      ROS_WARN("discoverage: return_to_init needs output move_base; stopping instead");
-      return;
+    if (output_ == Output::CmdVel) {
+      ROS_INFO("discoverage: driving every robot back to its initial pose");
+      return;  // decideAndCommand() steers them home every iteration
     }
     for (Robot& r : robots_) {
       if (!r.has_start || !r.controlled) continue;
@@ -560,15 +674,27 @@ class ExploreNode {
   dc_ros::AdapterConfig config_;
   std::vector<Robot> robots_;
   std::vector<dc_ros::Command> commands_;
+  std::vector<dc_ros::Command> home_commands_;  // return_to_init under direct control
   std::string global_frame_, map_frame_ = "map", map_topic_, updates_topic_;
   std::string cmd_vel_topic_, move_base_action_;
   Output output_ = Output::CmdVel;
   WhenComplete when_complete_ = WhenComplete::Stop;
   double planner_frequency_ = 5.0, transform_tolerance_ = 0.3, progress_timeout_ = 30.0;
-  double max_linear_ = 0.2, max_angular_ = 1.0, goal_tolerance_ = 0.5;
+  double max_linear_ = 0.2, max_angular_ = 1.0, goal_tolerance_ = 0.5, return_tolerance_ = 0.1;
   bool visualize_ = true, paused_ = false, complete_ = false;
+  bool map_refused_ = false;  // the latest whole map had a rotated origin
+  // Lock-step: the announced iteration waiting for its map updates and connections.
+  struct Step {
+    long iteration = -1;
+    long updates = 0;  // map updates the world had published when it announced the iteration
+    std::vector<dc_ros::Pose2D> poses;
+  };
+  bool lock_step_ = false, step_pending_ = false;
+  std::string step_topic_;
+  Step step_;
+  long decided_iteration_ = -1, updates_received_ = 0;
   std::string status_;
-  ros::Subscriber map_sub_, updates_sub_, resume_sub_;
+  ros::Subscriber map_sub_, updates_sub_, resume_sub_, step_sub_;
   ros::ServiceServer clear_srv_;
   ros::Publisher status_pub_, decisions_pub_, frontier_pub_, heading_pub_, partition_pub_;
   ros::Timer timer_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "discoverage/control/route.hpp"
 #include "discoverage/core/belief_map.hpp"
 #include "discoverage/core/sensor.hpp"
 #include "discoverage/io/errors.hpp"
@@ -17,6 +18,12 @@ namespace dc_ros {
 struct SimWorld::Impl {
   dc::TruthMap truth;
   dc::Grid<std::uint8_t> blocking;
+  dc::Grid<std::uint8_t> motion_blocking;  // the mask of the current moveAll()
+  dc::Grid<std::uint8_t> known_traversable;  // stepToward(): known free + the robots' cells
+  dc::RouteScratch route;
+  /// motion_blocking (and known_traversable) from the belief and the current poses.
+  void knownSpaceMasks();
+  bool known_space_motion = false;
   dc::Grid<std::uint8_t> reachable;
   int reachable_count = 0;
   dc::BeliefMap belief;
@@ -67,6 +74,7 @@ std::unique_ptr<SimWorld> SimWorld::make(const WorldConfig& config, std::string&
   impl->occupancy.assign(static_cast<std::size_t>(g.cellCount()), -1);
   impl->poses = config.starts;
   impl->range = config.sensor_range;
+  impl->known_space_motion = config.known_space_motion;
   return std::unique_ptr<SimWorld>(new SimWorld(std::move(impl)));
 }
 
@@ -85,16 +93,69 @@ Pose2D SimWorld::pose(int robot) const {
   return impl_->poses.at(static_cast<std::size_t>(robot));
 }
 
-bool SimWorld::move(int robot, double forward, double turn) {
-  Pose2D& p = impl_->poses.at(static_cast<std::size_t>(robot));
+namespace {
+
+bool moveOn(const dc::Grid<std::uint8_t>& blocking, const dc::GridGeometry& g, Pose2D& p,
+            double forward, double turn) {
   p.yaw = dc::wrapAngle(p.yaw + turn);
   const dc::Vec2 step = forward * dc::unitVector(p.yaw);
-  const dc::Vec2 to = dc::moveSafely(impl_->blocking, impl_->truth.geometry, {p.x, p.y}, step);
+  const dc::Vec2 to = dc::moveSafely(blocking, g, {p.x, p.y}, step);
   const bool full =
       std::abs(to.x - (p.x + step.x)) < 1e-12 && std::abs(to.y - (p.y + step.y)) < 1e-12;
   p.x = to.x;
   p.y = to.y;
   return full;
+}
+
+}  // namespace
+
+bool SimWorld::move(int robot, double forward, double turn) {
+  return moveOn(impl_->blocking, impl_->truth.geometry,
+                impl_->poses.at(static_cast<std::size_t>(robot)), forward, turn);
+}
+
+void SimWorld::Impl::knownSpaceMasks() {
+  // The masks dc::TeamPlanner hands dc::Simulation's motion: the belief's traversable cells plus
+  // each robot's own cell, from the poses before this step.
+  const dc::GridGeometry& g = truth.geometry;
+  known_traversable = belief.traversable();
+  for (const Pose2D& p : poses) known_traversable[g.index(g.cellAt({p.x, p.y}))] = 1;
+  motion_blocking.reset(g.width, g.height);
+  for (int i = 0; i < known_traversable.size(); ++i)
+    motion_blocking[i] = known_traversable[i] ? 0 : 1;
+}
+
+int SimWorld::moveAll(const std::vector<Motion>& motions) {
+  Impl& m = *impl_;
+  const dc::GridGeometry& g = m.truth.geometry;
+  const dc::Grid<std::uint8_t>* mask = &m.blocking;
+  if (m.known_space_motion) {
+    m.knownSpaceMasks();
+    mask = &m.motion_blocking;
+  }
+  int cut = 0;
+  for (std::size_t i = 0; i < m.poses.size() && i < motions.size(); ++i)
+    cut += !moveOn(*mask, g, m.poses[i], motions[i].forward, motions[i].turn);
+  return cut;
+}
+
+GoalProgress SimWorld::stepToward(int robot, double x, double y, double speed,
+                                  double tolerance) {
+  Impl& m = *impl_;
+  Pose2D& p = m.poses.at(static_cast<std::size_t>(robot));
+  const dc::Vec2 from{p.x, p.y}, goal{x, y};
+  if (dc::distance(from, goal) <= tolerance) return GoalProgress::Arrived;
+  m.knownSpaceMasks();
+  const std::optional<dc::RouteLeg> leg =
+      dc::routeLeg(m.known_traversable, m.motion_blocking, m.truth.geometry, from, goal,
+                   dc::DistanceMode::Octile, m.route);
+  if (!leg) return GoalProgress::Unreachable;
+  p.yaw = dc::wrapAngle(leg->heading);
+  const dc::Vec2 to = dc::moveSafely(m.motion_blocking, m.truth.geometry, from,
+                                     std::min(speed, leg->leg) * dc::unitVector(p.yaw));
+  p.x = to.x;
+  p.y = to.y;
+  return GoalProgress::Moving;
 }
 
 BeliefWindow SimWorld::sense() {

@@ -18,7 +18,20 @@ struct WorldConfig {
   std::string map_path;        ///< a map file discoverage reads (.txt, .yaml + image, .pgm, .png)
   std::vector<Pose2D> starts;  ///< [m, m, rad], one per robot, each on a free cell
   double sensor_range = 2.0;   ///< [m] > 0
+  /// Robots move only through cells the team knows to be free (plus the cells they stand on), as
+  /// the robots of `discoverage run` do (dc::Simulation moves on the planner's blocking mask);
+  /// false: through everything the truth leaves free.
+  bool known_space_motion = false;
 };
+
+/// One robot's motion for one step: turn in place by `turn` [rad], then drive `forward` [m].
+struct Motion {
+  double forward = 0.0;
+  double turn = 0.0;
+};
+
+/// What one step toward a navigation goal did (the sim node's move_base stand-in).
+enum class GoalProgress : std::uint8_t { Moving, Arrived, Unreachable };
 
 /// A changed window of the belief, row-major from (x0, y0) (map_msgs/OccupancyGridUpdate).
 struct BeliefWindow {
@@ -42,6 +55,16 @@ class SimWorld {
   /// Turns robot `robot` by `turn` [rad], then drives it `forward` [m] along its new heading as
   /// far as the truth allows (it never enters an obstacle); returns false when the move was cut.
   bool move(int robot, double forward, double turn);
+  /// One step of the whole team, motions[i] for robot i (size robotCount()): every robot moves
+  /// on the same mask, taken before anyone moved (known_space_motion: the belief's traversable
+  /// cells plus every robot's cell, as in one iteration of dc::Simulation). Returns how many
+  /// moves were cut.
+  int moveAll(const std::vector<Motion>& motions);
+  /// Moves robot `robot` one step of at most `speed` [m] along the geodesic path through known
+  /// free space to (x, y) [m] (dc::routeLeg on the belief's traversable cells plus every robot's
+  /// cell), heading along the path; Arrived (without moving) within `tolerance` [m], Unreachable
+  /// (without moving) when no known free path leads there.
+  GoalProgress stepToward(int robot, double x, double y, double speed, double tolerance);
   /// Every robot senses; the window of the belief that changed (empty: width 0).
   BeliefWindow sense();
   /// Known free cells reachable from the starts / all free cells reachable from them.

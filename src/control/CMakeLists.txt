@@ -4,6 +4,7 @@ discoverage_layer(control
   SOURCES
   controller.cpp
   look_ahead.cpp
+  route.cpp
   team_planner.cpp
   PUBLIC discoverage::explore
 )

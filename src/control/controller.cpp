@@ -243,6 +243,41 @@ Result<std::span<const RobotCommand>> Controller::decide(std::span<const Pose> p
   // Every change so far is in the masks now.
   belief_.clearChanges();
 
+  fillCommands(poses);
+  return std::span<const RobotCommand>(commands_);
+}
+
+Result<std::span<const RobotCommand>> Controller::commandsToward(std::span<const Pose> poses,
+                                                                 std::span<const Vec2> goals,
+                                                                 double arrive_tolerance) {
+  if (planner_.positions().empty() || planner_.positions().size() != poses.size() ||
+      goals.size() != poses.size())
+    return Error{"goals", "call decide() for the same robots first; one goal per robot"};
+  if (!std::isfinite(arrive_tolerance) || arrive_tolerance < 0.0)
+    return Error{"goals", "arrive_tolerance must be a finite number >= 0 m"};
+  for (const Vec2 g : goals)
+    if (!std::isfinite(g.x) || !std::isfinite(g.y)) return Error{"goals", "a goal is not finite"};
+  const GridGeometry& geo = belief_.geometry();
+  decisions_.resize(poses.size());
+  for (std::size_t r = 0; r < poses.size(); ++r) {
+    Decision& d = decisions_[r];
+    d = Decision{};
+    d.heading = poses[r].heading;
+    if (distance(poses[r].position, goals[r]) <= arrive_tolerance) continue;  // Idle: arrived
+    const std::optional<RouteLeg> leg =
+        routeLeg(planner_.traversable(), planner_.blocking(), geo, planner_.positions()[r],
+                 goals[r], config_.distance_mode, route_scratch_);
+    if (!leg) continue;  // Idle: nowhere to go
+    d.mode = RobotMode::Cover;
+    d.heading = leg->heading;
+    d.goal_distance = leg->leg;
+  }
+  positions_.assign(planner_.positions().begin(), planner_.positions().end());
+  fillCommands(poses);
+  return std::span<const RobotCommand>(commands_);
+}
+
+void Controller::fillCommands(std::span<const Pose> poses) {
   commands_.resize(poses.size());
   for (std::size_t r = 0; r < poses.size(); ++r) {
     RobotCommand& c = commands_[r];
@@ -256,7 +291,6 @@ Result<std::span<const RobotCommand>> Controller::decide(std::span<const Pose> p
       c.unicycle = unicycleCommand(config_.unicycle, config_.speed, poses[r].heading, c.decision);
     }
   }
-  return std::span<const RobotCommand>(commands_);
 }
 
 }  // namespace dc

@@ -121,6 +121,58 @@ TEST(Controller, GivesTheUnicycleCommandsOfTheSimulation) {
   checkAgainstSimulation(c);
 }
 
+// The whole rooms map known, two unicycle robots sent to places in other rooms: driving the
+// commands (turn or straight drive, as the dynamics would) brings both there through free cells
+// only, where they turn Idle; an unreachable goal (inside a wall) leaves its robot Idle at once.
+TEST(Controller, CommandsTowardGoalsDriveTheGeodesicPathsThere) {
+  const TruthMap truth = test::roomsMap();
+  std::vector<std::int8_t> cells;
+  for (const Truth t : truth.cells) cells.push_back(t == Truth::Free ? 0 : 100);
+  ControllerConfig config;
+  config.dynamics = DynamicsKind::Unicycle;
+  config.speed = 0.05;
+  config.unicycle.turn_rate = 0.5;
+  Result<Controller> made = Controller::make(config);
+  ASSERT_TRUE(made.ok());
+  Controller& c = made.value();
+  ASSERT_TRUE(c.setMap({truth.geometry, cells}).ok());
+  std::vector<Pose> p{{{0.25, 0.95}, 0.0}, {{2.75, 0.25}, 3.0}};
+  const std::vector<Vec2> goals{{2.65, 0.95}, {0.35, 0.25}};  // room C, room A
+  EXPECT_EQ(c.commandsToward(p, goals, 0.02).error().where, "goals");  // no decide() yet
+  ASSERT_TRUE(c.decide(p).ok());
+  EXPECT_EQ(c.commandsToward(p, std::span(goals).first(1), 0.02).error().where, "goals");
+  EXPECT_EQ(c.commandsToward(p, goals, -1.0).error().where, "goals");
+  const GridGeometry& g = truth.geometry;
+  int iterations = 0;
+  for (; iterations < 2000; ++iterations) {
+    ASSERT_TRUE(c.decide(p).ok());
+    const auto commands = c.commandsToward(p, goals, 0.02);
+    ASSERT_TRUE(commands.ok()) << commands.error().message;
+    bool all_idle = true;
+    for (std::size_t r = 0; r < p.size(); ++r) {
+      const RobotCommand& rc = commands.value()[r];
+      if (rc.decision.mode == RobotMode::Idle) continue;
+      all_idle = false;
+      EXPECT_EQ(rc.decision.mode, RobotMode::Cover);
+      if (rc.unicycle.turning)
+        p[r].heading = wrapAngle(p[r].heading + rc.unicycle.turn);
+      else
+        p[r].position += rc.unicycle.forward * unitVector(p[r].heading);
+      ASSERT_EQ(truth.cells.at(g.cellAt(p[r].position)), Truth::Free)
+          << "robot " << r << " at iteration " << iterations;
+    }
+    if (all_idle) break;
+  }
+  EXPECT_LT(iterations, 2000);
+  for (std::size_t r = 0; r < p.size(); ++r) EXPECT_LE(distance(p[r].position, goals[r]), 0.02);
+  ASSERT_TRUE(c.decide(p).ok());
+  const std::vector<Vec2> wall{{0.05, 0.05}, {0.35, 0.25}};
+  const auto stuck = c.commandsToward(p, wall, 0.02);
+  ASSERT_TRUE(stuck.ok());
+  EXPECT_EQ(stuck.value()[0].decision.mode, RobotMode::Idle);
+  EXPECT_EQ(stuck.value()[0].unicycle.forward, 0.0);
+}
+
 GridGeometry tiny() { return GridGeometry{4, 3, 0.5, {-1.0, 2.0}}; }
 
 TEST(Controller, RejectsBadInputAndKeepsItsState) {

@@ -15,7 +15,7 @@ Checks (exit status 0 only when all hold):
     "complete", within --timeout seconds;
   * no robot ever entered an obstacle cell (a move into one is refused and counted);
   * cmd_vel mode: while the world is frozen, the node's ~decisions equal those of dc::Controller
-    (the reference program) for the same map and poses (modes exactly, numbers to 1e-6), and
+    (the reference program) for the same map and poses, bit for bit, and
     ~resume false makes ~status 'paused' with every cmd_vel zero, ~resume true 'exploring' again;
   * move_base mode: both failed goals show up in the node's blacklist markers, and after
     ~clear_blacklist no region is blacklisted any more.
@@ -311,15 +311,10 @@ class World:
             node = decisions[10 * i:10 * i + 10]
             expected = [mode, heading, dist, gx, gy, fwd * a.frequency, turn * a.frequency]
             got = node[3:10]
-            # Mode exact; the rest to 1e-6 (rad, m, m/s, rad/s). Not bit for bit: the node's
-            # controller has built its belief from ~40 update windows and whole maps (which may
-            # arrive out of order with the windows), the reference from the final map alone, and
-            # their headings differ in the last digits the heading search refines (1e-7 rad,
-            # heading_objective.hpp): observed below 1e-7 rad and 1e-7 m, modes and goal
-            # distances equal. The cause is not pinned down (a warm and a cold dc::Controller
-            # agree bit for bit along simulated runs).
-            tolerances = [0.0, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6]
-            if any(abs(e - g) > t for e, g, t in zip(expected, got, tolerances)):
+            # Bit for bit: the node takes the map's float32 resolution as the decimal it stands
+            # for (0.1, as here), poses reach the reference as the node used them, and a
+            # controller warmed by update windows decides as a cold one fed the final map.
+            if expected != got:
                 return "robot %d: node decided %r, dc::Controller %r" % (i, got, expected)
         rospy.loginfo("fake world: node decisions equal dc::Controller's for %d robots: %s", n,
                       out.stdout.strip().replace("\n", " | "))

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "discoverage/control/motion_command.hpp"
+#include "discoverage/control/route.hpp"
 #include "discoverage/control/team_planner.hpp"
 #include "discoverage/core/belief_map.hpp"
 #include "discoverage/core/result.hpp"
@@ -123,6 +124,19 @@ class Controller {
   /// position outside the grid) change nothing. The span is valid until the next call.
   Result<std::span<const RobotCommand>> decide(std::span<const Pose> poses);
 
+  /// Commands that drive the robots at `poses` to `goals` [m, map frame] (goals[r] for robot r)
+  /// instead of exploring, e.g. back to their starts once exploration is complete: robot r
+  /// follows the geodesic path to its goal through the known traversable cells of the last
+  /// decide() (routeLeg(), the masks TeamPlanner kept), as a Cover decision whose heading is the
+  /// path's first leg and whose goal distance is that leg, so the dynamics slow down toward
+  /// corners and stop at the goal. Idle within `arrive_tolerance` [m] >= 0 of the goal, or when
+  /// the goal is off the grid or unreachable. Call it after decide() with the same poses.
+  /// Errors ("goals": no decide() yet, sizes that differ from the last decide(), a non-finite
+  /// goal or tolerance) change nothing. The span is valid until the next call.
+  Result<std::span<const RobotCommand>> commandsToward(std::span<const Pose> poses,
+                                                       std::span<const Vec2> goals,
+                                                       double arrive_tolerance);
+
   /// True when the last decide() found no reachable frontier cell in any robot's Voronoi cell:
   /// exploration is complete and the robots are covering (or idle).
   bool explorationComplete() const { return exploration_complete_; }
@@ -148,6 +162,8 @@ class Controller {
   /// the box, else from scratch.
   void syncBelief(int x0, int y0, int width, int height);
   void rebuildBelief();
+  /// commands_ from decisions_ for `poses` (the dynamics' command fields).
+  void fillCommands(std::span<const Pose> poses);
 
   ControllerConfig config_;
   std::unique_ptr<Strategy> strategy_;
@@ -163,6 +179,7 @@ class Controller {
   std::vector<double> headings_;
   std::vector<Decision> decisions_;
   std::vector<RobotCommand> commands_;
+  RouteScratch route_scratch_;
   bool exploration_complete_ = false;
 };
 
