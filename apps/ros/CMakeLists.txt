@@ -82,7 +82,7 @@ if(DISCOVERAGE_BUILD_TESTS)
       set_tests_properties(ros_office_${layout} PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
     endforeach()
     # Lock-step: the sim node and the explore node give `discoverage run`'s run of the office
-    # scenario with 3 unicycle robots, pose for pose (about a minute here).
+    # scenario with 3 unicycle robots, pose for pose (about 10 s here).
     add_test(NAME ros_lockstep_office
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_lockstep_test.sh
                      $<TARGET_FILE:discoverage_sim_node> $<TARGET_FILE:discoverage_explore_node>

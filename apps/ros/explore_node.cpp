@@ -48,9 +48,13 @@ struct Robot {
   dc_ros::Pose2D start;
   bool has_start = false;
   double last_heading = 0.0;  // integrator robots (goals mode) pass the previous heading
-  // Goals mode: the goal being driven to, and when the robot last came closer to it.
+  // Goals mode: the goal being driven to; the place the robot is being sent to (the goal, kept
+  // while new goals stay within goal_update_distance of it, also once a goal ended), and when
+  // the robot last came closer to that place.
   bool goal_active = false;
   double goal_x = 0.0, goal_y = 0.0;
+  bool tracking = false;
+  double track_x = 0.0, track_y = 0.0;
   double best_distance = 0.0;
   ros::Time last_progress;
   bool returning = false;
@@ -478,6 +482,13 @@ class ExploreNode {
     r.goal_active = true;
     r.goal_x = x;
     r.goal_y = y;
+    // A goal the stack reports reached without the robot getting there (it came within the
+    // stack's tolerance of a short look-ahead goal, say) is sent again and again: progress is
+    // measured toward the place, not per goal, so such a place is blacklisted in the end too.
+    if (r.tracking && std::hypot(x - r.track_x, y - r.track_y) < goal_tolerance_) return;
+    r.tracking = true;
+    r.track_x = x;
+    r.track_y = y;
     r.best_distance = std::hypot(x - r.pose.x, y - r.pose.y);
     r.last_progress = ros::Time::now();
   }
@@ -487,6 +498,7 @@ class ExploreNode {
     if (state == actionlib::SimpleClientGoalState::ABORTED ||
         state == actionlib::SimpleClientGoalState::REJECTED) {
       if (r.goal_active && !r.returning) blacklist(r, "aborted");
+      r.tracking = false;
     }
     if (state != actionlib::SimpleClientGoalState::PREEMPTED &&
         state != actionlib::SimpleClientGoalState::RECALLED)
@@ -509,20 +521,28 @@ class ExploreNode {
     if (c.mode == dc_ros::Mode::Idle) {
       if (r.goal_active) r.move_base->cancelGoal();
       r.goal_active = false;
+      r.tracking = false;
       return;
     }
     const ros::Time now = ros::Time::now();
-    if (r.goal_active) {
-      const double d = std::hypot(r.goal_x - r.pose.x, r.goal_y - r.pose.y);
+    if (r.tracking && c.mode != dc_ros::Mode::Explore) {
+      r.last_progress = now;  // a covering robot stands at its centroid: no failure
+    } else if (r.tracking) {
+      const double d = std::hypot(r.track_x - r.pose.x, r.track_y - r.pose.y);
       if (d < r.best_distance - 0.01) {  // [m] came closer: progress
         r.best_distance = d;
         r.last_progress = now;
       } else if ((now - r.last_progress).toSec() > progress_timeout_) {
+        r.goal_x = r.track_x;
+        r.goal_y = r.track_y;
         blacklist(r, "made no progress");
-        r.move_base->cancelGoal();
+        if (r.goal_active) r.move_base->cancelGoal();
         r.goal_active = false;
+        r.tracking = false;
         return;
       }
+    }
+    if (r.goal_active) {
       // Keep the running goal while the new one is near it: move_base replans on every new goal.
       if (std::hypot(c.clear_goal_x - r.goal_x, c.clear_goal_y - r.goal_y) < goal_tolerance_)
         return;

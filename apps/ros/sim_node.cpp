@@ -89,7 +89,7 @@ class SimNode {
     pnh_.param("max_iterations", max_iterations_, 0);
     pnh_.param("move_base", offer_move_base_, true);
     pnh_.param("goal_speed", goal_speed_, 0.5);
-    pnh_.param("goal_tolerance", goal_tolerance_, 0.1);
+    pnh_.param("goal_tolerance", goal_tolerance_, 0.02);
     std::string abort_text;
     pnh_.param<std::string>("abort_first_goal", abort_text, "");
     const std::vector<std::string> abort_first = dcros::splitNameList(abort_text);
@@ -324,7 +324,7 @@ class SimNode {
   std::string frame_, base_frame_, step_topic_;
   double rate_ = 10.0, map_period_ = 2.0, cmd_timeout_ = 0.5;
   bool lock_step_ = false, offer_move_base_ = true;
-  double goal_speed_ = 0.5, goal_tolerance_ = 0.1;  // [m/s], [m]
+  double goal_speed_ = 0.5, goal_tolerance_ = 0.02;  // [m/s], [m]
   int max_iterations_ = 0;  // lock-step: the world stops after this many steps (0: never)
   long cut_moves_ = 0, iteration_ = 0, updates_published_ = 0;
 };
