@@ -12,6 +12,7 @@
   <arg name="rviz" default="false"/>
   <arg name="max_linear_speed" default="0.2"/>      <!-- [m/s] -->
   <arg name="max_angular_speed" default="1.0"/>     <!-- [rad/s] -->
+  <arg name="lock_step" default="false"/>           <!-- decide once per sim_step (sim node) -->
   <node pkg="discoverage" type="discoverage_explore_node" name="discoverage_explore" output="screen">
     <param name="robots" value="$(arg robots)"/>
     <param name="controlled_robots" value="$(arg controlled_robots)"/>
@@ -33,6 +34,7 @@
     <param name="blacklist_radius" value="0.5"/>      <!-- [m] -->
     <param name="visualize" value="true"/>
     <param name="when_complete" value="stop"/>        <!-- stop, cover or return -->
+    <param name="lock_step" value="$(arg lock_step)"/>
     <rosparam param="strategy_parameters">{}</rosparam>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
