@@ -73,8 +73,9 @@ if(DISCOVERAGE_BUILD_TESTS)
       set_tests_properties(ros_explore_${mode} PROPERTIES TIMEOUT 180 RUN_SERIAL ON)
     endforeach()
     # The whole loop: the sim node on the bundled office with 3 robots and the explore node, one
-    # for the team or one per robot.
-    foreach(layout team per_robot goals)
+    # for the team or one per robot; goals to the sim node's move_base stand-ins; return_to_init
+    # under direct control.
+    foreach(layout team per_robot goals return)
       add_test(NAME ros_office_${layout}
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_office_test.sh
                        $<TARGET_FILE:discoverage_sim_node> $<TARGET_FILE:discoverage_explore_node>
