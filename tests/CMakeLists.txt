@@ -73,6 +73,7 @@ dc_add_test(sim_tests
     sim/coordinated_simulation_test.cpp
     sim/replay_test.cpp
     sim/make_simulation_test.cpp
+    sim/memory_estimate_test.cpp
   LIBS discoverage::sim)
 
 dc_add_test(study_tests

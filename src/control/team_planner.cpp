@@ -95,4 +95,23 @@ void TeamPlanner::decide(Strategy& strategy, std::span<Decision> decisions, Deci
   }
 }
 
+std::size_t TeamPlanner::memoryBytes() const {
+  return traversable_.capacityBytes() + blocking_.capacityBytes() + capacityBytes(own_cells_) +
+         capacityBytes(positions_) + capacityBytes(headings_) + dc::memoryBytes(field_) +
+         geodesic_scratch_.memoryBytes() + dc::memoryBytes(directions_) +
+         direction_scratch_.memoryBytes() + capacityBytes(partition_.cells) +
+         capacityBytes(partition_.offsets);
+}
+
+std::size_t TeamPlanner::estimateMemoryBytes(const GridGeometry& geometry, int robot_count,
+                                             DistanceMode mode) {
+  const auto n = static_cast<std::size_t>(geometry.cellCount());
+  const auto robots = static_cast<std::size_t>(std::max(robot_count, 1));
+  const std::size_t partition = 2 * (n / 16 + 1) * sizeof(int) + (robots + 1) * sizeof(int);
+  const std::size_t per_robot = 2 * (sizeof(int) + sizeof(Vec2) + sizeof(double));
+  return 2 * n + estimateFieldBytes(geometry) + GeodesicScratch::estimateMemoryBytes(geometry, mode) +
+         estimateDirectionFieldBytes(geometry) + DirectionScratch::estimateMemoryBytes(geometry) +
+         partition + robots * per_robot;
+}
+
 }  // namespace dc

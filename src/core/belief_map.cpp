@@ -143,4 +143,20 @@ bool BeliefMap::observe(int index, Knowledge k) {
   return true;
 }
 
+std::size_t BeliefMap::memoryBytes() const {
+  return knowledge_.capacityBytes() + unknown_neighbours_.capacityBytes() +
+         traversable_.capacityBytes() + inflated_.capacityBytes() + capacityBytes(frontier_pos_) +
+         frontier_mask_.capacityBytes() + capacityBytes(frontier_list_) +
+         capacityBytes(inflation_offsets_) + capacityBytes(changed_cells_);
+}
+
+std::size_t BeliefMap::estimateMemoryBytes(const GridGeometry& geometry,
+                                           std::size_t changes_per_round) {
+  const auto n = static_cast<std::size_t>(geometry.cellCount());
+  const std::size_t grids = n * (sizeof(Knowledge) + 4 * sizeof(std::uint8_t) + sizeof(int));
+  const std::size_t frontier = 2 * (n / 16 + 1) * sizeof(int);
+  const std::size_t changes = 2 * std::min(n, changes_per_round) * sizeof(int);
+  return grids + frontier + changes;
+}
+
 }  // namespace dc

@@ -511,4 +511,27 @@ Vec2 starTransform(const GridGeometry& geometry, Vec2 p, const GeodesicField& fi
   return p + d * firstSegmentDirection(geometry, p, directions, q_index);
 }
 
+std::size_t memoryBytes(const DirectionField& field) {
+  return field.first_corner.capacityBytes() + field.visible.capacityBytes() +
+         capacityBytes(field.reached);
+}
+
+std::size_t estimateDirectionFieldBytes(const GridGeometry& geometry) {
+  const auto n = static_cast<std::size_t>(geometry.cellCount());
+  return n * (sizeof(std::int32_t) + 1) + (n / 4) * sizeof(int);
+}
+
+std::size_t DirectionScratch::memoryBytes() const {
+  const Buffers& b = buffers_;
+  return capacityBytes(b.current) + capacityBytes(b.next) + capacityBytes(b.chain) +
+         b.codes_t.capacityBytes() + b.visible_t.capacityBytes();
+}
+
+std::size_t DirectionScratch::estimateMemoryBytes(const GridGeometry& geometry) {
+  const auto n = static_cast<std::size_t>(geometry.cellCount());
+  const auto side = static_cast<std::size_t>(geometry.width) + static_cast<std::size_t>(geometry.height);
+  const std::size_t transposed = n > detail::kCachedGridCells ? 2 * n : 0;
+  return transposed + 4 * side * sizeof(std::int32_t) + 2 * side * sizeof(Buffers::Interval);
+}
+
 }  // namespace dc

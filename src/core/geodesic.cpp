@@ -367,19 +367,27 @@ void restoreKeysAfter(const SearchResult& found, std::span<const int> settled, Q
   }
 }
 
+// The field's settle order: the search's, in grid indices. Unpadding after the search (rather
+// than the search also writing grid indices) saves a grid-sized buffer, 4 bytes per cell, at the
+// cost of one sequential pass over the settled cells, which the copy it replaces made anyway.
+void unpadOrder(std::span<const int> settled, bool vector_unpack, const Padding& pad,
+                std::vector<int>& order) {
+  order.resize(settled.size());
+  std::size_t first = 0;
+#if DC_GEODESIC_VECTOR_KERNELS
+  if (vector_unpack) first = avx512::unpadAll(pad, settled.data(), settled.size(), order.data());
+#endif
+  (void)vector_unpack;
+  for (std::size_t i = first; i < settled.size(); ++i) order[i] = unpad(pad, settled[i]);
+}
+
 // After a search that left the field in the keys: one pass writes the field and restores every
-// key, and the settle order is unpadded.
-void unpackField(const SearchResult& found, std::span<const int> settled, bool vector_unpack,
-                 std::uint64_t* keys, const Padding& pad, int h, float res, GeodesicField& out) {
+// key.
+void unpackField(const SearchResult& found, bool vector_unpack, std::uint64_t* keys,
+                 const Padding& pad, int h, float res, GeodesicField& out) {
   const std::uint32_t below =
       found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
   unpackAll(vector_unpack, keys, pad, h, unpacker(pad.w, res, below), out);
-  out.order.resize(found.settled);
-  std::size_t first = 0;
-#if DC_GEODESIC_VECTOR_KERNELS
-  if (vector_unpack) first = avx512::unpadAll(pad, settled.data(), found.settled, out.order.data());
-#endif
-  for (std::size_t i = first; i < found.settled; ++i) out.order[i] = unpad(pad, settled[i]);
 }
 
 void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
@@ -399,23 +407,22 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   Queue q = emptyQueue(scratch.buckets);
   seed(keys, q, pad, geometry, sources);
   if (scratch.settle_order.size() < n) scratch.settle_order.resize(n);
-  if (plan.write_as_settled && scratch.unpadded_order.size() < n) scratch.unpadded_order.resize(n);
   int* order = scratch.settle_order.data();
   const auto res = static_cast<float>(geometry.resolution);
   const FieldWriter writer{unpacker(w, res, ~std::uint32_t{0}), out.distance.data(),
-                           out.owner.data(), out.parent.data(), scratch.unpadded_order.data()};
+                           out.owner.data(), out.parent.data()};
   const SearchKernel kernel = resolveSearchKernel(scratch_handle.kernel);
   const SearchResult found = searchOn(kernel, plan.mode, keys, q, pad, order, writer, rule);
   const std::span<const int> settled(order, found.settled);
-  out.order.reserve(n);  // once: the order never needs more, and never reallocates again
+  // The vector unpack passes need AVX-512.
+  const bool vector_unpack = kernel == SearchKernel::Avx512;
   if (plan.write_as_settled) {
     restoreKeysAfter(found, settled, q, plan, traversable, pad, keys);
-    out.order.assign(scratch.unpadded_order.begin(),
-                     scratch.unpadded_order.begin() + static_cast<std::ptrdiff_t>(found.settled));
   } else {
-    // The vector unpack passes need AVX-512.
-    unpackField(found, settled, kernel == SearchKernel::Avx512, keys, pad, h, res, out);
+    unpackField(found, vector_unpack, keys, pad, h, res, out);
   }
+  out.order.reserve(n);  // once: the order never needs more, and never reallocates again
+  unpadOrder(settled, vector_unpack, pad, out.order);
   if (rule.flags != nullptr) clearTargetFlags(stop, pad, scratch);
   out.complete = found.stop_bucket < 0;
   out.reach = out.complete ? kInf : static_cast<float>(found.stop_bucket) * res;
@@ -588,6 +595,41 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
   for (std::size_t i = 0; i < n; ++i) dist[i] *= res;
   out.complete = unsettled == kInf;
   out.reach = unsettled * res;
+}
+
+std::size_t memoryBytes(const GeodesicField& field) {
+  return field.distance.capacityBytes() + field.owner.capacityBytes() +
+         field.parent.capacityBytes() + capacityBytes(field.order);
+}
+
+std::size_t estimateFieldBytes(const GridGeometry& geometry) {
+  const auto n = static_cast<std::size_t>(geometry.cellCount());
+  return n * (sizeof(float) + 2 * sizeof(std::int32_t) + sizeof(int));
+}
+
+std::size_t GeodesicScratch::memoryBytes() const {
+  const Buffers& b = buffers_;
+  std::size_t bytes = capacityBytes(b.settled) + capacityBytes(b.keys) +
+                      capacityBytes(b.keys_mask) + capacityBytes(b.settle_order) +
+                      capacityBytes(b.target_flags) +
+                      capacityBytes(b.nearest_target) + capacityBytes(b.source_cells) +
+                      capacityBytes(b.heap) + b.blocking.capacityBytes();
+  for (const auto& bucket : b.buckets) bytes += capacityBytes(bucket);
+  return bytes;
+}
+
+std::size_t GeodesicScratch::estimateMemoryBytes(const GridGeometry& geometry, DistanceMode mode) {
+  const auto w = static_cast<std::size_t>(geometry.width);
+  const auto h = static_cast<std::size_t>(geometry.height);
+  const std::size_t n = w * h;
+  const std::size_t padded = (w + 2) * (h + 2);
+  if (mode == DistanceMode::AnyAngle) {
+    // settled flags, blocking mask, target flags, and a heap reserved for every cell
+    return 3 * n + n * sizeof(Buffers::HeapEntry);
+  }
+  const std::size_t bucket = std::max<std::size_t>(16 * (w + h), 1024);
+  return padded * (sizeof(std::uint64_t) + 1) + n * (1 + sizeof(int)) +
+         4 * bucket * sizeof(std::int32_t);
 }
 
 }  // namespace dc

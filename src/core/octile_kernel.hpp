@@ -109,7 +109,6 @@ struct FieldWriter {
   float* dist;
   std::int32_t* owner;
   std::int32_t* parent;
-  int* order;  // unpadded settle order
 };
 
 struct SearchResult {

@@ -46,8 +46,7 @@ inline void unpackKey(const Unpacker& u, std::uint64_t k, int q, float* dist, st
   parent[q] = reached && move < 8u ? q - u.step[move] : -1;
 }
 
-inline void writeSettled(const FieldWriter& out, std::size_t i, int q, std::uint64_t k) {
-  out.order[i] = q;
+inline void writeSettled(const FieldWriter& out, int q, std::uint64_t k) {
   unpackKey(out.unpack, k, q, out.dist, out.owner, out.parent);
 }
 
@@ -146,7 +145,7 @@ SearchResult settleBuckets(std::uint64_t* keys, Queue& q, const Padding& pad, in
       if constexpr (kPrefetch) prefetchAhead(keys, W, bucket, count, i, tails);
       const std::uint64_t ku = keys[u];
       if (distanceBits(ku) < limits.cur_bits) continue;  // stale: settled in an earlier bucket
-      if constexpr (kWriteAsSettled) writeSettled(out, settled, unpad(pad, u), ku);
+      if constexpr (kWriteAsSettled) writeSettled(out, unpad(pad, u), ku);
       order[settled++] = static_cast<int>(u);
       relax.cell(u, ku, limits, tails);
     }

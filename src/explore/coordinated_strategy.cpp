@@ -133,4 +133,24 @@ void CoordinatedStrategy::decide(const TeamView& view, std::span<Decision> decis
   coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);
 }
 
+std::size_t CoordinatedStrategy::memoryBytes() const {
+  std::size_t bytes = geodesic_scratch_.memoryBytes() + direction_scratch_.memoryBytes() +
+                      capacityBytes(targets_) + capacityBytes(target_xy_) + capacityBytes(cost_) +
+                      capacityBytes(utility_);
+  for (const GeodesicField& f : fields_) bytes += dc::memoryBytes(f);
+  for (const DirectionField& d : directions_) bytes += dc::memoryBytes(d);
+  return bytes;
+}
+
+std::size_t CoordinatedStrategy::estimateMemoryBytes(const GridGeometry& geometry, int robot_count,
+                                                     DistanceMode mode) const {
+  if (robot_count < 2) return 0;
+  const auto robots = static_cast<std::size_t>(robot_count);
+  const std::size_t targets = 2 * (static_cast<std::size_t>(geometry.cellCount()) / 16 + 1);
+  return robots * (estimateFieldBytes(geometry) + estimateDirectionFieldBytes(geometry)) +
+         GeodesicScratch::estimateMemoryBytes(geometry, mode) +
+         DirectionScratch::estimateMemoryBytes(geometry) +
+         targets * (sizeof(int) + sizeof(Vec2) + sizeof(double) + robots * sizeof(double));
+}
+
 }  // namespace dc

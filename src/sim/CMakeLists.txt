@@ -3,6 +3,7 @@ discoverage_layer(sim
   SOURCES
   config.cpp
   experiment.cpp
+  memory_estimate.cpp
   motion.cpp
   replay.cpp
   simulation.cpp

@@ -80,6 +80,13 @@ class TeamPlanner {
 
   /// When on, computeFields() adds the durations of its stages to times() (also when decide()
   /// recomputes); off (the default) reads no clock.
+  /// Bytes of heap storage held now: masks, fields, their scratch and the partition.
+  std::size_t memoryBytes() const;
+  /// What memoryBytes() comes to for `robot_count` robots on `geometry` with `mode` distances,
+  /// assuming at most a sixteenth of the cells are frontier cells at once [bytes].
+  static std::size_t estimateMemoryBytes(const GridGeometry& geometry, int robot_count,
+                                         DistanceMode mode);
+
   void setTiming(bool on) { timing_ = on; }
   /// Stage durations accumulated since the last resetTimes().
   const PlannerTimes& times() const { return times_; }

@@ -59,7 +59,8 @@ struct CellBox {
 std::vector<Cell> diskOffsets(double radius, double resolution);
 
 /// A team's shared knowledge of the environment with incremental frontiers and traversability.
-/// Memory: about 9 bytes per cell. Not thread-safe for concurrent writes.
+/// Memory: 9 bytes per cell plus the frontier and change lists (memoryBytes). Not thread-safe for
+/// concurrent writes.
 class BeliefMap {
  public:
   BeliefMap() = default;
@@ -116,6 +117,14 @@ class BeliefMap {
   /// Smallest box containing every cell whose knowledge, frontier status or traversability changed
   /// since the last clearChanges(). Empty when nothing changed.
   const CellBox& changedBox() const { return changed_box_; }
+  /// Bytes of heap storage held now: the capacities of every grid and list.
+  std::size_t memoryBytes() const;
+  /// What memoryBytes() comes to on `geometry` during an exploration whose rounds change at most
+  /// `changes_per_round` cells, assuming at most a sixteenth of the cells are frontier cells at
+  /// once (lists grow by doubling, so capacities are counted at twice those sizes) [bytes].
+  static std::size_t estimateMemoryBytes(const GridGeometry& geometry,
+                                         std::size_t changes_per_round);
+
   /// Starts a new change report (keeps the capacity of the change list).
   void clearChanges() {
     changed_cells_.clear();

@@ -43,6 +43,12 @@ struct DirectionField {
   bool many_reached = false;  ///< the last field reached a quarter of the grid or more
 };
 
+/// Bytes of heap storage a direction field holds (capacities).
+std::size_t memoryBytes(const DirectionField& field);
+/// What memoryBytes() of a direction field computed on `geometry` comes to [bytes]: its two
+/// grids and its list of reached cells, which reserves room for a quarter of the grid.
+std::size_t estimateDirectionFieldBytes(const GridGeometry& geometry);
+
 /// Tuning of computeDirectionField.
 struct DirectionOptions {
   /// A source's visibility sweep stops following a wedge of rays after this many consecutive
@@ -61,6 +67,11 @@ class DirectionScratch {
   /// Whether the last call swept the octants whose columns run across rows on transposed grids
   /// (large grids), for tests.
   bool sweptTransposed() const { return buffers_.swept_transposed; }
+  /// Bytes of heap storage the buffers hold now (capacities).
+  std::size_t memoryBytes() const;
+  /// What memoryBytes() comes to on `geometry` [bytes]: the transposed codes and visibility of
+  /// grids over 2^16 cells, plus parent chains of up to 4 (width + height) cells.
+  static std::size_t estimateMemoryBytes(const GridGeometry& geometry);
 
  private:
   friend struct DirectionScratchAccess;  // src/core/direction_field.cpp

@@ -68,6 +68,12 @@ struct GeodesicField {
   float reach = std::numeric_limits<float>::infinity();
 };
 
+/// Bytes of heap storage a field holds (capacities of its grids and its order).
+std::size_t memoryBytes(const GeodesicField& field);
+/// What memoryBytes() of a field computed on `geometry` comes to: its three grids and its order,
+/// which reserves room for every cell [bytes].
+std::size_t estimateFieldBytes(const GridGeometry& geometry);
+
 /// Optional early end of a search (bounded computation), for users that only need the field out to
 /// a multiple of the distance to the nearest target of each source, e.g. a strategy whose frontier
 /// weights exp(-d^2 / 2 sigma^2) are negligible beyond a few sigma.
@@ -104,6 +110,14 @@ struct GeodesicScratch {
   /// benchmarks that compare kernels
   SearchKernel kernel = SearchKernel::Fastest;
 
+  /// Bytes of heap storage the buffers hold now (capacities).
+  std::size_t memoryBytes() const;
+  /// What memoryBytes() comes to after searches in `mode` on `geometry` [bytes]: the per-cell
+  /// buffers, plus the bucket queue of an Octile search, counted for wavefronts of up to
+  /// 16 (width + height) cells per bucket (a free square searched from its middle has about
+  /// 4 (width + height)).
+  static std::size_t estimateMemoryBytes(const GridGeometry& geometry, DistanceMode mode);
+
  private:
   friend struct GeodesicScratchAccess;  // src/core/geodesic.cpp
   struct Buffers {
@@ -120,7 +134,6 @@ struct GeodesicScratch {
     int keys_width = 0;   // Octile: grid size `keys` was built for
     int keys_height = 0;
     std::vector<int> settle_order;  // Octile: settle order being built (padded indices), grid-sized
-    std::vector<int> unpadded_order;  // Octile: the same order in grid indices, grid-sized
     std::vector<std::uint8_t> target_flags;  // GeodesicStop targets, padded layout (Octile) or plain
     std::vector<float> nearest_target;       // GeodesicStop: per source, nearest target so far
     std::vector<int> source_cells;           // GeodesicStop: per source, the cell containing it

@@ -23,6 +23,12 @@
 
 namespace dc {
 
+/// Bytes of heap storage a vector holds (capacity x element size).
+template <class T>
+std::size_t capacityBytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
 /// Dense 2-D array of T, width x height cells, row-major with row 0 at the bottom.
 template <class T>
 class Grid {
@@ -75,6 +81,8 @@ class Grid {
 
   T* data() { return data_.data(); }
   const T* data() const { return data_.data(); }
+  /// Bytes of heap storage the grid holds (its capacity, which reset() keeps).
+  std::size_t capacityBytes() const { return data_.capacity() * sizeof(T); }
   auto begin() { return data_.begin(); }
   auto end() { return data_.end(); }
   auto begin() const { return data_.begin(); }

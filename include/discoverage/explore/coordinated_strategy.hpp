@@ -64,6 +64,12 @@ class CoordinatedStrategy final : public Strategy {
   ParameterValues parameterValues() const override { return values_; }
   /// Contract (asserted): view.sensor_range > 0 when utility_range is 0.
   void decide(const TeamView& view, std::span<Decision> decisions) override;
+  /// The per-robot fields, their scratch and the cost table.
+  std::size_t memoryBytes() const override;
+  /// A geodesic and a direction field per robot (none for a lone robot, which uses the view's),
+  /// one scratch of each, and a cost table for up to a sixteenth of the cells as targets.
+  std::size_t estimateMemoryBytes(const GridGeometry& geometry, int robot_count,
+                                  DistanceMode mode) const override;
 
   /// The assignment of the last decide(), in the order it was made; each robot at most once,
   /// robots that got no target are absent.

@@ -130,6 +130,18 @@ class Strategy {
   virtual ParameterValues parameterValues() const { return {}; }
   /// Fills decisions[i] for every robot i (decisions.size() == view.robotCount()).
   virtual void decide(const TeamView& view, std::span<Decision> decisions) = 0;
+  /// Bytes of heap storage held for decide() beyond the shared view (grids and fields of its
+  /// own); by default 0, for strategies whose buffers grow only with the team and frontier size.
+  virtual std::size_t memoryBytes() const { return 0; }
+  /// What memoryBytes() comes to for `robot_count` robots on `geometry` with distances in `mode`,
+  /// before any decide() [bytes]; a strategy with per-cell buffers of its own must override both.
+  virtual std::size_t estimateMemoryBytes(const GridGeometry& geometry, int robot_count,
+                                          DistanceMode mode) const {
+    (void)geometry;
+    (void)robot_count;
+    (void)mode;
+    return 0;
+  }
 };
 
 }  // namespace dc

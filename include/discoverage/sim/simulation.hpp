@@ -115,6 +115,10 @@ class Simulation {
   int stallLimit() const { return stall_limit_; }
 
   /// Metrics of every iteration so far (index = iteration).
+  /// Bytes of heap storage the run holds now (capacities of its grids, fields, scratch, strategy
+  /// buffers and history): what estimateRunMemory (include/discoverage/sim/memory_estimate.hpp)
+  /// predicts. Defined in src/sim/memory_estimate.cpp.
+  std::size_t memoryBytes() const;
   const std::vector<IterationMetrics>& history() const { return history_; }
   /// Robot states of every iteration so far: robot r at iteration k is [k * robots + r].
   const std::vector<RobotState>& trajectory() const { return trajectory_; }

@@ -1,0 +1,39 @@
+#pragma once
+// The memory budget a run is checked against before anything large is allocated
+// (docs/reliability.md): the machine's physical memory, sizes as users write them ("4G"), and the
+// refusal message that names the estimate, the limit and the flag that raises it.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "discoverage/core/grid.hpp"
+#include "discoverage/sim/memory_estimate.hpp"
+
+namespace dc::io {
+
+/// Physical memory of this machine [bytes] (sysconf); 0 when the system does not say.
+std::uint64_t physicalMemoryBytes();
+
+/// Share of physical memory a run (or a batch's parallel runs together) may use by default.
+inline constexpr double kDefaultMemoryShare = 0.75;
+
+/// kDefaultMemoryShare of physical memory [bytes]; 0 (no limit) when that is unknown.
+std::uint64_t defaultMemoryBudget();
+
+/// A size as written on a command line or in a file: a number (whole or decimal, > 0) with an
+/// optional unit K, M, G or T (powers of 1024; "KiB", "KB", "k" and so on also accepted; "B" or no
+/// unit = bytes), e.g. "4G", "512M", "1.5G". Throws InputError naming `where` and what was
+/// expected otherwise.
+std::uint64_t parseMemorySize(std::string_view text, const std::string& where);
+
+/// A size for messages: "1.50 GiB", "512 MiB", "900 KiB", "12 B".
+std::string formatBytes(std::uint64_t bytes);
+
+/// Throws InputError(`what`, ...) when `estimate` [bytes] exceeds `budget` [bytes] (0 = no
+/// limit), saying the map size and team, the estimate, the limit and that `flag` raises it.
+void checkMemoryBudget(std::uint64_t estimate, std::uint64_t budget, std::int64_t width,
+                       std::int64_t height, int robots, const std::string& what,
+                       std::string_view flag);
+
+}  // namespace dc::io

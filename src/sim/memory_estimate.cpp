@@ -1,0 +1,46 @@
+#include "discoverage/sim/memory_estimate.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "discoverage/control/team_planner.hpp"
+#include "discoverage/core/belief_map.hpp"
+#include "discoverage/sim/simulation.hpp"
+
+namespace dc {
+namespace {
+
+// Capacity of a vector grown by push_back to `size` elements (libstdc++ and libc++ double it).
+std::uint64_t grownCapacity(std::uint64_t size) { return size == 0 ? 0 : std::bit_ceil(size); }
+
+}  // namespace
+
+MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& config,
+                                 const Strategy& strategy) {
+  const auto n = static_cast<std::uint64_t>(geometry.cellCount());
+  const int robots = config.starts.empty() ? config.robot_count : static_cast<int>(config.starts.size());
+  const auto team = static_cast<std::uint64_t>(std::max(robots, 1));
+  // A round changes at most what the robots' sensing disks cover.
+  const double reach = config.sensor_range / geometry.resolution + 1.0;
+  const double disk = std::min(static_cast<double>(n), 4.0 * reach * reach);
+  const auto changes = static_cast<std::size_t>(std::min(static_cast<double>(n), disk * static_cast<double>(team)));
+  const auto rounds = static_cast<std::uint64_t>(std::max(config.max_iterations, 0)) + 1;
+  MemoryEstimate e;
+  e.terms.push_back({"ground truth and its blocking mask", 2 * n});
+  e.terms.push_back({"belief map", BeliefMap::estimateMemoryBytes(geometry, changes)});
+  e.terms.push_back({"team planner (masks, fields, scratch)",
+                     TeamPlanner::estimateMemoryBytes(geometry, robots, config.distance_mode)});
+  e.terms.push_back({"strategy", strategy.estimateMemoryBytes(geometry, robots, config.distance_mode)});
+  e.terms.push_back({"history", grownCapacity(rounds) * sizeof(IterationMetrics) +
+                                    grownCapacity(rounds * team) * sizeof(RobotState)});
+  return e;
+}
+
+std::size_t Simulation::memoryBytes() const {
+  return truth_.cells.capacityBytes() + truth_blocking_.capacityBytes() + belief_.memoryBytes() +
+         planner_.memoryBytes() + strategy_->memoryBytes() + capacityBytes(history_) +
+         capacityBytes(trajectory_) + capacityBytes(robots_) + capacityBytes(decisions_);
+}
+
+}  // namespace dc

@@ -1,0 +1,91 @@
+// estimateRunMemory against what a constructed run holds (Simulation::memoryBytes, capacities of
+// every big structure): never below the largest amount seen over the steps of a run, and not far
+// above it (within 1.5x), for each strategy, team size and distance mode.
+
+#include "discoverage/sim/memory_estimate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "discoverage/explore/registry.hpp"
+#include "discoverage/sim/experiment.hpp"
+#include "test_maps.hpp"
+
+namespace dc {
+namespace {
+
+// A map of w x h cells of 0.1 m with seeded random blocks of `density` (obstacles only where the
+// mask says so, so a density of 0 is a free room).
+TruthMap blocksMap(int w, int h, double density, std::uint32_t seed) {
+  const Grid<std::uint8_t> mask = test::randomMask(w, h, density, seed);
+  TruthMap m{GridGeometry{w, h, 0.1, {0.0, 0.0}}, Grid<Truth>(w, h, Truth::Free)};
+  for (int i = 0; i < mask.size(); ++i) m.cells[i] = mask[i] ? Truth::Obstacle : Truth::Free;
+  return m;
+}
+
+struct Case {
+  std::string strategy;
+  int robots;
+  DistanceMode mode;
+  int size;
+  double density;
+};
+
+void expectEstimateCovers(const Case& c) {
+  SCOPED_TRACE(c.strategy + " robots " + std::to_string(c.robots) + " size " +
+               std::to_string(c.size) + " density " + std::to_string(c.density));
+  SimConfig config;
+  config.strategy = c.strategy;
+  config.robot_count = c.robots;
+  config.distance_mode = c.mode;
+  // A long range explores much of the map within the iterations run, so the fields go from
+  // bounded and sparse to large.
+  config.sensor_range = 6.0;
+  config.speed = 0.5;
+  config.max_iterations = 150;
+  const TruthMap truth = blocksMap(c.size, c.size, c.density, 7);
+  auto strategy = makeStrategy(c.strategy, {});
+  ASSERT_TRUE(strategy.ok());
+  const MemoryEstimate estimate = estimateRunMemory(truth.geometry, config, *strategy.value());
+  auto made = makeSimulation(truth, config);
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  Simulation& sim = *made.value();
+  std::size_t most = sim.memoryBytes();
+  while (sim.step()) most = std::max(most, sim.memoryBytes());
+  ::testing::Test::RecordProperty("estimate_over_held_" + c.strategy + std::to_string(c.robots),
+                 std::to_string(static_cast<double>(estimate.total()) / static_cast<double>(most)));
+  EXPECT_GE(estimate.total(), most);
+  EXPECT_LE(static_cast<double>(estimate.total()), 1.5 * static_cast<double>(most));
+}
+
+TEST(MemoryEstimate, CoversWhatARunHoldsAndNotFarMore) {
+  for (const Case& c : {Case{"discoverage", 1, DistanceMode::Octile, 300, 0.0},
+                        Case{"discoverage", 4, DistanceMode::Octile, 300, 0.15},
+                        Case{"mindist", 4, DistanceMode::Octile, 300, 0.0},
+                        Case{"coordinated", 4, DistanceMode::Octile, 300, 0.1},
+                        Case{"coordinated", 1, DistanceMode::Octile, 200, 0.0},
+                        Case{"discoverage", 2, DistanceMode::AnyAngle, 100, 0.1}})
+    expectEstimateCovers(c);
+}
+
+TEST(MemoryEstimate, GrowsWithTheMapAndForCoordinatedWithTheTeam) {
+  SimConfig config;
+  auto discoverage = makeStrategy("discoverage", {});
+  auto coordinated = makeStrategy("coordinated", {});
+  ASSERT_TRUE(discoverage.ok() && coordinated.ok());
+  const GridGeometry small{1000, 1000, 0.1, {0.0, 0.0}};
+  const GridGeometry large{2000, 2000, 0.1, {0.0, 0.0}};
+  const auto a = estimateRunMemory(small, config, *discoverage.value()).total();
+  const auto b = estimateRunMemory(large, config, *discoverage.value()).total();
+  EXPECT_GT(b, 3 * a);
+  config.robot_count = 4;
+  const auto shared = estimateRunMemory(large, config, *discoverage.value()).total();
+  const auto own = estimateRunMemory(large, config, *coordinated.value()).total();
+  // Four fields of their own cost more than the shared one.
+  EXPECT_GT(own, shared + 4 * estimateFieldBytes(large));
+}
+
+}  // namespace
+}  // namespace dc
