@@ -50,6 +50,7 @@ dc_add_test(io_tests
     io/batch_output_test.cpp
     io/comparison_table_test.cpp
     io/registered_strategy_test.cpp
+    io/memory_budget_test.cpp
   LIBS discoverage::io)
 
 dc_add_test(explore_tests

@@ -13,10 +13,12 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "report_plots.hpp"
+#include "discoverage/explore/registry.hpp"
 #include "discoverage/io/batch_output.hpp"
 #include "discoverage/io/batch_report.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/map_loader.hpp"
+#include "discoverage/io/memory_budget.hpp"
 #include "discoverage/io/read_file.hpp"
 #include "discoverage/io/sweep.hpp"
 #include "discoverage/study/statistics.hpp"
@@ -25,7 +27,7 @@ namespace dc::app {
 namespace {
 
 struct BatchOptions {
-  std::string sweep, out, shard;
+  std::string sweep, out, shard, memory_limit;
   int jobs = 0;
   bool resume = false, quiet = false;
 };
@@ -85,10 +87,33 @@ int executeBatch(const BatchOptions& o) {
   const int jobs =
       o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 
-  std::vector<TruthMap> maps;
-  for (const auto& path : sweep.map_paths) maps.push_back(io::loadMap(path));
   const std::vector<RunSpec> all = expandSweep(sweep.spec);
   const std::vector<RunSpec> mine = shardRuns(all, shard);
+  // Every worker holds one run: `jobs` runs of the largest kind on a map must fit the budget
+  // together, checked from each map's declared size before its cells are decoded and again on
+  // the loaded map.
+  const std::uint64_t budget = o.memory_limit.empty() ? io::defaultMemoryBudget()
+                                                      : io::parseMemorySize(o.memory_limit, "--memory-limit");
+  const int at_once = std::max(1, std::min(jobs, static_cast<int>(mine.size())));
+  auto checkMap = [&](std::size_t map, const GridGeometry& geometry, const std::string& name) {
+    for (const RunSpec& r : mine) {
+      if (static_cast<std::size_t>(r.map) != map) continue;
+      const SimConfig config = runConfig(sweep.spec, r);
+      Result<std::unique_ptr<Strategy>> strategy =
+          makeStrategy(config.strategy, config.strategy_parameters);
+      if (!strategy) continue;  // reported as the run's outcome
+      io::checkRunMemory(geometry, config, *strategy.value(), budget, at_once, name,
+                         "--memory-limit");
+    }
+  };
+  std::vector<TruthMap> maps;
+  for (std::size_t i = 0; i < sweep.map_paths.size(); ++i) {
+    const std::string name = sweep.map_paths[i].string();
+    maps.push_back(io::loadMap(sweep.map_paths[i], [&](std::int64_t w, std::int64_t h) {
+      checkMap(i, io::declaredGeometry(w, h), name);
+    }));
+    checkMap(i, maps.back().geometry, name);
+  }
 
   const io::BatchLock lock(o.out);  // held until the batch and its report are written
   if (!lock.held())
@@ -223,6 +248,10 @@ std::function<int()> addBatchCommands(CLI::App& app) {
                     "Run only slice K of N (1-based), runs with index mod N = K - 1");
   batch->add_flag("--resume", b->resume,
                   "Continue the batch in --out: skip finished runs, redo the rest");
+  batch->add_option("--memory-limit", b->memory_limit,
+                    "Refuse a sweep whose --jobs parallel runs need more than SIZE together by "
+                    "estimate, e.g. 8G (default: 75 % of physical memory)")
+      ->type_name("SIZE");
   batch->add_flag("--quiet,-q", b->quiet, "No progress line and no summary");
 
   auto m = std::make_shared<MergeOptions>();

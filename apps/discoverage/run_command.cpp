@@ -14,6 +14,7 @@
 #include "discoverage/explore/registry.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/map_loader.hpp"
+#include "discoverage/io/memory_budget.hpp"
 #include "discoverage/io/run_output.hpp"
 #include "discoverage/io/scenario.hpp"
 #include "discoverage/sim/experiment.hpp"
@@ -55,6 +56,7 @@ struct RunOptions {
   std::vector<std::string> values = std::vector<std::string>(std::size(kFlagKeys));
   std::vector<std::string> params, sets;
   std::string out;
+  std::string memory_limit;
   bool out_given = false;
   bool overwrite = false;
   bool quiet = false;
@@ -106,8 +108,18 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   Result<std::unique_ptr<Strategy>> strategy = makeStrategy(c.strategy, c.strategy_parameters);
   if (!strategy) throw io::InputError("strategy", strategy.error().message);
 
+  // The map's declared size is checked against the memory budget before its cells are decoded,
+  // and the loaded map (with its resolution) once more before the run allocates anything.
+  const std::uint64_t budget = o.memory_limit.empty() ? io::defaultMemoryBudget()
+                                                      : io::parseMemorySize(o.memory_limit, "--memory-limit");
+  const std::string map_name = scenario.map_path.string();
+  const Strategy& deciding = *strategy.value();
+  TruthMap truth = io::loadMap(scenario.map_path, [&](std::int64_t w, std::int64_t h) {
+    io::checkRunMemory(io::declaredGeometry(w, h), c, deciding, budget, 1, map_name, "--memory-limit");
+  });
+  io::checkRunMemory(truth.geometry, c, deciding, budget, 1, map_name, "--memory-limit");
   Result<std::unique_ptr<Simulation>> made =
-      makeSimulation(io::loadMap(scenario.map_path), c, std::move(strategy).value());
+      makeSimulation(std::move(truth), c, std::move(strategy).value());
   if (!made) {
     const Error& e = made.error();
     throw io::InputError(e.where == "starts" ? scenario.map_path.string() : e.where, e.message);
@@ -192,6 +204,10 @@ std::function<int()> addRunCommand(CLI::App& app) {
   cmd->add_flag("--overwrite", opts->overwrite,
                 "Replace the run in --out (or the scenario's output.dir); without it, a directory holding "
                 "an earlier run is an error");
+  cmd->add_option("--memory-limit", opts->memory_limit,
+                  "Refuse a run whose estimated memory exceeds SIZE, e.g. 4G or 512M (default: 75 % of "
+                  "physical memory)")
+      ->type_name("SIZE");
   cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success");
   auto render = addRunRenderOptions(cmd);
   return [cmd, opts, render] { return execute(cmd, *opts, *render); };

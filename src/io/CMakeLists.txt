@@ -33,6 +33,7 @@ discoverage_layer(io
   batch_report.cpp
   comparison_table.cpp
   config_yaml.cpp
+  memory_budget.cpp
   run_output.cpp
   run_reader.cpp
   scenario.cpp

@@ -9,12 +9,12 @@
 
 namespace dc::io {
 
-TruthMap loadMap(const std::filesystem::path& path) {
+TruthMap loadMap(const std::filesystem::path& path, const SizeCheck& check) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; });
-  if (ext == ".yaml" || ext == ".yml") return loadRosMapFile(path).map;
-  if (ext == ".txt") return loadTextMapFile(path);
+  if (ext == ".yaml" || ext == ".yml") return loadRosMapFile(path, check).map;
+  if (ext == ".txt") return loadTextMapFile(path, check);
   throw InputError(path.string(),
                    "unsupported map file extension '" + ext +
                        "': expected .yaml/.yml (map_server map) or .txt (text map)");

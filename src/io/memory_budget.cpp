@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -67,17 +68,30 @@ std::string formatBytes(std::uint64_t bytes) {
   return text;
 }
 
-void checkMemoryBudget(std::uint64_t estimate, std::uint64_t budget, std::int64_t width,
-                       std::int64_t height, int robots, const std::string& what,
-                       std::string_view flag) {
-  if (budget == 0 || estimate <= budget) return;
-  throw InputError(what, "a run on " + std::to_string(width) + " x " + std::to_string(height) +
-                             " cells with " + std::to_string(robots) +
-                             (robots == 1 ? " robot" : " robots") + " needs about " +
+void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const Strategy& strategy,
+                    std::uint64_t budget, int runs_at_once, const std::string& what,
+                    std::string_view flag) {
+  if (budget == 0) return;
+  const std::uint64_t one = estimateRunMemory(geometry, config, strategy).total();
+  const std::uint64_t estimate = one * static_cast<std::uint64_t>(std::max(runs_at_once, 1));
+  if (estimate <= budget) return;
+  const int robots = config.starts.empty() ? config.robot_count : static_cast<int>(config.starts.size());
+  const std::string runs = runs_at_once > 1 ? std::to_string(runs_at_once) + " parallel runs" : "a run";
+  throw InputError(what, runs + " on " + std::to_string(geometry.width) + " x " +
+                             std::to_string(geometry.height) + " cells with " +
+                             std::to_string(robots) + (robots == 1 ? " robot" : " robots") +
+                             " need" + (runs_at_once > 1 ? "" : "s") + " about " +
                              formatBytes(estimate) + " (estimate), more than the memory limit " +
                              formatBytes(budget) + "; raise the limit with " + std::string(flag) +
                              " SIZE (e.g. " + std::string(flag) + " " +
-                             std::to_string(estimate / 1073741824 + 1) + "G) or use a smaller map");
+                             std::to_string(estimate / 1073741824 + 1) + "G)" +
+                             (runs_at_once > 1 ? ", run fewer jobs at once (--jobs)" : "") +
+                             " or use a smaller map");
+}
+
+GridGeometry declaredGeometry(std::int64_t width, std::int64_t height) {
+  // Resolution 1 km: every sensing disk is a few cells, the smallest change list there is.
+  return GridGeometry{static_cast<int>(width), static_cast<int>(height), 1000.0, {0.0, 0.0}};
 }
 
 }  // namespace dc::io

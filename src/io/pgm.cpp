@@ -79,7 +79,8 @@ std::uint8_t rescale(std::int64_t v, std::int64_t maxval) {
 
 }  // namespace
 
-Image8 decodePgm(std::span<const std::uint8_t> bytes, const std::string& name) {
+Image8 decodePgm(std::span<const std::uint8_t> bytes, const std::string& name,
+                 const SizeCheck& check) {
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
     std::string got = bytes.size() >= 2 ? describe(bytes[0]) + " " + describe(bytes[1]) : "end of file";
     throw InputError(name, "bad PGM magic: expected \"P5\" (binary) or \"P2\" (ASCII) graymap, got " +
@@ -101,6 +102,7 @@ Image8 decodePgm(std::span<const std::uint8_t> bytes, const std::string& name) {
   if (width * height > kMaxCells)
     cur.fail("image size " + std::to_string(width) + " x " + std::to_string(height) +
              " exceeds the limit of " + std::to_string(kMaxCells) + " pixels");
+  if (check) check(width, height);
   const std::int64_t maxval = cur.readUnsigned("maxval", 65535);
   if (maxval < 1 || maxval > 255)
     cur.fail("maxval " + std::to_string(maxval) +

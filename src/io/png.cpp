@@ -101,7 +101,8 @@ bool isPng(std::span<const std::uint8_t> bytes) {
   return bytes.size() >= 8 && png_sig_cmp(bytes.data(), 0, 8) == 0;
 }
 
-Image8 decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
+Image8 decodePng(std::span<const std::uint8_t> bytes, const std::string& name,
+                 const SizeCheck& check) {
   if (!isPng(bytes)) throw InputError(name, "not a PNG file (bad signature)");
   // IHDR must be the first chunk; checking its size here rejects huge images even when the file
   // is cut short before libpng would look at the dimensions.
@@ -114,6 +115,9 @@ Image8 decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
     if (w * h > static_cast<std::uint64_t>(kMaxCells))
       throw InputError(name, "image size " + std::to_string(w) + " x " + std::to_string(h) +
                                  " exceeds the limit of " + std::to_string(kMaxCells) + " pixels");
+    if (check) check(static_cast<std::int64_t>(w), static_cast<std::int64_t>(h));
+  } else {
+    // Without IHDR first libpng rejects the file before reading any pixel.
   }
   std::vector<std::uint8_t> pixels;
   std::vector<png_bytep> rows;

@@ -78,9 +78,10 @@ TruthMap rosImageToTruthMap(const Image8& image, const RosMapMetadata& metadata)
   return map;
 }
 
-Image8 decodeImage(std::span<const std::uint8_t> bytes, const std::string& name) {
-  if (isPng(bytes)) return decodePng(bytes, name);
-  if (bytes.size() >= 2 && bytes[0] == 'P') return decodePgm(bytes, name);
+Image8 decodeImage(std::span<const std::uint8_t> bytes, const std::string& name,
+                   const SizeCheck& check) {
+  if (isPng(bytes)) return decodePng(bytes, name, check);
+  if (bytes.size() >= 2 && bytes[0] == 'P') return decodePgm(bytes, name, check);
   throw InputError(name, "unsupported image format: expected a PGM (P2/P5) or PNG file");
 }
 

@@ -198,7 +198,7 @@ std::string formatRosMapYaml(const RosMapMetadata& m) {
   return out;
 }
 
-RosMap loadRosMapFile(const std::filesystem::path& yaml_path) {
+RosMap loadRosMapFile(const std::filesystem::path& yaml_path, const SizeCheck& check) {
   const std::string name = yaml_path.string();
   RosMap result;
   result.metadata = parseRosMapYaml(readFileText(yaml_path), name);
@@ -212,7 +212,7 @@ RosMap loadRosMapFile(const std::filesystem::path& yaml_path) {
     throw InputError(name, "cannot read the image '" + result.metadata.image + "' named here: " +
                                e.what());
   }
-  const Image8 decoded = decodeImage(bytes, result.image_path.string());
+  const Image8 decoded = decodeImage(bytes, result.image_path.string(), check);
   result.map = rosImageToTruthMap(decoded, result.metadata);
   return result;
 }

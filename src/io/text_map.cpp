@@ -36,7 +36,8 @@ struct Row {
 
 }  // namespace
 
-TruthMap parseTextMap(std::string_view text, const std::string& name) {
+TruthMap parseTextMap(std::string_view text, const std::string& name,
+                      const SizeCheck& check) {
   std::optional<double> resolution;
   std::optional<Vec2> origin;
   std::vector<Row> rows;
@@ -119,6 +120,7 @@ TruthMap parseTextMap(std::string_view text, const std::string& name) {
 
   const int w = static_cast<int>(rows.front().text.size());
   const int h = static_cast<int>(rows.size());
+  if (check) check(w, h);
   TruthMap map{GridGeometry{w, h, resolution.value_or(1.0), origin.value_or(Vec2{})},
                Grid<Truth>(w, h, Truth::Free)};
   for (int r = 0; r < h; ++r) {
@@ -132,8 +134,8 @@ TruthMap parseTextMap(std::string_view text, const std::string& name) {
   return map;
 }
 
-TruthMap loadTextMapFile(const std::filesystem::path& path) {
-  return parseTextMap(readFileText(path), path.string());
+TruthMap loadTextMapFile(const std::filesystem::path& path, const SizeCheck& check) {
+  return parseTextMap(readFileText(path), path.string(), check);
 }
 
 std::string formatTextMap(const TruthMap& map) {

@@ -90,6 +90,20 @@ TEST(Pgm, RejectsMalformedHeaderFields) {
                    {"nan.pgm:1", "expected pixel value"});
 }
 
+TEST(Pgm, SizeCheckSeesTheDeclaredSizeBeforeThePixels) {
+  std::int64_t seen = 0;
+  // No pixel data at all: the check's error comes first.
+  expectInputError(
+      [&] {
+        decodePgm(bytesOf("P5\n16384 16384\n255\n"), "bomb.pgm", [&](std::int64_t w, std::int64_t h) {
+          seen = w * h;
+          throw InputError("budget", "too large for the budget");
+        });
+      },
+      {"too large for the budget"});
+  EXPECT_EQ(seen, std::int64_t{1} << 28);
+}
+
 TEST(Pgm, RejectsHugeDeclaredSizeBeforeAllocating) {
   expectInputError([] { decodePgm(bytesOf("P5\n100000 100000\n255\n"), "huge.pgm"); },
                    {"huge.pgm:2", "100000 x 100000", "exceeds the limit"});

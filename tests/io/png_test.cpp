@@ -96,5 +96,34 @@ TEST(Png, RejectsHugeDeclaredSize) {
                    {"huge.png", "20000 x 20000", "exceeds the limit"});
 }
 
+TEST(Png, SizeCheckRefusesFromTheHeaderBeforeDecoding) {
+  // 16384 x 16384 pixels (the cell limit exactly) in the header, a wrong IHDR CRC and no image
+  // data: libpng would call that invalid, so the check's own error shows nothing was decoded.
+  const auto small = encodePng(spec(1, 1, PNG_COLOR_TYPE_GRAY, 8, {0}));
+  std::vector<std::uint8_t> bytes(small.begin(), small.begin() + 33);
+  const std::uint32_t size = 16384;
+  for (int k = 0; k < 2; ++k)
+    for (int b = 0; b < 4; ++b)
+      bytes[16 + 4 * k + b] = static_cast<std::uint8_t>(size >> (24 - 8 * b));
+  std::int64_t seen_w = 0, seen_h = 0;
+  const SizeCheck refuse = [&](std::int64_t w, std::int64_t h) {
+    seen_w = w;
+    seen_h = h;
+    throw InputError("budget", "too large for the budget");
+  };
+  expectInputError([&] { decodePng(bytes, "bomb.png", refuse); }, {"too large for the budget"});
+  EXPECT_EQ(seen_w, 16384);
+  EXPECT_EQ(seen_h, 16384);
+  // A check that accepts changes nothing.
+  const auto ok = encodePng(spec(2, 3, PNG_COLOR_TYPE_GRAY, 8, std::vector<std::uint8_t>(6, 9)));
+  const Image8 image = decodePng(ok, "ok.png", [&](std::int64_t w, std::int64_t h) {
+    seen_w = w;
+    seen_h = h;
+  });
+  EXPECT_EQ(image.width, 2);
+  EXPECT_EQ(seen_w, 2);
+  EXPECT_EQ(seen_h, 3);
+}
+
 }  // namespace
 }  // namespace dc::io

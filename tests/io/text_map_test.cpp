@@ -32,6 +32,20 @@ TEST(TextMap, ParsesHeaderCommentsAndRows) {
   EXPECT_EQ(m.cells.at(0, 0), Truth::Obstacle);
 }
 
+TEST(TextMap, SizeCheckSeesTheSizeBeforeTheGridIsBuilt) {
+  std::int64_t seen_w = 0, seen_h = 0;
+  const TruthMap m = parseTextMap("...\n.#.\n", "t.txt", [&](std::int64_t w, std::int64_t h) {
+    seen_w = w;
+    seen_h = h;
+  });
+  EXPECT_EQ(m.cells.width(), 3);
+  EXPECT_EQ(seen_w, 3);
+  EXPECT_EQ(seen_h, 2);
+  EXPECT_THROW(parseTextMap("..\n", "t.txt",
+                            [](std::int64_t, std::int64_t) { throw InputError("b", "refused"); }),
+               InputError);
+}
+
 TEST(TextMap, DefaultsWithoutHeader) {
   const TruthMap m = parseTextMap("..\n.#\n", "d.txt");
   EXPECT_EQ(m.geometry, (GridGeometry{2, 2, 1.0, {0.0, 0.0}}));

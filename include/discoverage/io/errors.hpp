@@ -2,6 +2,7 @@
 // Exceptions thrown at the io boundary and the size limits that guard every loader.
 
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +11,12 @@ namespace dc::io {
 /// Largest map or image accepted by any loader, in cells (pixels): 2^28 (268 million cells,
 /// e.g. 16384 x 16384). Declared sizes above this are rejected before anything is allocated.
 inline constexpr std::int64_t kMaxCells = std::int64_t{1} << 28;
+
+/// Called by a loader with the declared width and height [cells] of a map or image, after the
+/// kMaxCells check and before any cell or pixel memory is allocated or any pixel decoded; it may
+/// throw InputError to refuse the size (apps refuse a map a run on which would not fit in the
+/// memory budget, include/discoverage/io/memory_budget.hpp). Empty: no check.
+using SizeCheck = std::function<void(std::int64_t width, std::int64_t height)>;
 
 /// Largest file any loader reads [bytes]: 1 GiB.
 inline constexpr std::int64_t kMaxFileBytes = std::int64_t{1} << 30;

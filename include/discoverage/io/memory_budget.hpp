@@ -30,10 +30,18 @@ std::uint64_t parseMemorySize(std::string_view text, const std::string& where);
 /// A size for messages: "1.50 GiB", "512 MiB", "900 KiB", "12 B".
 std::string formatBytes(std::uint64_t bytes);
 
-/// Throws InputError(`what`, ...) when `estimate` [bytes] exceeds `budget` [bytes] (0 = no
-/// limit), saying the map size and team, the estimate, the limit and that `flag` raises it.
-void checkMemoryBudget(std::uint64_t estimate, std::uint64_t budget, std::int64_t width,
-                       std::int64_t height, int robots, const std::string& what,
-                       std::string_view flag);
+/// Throws InputError(`what`, ...) when `runs_at_once` runs of `config`, deciding with `strategy`, on
+/// a map of `geometry` would together need more than `budget` [bytes] (0 = no limit) by
+/// estimateRunMemory. The message names the map size and team, the estimate, the limit and that
+/// `flag` raises it, e.g. "a run on 16384 x 16384 cells with 4 robots needs about 13.4 GiB
+/// (estimate), more than the memory limit 4.00 GiB; raise the limit with --memory-limit SIZE".
+void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const Strategy& strategy,
+                    std::uint64_t budget, int runs_at_once, const std::string& what,
+                    std::string_view flag);
+
+/// The geometry checkRunMemory is given for a map of a declared size before it is loaded: the
+/// resolution is not known yet (an image's YAML gives it), so a coarse one is taken, under which
+/// the estimate is lowest; the check on the loaded map then never accepts less.
+GridGeometry declaredGeometry(std::int64_t width, std::int64_t height);
 
 }  // namespace dc::io

@@ -12,13 +12,16 @@
 #include <string>
 #include <vector>
 
+#include "discoverage/io/errors.hpp"
 #include "discoverage/io/image.hpp"
 
 namespace dc::io {
 
 /// Decodes a PGM image from memory; `name` is used in error messages. Returns a 1-channel image.
 /// Throws InputError (with the header line where it applies) on any malformed input.
-Image8 decodePgm(std::span<const std::uint8_t> bytes, const std::string& name);
+/// `check` sees the declared size before the pixels are allocated or read (and may refuse it).
+Image8 decodePgm(std::span<const std::uint8_t> bytes, const std::string& name,
+                 const SizeCheck& check = {});
 
 /// Reads and decodes the PGM file at `path` (throws InputError naming the path).
 Image8 loadPgmFile(const std::filesystem::path& path);

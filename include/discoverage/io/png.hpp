@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 
+#include "discoverage/io/errors.hpp"
 #include "discoverage/io/image.hpp"
 
 namespace dc::io {
@@ -20,9 +21,11 @@ bool isPng(std::span<const std::uint8_t> bytes);
 
 /// Decodes a PNG image from memory; `name` is used in error messages. The result has 1 (gray),
 /// 2 (gray + alpha), 3 (RGB) or 4 (RGBA) channels. Images with more than kMaxCells pixels are
-/// rejected from the header, before any pixel memory is allocated. Throws InputError on any
-/// corrupt, truncated or unsupported input.
-Image8 decodePng(std::span<const std::uint8_t> bytes, const std::string& name);
+/// rejected from the header, before any pixel memory is allocated; so is a size `check` refuses
+/// (called with the header's size before libpng starts). Throws InputError on any corrupt,
+/// truncated or unsupported input.
+Image8 decodePng(std::span<const std::uint8_t> bytes, const std::string& name,
+                 const SizeCheck& check = {});
 
 /// Reads and decodes the PNG file at `path` (throws InputError naming the path).
 Image8 loadPngFile(const std::filesystem::path& path);

@@ -25,6 +25,7 @@
 #include <string>
 #include <string_view>
 
+#include "discoverage/io/errors.hpp"
 #include "discoverage/core/cell_state.hpp"
 #include "discoverage/core/geometry.hpp"
 #include "discoverage/io/image.hpp"
@@ -71,10 +72,11 @@ Truth classifyRosPixel(const std::uint8_t* pixel, int channels, const RosMapMeta
 TruthMap rosImageToTruthMap(const Image8& image, const RosMapMetadata& metadata);
 
 /// Decodes a PGM (P2/P5) or PNG image, chosen by the leading bytes, not by the file name.
-Image8 decodeImage(std::span<const std::uint8_t> bytes, const std::string& name);
+Image8 decodeImage(std::span<const std::uint8_t> bytes, const std::string& name,
+                   const SizeCheck& check = {});
 
 /// Loads a map_server map: reads the YAML at `yaml_path`, then the image it names. Throws
 /// InputError (naming the YAML or the image file) if anything is missing or malformed.
-RosMap loadRosMapFile(const std::filesystem::path& yaml_path);
+RosMap loadRosMapFile(const std::filesystem::path& yaml_path, const SizeCheck& check = {});
 
 }  // namespace dc::io

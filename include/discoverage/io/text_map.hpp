@@ -19,16 +19,18 @@
 #include <string>
 #include <string_view>
 
+#include "discoverage/io/errors.hpp"
 #include "discoverage/core/cell_state.hpp"
 
 namespace dc::io {
 
 /// Parses a text map; `name` is used in error messages. Throws InputError (with line and, for a
 /// bad character, column) on malformed input or when the map exceeds kMaxCells.
-TruthMap parseTextMap(std::string_view text, const std::string& name);
+TruthMap parseTextMap(std::string_view text, const std::string& name,
+                      const SizeCheck& check = {});
 
 /// Reads and parses the text map at `path`.
-TruthMap loadTextMapFile(const std::filesystem::path& path);
+TruthMap loadTextMapFile(const std::filesystem::path& path, const SizeCheck& check = {});
 
 /// The text form of `map`: a resolution and origin header (numbers that parse back exactly)
 /// followed by the rows, top row first. parseTextMap(formatTextMap(m)) == m.
