@@ -50,6 +50,7 @@ dc_add_test(io_tests
     io/batch_output_test.cpp
     io/comparison_table_test.cpp
     io/registered_strategy_test.cpp
+    io/memory_budget_test.cpp
   LIBS discoverage::io)
 
 dc_add_test(explore_tests
@@ -74,6 +75,7 @@ dc_add_test(sim_tests
     sim/coordinated_simulation_test.cpp
     sim/replay_test.cpp
     sim/make_simulation_test.cpp
+    sim/memory_estimate_test.cpp
   LIBS discoverage::sim)
 
 dc_add_test(study_tests
