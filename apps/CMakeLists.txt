@@ -8,6 +8,7 @@ add_executable(discoverage
   discoverage/demo_command.cpp
   discoverage/bench_command.cpp
   discoverage/plot_command.cpp
+  discoverage/generate_command.cpp
 )
 target_compile_definitions(discoverage PRIVATE DISCOVERAGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                DISCOVERAGE_VERSION="${PROJECT_VERSION}")

@@ -75,6 +75,13 @@ dc_add_test(sim_tests
     sim/make_simulation_test.cpp
   LIBS discoverage::sim)
 
+# Whole explorations on a few hundred generated maps: its own executable, so that it can be run
+# (and built) alone, also under the sanitizers.
+dc_add_test(hard_maps_tests
+  SOURCES
+    sim/hard_maps_test.cpp
+  LIBS discoverage::sim)
+
 dc_add_test(study_tests
   SOURCES
     study/batch_test.cpp

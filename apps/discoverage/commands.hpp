@@ -24,6 +24,9 @@ std::function<int()> addBenchCommand(CLI::App& app);
 /// Registers `plot` (plot_command.cpp): a chart of two columns of a CSV file.
 std::function<int()> addPlotCommand(CLI::App& app);
 
+/// Registers `generate` (generate_command.cpp): a seeded map with narrow structures.
+std::function<int()> addGenerateCommand(CLI::App& app);
+
 /// Directory of the bundled maps and scenarios.
 std::filesystem::path dataDirectory();
 

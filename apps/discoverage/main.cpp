@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   const auto demo = dc::app::addDemoCommand(app);
   const auto bench = dc::app::addBenchCommand(app);
   const auto plot = dc::app::addPlotCommand(app);
+  const auto generate = dc::app::addGenerateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("bench")) return bench();
     if (app.got_subcommand("plot")) return plot();
+    if (app.got_subcommand("generate")) return generate();
     if (const int rc = batch(); rc >= 0) return rc;
     if (app.got_subcommand("demo")) return demo();
   } catch (const dc::io::InputError& e) {

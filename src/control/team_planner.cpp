@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cassert>
 
+#include "discoverage/explore/frontier_targets.hpp"
+#include "discoverage/explore/mindist_strategy.hpp"
+
 namespace dc {
 
 void TeamPlanner::updateMasks(const BeliefMap& belief) {
@@ -92,6 +95,39 @@ void TeamPlanner::decide(Strategy& strategy, std::span<Decision> decisions, Deci
     // The coverage fallback needs whole Voronoi cells.
     computeFields(*belief_, positions_, headings_, strategy, false);
     strategy.decide(view(times), decisions);
+  }
+  if (settings_.break_oscillations) breakOscillations(decisions);
+}
+
+void TeamPlanner::breakOscillations(std::span<Decision> decisions) {
+  // Any change of the belief is progress: forget the cycle and hand back to the strategy.
+  if (belief_->knownCount() != recent_known_ || recent_.size() != positions_.size()) {
+    recent_.assign(positions_.size(), RecentPositions{});
+    recent_known_ = belief_->knownCount();
+  }
+  // Cycles of the integrator repeat positions to rounding; a hundredth of a cell is far below any
+  // step that makes progress.
+  const double tolerance = 0.01 * belief_->geometry().resolution;
+  const TeamView v = view();
+  for (std::size_t i = 0; i < positions_.size(); ++i) {
+    RecentPositions& r = recent_[i];
+    const Vec2 p = positions_[i];
+    auto ago = [&r](int k) { return r.position[static_cast<std::size_t>((r.next + kOscillationWindow - k) % kOscillationWindow)]; };
+    // A robot standing still (turning in place, or idle) is not cycling.
+    if (!r.recovering && r.filled >= 2 && distance(p, ago(1)) > tolerance) {
+      for (int k = 2; k <= r.filled && !r.recovering; ++k) r.recovering = distance(p, ago(k)) <= tolerance;
+    }
+    r.position[static_cast<std::size_t>(r.next)] = p;
+    r.next = (r.next + 1) % kOscillationWindow;
+    r.filled = std::min(r.filled + 1, kOscillationWindow);
+    if (!r.recovering || decisions[i].mode != RobotMode::Explore) continue;
+    const int robot = static_cast<int>(i);
+    const int q = MinDistStrategy::nearestFrontier(v, robot);
+    Decision d;
+    if (q >= 0 && steerToward(v, robot, q, d)) {
+      d.stop_at_goal = true;
+      decisions[i] = d;
+    }
   }
 }
 

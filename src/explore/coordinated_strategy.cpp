@@ -127,7 +127,8 @@ void CoordinatedStrategy::decide(const TeamView& view, std::span<Decision> decis
     const Vec2 e = firstSegmentDirection(geo, p, *directions_of_[i], a.target);
     assert(squaredNorm(e) > 0.0);
     const int corner = directions_of_[i]->first_corner[a.target];
-    decisions[i] = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner))};
+    // The first corner is a place to reach: stepping past it leaves the path (stop_at_goal).
+    decisions[i] = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner)), true};
     needs_coverage_[i] = 0;
   }
   coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);

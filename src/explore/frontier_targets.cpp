@@ -33,7 +33,8 @@ bool steerToward(const TeamView& view, int robot, int q, Decision& out) {
   const Vec2 e = firstSegmentDirection(geo, p, view.directions, q);
   if (squaredNorm(e) == 0.0) return false;
   const int corner = view.directions.first_corner[q];
-  out = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner))};
+  // The first corner is a place to reach: stepping past it leaves the path (stop_at_goal).
+  out = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner)), true};
   return true;
 }
 

@@ -3,6 +3,7 @@ discoverage_layer(sim
   SOURCES
   config.cpp
   experiment.cpp
+  map_generators.cpp
   motion.cpp
   replay.cpp
   simulation.cpp

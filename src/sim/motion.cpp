@@ -63,8 +63,17 @@ void applyDynamics(const SimConfig& config, const Grid<std::uint8_t>& blocking,
   const Vec2 before = robot.position;
   if (config.dynamics == DynamicsKind::Integrator) {
     robot.heading = wrapAngle(decision.heading);
-    robot.position = moveSafely(blocking, geo, robot.position,
-                                integratorStep(config.speed, decision) * unitVector(robot.heading));
+    const Vec2 unit = unitVector(robot.heading);
+    double length = integratorStep(config.speed, decision);
+    // A blocked full step would stop short or slide along an axis past the goal point, which in
+    // front of a slot flips the robot between the two sides of its entrance. Stopping at a goal
+    // point that is nearer (for MinDist the path's first corner, visible by construction) follows
+    // the path instead.
+    if (decision.mode == RobotMode::Explore && decision.goal_distance > 0.0 &&
+        decision.goal_distance < length &&
+        !clearStep(blocking, geo, robot.position, robot.position + length * unit))
+      length = decision.goal_distance;
+    robot.position = moveSafely(blocking, geo, robot.position, length * unit);
   } else {
     const UnicycleParams& u = config.unicycle;
     std::normal_distribution<double> unit_normal(0.0, 1.0);

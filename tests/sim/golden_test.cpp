@@ -227,17 +227,17 @@ TEST(Golden, OfficeDisCoverageThreeRobotsWithoutCutoff) {
 
 TEST(Golden, OfficeMinDistOneRobot) {
   expectGolden("office mindist 1", runCase(bundledMap("office.txt"), officeConfig("mindist", 1)),
-               {0x8c112b2e265d6de8ULL,
-                0x1e3a3669c2222236ULL,
+               {0xf309fc7f7c413dfaULL,
+                0x8b01d7fb5de65429ULL,
                 300,
                 RunStatus::MaxIterations,
-                {{0x1.2e7ab373b443ep+3, 0x1.8e6d1adc650b8p+0}}});
+                {{0x1.1bcba02af669dp+3, 0x1.05732702dff98p+2}}});
 }
 
 TEST(Golden, OfficeMinDistThreeRobots) {
   expectGolden("office mindist 3", runCase(bundledMap("office.txt"), officeConfig("mindist", 3)),
                {0x2353d45f1224a1d8ULL,
-                0x6a68b7123f5c8da3ULL,
+                0xd93ae50063c295caULL,
                 300,
                 RunStatus::MaxIterations,
                 {{0x1.b04e9c5b89bbfp+3, 0x1.14fa697349528p+2},
@@ -300,23 +300,23 @@ TEST(Golden, TwoRoomsCoordinatedAndMinDistFourRobots) {
     if (std::string(strategy) == "coordinated") {
       expectGolden("two_rooms coordinated 4", o,
                    {0xff521222ecb716dcULL,
-                    0xb7251a05a0d2e8aaULL,
+                    0xe787c92364b7e3a5ULL,
                     30,
                     RunStatus::Complete,
                     {{0x1.399999999999ap+1, 0x1.199999999999ap-1},
-                     {0x1.1999999999999p-1, 0x1p-2},
-                     {0x1.1431d60933163p-1, 0x1.a863ac12662c5p-1},
-                     {0x1.7333333333334p+0, 0x1.4cccccccccccdp-1}}});
+                     {0x1.ccccccccccccdp-2, 0x1.4cccccccccccdp-1},
+                     {0x1.1be34c93b0dd1p+0, 0x1.01d6e392b8cf5p-2},
+                     {0x1.7333333333334p+0, 0x1.8p-1}}});
     } else {
       expectGolden("two_rooms mindist 4", o,
                    {0xff521222ecb716dcULL,
-                    0x65f4675541954073ULL,
-                    32,
+                    0xafbbd3de67c43609ULL,
+                    34,
                     RunStatus::Complete,
                     {{0x1.399999999999ap+1, 0x1.199999999999ap-1},
-                     {0x1.ccccccccccccdp-2, 0x1.199999999999ap-1},
-                     {0x1.2666666666667p+0, 0x1.b333333333334p-1},
-                     {0x1.a666666666667p+0, 0x1.199999999999ap-1}}});
+                     {0x1.0deb850fbe2b8p-1, 0x1.21ba13b06f4c4p-2},
+                     {0x1.199999999999ap-1, 0x1.b333333333334p-1},
+                     {0x1.7333333333334p+0, 0x1.4cccccccccccdp-1}}});
     }
   }
 }

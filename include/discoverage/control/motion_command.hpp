@@ -34,11 +34,13 @@ struct UnicycleParams {
   double position_noise = 0.0;     ///< simulation only: std. dev. of position noise per axis [m]
 };
 
-/// Travel of an integrator robot this iteration [m]: v while exploring, min(v, goal distance)
-/// while covering (so it stops at its centroid), 0 when idle. `speed` v [m/iteration] > 0.
+/// Travel of an integrator robot this iteration [m]: v while exploring (min(v, goal distance)
+/// when the decision says stop_at_goal), min(v, goal distance) while covering (so it stops at its
+/// centroid), 0 when idle. `speed` v [m/iteration] > 0.
 inline double integratorStep(double speed, const Decision& decision) {
   switch (decision.mode) {
-    case RobotMode::Explore: return speed;
+    case RobotMode::Explore:
+      return decision.stop_at_goal ? std::min(speed, decision.goal_distance) : speed;
     case RobotMode::Cover: return std::min(speed, decision.goal_distance);
     case RobotMode::Idle: return 0.0;
   }

@@ -13,7 +13,13 @@
 //     FieldDemand when asked;
 //  3. decide(): the strategy's decisions; when some robot is not exploring after a decision on a
 //     bounded field, the complete field is computed and the strategy asked again (the coverage
-//     fallback needs whole Voronoi cells).
+//     fallback needs whole Voronoi cells);
+//  4. oscillation recovery (PlannerSettings::break_oscillations): a robot that comes back to a
+//     position it held 2 to kOscillationWindow rounds ago, while the belief has not changed, is in
+//     a cycle that cannot reveal anything. Until the belief changes it follows the geodesic path
+//     to its nearest frontier cell instead (MinDist's decision with Decision::stop_at_goal: each
+//     round moves it to, or toward, the path's first corner along a clear segment, so its geodesic
+//     distance to that frontier shrinks every round and the belief must change).
 // Buffers are reused: no allocation per round once they have grown.
 
 #include <array>
@@ -36,7 +42,12 @@ struct PlannerSettings {
   double speed = 0.1;         ///< nominal travel per iteration v [m/iteration], > 0
   double sensor_range = 2.0;  ///< sensing radius r [m], > 0
   DistanceMode distance_mode = DistanceMode::Octile;
+  /// Step 4 of a round (see above); off, the strategy's decisions are returned as they are.
+  bool break_oscillations = true;
 };
+
+/// Rounds of positions the oscillation recovery remembers per robot.
+inline constexpr int kOscillationWindow = 8;
 
 /// The stages of computeFields().
 enum class PlannerStage : std::uint8_t { Masks, Geodesic, Directions, Partition };
@@ -63,7 +74,8 @@ class TeamPlanner {
   void computeFields(const BeliefMap& belief, std::span<const Vec2> positions,
                      std::span<const double> headings, const Strategy& strategy, bool bounded);
   /// The strategy's decisions on the current fields (decisions.size() == robot count), with the
-  /// complete-field retry described above.
+  /// complete-field retry and the oscillation recovery described above. Call it once per round
+  /// (the recovery counts rounds by its calls).
   void decide(Strategy& strategy, std::span<Decision> decisions, DecideTimes* times = nullptr);
   /// Forget the masks: the next round copies them from the belief in full (after the belief was
   /// replaced rather than extended).
@@ -77,6 +89,11 @@ class TeamPlanner {
   const Grid<std::uint8_t>& traversable() const { return traversable_; }
   const Grid<std::uint8_t>& blocking() const { return blocking_; }
   std::span<const Vec2> positions() const { return positions_; }
+  /// Whether robot `robot` is in oscillation recovery after the last decide().
+  bool recovering(int robot) const {
+    return static_cast<std::size_t>(robot) < recent_.size() &&
+           recent_[static_cast<std::size_t>(robot)].recovering;
+  }
 
   /// When on, computeFields() adds the durations of its stages to times() (also when decide()
   /// recomputes); off (the default) reads no clock.
@@ -87,6 +104,15 @@ class TeamPlanner {
 
  private:
   void updateMasks(const BeliefMap& belief);
+  void breakOscillations(std::span<Decision> decisions);
+
+  // The positions of a robot's last rounds since the belief last changed, in a ring.
+  struct RecentPositions {
+    std::array<Vec2, kOscillationWindow> position{};
+    int filled = 0;  // records held, <= kOscillationWindow
+    int next = 0;    // ring slot of the next record
+    bool recovering = false;
+  };
   void stageEnded(PlannerStage stage);
 
   PlannerSettings settings_;
@@ -102,6 +128,8 @@ class TeamPlanner {
   DirectionField directions_;
   DirectionScratch direction_scratch_;
   FrontierPartition partition_;
+  std::vector<RecentPositions> recent_;
+  int recent_known_ = -1;  // belief.knownCount() when recent_ was last cleared
   bool timing_ = false;
   PlannerTimes times_;
   std::chrono::steady_clock::time_point stage_start_;

@@ -35,7 +35,8 @@ void frontierTargets(const TeamView& view, int robot, std::vector<FrontierTarget
 
 /// The exploring decision that sends robot `robot` toward frontier cell `q` (reached by the
 /// view's field): heading along e(p, q), goal distance to the centre of the path's first corner
-/// [m], as MinDist decides for its nearest cell. False, `out` untouched, when e(p, q) = (0, 0).
+/// [m] and stop_at_goal (an integrator robot stops at that corner rather than overshoot it), as
+/// MinDist decides for its nearest cell. False, `out` untouched, when e(p, q) = (0, 0).
 bool steerToward(const TeamView& view, int robot, int q, Decision& out);
 
 }  // namespace dc

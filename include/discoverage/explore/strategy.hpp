@@ -71,10 +71,16 @@ struct Decision {
   RobotMode mode = RobotMode::Idle;
   double heading = 0.0;        ///< desired direction of travel [rad], world frame
   /// Distance [m] to the intermediate goal point along `heading`. The integrator moves the full
-  /// speed v when exploring and min(v, goal_distance) when covering; the unicycle always drives
-  /// min(v, gain * goal_distance), so an exploring decision must set it (> 0) or a unicycle robot
-  /// stands still. 0 means stay.
+  /// speed v when exploring (stopping at the goal point instead when the full step is blocked and
+  /// the goal is nearer, see include/discoverage/sim/motion.hpp) and min(v, goal_distance) when
+  /// covering; the unicycle always drives min(v, gain * goal_distance), so an exploring decision
+  /// must set it (> 0) or a unicycle robot stands still. 0 means stay.
   double goal_distance = 0.0;
+  /// The goal point is a place to reach, not a direction: the integrator moves min(v,
+  /// goal_distance) also when exploring. Set by the strategies that steer along a geodesic path
+  /// (MinDist, coordinated: the goal is the path's first corner, and stepping past it leaves the
+  /// path) and by TeamPlanner's oscillation recovery (include/discoverage/control/team_planner.hpp).
+  bool stop_at_goal = false;
 };
 
 /// The intermediate goal point [m] of a decision taken at `position` [m]: `goal_distance` along

@@ -1,0 +1,119 @@
+// Exploration makes progress on maps with narrow structures: every strategy, dynamics, radius and
+// team size completes on seeded generated maps (include/discoverage/sim/map_generators.hpp).
+
+#include "discoverage/sim/map_generators.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <sstream>
+#include <string>
+
+#include "discoverage/sim/experiment.hpp"
+
+namespace dc {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kAddressSanitizer = 1;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr int kAddressSanitizer = 1;
+#else
+constexpr int kAddressSanitizer = 0;
+#endif
+#else
+constexpr int kAddressSanitizer = 0;
+#endif
+
+int freeCells(const TruthMap& m) { return m.freeCellCount(); }
+
+TEST(HardMaps, AreDeterministicBorderedAndConnected) {
+  for (const HardMapKind kind : {HardMapKind::DashedWalls, HardMapKind::Shelving, HardMapKind::Pinholes,
+                                 HardMapKind::Comb, HardMapKind::DiagonalSlits}) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      const HardMapParams p{kind, 40 + static_cast<int>(seed % 7) * 6, 44, 0.05, seed};
+      const TruthMap a = generateHardMap(p), b = generateHardMap(p);
+      ASSERT_EQ(a.cells.size(), b.cells.size());
+      for (int i = 0; i < a.cells.size(); ++i) ASSERT_EQ(a.cells[i], b.cells[i]);
+      const int w = a.geometry.width, h = a.geometry.height;
+      for (int x = 0; x < w; ++x) {
+        EXPECT_EQ(a.cells.at(x, 0), Truth::Obstacle);
+        EXPECT_EQ(a.cells.at(x, h - 1), Truth::Obstacle);
+      }
+      for (int y = 0; y < h; ++y) {
+        EXPECT_EQ(a.cells.at(0, y), Truth::Obstacle);
+        EXPECT_EQ(a.cells.at(w - 1, y), Truth::Obstacle);
+      }
+      // One free region holding a fair share of the map: everything free is reachable from a start.
+      int any = -1;
+      for (int i = 0; i < a.cells.size() && any < 0; ++i)
+        if (a.cells[i] == Truth::Free) any = i;
+      ASSERT_GE(any, 0);
+      const Grid<std::uint8_t> reach = reachableFreeCells(a, std::array{a.geometry.cellCentre(any)});
+      int reached = 0;
+      for (const std::uint8_t v : reach) reached += v;
+      EXPECT_EQ(reached, freeCells(a)) << toString(kind) << " seed " << seed;
+      EXPECT_GT(freeCells(a) * 2, w * h) << toString(kind) << " seed " << seed;
+    }
+  }
+}
+
+TEST(HardMaps, KindsDifferAndSeedsMatter) {
+  const TruthMap a = generateHardMap({HardMapKind::Comb, 50, 50, 0.05, 3});
+  const TruthMap b = generateHardMap({HardMapKind::Comb, 50, 50, 0.05, 4});
+  const TruthMap c = generateHardMap({HardMapKind::Shelving, 50, 50, 0.05, 3});
+  int ab = 0, ac = 0;
+  for (int i = 0; i < a.cells.size(); ++i) {
+    ab += a.cells[i] != b.cells[i];
+    ac += a.cells[i] != c.cells[i];
+  }
+  EXPECT_GT(ab, 20);
+  EXPECT_GT(ac, 20);
+}
+
+// The property: case i runs on a map of kind i % 5 at resolution (i / 120) % 3 a configuration
+// chosen by (i / 5) % 24 among strategy x dynamics x radius x team size, so that the 360 cases
+// are every configuration on every kind at every resolution; under the sanitizers, every fifth.
+TEST(HardMaps, EveryStrategyDynamicsRadiusAndTeamCompletes) {
+  static constexpr const char* kStrategies[] = {"discoverage", "mindist", "coordinated"};
+  static constexpr double kResolutions[] = {0.05, 0.1, 0.025};
+  const int cases = 360, stride = kAddressSanitizer ? 5 : 1;
+  int failures = 0;
+  std::ostringstream report;
+  for (int i = 0; i < cases; i += stride) {
+    const auto seed = static_cast<std::uint64_t>(i + 1);
+    const int combo = (i / 5) % 24;
+    HardMapParams p;
+    p.kind = static_cast<HardMapKind>(i % 5);
+    p.seed = seed;
+    p.width = 40 + static_cast<int>((seed * 7919) % 41);
+    p.height = 40 + static_cast<int>((seed * 104729) % 41);
+    p.resolution = kResolutions[(i / 120) % 3];
+    SimConfig c;
+    c.strategy = kStrategies[combo % 3];
+    c.dynamics = (combo / 3) % 2 == 0 ? DynamicsKind::Integrator : DynamicsKind::Unicycle;
+    // A radius of one cell: the 1-2-cell gaps close, 3-cell ones stay open.
+    c.robot_radius = (combo / 6) % 2 == 0 ? 0.0 : p.resolution;
+    c.robot_count = (combo / 12) % 2 == 0 ? 1 : 3;
+    c.sensor_range = 1.0;
+    c.speed = 0.1;
+    c.seed = seed;
+    auto made = makeSimulation(generateHardMap(p), c);
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    Simulation& sim = *made.value();
+    sim.run();
+    if (sim.status() != RunStatus::Complete) {
+      ++failures;
+      report << "  " << toString(p.kind) << " seed " << seed << " " << p.width << "x" << p.height
+             << " @" << p.resolution << " m: " << c.strategy << " " << toString(c.dynamics)
+             << " radius " << c.robot_radius << " robots " << c.robot_count << " -> "
+             << toString(sim.status()) << " at " << sim.iteration() << ", explored "
+             << sim.history().back().explored_fraction << "\n";
+    }
+  }
+  EXPECT_EQ(failures, 0) << failures << " of " << cases / stride << " runs did not complete:\n" << report.str();
+}
+
+}  // namespace
+}  // namespace dc
