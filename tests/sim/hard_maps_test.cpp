@@ -10,6 +10,7 @@
 #include <string>
 
 #include "discoverage/sim/experiment.hpp"
+#include "test_maps.hpp"
 
 namespace dc {
 namespace {
@@ -113,6 +114,36 @@ TEST(HardMaps, EveryStrategyDynamicsRadiusAndTeamCompletes) {
     }
   }
   EXPECT_EQ(failures, 0) << failures << " of " << cases / stride << " runs did not complete:\n" << report.str();
+}
+
+// Heads right left of x = 0.5 m and left elsewhere: from x = 0.45 m with v = 0.1 m it flips
+// between 0.45 and 0.55 for ever, seeing nothing new.
+class FlipStrategy : public Strategy {
+ public:
+  std::string_view name() const override { return "flip"; }
+  void decide(const TeamView& view, std::span<Decision> decisions) override {
+    for (int i = 0; i < view.robotCount(); ++i)
+      decisions[static_cast<std::size_t>(i)] = {RobotMode::Explore, view.positions[static_cast<std::size_t>(i)].x < 0.5 ? 0.0 : 3.14159, 1.0};
+  }
+};
+
+TEST(OscillationRecovery, ACyclingRobotFollowsThePathUntilTheBeliefChanges) {
+  const TruthMap corridor = test::drawTruth({"########################",
+                                             "#......................#",
+                                             "#......................#",
+                                             "########################"},
+                                            0.1);
+  SimConfig c;
+  c.sensor_range = 0.3;
+  c.speed = 0.1;
+  c.max_iterations = 2000;
+  c.stall_iterations = 50;
+  Simulation sim(corridor, c, {{0.45, 0.15}}, std::make_unique<FlipStrategy>());
+  bool recovered = false;
+  while (sim.step()) recovered = recovered || sim.decisions()[0].stop_at_goal;
+  EXPECT_TRUE(recovered);
+  EXPECT_EQ(sim.status(), RunStatus::Complete);
+  EXPECT_DOUBLE_EQ(sim.history().back().explored_fraction, 1.0);
 }
 
 }  // namespace
