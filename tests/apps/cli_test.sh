@@ -20,6 +20,11 @@ check "coordinated strategy completes" bash -c "'$bin' run --map '$map' --strate
 check "bundled office scenario" "$bin" run --max-iterations 20 --out "$tmp/office" -q
 check "bundled office summary" grep -q '"status": "max_iterations"' "$tmp/office/summary.json"
 check "bundled e-puck scenario" "$bin" run "$data/../../data/scenarios/epuck.yaml" --max-iterations 30 --out "$tmp/epuck" -q
+check "generate writes a map pair" "$bin" generate shelving --seed 4 --width 40 --height 30 --out "$tmp/gen/shelf.yaml" -q
+check "generated map loads and runs" bash -c "test -f '$tmp/gen/shelf.pgm' && '$bin' run --map '$tmp/gen/shelf.yaml' --range 1 --robots 2 --out '$tmp/gen/run' -q && grep -q '\"status\": \"complete\"' '$tmp/gen/run/summary.json'"
+check "generate is deterministic" bash -c "'$bin' generate comb --seed 9 --out '$tmp/gen/a.txt' -q && '$bin' generate comb --seed 9 --out '$tmp/gen/b.txt' -q && cmp -s '$tmp/gen/a.txt' '$tmp/gen/b.txt'"
+check "generate unknown kind" expect_exit 2 "KIND: expected one of dashed_walls, shelving, pinholes, comb or diagonal_slits, got 'maze'" generate maze --out "$tmp/gen/x.txt"
+check "generate bad extension" expect_exit 2 "out: expected a file name ending in .yaml" generate comb --out "$tmp/gen/x.png"
 check "start in obstacle" expect_exit 2 "inside an obstacle" run --map "$map" --start "0.05,0.05" --out "$tmp/e"
 check "start outside" expect_exit 2 "outside the map" run --map "$map" --start "50,50" --out "$tmp/e"
 check "negative range" expect_exit 2 "range" run --map "$map" --range -1 --out "$tmp/e"
