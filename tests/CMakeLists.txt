@@ -91,6 +91,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)  # the render tests decode PNGs with Cairo
 dc_add_test(render_tests
   SOURCES
+    render/colours_test.cpp
     render/map_picture_test.cpp
     render/plot_test.cpp
     render/report_figures_test.cpp

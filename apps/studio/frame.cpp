@@ -139,7 +139,7 @@ Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_i
 
   Frame f;
   f.geometry = doc.truth().geometry;
-  f.layout = render::mapLayout(f.geometry, d.style);
+  f.layout = render::mapLayout(d.scene, d.style);
   f.image = toQImage(render::renderMapRaster(d.scene, d.style));
   if (!sim) return f;
 

@@ -16,10 +16,23 @@ std::uint32_t toHex(Rgb c) {
 
 Rgb robotColour(int index) {
   assert(index >= 0);
-  // Paul Tol, "bright" qualitative scheme (colour-blind safe), grey left out.
-  static constexpr std::array<std::uint32_t, kRobotColourCount> kBright{
-      0x4477AA, 0xEE6677, 0x228833, 0xAA3377, 0x66CCEE, 0xCCBB44};
-  return hexColour(kBright[static_cast<std::size_t>(index % kRobotColourCount)]);
+  // Paul Tol's "muted" qualitative scheme, the nine colours without its pale grey (which would read
+  // as unknown space). Source: P. Tol, "Colour Schemes", SRON technical note SRON/EPS/TN/09-002,
+  // issue 3.2 (2021), fig. 4 / https://personal.sron.nl/~pault/#sec:qualitative. It is built to stay
+  // distinct for colour-blind readers and has no orange or black, which are the map's frontier and
+  // obstacle colours. Ordered so that small teams get the most different colours: dark and light
+  // first, the three reddish purples (rose, wine, purple) never next to each other.
+  static constexpr std::array<std::uint32_t, kRobotColourCount> kMuted{
+      0x332288,   // indigo
+      0xDDCC77,   // sand
+      0x88CCEE,   // cyan
+      0xCC6677,   // rose
+      0x117733,   // green
+      0x882255,   // wine
+      0x44AA99,   // teal
+      0xAA4499,   // purple
+      0x999933};  // olive
+  return hexColour(kMuted[static_cast<std::size_t>(index % kRobotColourCount)]);
 }
 
 Rgb mix(Rgb base, Rgb tint, double amount) {

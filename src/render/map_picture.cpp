@@ -15,10 +15,17 @@ namespace {
 using detail::Canvas;
 using detail::setColour;
 
-constexpr int kMargin = 12;        // [px] around the map
-constexpr int kStripHeight = 34;   // [px] scale bar and legend below the map
-constexpr int kTitleHeight = 30;   // [px] title strip above the map
+// Sizes of a picture whose map area is at most kReadablePx on its longer side; larger pictures
+// scale them by MapLayout::scale, so that the text, lines and robots keep the same share of the
+// picture and stay readable when it is shown whole.
+constexpr double kReadablePx = 1000.0;
+constexpr double kMargin = 12.0;        // [px] around the map
+constexpr double kTitleHeight = 30.0;   // [px] title strip above the map
 constexpr double kTitleFontPx = 16.0;
+constexpr double kStripFontPx = 13.0;   // scale bar label and legend
+constexpr double kFirstRowPx = 18.0;    // [px] map bottom to the centre of the strip's first row
+constexpr double kRowPx = 20.0;         // [px] between legend rows
+constexpr double kBelowLastRowPx = 22.0;  // [px] centre of the last row to the picture's bottom
 constexpr double kTintAmount = 0.22;
 
 struct Frame {
@@ -72,8 +79,10 @@ void drawCells(cairo_t* cr, const MapScene& s, const MapStyle& style, const MapL
   }
   cairo_restore(cr);
   setColour(cr, colours::kInk);
-  cairo_set_line_width(cr, 1.0);
-  cairo_rectangle(cr, l.map_left - 0.5, l.map_top - 0.5, l.map_width + 1.0, l.map_height + 1.0);
+  const double border = std::round(l.scale);
+  cairo_set_line_width(cr, border);
+  cairo_rectangle(cr, l.map_left - border / 2, l.map_top - border / 2, l.map_width + border,
+                  l.map_height + border);
   cairo_stroke(cr);
 }
 
@@ -82,7 +91,8 @@ void drawRobots(cairo_t* cr, const MapScene& s, const MapStyle& style, const Fra
   const auto n = static_cast<std::size_t>(s.robot_count);
   assert(s.trajectory.size() % n == 0);
   const std::size_t iterations = s.trajectory.size() / n;
-  const double lw = std::clamp(f.layout.cell_px * 0.3, 1.5, 3.0);
+  const double k = f.layout.scale;
+  const double lw = std::clamp(f.layout.cell_px * 0.3, 1.5, 3.0) * k;
   cairo_save(cr);
   cairo_rectangle(cr, f.layout.map_left, f.layout.map_top, f.layout.map_width, f.layout.map_height);
   cairo_clip(cr);
@@ -97,8 +107,8 @@ void drawRobots(cairo_t* cr, const MapScene& s, const MapStyle& style, const Fra
       setColour(cr, colour, 0.10);
       cairo_fill_preserve(cr);
       setColour(cr, colour, 0.85);
-      cairo_set_line_width(cr, 1.2);
-      const double dash[] = {5.0, 3.0};
+      cairo_set_line_width(cr, 1.2 * k);
+      const double dash[] = {5.0 * k, 3.0 * k};
       cairo_set_dash(cr, dash, 2, 0.0);
       cairo_stroke(cr);
       cairo_set_dash(cr, nullptr, 0, 0.0);
@@ -106,15 +116,15 @@ void drawRobots(cairo_t* cr, const MapScene& s, const MapStyle& style, const Fra
     if (style.trajectories && iterations > 1) {
       const Vec2 start = s.trajectory[r].position;
       cairo_move_to(cr, f.x(start.x), f.y(start.y));
-      for (std::size_t k = 1; k < iterations; ++k) {
-        const Vec2 p = s.trajectory[k * n + r].position;
+      for (std::size_t it = 1; it < iterations; ++it) {
+        const Vec2 p = s.trajectory[it * n + r].position;
         cairo_line_to(cr, f.x(p.x), f.y(p.y));
       }
       setColour(cr, colour);
       cairo_set_line_width(cr, lw);
       cairo_stroke(cr);
       // Start: a hollow ring in the robot's colour.
-      cairo_arc(cr, f.x(start.x), f.y(start.y), std::max(style.min_robot_px * 0.6, lw * 1.5), 0.0, 2.0 * M_PI);
+      cairo_arc(cr, f.x(start.x), f.y(start.y), std::max(style.min_robot_px * k * 0.6, lw * 1.5), 0.0, 2.0 * M_PI);
       setColour(cr, colours::kFree);
       cairo_fill_preserve(cr);
       setColour(cr, colour);
@@ -127,18 +137,19 @@ void drawRobots(cairo_t* cr, const MapScene& s, const MapStyle& style, const Fra
     const RobotState& now = s.trajectory[(iterations - 1) * n + r];
     const double cx = f.x(now.position.x), cy = f.y(now.position.y);
     // At least min_robot_px and a third of a cell, so robots stay visible on coarse and fine maps.
-    const double body = std::max({s.robot_radius * f.px_per_m(), style.min_robot_px, 0.35 * f.layout.cell_px});
+    const double body =
+        std::max({s.robot_radius * f.px_per_m(), style.min_robot_px * k, 0.35 * f.layout.cell_px});
     cairo_arc(cr, cx, cy, body, 0.0, 2.0 * M_PI);
     setColour(cr, robotColour(static_cast<int>(r)));
     cairo_fill_preserve(cr);
     setColour(cr, colours::kInk);
-    cairo_set_line_width(cr, 1.5);
+    cairo_set_line_width(cr, 1.5 * k);
     cairo_stroke(cr);
     // Heading: a line from the centre past the rim (y flips between world and picture).
     const double hx = std::cos(now.heading), hy = -std::sin(now.heading);
     cairo_move_to(cr, cx, cy);
     cairo_line_to(cr, cx + hx * body * 2.0, cy + hy * body * 2.0);
-    cairo_set_line_width(cr, 2.5);
+    cairo_set_line_width(cr, 2.5 * k);
     cairo_stroke(cr);
   }
   cairo_restore(cr);
@@ -146,7 +157,7 @@ void drawRobots(cairo_t* cr, const MapScene& s, const MapStyle& style, const Fra
 
 // The title, shortened with "..." until it fits the picture's width.
 void drawTitle(cairo_t* cr, const std::string& title, const MapLayout& l) {
-  detail::setFont(cr, kTitleFontPx, true);
+  detail::setFont(cr, kTitleFontPx * l.scale, true);
   std::string text = title;
   const double room = l.width - 2.0 * l.map_left;
   while (text.size() > 3 && detail::measure(cr, text).width > room) {
@@ -157,73 +168,164 @@ void drawTitle(cairo_t* cr, const std::string& title, const MapLayout& l) {
     text += "...";
   }
   setColour(cr, colours::kInk);
-  detail::drawText(cr, text, l.map_left, l.map_top - kTitleHeight / 2.0 - 2.0, 0.0, 0.5);
+  detail::drawText(cr, text, l.map_left, l.map_top - (kTitleHeight / 2.0 + 2.0) * l.scale, 0.0, 0.5);
 }
 
-void drawStrip(cairo_t* cr, const MapScene& s, const MapStyle& style, const MapLayout& l, double px_per_m) {
-  const double map_width_m = l.map_width / px_per_m;
-  const double bar_m = detail::niceLengthAtMost(map_width_m / 4.0);
-  const double bar_px = bar_m * px_per_m;
-  const double y = l.map_top + l.map_height + 18.0;
+// The strip below the map: the scale bar with its label on the first row, and the legend of the
+// robot and cell colours right-aligned after it when it fits there, else on rows of its own below,
+// wrapped at the map's width.
+struct LegendItem {
+  std::string name;
+  std::uint32_t colour;
+  bool robot = false;  // a disc swatch instead of a square
+  double x = 0.0;      // [px] left edge of the swatch
+  int row = 0;
+};
+
+struct Strip {
+  double bar_m = 0.0;
+  double bar_px = 0.0;
+  std::string label;
+  std::vector<LegendItem> items;
+  int rows = 1;
+};
+
+double swatchPx(double scale) { return 11.0 * scale; }
+
+// Lays the strip out for a map area of `l` (width, left and scale set) at `px_per_m`, measuring
+// text with `cr`'s font machinery.
+Strip planStrip(cairo_t* cr, const MapScene& s, const MapStyle& style, const MapLayout& l, double px_per_m) {
+  Strip strip;
+  const double k = l.scale;
+  strip.bar_m = detail::niceLengthAtMost(l.map_width / px_per_m / 4.0);
+  strip.bar_px = strip.bar_m * px_per_m;
+  strip.label = detail::formatLength(strip.bar_m);
+  detail::setFont(cr, kStripFontPx * k);
+  const double used = l.map_left + strip.bar_px + 6.0 * k + detail::measure(cr, strip.label).width + 24.0 * k;
+
+  if (style.robot_legend && s.robot_count >= 2 && !s.trajectory.empty())
+    for (int r = 0; r < s.robot_count; ++r)
+      strip.items.push_back({"robot " + std::to_string(r + 1), toHex(robotColour(r)), true});
+  for (const auto& [name, colour] : std::initializer_list<std::pair<const char*, std::uint32_t>>{
+           {"unknown", colours::kUnknown}, {"free", colours::kFree},
+           {"frontier", colours::kFrontier}, {"obstacle", colours::kObstacle}})
+    strip.items.push_back({name, colour});
+  if (s.truth && std::find(s.truth->begin(), s.truth->end(), Truth::Void) != s.truth->end())
+    strip.items.push_back({"outside", colours::kVoid});
+
+  const double swatch = swatchPx(k), gap = 6.0 * k, spacing = 14.0 * k;
+  std::vector<double> widths;
+  double total = -spacing;
+  for (const LegendItem& it : strip.items) {
+    widths.push_back(swatch + gap + detail::measure(cr, it.name).width);
+    total += widths.back() + spacing;
+  }
+  const double right = l.map_left + l.map_width;
+  if (right - total >= used) {
+    double x = right - total;
+    for (std::size_t i = 0; i < strip.items.size(); ++i) {
+      strip.items[i].x = x;
+      x += widths[i] + spacing;
+    }
+    return strip;
+  }
+  // Rows of their own, left-aligned; an item wider than the map gets a row alone.
+  double x = l.map_left;
+  int row = 1;
+  for (std::size_t i = 0; i < strip.items.size(); ++i) {
+    if (x > l.map_left && x + widths[i] > right) {
+      x = l.map_left;
+      ++row;
+    }
+    strip.items[i].x = x;
+    strip.items[i].row = row;
+    x += widths[i] + spacing;
+  }
+  strip.rows = row + 1;
+  return strip;
+}
+
+double rowY(const MapLayout& l, int row) {
+  return l.map_top + l.map_height + (kFirstRowPx + row * kRowPx) * l.scale;
+}
+
+void drawStrip(cairo_t* cr, const Strip& strip, const MapLayout& l) {
+  const double k = l.scale;
+  const double y = rowY(l, 0);
   const double x0 = l.map_left;
   setColour(cr, colours::kInk);
-  cairo_set_line_width(cr, 2.0);
-  cairo_move_to(cr, x0, y - 4.0);
-  cairo_line_to(cr, x0, y + 4.0);
+  cairo_set_line_width(cr, 2.0 * k);
+  cairo_move_to(cr, x0, y - 4.0 * k);
+  cairo_line_to(cr, x0, y + 4.0 * k);
   cairo_move_to(cr, x0, y);
-  cairo_line_to(cr, x0 + bar_px, y);
-  cairo_move_to(cr, x0 + bar_px, y - 4.0);
-  cairo_line_to(cr, x0 + bar_px, y + 4.0);
+  cairo_line_to(cr, x0 + strip.bar_px, y);
+  cairo_move_to(cr, x0 + strip.bar_px, y - 4.0 * k);
+  cairo_line_to(cr, x0 + strip.bar_px, y + 4.0 * k);
   cairo_stroke(cr);
-  detail::setFont(cr, 13.0);
-  const std::string label = detail::formatLength(bar_m);
-  detail::drawText(cr, label, x0 + bar_px + 6.0, y, 0.0, 0.5);
-  double used = x0 + bar_px + 6.0 + detail::measure(cr, label).width + 24.0;
+  detail::setFont(cr, kStripFontPx * k);
+  detail::drawText(cr, strip.label, x0 + strip.bar_px + 6.0 * k, y, 0.0, 0.5);
 
-  // Legend of the cell colours, right-aligned, only as far as it fits.
-  struct Item {
-    std::string name;
-    std::uint32_t colour;
-    bool robot = false;  // a disc swatch instead of a square
-  };
-  std::vector<Item> items;
-  if (style.robot_legend && s.robot_count >= 2 && !s.trajectory.empty())
-    for (int r = 0; r < s.robot_count; ++r) items.push_back({"robot " + std::to_string(r + 1), toHex(robotColour(r)), true});
-  for (const Item& it : std::initializer_list<Item>{{"unknown", colours::kUnknown},
-                                                    {"free", colours::kFree},
-                                                    {"frontier", colours::kFrontier},
-                                                    {"obstacle", colours::kObstacle}})
-    items.push_back(it);
-  if (s.truth && std::find(s.truth->begin(), s.truth->end(), Truth::Void) != s.truth->end())
-    items.push_back({"outside", colours::kVoid});
-  const double swatch = 11.0, gap = 6.0, spacing = 14.0;
-  double total = 0.0;
-  for (const Item& it : items) total += swatch + gap + detail::measure(cr, it.name).width + spacing;
-  total -= spacing;
-  double x = l.map_left + l.map_width - total;
-  if (x < used) return;
-  for (const Item& it : items) {
+  const double swatch = swatchPx(k), gap = 6.0 * k;
+  for (const LegendItem& it : strip.items) {
+    const double iy = rowY(l, it.row);
     if (it.robot)
-      cairo_arc(cr, x + swatch / 2, y, swatch / 2, 0.0, 2.0 * M_PI);
+      cairo_arc(cr, it.x + swatch / 2, iy, swatch / 2, 0.0, 2.0 * M_PI);
     else
-      cairo_rectangle(cr, x + 0.5, y - swatch / 2 + 0.5, swatch, swatch);
+      cairo_rectangle(cr, it.x + 0.5, iy - swatch / 2 + 0.5, swatch, swatch);
     setColour(cr, it.colour);
     cairo_fill_preserve(cr);
     setColour(cr, colours::kInk);
-    cairo_set_line_width(cr, 1.0);
+    cairo_set_line_width(cr, k);
     cairo_stroke(cr);
-    x += swatch + gap;
-    detail::drawText(cr, it.name, x, y, 0.0, 0.5);
-    x += detail::measure(cr, it.name).width + spacing;
+    detail::drawText(cr, it.name, it.x + swatch + gap, iy, 0.0, 0.5);
   }
 }
 
-void draw(cairo_t* cr, const MapScene& scene, const MapStyle& style, const MapLayout& layout) {
-  drawCells(cr, scene, style, layout);
-  const Frame f{scene.belief->geometry(), layout};
+// The layout without the strip's height, and the strip.
+MapLayout mapArea(const GridGeometry& geometry, const MapStyle& style) {
+  assert(geometry.width > 0 && geometry.height > 0);
+  assert(style.min_cell_px >= 1 && style.max_cell_px >= style.min_cell_px);
+  const int longer = std::max(geometry.width, geometry.height);
+  MapLayout l;
+  l.cell_px = std::clamp(style.max_image_px / longer, style.min_cell_px, style.max_cell_px);
+  l.map_width = geometry.width * l.cell_px;
+  l.map_height = geometry.height * l.cell_px;
+  l.scale = std::max(1.0, std::max(l.map_width, l.map_height) / kReadablePx);
+  const int margin = static_cast<int>(std::lround(kMargin * l.scale));
+  l.map_left = margin;
+  l.map_top = margin + (style.title.empty() ? 0 : static_cast<int>(std::lround(kTitleHeight * l.scale)));
+  l.width = l.map_width + 2 * margin;
+  l.height = l.map_top + l.map_height + margin;
+  return l;
+}
+
+struct Plan {
+  MapLayout layout;
+  Strip strip;
+};
+
+Plan plan(const MapScene& scene, const MapStyle& style) {
+  Plan p{mapArea(scene.belief->geometry(), style), {}};
+  if (!style.scale_bar) return p;
+  // Text is measured on a scratch surface, the same for every format, so that the layout does not
+  // depend on the output format.
+  cairo_surface_t* scratch = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(scratch);
+  const double px_per_m = p.layout.cell_px / scene.belief->geometry().resolution;
+  p.strip = planStrip(cr, scene, style, p.layout, px_per_m);
+  cairo_destroy(cr);
+  cairo_surface_destroy(scratch);
+  const MapLayout& l = p.layout;
+  p.layout.height = static_cast<int>(std::ceil(rowY(l, p.strip.rows - 1) + kBelowLastRowPx * l.scale));
+  return p;
+}
+
+void draw(cairo_t* cr, const MapScene& scene, const MapStyle& style, const Plan& p) {
+  drawCells(cr, scene, style, p.layout);
+  const Frame f{scene.belief->geometry(), p.layout};
   drawRobots(cr, scene, style, f);
-  if (style.scale_bar) drawStrip(cr, scene, style, layout, f.px_per_m());
-  if (!style.title.empty()) drawTitle(cr, style.title, layout);
+  if (style.scale_bar) drawStrip(cr, p.strip, p.layout);
+  if (!style.title.empty()) drawTitle(cr, style.title, p.layout);
 }
 
 void checkScene(const MapScene& s) {
@@ -237,34 +339,31 @@ void checkScene(const MapScene& s) {
 
 }  // namespace
 
+MapLayout mapLayout(const MapScene& scene, const MapStyle& style) {
+  checkScene(scene);
+  return plan(scene, style).layout;
+}
+
 MapLayout mapLayout(const GridGeometry& geometry, const MapStyle& style) {
-  assert(geometry.width > 0 && geometry.height > 0);
-  assert(style.min_cell_px >= 1 && style.max_cell_px >= style.min_cell_px);
-  const int longer = std::max(geometry.width, geometry.height);
-  MapLayout l;
-  l.cell_px = std::clamp(style.max_image_px / longer, style.min_cell_px, style.max_cell_px);
-  l.map_left = kMargin;
-  l.map_top = kMargin + (style.title.empty() ? 0 : kTitleHeight);
-  l.map_width = geometry.width * l.cell_px;
-  l.map_height = geometry.height * l.cell_px;
-  l.width = l.map_width + 2 * kMargin;
-  l.height = l.map_top + l.map_height + kMargin + (style.scale_bar ? kStripHeight - kMargin / 2 : 0);
-  return l;
+  const BeliefMap unknown(geometry);
+  MapScene scene;
+  scene.belief = &unknown;
+  return mapLayout(scene, style);
 }
 
 EncodedImage renderMap(const MapScene& scene, ImageFormat format, const MapStyle& style) {
   checkScene(scene);
-  const MapLayout layout = mapLayout(scene.belief->geometry(), style);
-  Canvas canvas(format, layout.width, layout.height);
-  draw(canvas.cr(), scene, style, layout);
+  const Plan p = plan(scene, style);
+  Canvas canvas(format, p.layout.width, p.layout.height);
+  draw(canvas.cr(), scene, style, p);
   return canvas.finish();
 }
 
 Raster renderMapRaster(const MapScene& scene, const MapStyle& style) {
   checkScene(scene);
-  const MapLayout layout = mapLayout(scene.belief->geometry(), style);
-  Canvas canvas(layout.width, layout.height);
-  draw(canvas.cr(), scene, style, layout);
+  const Plan p = plan(scene, style);
+  Canvas canvas(p.layout.width, p.layout.height);
+  draw(canvas.cr(), scene, style, p);
   return canvas.pixels();
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "discoverage/render/colours.hpp"
 #include "image_checks.hpp"
 #include "test_maps.hpp"
@@ -99,6 +102,64 @@ TEST(MapPicture, VoidPartitionAndRobots) {
   // The robot body (robot 0's colour) sits at the lower-left corner of cell (2, 2).
   const int px = l.map_left + 2 * l.cell_px - 3, py = l.map_top + 2 * l.cell_px + 3;
   EXPECT_EQ(r.at(px, py), toHex(robotColour(0)));
+}
+
+// Rows of the strip below the map holding near-black pixels (text, scale bar, swatch outlines).
+int darkRowsBelowTheMap(const Raster& r, const MapLayout& l) {
+  int rows = 0;
+  for (int y = l.map_top + l.map_height + static_cast<int>(std::ceil(l.scale)) + 1; y < r.height; ++y) {
+    bool dark = false;
+    for (int x = 0; x < r.width && !dark; ++x) dark = (r.at(x, y) & 0xFFFFFF) == colours::kInk;
+    rows += dark;
+  }
+  return rows;
+}
+
+int pixelsBelowTheMap(const Raster& r, const MapLayout& l, std::uint32_t colour) {
+  int n = 0;
+  for (int y = l.map_top + l.map_height + static_cast<int>(std::ceil(l.scale)) + 1; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) n += (r.at(x, y) & 0xFFFFFF) == colour;
+  return n;
+}
+
+TEST(MapPicture, LegendAndScaleBarGrowWithThePicture) {
+  const BeliefMap small(GridGeometry{50, 30, 0.1, {}});
+  const BeliefMap large(GridGeometry{500, 850, 0.05, {}});  // 4 px cells: 2000 x 3400 px of map
+  MapStyle style;
+  style.max_image_px = 800;
+  MapScene s;
+  s.belief = &small;
+  const MapLayout ls = mapLayout(s, style);
+  EXPECT_EQ(ls.scale, 1.0);
+  const Raster rs = renderMapRaster(s, style);
+
+  // Eight robots on the narrow, tall map: their legend does not fit next to the scale bar.
+  std::vector<RobotState> robots;
+  for (int k = 0; k < 8; ++k) robots.push_back({{2.0 + 2.0 * k, 20.0}, 0.0, 0.0, RobotMode::Explore});
+  MapScene l;
+  l.belief = &large;
+  l.trajectory = robots;
+  l.robot_count = 8;
+  style.max_image_px = 1600;
+  const MapLayout ll = mapLayout(l, style);
+  EXPECT_EQ(ll.cell_px, 4);
+  EXPECT_DOUBLE_EQ(ll.scale, 3.4);
+  const Raster rl = renderMapRaster(l, style);
+  ASSERT_EQ(rl.height, ll.height);
+  EXPECT_GT(ll.height, mapLayout(large.geometry(), style).height);  // legend rows of its own
+
+  // The strip's text and lines take the same share of both pictures' longer sides.
+  const int dark_small = darkRowsBelowTheMap(rs, ls), dark_large = darkRowsBelowTheMap(rl, ll);
+  EXPECT_GT(dark_small, 8);
+  EXPECT_GE(dark_large, 3 * dark_small) << dark_small << " vs " << dark_large;
+  EXPECT_GE(dark_large / static_cast<double>(ll.height), 0.01);
+  // Every legend entry is there: the cell colours and all eight robots.
+  EXPECT_GT(pixelsBelowTheMap(rl, ll, colours::kFrontier), 100);
+  for (int k = 0; k < 8; ++k)
+    EXPECT_GT(pixelsBelowTheMap(rl, ll, toHex(robotColour(k))), 100) << "robot " << k + 1;
+  // A margin that grows too, and the cells still where the layout says.
+  EXPECT_EQ(ll.map_left, 41);
+  EXPECT_EQ(rl.at(ll.map_left + 2, ll.map_top + 2) & 0xFFFFFF, colours::kUnknown);
 }
 
 TEST(MapPicture, VectorFormatsHaveTheRequestedSize) {

@@ -4,8 +4,11 @@
 // Map cells follow the paper's pictures: unknown grey, explored free white, frontier orange,
 // obstacles black. Cells that are not part of the environment (Truth::Void, ROS "unknown" 205) are a
 // darker grey than unknown cells, so that "not yet seen" and "not there" stay distinguishable.
-// Robots use Paul Tol's colour-blind-safe "bright" qualitative scheme without its grey (which would
-// read as unknown space): blue, red, green, purple, cyan, yellow, repeating after six robots.
+// Robots use Paul Tol's colour-blind-safe "muted" qualitative scheme without its pale grey (which
+// would read as unknown space): indigo, sand, cyan, rose, green, wine, teal, purple, olive,
+// repeating after nine robots. Any two differ by at least 20 CIELAB units (ΔE*ab), and by at least
+// 15 as seen with protanopia, deuteranopia or tritanopia (Machado et al. 2009 simulation); each
+// differs from every map colour by at least 20 (tests/render/colours_test.cpp checks all three).
 
 #include <cstdint>
 
@@ -39,7 +42,7 @@ inline constexpr std::uint32_t kOptimum = 0x555555;   ///< theoretical optimum l
 }  // namespace colours
 
 /// Number of distinct robot colours before they repeat.
-inline constexpr int kRobotColourCount = 6;
+inline constexpr int kRobotColourCount = 9;
 /// Colour of robot (or series) `index` >= 0; repeats every kRobotColourCount.
 Rgb robotColour(int index);
 

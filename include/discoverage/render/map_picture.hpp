@@ -66,10 +66,21 @@ struct MapLayout {
   int map_height = 0;  ///< [px]
   int width = 0;       ///< whole picture [px]
   int height = 0;      ///< whole picture [px]
+  /// Size of the text, margins, lines and robots relative to a picture whose map area is at most
+  /// 1000 px on its longer side: max(1, longer map side [px] / 1000). A 4048 x 6748 px picture
+  /// (1000 x 1700 cells at 4 px) draws them 6.7 times as large, so that its legend stays readable
+  /// when the picture is shown whole.
+  double scale = 1.0;
 };
 
-/// The layout renderMap uses for a grid of this geometry. cell_px = clamp(max_image_px / longer
-/// side in cells, min_cell_px, max_cell_px). Contract: geometry has at least one cell.
+/// The layout renderMap uses for this scene. cell_px = clamp(max_image_px / longer side in cells,
+/// min_cell_px, max_cell_px). The strip below the map holds the scale bar and, right-aligned after
+/// it, the legend (robots, then cell colours); when the legend does not fit there it wraps onto
+/// rows of its own at the map's width, which makes the picture taller. Contract: as renderMap.
+MapLayout mapLayout(const MapScene& scene, const MapStyle& style = {});
+/// The layout of a scene of this geometry without robots or Void cells (the cells are where
+/// they are in every scene of this geometry; only the strip's height depends on the scene).
+/// Contract: geometry has at least one cell.
 MapLayout mapLayout(const GridGeometry& geometry, const MapStyle& style = {});
 
 /// Renders the scene to PNG, SVG or PDF bytes of mapLayout(...) size. Contract (asserted):
