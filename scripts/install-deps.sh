@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libpng-dev nlohmann-json3-dev libcli11-dev
   libcairo2-dev libgif-dev fonts-dejavu-core
+  libavcodec-dev libavformat-dev libswscale-dev  # MP4 animations (run --animate=run.mp4)
   qt6-base-dev qt6-svg-dev xvfb
   diffutils coreutils grep sed mawk
   pybind11-dev python3-dev python3-numpy python3-pytest python3-venv

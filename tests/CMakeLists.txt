@@ -100,6 +100,16 @@ dc_add_test(render_tests
     render/chart_test.cpp
   LIBS discoverage::render PkgConfig::TEST_CAIRO)
 
+if(DISCOVERAGE_HAVE_MP4)
+  # One ctest entry with its own timeout: encoding and decoding are the slowest render tests.
+  pkg_check_modules(TEST_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
+  add_executable(mp4_tests render/mp4_encoder_test.cpp)
+  target_link_libraries(mp4_tests PRIVATE discoverage::render PkgConfig::TEST_FFMPEG GTest::gtest
+                                          GTest::gtest_main discoverage_warnings)
+  add_test(NAME mp4_encoder COMMAND mp4_tests)
+  set_tests_properties(mp4_encoder PROPERTIES TIMEOUT 120)
+endif()
+
 add_test(NAME cli_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:discoverage>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)

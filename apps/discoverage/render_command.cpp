@@ -27,8 +27,31 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kMaxAutoFrames = 300;
+// Frames of at most 800 px, at least 1 px per cell.
+const render::MapStyle kAnimationStyle{1, 24, 800};
 constexpr int kFrameDelayCs = 5;
 constexpr int kLastFrameDelayCs = 200;
+// Measured (docs/performance.md, "Animations"); say it again when the encoders change.
+constexpr const char* kAnimateCost =
+    "0.3 s of CPU time without an animation, 1.5 s with a GIF and 1.6 s with an MP4";
+
+bool isMp4(const std::string& name) { return fs::path(name).extension() == ".mp4"; }
+
+// A file name (no directory) ending in .gif or .mp4, and .mp4 only when this build can write it.
+CLI::Validator animationName() {
+  return CLI::Validator(
+      [](std::string& name) -> std::string {
+        const fs::path p(name);
+        if (p.filename() != p || (p.extension() != ".gif" && p.extension() != ".mp4"))
+          return "expected a file name ending in .gif or .mp4 (written in the output directory), got '" + name + "'";
+        if (isMp4(name) && !render::mp4Available())
+          return "this build cannot write MP4: FFmpeg's libraries (Debian: libavcodec-dev libavformat-dev "
+                 "libswscale-dev, see scripts/install-deps.sh) were not found when it was configured; install "
+                 "them and configure again, or write a .gif";
+        return {};
+      },
+      "NAME.gif|NAME.mp4");
+}
 
 render::ImageFormat formatOf(const std::string& name) {
   const auto f = render::parseImageFormat(name);
@@ -81,9 +104,10 @@ std::string writeMapAndProgress(const fs::path& dir, render::ImageFormat format,
 void RunRenderHooks::begin(const Simulation& sim, const fs::path& out_dir) {
   out_dir_ = out_dir;
   format_ = formatOf(options.format);
-  if (options.snapshots > 0 || options.animate) io::createDirectories(out_dir_);
+  const bool animate = !options.animate.empty();
+  if (options.snapshots > 0 || animate) io::createDirectories(out_dir_);
   if (options.snapshots > 0) io::createDirectories(out_dir_ / "snapshots");
-  if (options.animate) {
+  if (animate) {
     stride_ = options.animate_every;
     auto_stride_ = stride_ <= 0;
     if (auto_stride_) {
@@ -95,23 +119,28 @@ void RunRenderHooks::begin(const Simulation& sim, const fs::path& out_dir) {
       const double expected = 5.0 * std::max(0.0, left_m2) / rate + c.coverage_iterations;
       stride_ = std::max(1, static_cast<int>(std::ceil(expected / kMaxAutoFrames)));
     }
-    gif_file_ = std::make_unique<io::AtomicFileStream>(out_dir_ / "run.gif");
-    const render::Raster first = render::renderMapRaster(sceneOf(sim), render::MapStyle{1, 24, 800});
-    io::AtomicFileStream* file = gif_file_.get();
-    gif_ = std::make_unique<render::GifEncoder>(first.width, first.height,
-                                                [file](std::span<const std::uint8_t> b) { file->write(b); });
-    gif_->addFrame(first, kFrameDelayCs);
-    last_frame_iteration_ = sim.iteration();
+    animation_file_ = std::make_unique<io::AtomicFileStream>(out_dir_ / options.animate);
+    const render::Raster first = render::renderMapRaster(sceneOf(sim), kAnimationStyle);
+    io::AtomicFileStream* file = animation_file_.get();
+    auto sink = [file](std::span<const std::uint8_t> b) { file->write(b); };
+    if (isMp4(options.animate))
+      mp4_ = std::make_unique<render::Mp4Encoder>(first.width, first.height, sink);
+    else
+      gif_ = std::make_unique<render::GifEncoder>(first.width, first.height, sink);
+    addFrame(first, sim.iteration(), kFrameDelayCs);
   }
   if (options.snapshots > 0) afterStep(sim);
 }
 
-void RunRenderHooks::addFrame(const Simulation& sim, int delay_cs) {
-  gif_->addFrame(render::renderMapRaster(sceneOf(sim), render::MapStyle{1, 24, 800}), delay_cs);
-  last_frame_iteration_ = sim.iteration();
+void RunRenderHooks::addFrame(const render::Raster& frame, int iteration, int delay_cs) {
+  if (gif_)
+    gif_->addFrame(frame, delay_cs);
+  else
+    mp4_->addFrame(frame, delay_cs);
+  last_frame_iteration_ = iteration;
   // Runs much longer than expected: keep the frame count growing slowly (the stride doubles at
   // 300 frames, and again every further 100).
-  if (auto_stride_ && gif_->frameCount() >= kMaxAutoFrames && (gif_->frameCount() - kMaxAutoFrames) % 100 == 0)
+  if (auto_stride_ && frameCount() >= kMaxAutoFrames && (frameCount() - kMaxAutoFrames) % 100 == 0)
     stride_ *= 2;
 }
 
@@ -122,7 +151,8 @@ void RunRenderHooks::afterStep(const Simulation& sim) {
                render::renderMap(sceneOf(sim), format_));
     last_snapshot_iteration_ = k;
   }
-  if (gif_ && k - last_frame_iteration_ >= stride_) addFrame(sim, kFrameDelayCs);
+  if ((gif_ || mp4_) && k - last_frame_iteration_ >= stride_)
+    addFrame(render::renderMapRaster(sceneOf(sim), kAnimationStyle), k, kFrameDelayCs);
 }
 
 std::string RunRenderHooks::finish(const Simulation& sim) {
@@ -135,12 +165,13 @@ std::string RunRenderHooks::finish(const Simulation& sim) {
     last_snapshot_iteration_ = k;
   }
   if (options.snapshots > 0) add("snapshots/");
-  if (gif_) {
-    // The final state, held on screen before the animation loops.
-    addFrame(sim, kLastFrameDelayCs);
-    gif_->finish();
-    gif_file_->commit();
-    add("run.gif (" + std::to_string(gif_->frameCount()) + " frames)");
+  if (gif_ || mp4_) {
+    // The final state, held on screen before the animation loops (or the video ends).
+    addFrame(render::renderMapRaster(sceneOf(sim), kAnimationStyle), k, kLastFrameDelayCs);
+    if (gif_) gif_->finish();
+    if (mp4_) mp4_->finish();
+    animation_file_->commit();
+    add(options.animate + " (" + std::to_string(frameCount()) + " frames)");
   }
   if (options.render) add(writeMapAndProgress(out_dir_, format_, sceneOf(sim), sim.history(), sim.config().strategy));
   return wrote;
@@ -157,8 +188,12 @@ std::shared_ptr<RunRenderHooks> addRunRenderOptions(CLI::App* run) {
   run->add_option("--snapshots", o.snapshots,
                   "Write snapshots/iter_NNNNNN.<format> (map picture) every K iterations, and of the final state")
       ->check(positiveWhole());
-  run->add_flag("--animate", o.animate,
-                "Write run.gif, an animated GIF of the map (frames encoded as the run goes; the final frame is held 2 s)");
+  run->add_flag("--animate{run.gif}", o.animate,
+                "Write an animation of the map: --animate writes run.gif, --animate=NAME.gif or --animate=NAME.mp4 "
+                "that file in the output directory (MP4: H.264, about a tenth of the GIF's size; needs a build with "
+                "FFmpeg). Frames are encoded as the run goes, 20 a second, the final one held 2 s. It costs: the "
+                "bundled office run takes " + std::string(kAnimateCost) + " (docs/performance.md)")
+      ->check(animationName());
   run->add_option("--animate-every", o.animate_every,
                   "A GIF frame every K iterations (default: chosen from the theoretical optimum so that a typical "
                   "run has at most ~300 frames; longer runs then double the step at 300 frames and every 100 after)")

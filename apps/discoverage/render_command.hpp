@@ -12,6 +12,7 @@
 
 #include "discoverage/io/file_stream.hpp"
 #include "discoverage/render/gif_encoder.hpp"
+#include "discoverage/render/mp4_encoder.hpp"
 #include "discoverage/render/image.hpp"
 #include "discoverage/sim/simulation.hpp"
 
@@ -24,7 +25,7 @@ class RunRenderHooks {
     bool render = false;
     std::string format = "png";
     int snapshots = 0;
-    bool animate = false;
+    std::string animate;    ///< file name of the animation in the output directory ("" = none)
     int animate_every = 0;  ///< 0 = automatic
   };
   Options options;
@@ -39,15 +40,17 @@ class RunRenderHooks {
   std::string finish(const Simulation& sim);
 
  private:
-  void addFrame(const Simulation& sim, int delay_cs);
+  void addFrame(const render::Raster& frame, int iteration, int delay_cs);
   std::filesystem::path out_dir_;
   render::ImageFormat format_ = render::ImageFormat::Png;
   int stride_ = 1;
   bool auto_stride_ = false;
   int last_frame_iteration_ = -1;
   int last_snapshot_iteration_ = -1;
-  std::unique_ptr<io::AtomicFileStream> gif_file_;
-  std::unique_ptr<render::GifEncoder> gif_;
+  int frameCount() const { return gif_ ? gif_->frameCount() : mp4_->frameCount(); }
+  std::unique_ptr<io::AtomicFileStream> animation_file_;
+  std::unique_ptr<render::GifEncoder> gif_;  // --animate=NAME.gif
+  std::unique_ptr<render::Mp4Encoder> mp4_;  // --animate=NAME.mp4
 };
 
 /// Registers the picture options on the `run` subcommand.
