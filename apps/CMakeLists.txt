@@ -16,9 +16,9 @@ target_link_libraries(discoverage PRIVATE discoverage::io discoverage::render di
 # The Qt6 studio (apps/studio/): built when asked for and Qt6 Widgets is installed.
 if(DISCOVERAGE_BUILD_STUDIO)
   find_package(Qt6 6.2 QUIET COMPONENTS Widgets Svg)
-  if(Qt6Widgets_FOUND)
+  if(Qt6Widgets_FOUND AND Qt6Svg_FOUND)
     add_subdirectory(studio)
   else()
-    message(STATUS "discoverage-studio: Qt6 Widgets not found, not built (scripts/install-deps.sh installs it)")
+    message(STATUS "discoverage-studio: Qt6 Widgets or Svg not found, not built (scripts/install-deps.sh installs them)")
   endif()
 endif()

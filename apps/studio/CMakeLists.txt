@@ -15,7 +15,7 @@ add_library(discoverage_studio_lib STATIC
 target_include_directories(discoverage_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(discoverage_studio_lib PUBLIC DISCOVERAGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(discoverage_studio_lib PUBLIC discoverage::io discoverage::render discoverage::sim
-                                                    Qt6::Widgets
+                                                    Qt6::Widgets Qt6::Svg
                                              PRIVATE discoverage_warnings)
 
 add_executable(discoverage-studio main.cpp)

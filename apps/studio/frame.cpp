@@ -1,6 +1,8 @@
 #include "frame.hpp"
 
+#include <QBuffer>
 #include <QPainter>
+#include <QSvgGenerator>
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
@@ -122,8 +124,14 @@ Vec2 Frame::toWorld(QPointF px) const {
           geometry.origin.y + gy * geometry.resolution};
 }
 
-Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_image_px,
-                  bool exact) {
+namespace {
+void paintOverlays(QPainter& p, const Frame& f, Simulation& sim, const SceneData& d,
+                   const LayerSet& layers, int selected);
+
+// The scene of the view: with `exact`, the complete fields of the current positions (see
+// renderFrame).
+void viewScene(Document& doc, const LayerSet& layers, int selected, int max_image_px, bool exact,
+               SceneData& d) {
   Simulation* sim = doc.simulation();
   const bool sel_layers =
       selected >= 0 &&
@@ -134,8 +142,15 @@ Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_i
   const bool stepped_fields = !exact && sim && sim->iteration() > 0;
   const bool want_view =
       sel_layers || (!stepped_fields && (layers[Layer::Partition] || layers[Layer::Frontiers]));
-  SceneData d;
   buildScene(doc, layers, want_view, max_image_px, d);
+}
+}  // namespace
+
+Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_image_px,
+                  bool exact) {
+  Simulation* sim = doc.simulation();
+  SceneData d;
+  viewScene(doc, layers, selected, max_image_px, exact, d);
 
   Frame f;
   f.geometry = doc.truth().geometry;
@@ -144,6 +159,16 @@ Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_i
   if (!sim) return f;
 
   QPainter p(&f.image);
+  paintOverlays(p, f, *sim, d, layers, selected);
+  return f;
+}
+
+namespace {
+
+// The studio's overlays on the map picture of `f`, in its pixel coordinates.
+void paintOverlays(QPainter& p, const Frame& f, Simulation& sim_ref, const SceneData& d,
+                   const LayerSet& layers, int selected) {
+  Simulation* sim = &sim_ref;
   p.setRenderHint(QPainter::Antialiasing);
   p.setClipRect(
       QRect(f.layout.map_left, f.layout.map_top, f.layout.map_width, f.layout.map_height));
@@ -248,15 +273,32 @@ Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_i
     const double r = std::max(10.0, 0.6 * cell);
     p.drawEllipse(a, r, r);
   }
-  return f;
-}
+  }
 
-render::EncodedImage renderMapFile(Document& doc, const LayerSet& layers,
-                                   render::ImageFormat format) {
+}  // namespace
+
+QByteArray renderViewSvg(Document& doc, const LayerSet& layers, int selected,
+                         int max_image_px) {
   SceneData d;
-  buildScene(doc, layers, layers[Layer::Partition], 1600, d);
-  d.style.min_cell_px = 4;
-  return render::renderMap(d.scene, format, d.style);
+  viewScene(doc, layers, selected, max_image_px, true, d);
+  Frame f;
+  f.geometry = doc.truth().geometry;
+  f.layout = render::mapLayout(d.scene, d.style);
+  QBuffer buffer;
+  buffer.open(QIODevice::WriteOnly);
+  QSvgGenerator svg;
+  svg.setOutputDevice(&buffer);
+  svg.setSize(QSize(f.layout.width, f.layout.height));
+  svg.setViewBox(QRect(0, 0, f.layout.width, f.layout.height));
+  svg.setTitle(QStringLiteral("discoverage studio view"));
+  {
+    QPainter p(&svg);
+    // The cells, partition, trajectories, robots and legend as the render layer's picture (one
+    // embedded image: cells are pixels), the overlays on top as vectors.
+    p.drawImage(QPointF(0, 0), toQImage(render::renderMapRaster(d.scene, d.style)));
+    if (Simulation* sim = doc.simulation()) paintOverlays(p, f, *sim, d, layers, selected);
+  }
+  return buffer.data();
 }
 
 }  // namespace dc::studio

@@ -4,6 +4,7 @@
 // overlays drawn on top in the render layer's colours. No widgets: the map view shows it, the
 // headless screenshot and the tests look at it.
 
+#include <QByteArray>
 #include <QColor>
 #include <QImage>
 #include <array>
@@ -68,9 +69,11 @@ struct Frame {
 Frame renderFrame(Document& document, const LayerSet& layers, int selected_robot,
                   int max_image_px = 1600, bool exact = true);
 
-/// The map picture alone as PNG or SVG bytes (render::renderMap of the same scene, no overlays).
-render::EncodedImage renderMapFile(Document& document, const LayerSet& layers,
-                                   render::ImageFormat format);
+/// The view as SVG: what renderFrame(..., exact = true) draws, with the render layer's map picture
+/// embedded as one image (its cells are pixels anyway) and every overlay of `layers` on top as
+/// vectors. The bytes go to io::writeFileAtomic (the studio opens no files itself).
+QByteArray renderViewSvg(Document& document, const LayerSet& layers, int selected_robot,
+                         int max_image_px = 1600);
 
 /// Qt colour of a render-layer colour.
 QColor qColour(render::Rgb c, int alpha = 255);

@@ -77,8 +77,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                    : QString());
   });
   connect(view_, &MapView::pressed, this,
-          [this](double x, double y, Qt::MouseButton b, Qt::KeyboardModifiers) {
-            pressed(Vec2{x, y}, b);
+          [this](double x, double y, Qt::MouseButton b, Qt::KeyboardModifiers m) {
+            pressed(Vec2{x, y}, b, m);
           });
   connect(view_, &MapView::dragged, this, [this](double x, double y) { dragged(Vec2{x, y}); });
   connect(view_, &MapView::released, this, [this](double x, double y) { released(Vec2{x, y}); });
@@ -88,6 +88,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&undo_, &QUndoStack::indexChanged, this, [this](int) { refresh(); });
   resize(1400, 860);
   documentReplaced();
+}
+
+MainWindow::~MainWindow() {
+  timer_.stop();
+  if (worker_.joinable()) worker_.join();
 }
 
 void MainWindow::buildActions() {
@@ -108,12 +113,19 @@ void MainWindow::buildActions() {
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undo_.createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_.createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
-  edit->addAction(undo);
-  edit->addAction(redo);
+  // Undo and redo change the document: first let a running step end.
+  QAction* undo = edit->addAction(tr("&Undo"), QKeySequence::Undo, this, [this] {
+    settle();
+    undo_.undo();
+  });
+  QAction* redo = edit->addAction(tr("&Redo"), QKeySequence::Redo, this, [this] {
+    settle();
+    undo_.redo();
+  });
+  undo->setEnabled(false);
+  redo->setEnabled(false);
+  connect(&undo_, &QUndoStack::canUndoChanged, undo, &QAction::setEnabled);
+  connect(&undo_, &QUndoStack::canRedoChanged, redo, &QAction::setEnabled);
   edit->addSeparator();
   auto* tools = new QActionGroup(this);
   struct ToolName {
@@ -263,6 +275,7 @@ void MainWindow::reportError(const QString& message) {
 }
 
 bool MainWindow::openPath(const QString& path) {
+  settle();
   setPlaying(false);
   try {
     doc_.open(toPath(path));
@@ -296,6 +309,7 @@ void MainWindow::documentReplaced() {
 }
 
 void MainWindow::setKey(const QString& key, const QString& value) {
+  settle();
   try {
     doc_.setKey(key.toStdString(), value.toStdString());
   } catch (const io::InputError& e) {
@@ -327,6 +341,7 @@ void MainWindow::setTool(Tool tool) {
 }
 
 void MainWindow::stepNow(int iterations) {
+  settle();
   const auto t0 = std::chrono::steady_clock::now();
   const int done = doc_.step(iterations);
   const double ms =
@@ -337,6 +352,7 @@ void MainWindow::stepNow(int iterations) {
 
 void MainWindow::resetSimulation() {
   setPlaying(false);
+  settle();
   try {
     doc_.reset();
   } catch (const io::InputError& e) {
@@ -356,37 +372,54 @@ void MainWindow::setPlaying(bool playing, int batch) {
 }
 
 void MainWindow::tick() {
+  if (worker_.joinable()) return;  // the last steps still run; the window goes on answering
   if (!doc_.running()) {
     setPlaying(false);
     refresh();
     return;
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  int done = 0;
-  const bool batch = batch_left_ > 0;
-  if (batch) {
-    // As many iterations as fit in the tick's budget, then back to the event loop: Step N and
-    // Run to end never hold the window for longer than one iteration plus the budget.
-    while (batch_left_ > 0 && doc_.running() &&
-           std::chrono::steady_clock::now() - t0 < kTickBudget) {
-      done += doc_.step(1);
-      --batch_left_;
+  const int batch = batch_left_;
+  const int per_frame = per_frame_->value();
+  const std::uint64_t id = ++worker_id_;
+  worker_ = std::thread([this, batch, per_frame, id] {
+    // The document is the worker's until stepsDone() joins it.
+    const auto t0 = std::chrono::steady_clock::now();
+    int done = 0;
+    if (batch > 0) {
+      // Step N and Run to end: as many iterations as fit in the budget, then a picture.
+      while (done < batch && doc_.running() && std::chrono::steady_clock::now() - t0 < kTickBudget)
+        done += doc_.step(1);
+    } else {
+      done = doc_.step(per_frame);
     }
-  } else {
-    done = doc_.step(per_frame_->value());
-  }
-  const auto t1 = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  if (done > 0) last_ms_per_iteration_ = ms / done;
+    worker_done_ = done;
+    worker_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    QMetaObject::invokeMethod(this, [this, id] { stepsDone(id); }, Qt::QueuedConnection);
+  });
+}
+
+void MainWindow::stepsDone(std::uint64_t worker) {
+  if (worker != worker_id_ || !worker_.joinable()) return;  // settle() took this one already
+  worker_.join();
+  const int done = worker_done_;
+  if (done > 0) last_ms_per_iteration_ = worker_ms_ / done;
+  const bool batch = batch_left_ > 0;
+  if (batch) batch_left_ = std::max(0, batch_left_ - done);
   const bool finished = !doc_.running() || (batch && batch_left_ == 0);
   if (finished) setPlaying(false);
+  shown_iteration_ = doc_.simulation() ? doc_.simulation()->iteration() : 0;
   // A batch draws a few frames a second (large maps take long to draw); playing draws every frame.
-  if (batch && !finished && t1 - last_draw_ < std::chrono::milliseconds(250)) {
+  const auto now = std::chrono::steady_clock::now();
+  if (batch && !finished && now - last_draw_ < std::chrono::milliseconds(250)) {
     updateStatus(last_ms_per_iteration_);
     return;
   }
-  last_draw_ = t1;
+  last_draw_ = now;
   refresh();
+}
+
+void MainWindow::settle() {
+  if (worker_.joinable()) stepsDone(worker_id_);
 }
 
 const Frame& MainWindow::currentFrame() const {
@@ -394,6 +427,7 @@ const Frame& MainWindow::currentFrame() const {
 }
 
 std::vector<double> MainWindow::timeFrames(int frames, double* stepping_ms) {
+  settle();
   std::vector<double> ms;
   double stepping = 0.0;
   animating_ = true;
@@ -419,10 +453,12 @@ void MainWindow::reloadSettings() {
 }
 
 void MainWindow::refresh() {
+  settle();
   // Undoing a placement can remove the selected robot.
   const int robots =
       doc_.simulation() ? doc_.simulation()->robotCount() : static_cast<int>(doc_.starts().size());
   if (selected_ >= robots) selected_ = -1;
+  shown_iteration_ = doc_.simulation() ? doc_.simulation()->iteration() : 0;
   const bool playing = timer_.isActive() || animating_;
   view_->setFrame(renderFrame(doc_, layers_, selected_, 1600, !playing));
   updateStatus(last_ms_per_iteration_);
@@ -506,7 +542,8 @@ void MainWindow::updateCharts() {
 
 // ---- editing ----
 
-void MainWindow::pressed(Vec2 p, Qt::MouseButton button) {
+void MainWindow::pressed(Vec2 p, Qt::MouseButton button, Qt::KeyboardModifiers modifiers) {
+  settle();
   const GridGeometry& g = doc_.truth().geometry;
   const double pick =
       std::max(3.0 * g.resolution,
@@ -544,6 +581,14 @@ void MainWindow::pressed(Vec2 p, Qt::MouseButton button) {
   }
   if (button != Qt::LeftButton) return;
   std::vector<StartPose> before = doc_.starts();
+  if (hit >= 0 && (modifiers & Qt::ShiftModifier)) {
+    // Shift+drag turns the start toward the mouse.
+    rotating_ = hit;
+    drag_before_ = std::move(before);
+    selected_ = hit;
+    refresh();
+    return;
+  }
   if (hit >= 0) {
     dragging_ = hit;
     drag_before_ = std::move(before);
@@ -559,11 +604,23 @@ void MainWindow::pressed(Vec2 p, Qt::MouseButton button) {
 }
 
 void MainWindow::dragged(Vec2 p) {
+  settle();
   if (stroking_) {
     const Truth value = tool_ == Tool::Obstacle ? Truth::Obstacle : Truth::Free;
     std::vector<CellChange> ch = doc_.paint(p, brush_->value(), value);
     stroke_.insert(stroke_.end(), ch.begin(), ch.end());
     if (!ch.empty()) refresh();
+    return;
+  }
+  if (rotating_ >= 0) {
+    std::vector<StartPose> now = doc_.starts();
+    if (rotating_ >= static_cast<int>(now.size())) return;
+    StartPose& s = now[static_cast<std::size_t>(rotating_)];
+    const Vec2 d = p - s.position;
+    if (std::hypot(d.x, d.y) < 1e-9) return;
+    s.heading = std::atan2(d.y, d.x);
+    doc_.setStarts(now);
+    refresh();
     return;
   }
   if (dragging_ >= 0) {
@@ -576,6 +633,7 @@ void MainWindow::dragged(Vec2 p) {
 }
 
 void MainWindow::released(Vec2 p) {
+  settle();
   if (stroking_) {
     dragged(p);
     stroking_ = false;
@@ -583,6 +641,14 @@ void MainWindow::released(Vec2 p) {
       undo_.push(new PaintCommand(doc_, std::move(stroke_),
                                   tool_ == Tool::Obstacle ? tr("paint") : tr("erase"), true));
     stroke_.clear();
+    return;
+  }
+  if (rotating_ >= 0) {
+    dragged(p);
+    rotating_ = -1;
+    std::vector<StartPose> after = doc_.starts();
+    if (after != drag_before_)
+      undo_.push(new StartsCommand(doc_, drag_before_, std::move(after), tr("rotate robot"), true));
     return;
   }
   if (dragging_ >= 0) {
@@ -594,6 +660,7 @@ void MainWindow::released(Vec2 p) {
 }
 
 void MainWindow::rotateSelected(double by) {
+  settle();
   std::vector<StartPose> before = doc_.starts();
   if (selected_ < 0 || selected_ >= static_cast<int>(before.size())) return;
   std::vector<StartPose> after = before;
@@ -604,6 +671,7 @@ void MainWindow::rotateSelected(double by) {
 }
 
 void MainWindow::deleteSelected() {
+  settle();
   std::vector<StartPose> before = doc_.starts();
   if (selected_ < 0 || selected_ >= static_cast<int>(before.size())) return;
   std::vector<StartPose> after = before;
@@ -616,6 +684,7 @@ void MainWindow::deleteSelected() {
 // ---- files ----
 
 void MainWindow::newMap() {
+  settle();
   QDialog dialog(this);
   dialog.setWindowTitle(tr("New map"));
   auto* form = new QFormLayout(&dialog);
@@ -656,6 +725,7 @@ void MainWindow::openDialog() {
 }
 
 void MainWindow::saveScenarioDialog() {
+  settle();
   const QString path =
       QFileDialog::getSaveFileName(this, tr("Save scenario"), QString(), tr("Scenario (*.yaml)"));
   if (path.isEmpty()) return;
@@ -669,6 +739,7 @@ void MainWindow::saveScenarioDialog() {
 }
 
 void MainWindow::saveMapDialog() {
+  settle();
   const QString path =
       QFileDialog::getSaveFileName(this, tr("Save map"), QString(), tr("ROS map (*.yaml)"));
   if (path.isEmpty()) return;
@@ -681,14 +752,14 @@ void MainWindow::saveMapDialog() {
 }
 
 void MainWindow::exportPicture() {
+  settle();
   const QString path = QFileDialog::getSaveFileName(
-      this, tr("Export view"), QString(), tr("PNG with overlays (*.png);;SVG map picture (*.svg)"));
+      this, tr("Export view"), QString(), tr("PNG (*.png);;SVG (*.svg)"));
   if (path.isEmpty()) return;
   try {
     if (path.endsWith(".svg", Qt::CaseInsensitive)) {
-      // The render layer's vector picture of the same scene (what `discoverage render` writes).
-      const render::EncodedImage svg = renderMapFile(doc_, layers_, render::ImageFormat::Svg);
-      io::writeFileAtomic(toPath(path), svg.bytes);
+      const QByteArray svg = renderViewSvg(doc_, layers_, selected_);
+      io::writeFileAtomic(toPath(path), std::string_view(svg.constData(), static_cast<std::size_t>(svg.size())));
     } else if (!currentFrame().image.save(path, "PNG")) {
       reportError(tr("%1: could not be written").arg(path));
     }
@@ -698,6 +769,7 @@ void MainWindow::exportPicture() {
 }
 
 void MainWindow::exportRun() {
+  settle();
   const Simulation* sim = doc_.simulation();
   if (!sim) return;
   const QString dir = QFileDialog::getExistingDirectory(this, tr("Export run to directory"));

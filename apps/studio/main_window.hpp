@@ -7,8 +7,10 @@
 #include <QMainWindow>
 #include <QTimer>
 #include <QUndoStack>
+#include <atomic>
 #include <chrono>
 #include <functional>
+#include <thread>
 #include <vector>
 
 #include "document.hpp"
@@ -31,6 +33,7 @@ class MainWindow final : public QMainWindow {
   Q_OBJECT
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
 
   Document& document() { return doc_; }
   QUndoStack& undoStack() { return undo_; }
@@ -55,8 +58,11 @@ class MainWindow final : public QMainWindow {
   void stepNow(int iterations);
   /// Steps `iterations` on the timer, as the Step N button does (the window stays responsive).
   void runBatch(int iterations) { setPlaying(true, iterations); }
-  /// Whether the timer is stepping (Play, Step N or Run to end).
-  bool busy() const { return timer_.isActive(); }
+  /// Whether the timer is stepping (Play, Step N or Run to end), or a step is still running.
+  bool busy() const { return timer_.isActive() || worker_.joinable(); }
+  /// The iteration the window shows (the simulation's after the last finished step); unlike
+  /// document().simulation()->iteration() it may be read while a step runs.
+  int shownIteration() const { return shown_iteration_; }
   /// Rebuilds the simulation from the scenario; reports a rejected configuration.
   void resetSimulation();
   /// Shows the document's settings in the panel again (after changing them through document()).
@@ -80,6 +86,11 @@ class MainWindow final : public QMainWindow {
   void updateStatus(double ms_per_iteration);
   void updateCharts();
   void tick();
+  /// The worker's steps are done: takes their result (in the window's thread) and draws.
+  void stepsDone(std::uint64_t worker);
+  /// Waits for a running step to end and takes its result: before anything reads or changes the
+  /// document while Play, Step N or Run to end is on (the simulation steps in a worker thread).
+  void settle();
   /// Starts or stops the timer. `batch` > 0: step that many iterations (Step N, Run to end) as fast
   /// as the tick budget allows, drawing a few frames a second; 0: play `per_frame_` per frame.
   void setPlaying(bool playing, int batch = 0);
@@ -87,7 +98,7 @@ class MainWindow final : public QMainWindow {
   void rebuildRecentMenu();
 
   // Edit tools, from the map view's mouse signals [m].
-  void pressed(Vec2 p, Qt::MouseButton button);
+  void pressed(Vec2 p, Qt::MouseButton button, Qt::KeyboardModifiers modifiers);
   void dragged(Vec2 p);
   void released(Vec2 p);
   void rotateSelected(double by);
@@ -134,6 +145,15 @@ class MainWindow final : public QMainWindow {
   bool stroking_ = false;
   std::vector<StartPose> drag_before_;
   int dragging_ = -1;
+  int rotating_ = -1;  // a start turned by Shift+drag with the Robot tool
+
+  // The simulation steps in `worker_` (Play, Step N, Run to end), so that the window answers
+  // input while it runs; the window's thread touches the document only when no step runs.
+  std::thread worker_;
+  std::uint64_t worker_id_ = 0;  // of the latest worker: a late stepsDone of an older one is stale
+  int worker_done_ = 0;        // iterations the worker ran (read after join)
+  double worker_ms_ = 0.0;     // their wall time [ms]
+  int shown_iteration_ = 0;
 
   std::function<void(const QString&)> report_error_;
 };

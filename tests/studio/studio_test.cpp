@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -453,6 +454,18 @@ class StudioTest : public QObject {
     QTest::mouseMove(view, widgetAt(Vec2{16.0, 4.0}));
     QTest::mouseRelease(view, Qt::LeftButton, {}, widgetAt(Vec2{16.0, 4.0}));
     QVERIFY(std::abs(doc.starts()[1].position.x - 16.0) < 0.1);
+    // Shift+drag turns it toward the mouse without moving it; undo turns it back.
+    const double heading_before = doc.starts()[1].heading;
+    const Vec2 at = doc.starts()[1].position;
+    const Vec2 above{at.x, at.y + 2.0};
+    QTest::mousePress(view, Qt::LeftButton, Qt::ShiftModifier, widgetAt(at));
+    QTest::mouseMove(view, widgetAt(above));
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::ShiftModifier, widgetAt(above));
+    QVERIFY(std::abs(doc.starts()[1].heading - std::numbers::pi / 2) < 0.05);
+    QVERIFY(doc.starts()[1].position == at);
+    QCOMPARE(window.undoStack().undoText(), QString("rotate robot"));
+    window.undoStack().undo();
+    QCOMPARE(doc.starts()[1].heading, heading_before);
     window.undoStack().undo();
     QVERIFY(std::abs(doc.starts()[1].position.x - 15.0) < 0.1);
     window.undoStack().undo();
@@ -475,7 +488,7 @@ class StudioTest : public QObject {
     std::vector<int> seen;
     for (int k = 0; k < 60000 && window.busy(); ++k) {
       QTest::qWait(1);
-      seen.push_back(window.document().simulation()->iteration());
+      seen.push_back(window.shownIteration());  // the simulation itself belongs to the worker
     }
     QVERIFY(!window.busy());
     QCOMPARE(window.document().simulation()->iteration(), 600);
@@ -485,6 +498,32 @@ class StudioTest : public QObject {
     sync.step(600);
     QVERIFY(samePositions(sync.simulation()->trajectory(),
                           window.document().simulation()->trajectory()));
+  }
+
+  // The SVG of the view holds the map picture and, as vectors, every overlay that is on.
+  void svgExportHasEveryOverlay() {
+    MainWindow window;
+    window.setErrorHandler([](const QString& m) { QFAIL(qPrintable(m)); });
+    QVERIFY(window.openPath(q(kOffice)));
+    window.stepNow(40);
+    Document& doc = window.document();
+    LayerSet none;
+    for (int i = 0; i < kLayerCount; ++i) none.set(static_cast<Layer>(i), false);
+    const QByteArray bare = renderViewSvg(doc, none, 0);
+    const Frame frame = renderFrame(doc, none, 0);
+    QVERIFY(bare.contains("<svg"));
+    QVERIFY(bare.contains("<image"));
+    QVERIFY(bare.contains(QString("viewBox=\"0 0 %1 %2\"")
+                              .arg(frame.image.width())
+                              .arg(frame.image.height())
+                              .toUtf8()));
+    for (Layer layer : {Layer::Frontiers, Layer::Headings, Layer::Distance, Layer::StarTransform,
+                        Layer::Directions}) {
+      LayerSet one = none;
+      one.set(layer, true);
+      const QByteArray svg = renderViewSvg(doc, one, 0);
+      QVERIFY2(svg.count('<') > bare.count('<') + 10, layerName(layer).data());
+    }
   }
 
   // The headless mode writes a picture of the window and exits 0; bad input exits 2 with the
