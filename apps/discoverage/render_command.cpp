@@ -33,7 +33,7 @@ constexpr int kFrameDelayCs = 5;
 constexpr int kLastFrameDelayCs = 200;
 // Measured (docs/performance.md, "Animations"); say it again when the encoders change.
 constexpr const char* kAnimateCost =
-    "0.3 s of CPU time without an animation, 1.5 s with a GIF and 1.6 s with an MP4";
+    "0.3 s of CPU time without an animation, 1.4-2.0 s with a GIF and 1.5-1.8 s with an MP4";
 
 bool isMp4(const std::string& name) { return fs::path(name).extension() == ".mp4"; }
 
@@ -190,8 +190,8 @@ std::shared_ptr<RunRenderHooks> addRunRenderOptions(CLI::App* run) {
       ->check(positiveWhole());
   run->add_flag("--animate{run.gif}", o.animate,
                 "Write an animation of the map: --animate writes run.gif, --animate=NAME.gif or --animate=NAME.mp4 "
-                "that file in the output directory (MP4: H.264, about a tenth of the GIF's size; needs a build with "
-                "FFmpeg). Frames are encoded as the run goes, 20 a second, the final one held 2 s. It costs: the "
+                "that file in the output directory (MP4: H.264, a quarter of the GIF's size on a real map; needs a "
+                "build with FFmpeg). Frames are encoded as the run goes, 20 a second, the final one held 2 s. It costs: the "
                 "bundled office run takes " + std::string(kAnimateCost) + " (docs/performance.md)")
       ->check(animationName());
   run->add_option("--animate-every", o.animate_every,
