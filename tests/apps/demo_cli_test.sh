@@ -21,9 +21,9 @@ expect_png() {  # expect_png FILE WIDTHxHEIGHT
 }
 
 check "demo runs" bash -c "'$bin' demo --quick --out '$tmp/a' > '$tmp/a.log'"
-# 200 x 100 office cells at 8 px + margins and the title and scale bar strips; 40 x 40 e-puck
-# cells at 24 px; plots 800 x 500.
-for f in fig4a fig4b; do check "$f.png size" expect_png "$tmp/a/$f.png" 1624x882; done
+# 200 x 100 office cells at 8 px + margins and the title and scale bar strips, 1.6 times their
+# size at 1000 px (1600 px of map); 40 x 40 e-puck cells at 24 px; plots 800 x 500.
+for f in fig4a fig4b; do check "$f.png size" expect_png "$tmp/a/$f.png" 1638x931; done
 check "fig4c.png size" expect_png "$tmp/a/fig4c.png" 800x500
 for f in fig5a fig5b fig5c fig5d fig5e fig5j; do check "$f.png size" expect_png "$tmp/a/$f.png" 984x1042; done
 for f in fig4a.png fig4b.png fig4c.png fig4_table.csv fig4_table.md fig5a.png fig5b.png fig5c.png fig5d.png fig5e.png fig5j.png; do
