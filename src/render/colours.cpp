@@ -18,19 +18,20 @@ Rgb robotColour(int index) {
   assert(index >= 0);
   // Paul Tol's "muted" qualitative scheme, the nine colours without its pale grey (which would read
   // as unknown space). Source: P. Tol, "Colour Schemes", SRON technical note SRON/EPS/TN/09-002,
-  // issue 3.2 (2021), fig. 4 / https://personal.sron.nl/~pault/#sec:qualitative. It is built to stay
+  // issue 3.2 (2021), qualitative schemes; https://personal.sron.nl/~pault/. It is built to stay
   // distinct for colour-blind readers and has no orange or black, which are the map's frontier and
-  // obstacle colours. Ordered so that small teams get the most different colours: dark and light
-  // first, the three reddish purples (rose, wine, purple) never next to each other.
+  // obstacle colours. Ordered so that small teams get strong colours on white (two-robot figures
+  // are common): dark indigo and rose first, the light sand and cyan later, and the three reddish
+  // purples (rose, wine, purple) never next to each other.
   static constexpr std::array<std::uint32_t, kRobotColourCount> kMuted{
       0x332288,   // indigo
-      0xDDCC77,   // sand
-      0x88CCEE,   // cyan
       0xCC6677,   // rose
-      0x117733,   // green
-      0x882255,   // wine
       0x44AA99,   // teal
+      0xDDCC77,   // sand
+      0x882255,   // wine
+      0x88CCEE,   // cyan
       0xAA4499,   // purple
+      0x117733,   // green
       0x999933};  // olive
   return hexColour(kMuted[static_cast<std::size_t>(index % kRobotColourCount)]);
 }

@@ -5,7 +5,7 @@
 // obstacles black. Cells that are not part of the environment (Truth::Void, ROS "unknown" 205) are a
 // darker grey than unknown cells, so that "not yet seen" and "not there" stay distinguishable.
 // Robots use Paul Tol's colour-blind-safe "muted" qualitative scheme without its pale grey (which
-// would read as unknown space): indigo, sand, cyan, rose, green, wine, teal, purple, olive,
+// would read as unknown space): indigo, rose, teal, sand, wine, cyan, purple, green, olive,
 // repeating after nine robots. Any two differ by at least 20 CIELAB units (ΔE*ab), and by at least
 // 15 as seen with protanopia, deuteranopia or tritanopia (Machado et al. 2009 simulation); each
 // differs from every map colour by at least 20 (tests/render/colours_test.cpp checks all three).
