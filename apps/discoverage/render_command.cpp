@@ -120,7 +120,7 @@ void RunRenderHooks::begin(const Simulation& sim, const fs::path& out_dir) {
       stride_ = std::max(1, static_cast<int>(std::ceil(expected / kMaxAutoFrames)));
     }
     animation_file_ = std::make_unique<io::AtomicFileStream>(out_dir_ / options.animate);
-    const render::Raster first = render::renderMapRaster(sceneOf(sim), kAnimationStyle);
+    const render::Raster first = render::renderMapRaster(sceneOf(sim), kAnimationStyle, frame_cells_);
     io::AtomicFileStream* file = animation_file_.get();
     auto sink = [file](std::span<const std::uint8_t> b) { file->write(b); };
     if (isMp4(options.animate))
@@ -152,7 +152,7 @@ void RunRenderHooks::afterStep(const Simulation& sim) {
     last_snapshot_iteration_ = k;
   }
   if ((gif_ || mp4_) && k - last_frame_iteration_ >= stride_)
-    addFrame(render::renderMapRaster(sceneOf(sim), kAnimationStyle), k, kFrameDelayCs);
+    addFrame(render::renderMapRaster(sceneOf(sim), kAnimationStyle, frame_cells_), k, kFrameDelayCs);
 }
 
 std::string RunRenderHooks::finish(const Simulation& sim) {
@@ -167,7 +167,7 @@ std::string RunRenderHooks::finish(const Simulation& sim) {
   if (options.snapshots > 0) add("snapshots/");
   if (gif_ || mp4_) {
     // The final state, held on screen before the animation loops (or the video ends).
-    addFrame(render::renderMapRaster(sceneOf(sim), kAnimationStyle), k, kLastFrameDelayCs);
+    addFrame(render::renderMapRaster(sceneOf(sim), kAnimationStyle, frame_cells_), k, kLastFrameDelayCs);
     if (gif_) gif_->finish();
     if (mp4_) mp4_->finish();
     animation_file_->commit();

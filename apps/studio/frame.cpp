@@ -147,7 +147,7 @@ void viewScene(Document& doc, const LayerSet& layers, int selected, int max_imag
 }  // namespace
 
 Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_image_px,
-                  bool exact) {
+                  bool exact, render::MapCellCache* cells) {
   Simulation* sim = doc.simulation();
   SceneData d;
   viewScene(doc, layers, selected, max_image_px, exact, d);
@@ -155,7 +155,8 @@ Frame renderFrame(Document& doc, const LayerSet& layers, int selected, int max_i
   Frame f;
   f.geometry = doc.truth().geometry;
   f.layout = render::mapLayout(d.scene, d.style);
-  f.image = toQImage(render::renderMapRaster(d.scene, d.style));
+  f.image = toQImage(cells ? render::renderMapRaster(d.scene, d.style, *cells)
+                           : render::renderMapRaster(d.scene, d.style));
   if (!sim) return f;
 
   QPainter p(&f.image);

@@ -66,8 +66,10 @@ struct Frame {
 /// partition and the frontiers are the last step's (Simulation::field, frontierPartition), as
 /// `discoverage run --render` draws them, which costs no search. Without a simulation (a rejected
 /// configuration) the map and the starts are drawn.
+/// With `cells`, the map picture's cells are drawn again only where their colour changed since
+/// the last frame drawn with it (render::MapCellCache): what the window does for every frame.
 Frame renderFrame(Document& document, const LayerSet& layers, int selected_robot,
-                  int max_image_px = 1600, bool exact = true);
+                  int max_image_px = 1600, bool exact = true, render::MapCellCache* cells = nullptr);
 
 /// The view as SVG: what renderFrame(..., exact = true) draws, with the render layer's map picture
 /// embedded as one image (its cells are pixels anyway) and every overlay of `layers` on top as

@@ -460,7 +460,7 @@ void MainWindow::refresh() {
   if (selected_ >= robots) selected_ = -1;
   shown_iteration_ = doc_.simulation() ? doc_.simulation()->iteration() : 0;
   const bool playing = timer_.isActive() || animating_;
-  view_->setFrame(renderFrame(doc_, layers_, selected_, 1600, !playing));
+  view_->setFrame(renderFrame(doc_, layers_, selected_, 1600, !playing, &cells_));
   updateStatus(last_ms_per_iteration_);
   // The charts are pictures of the render layer; while playing, redraw them a few times a second.
   const auto now = std::chrono::steady_clock::now();

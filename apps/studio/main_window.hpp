@@ -133,6 +133,7 @@ class MainWindow final : public QMainWindow {
   std::vector<QAction*> tool_actions_;
   QMenu* recent_menu_ = nullptr;
 
+  render::MapCellCache cells_;  // the view's map cells as last drawn
   QTimer timer_;
   int batch_left_ = 0;      // iterations left of Step N / Run to end; 0 = playing (or stopped)
   bool animating_ = false;  // timeFrames() is playing

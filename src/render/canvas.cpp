@@ -113,6 +113,17 @@ Raster Canvas::pixels() {
   return r;
 }
 
+void Canvas::setPixels(const std::vector<std::uint32_t>& argb) {
+  assert(raster_only_ && argb.size() == static_cast<std::size_t>(width_) * height_);
+  cairo_surface_flush(surface_);
+  unsigned char* data = cairo_image_surface_get_data(surface_);
+  const int stride = cairo_image_surface_get_stride(surface_);
+  for (int y = 0; y < height_; ++y)
+    std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride, &argb[static_cast<std::size_t>(y) * width_],
+                static_cast<std::size_t>(width_) * 4);
+  cairo_surface_mark_dirty(surface_);
+}
+
 void setColour(cairo_t* cr, Rgb c, double alpha) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 void setColour(cairo_t* cr, std::uint32_t hex, double alpha) { setColour(cr, hexColour(hex), alpha); }
 

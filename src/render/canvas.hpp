@@ -28,6 +28,9 @@ class Canvas {
   EncodedImage finish();
   /// Copies the pixels (raster-only constructor).
   Raster pixels();
+  /// Replaces the pixels with `argb` (opaque, width x height, top row first; raster-only
+  /// constructor), e.g. a cached layer to draw on.
+  void setPixels(const std::vector<std::uint32_t>& argb);
 
  private:
   ImageFormat format_;

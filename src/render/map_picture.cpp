@@ -52,14 +52,20 @@ std::uint32_t cellColour(const MapScene& s, const std::vector<std::uint32_t>& ti
   return colours::kFree;
 }
 
-void drawCells(cairo_t* cr, const MapScene& s, const MapStyle& style, const MapLayout& l) {
-  const GridGeometry& geo = s.belief->geometry();
+// `tints[k]` for robot k's partition tint; empty when free space is not tinted.
+std::vector<std::uint32_t> partitionTints(const MapScene& s, const MapStyle& style) {
   // The tint of each robot colour, mixed once per picture rather than once per cell (large maps).
   // With one robot the partition is the whole map: no tint, so that free space stays white.
   std::vector<std::uint32_t> tints;
   if (style.partition && s.owner && s.robot_count >= 2)
     for (int k = 0; k < kRobotColourCount; ++k)
       tints.push_back(toHex(mix(hexColour(colours::kFree), robotColour(k), kTintAmount)));
+  return tints;
+}
+
+void drawCellRuns(cairo_t* cr, const MapScene& s, const MapStyle& style, const MapLayout& l) {
+  const GridGeometry& geo = s.belief->geometry();
+  const std::vector<std::uint32_t> tints = partitionTints(s, style);
   // Crisp cell edges in raster output (cells are whole pixels); vector output ignores this.
   cairo_save(cr);
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
@@ -78,6 +84,9 @@ void drawCells(cairo_t* cr, const MapScene& s, const MapStyle& style, const MapL
     }
   }
   cairo_restore(cr);
+}
+
+void drawBorder(cairo_t* cr, const MapLayout& l) {
   setColour(cr, colours::kInk);
   const double border = std::round(l.scale);
   cairo_set_line_width(cr, border);
@@ -320,12 +329,24 @@ Plan plan(const MapScene& scene, const MapStyle& style) {
   return p;
 }
 
-void draw(cairo_t* cr, const MapScene& scene, const MapStyle& style, const Plan& p) {
-  drawCells(cr, scene, style, p.layout);
+// Everything above the cells.
+void drawOverCells(cairo_t* cr, const MapScene& scene, const MapStyle& style, const Plan& p) {
+  drawBorder(cr, p.layout);
   const Frame f{scene.belief->geometry(), p.layout};
   drawRobots(cr, scene, style, f);
   if (style.scale_bar) drawStrip(cr, p.strip, p.layout);
   if (!style.title.empty()) drawTitle(cr, style.title, p.layout);
+}
+
+void draw(cairo_t* cr, const MapScene& scene, const MapStyle& style, const Plan& p) {
+  drawCellRuns(cr, scene, style, p.layout);
+  drawOverCells(cr, scene, style, p);
+}
+
+bool sameLayout(const MapLayout& a, const MapLayout& b) {
+  return a.cell_px == b.cell_px && a.map_left == b.map_left && a.map_top == b.map_top &&
+         a.map_width == b.map_width && a.map_height == b.map_height && a.width == b.width &&
+         a.height == b.height && a.scale == b.scale;
 }
 
 void checkScene(const MapScene& s) {
@@ -364,6 +385,40 @@ Raster renderMapRaster(const MapScene& scene, const MapStyle& style) {
   const Plan p = plan(scene, style);
   Canvas canvas(p.layout.width, p.layout.height);
   draw(canvas.cr(), scene, style, p);
+  return canvas.pixels();
+}
+
+Raster renderMapRaster(const MapScene& scene, const MapStyle& style, MapCellCache& cache) {
+  checkScene(scene);
+  const Plan p = plan(scene, style);
+  const MapLayout& l = p.layout;
+  const GridGeometry& geo = scene.belief->geometry();
+  const auto cells = static_cast<std::size_t>(geo.cellCount());
+  const std::vector<std::uint32_t> tints = partitionTints(scene, style);
+  if (!sameLayout(cache.layout, l) || cache.colour.size() != cells) {
+    Canvas cells_only(l.width, l.height);
+    drawCellRuns(cells_only.cr(), scene, style, l);
+    cache.layout = l;
+    cache.pixels = cells_only.pixels().argb;
+    cache.colour.resize(cells);
+    for (std::size_t i = 0; i < cells; ++i) cache.colour[i] = cellColour(scene, tints, static_cast<int>(i));
+  } else {
+    // Cells are whole blocks of cell_px pixels of one opaque colour: a changed cell is a block
+    // filled again, the same pixels drawCellRuns draws.
+    for (std::size_t i = 0; i < cells; ++i) {
+      const std::uint32_t c = cellColour(scene, tints, static_cast<int>(i));
+      if (c == cache.colour[i]) continue;
+      cache.colour[i] = c;
+      const int x = static_cast<int>(i) % geo.width, y = static_cast<int>(i) / geo.width;
+      const int left = l.map_left + x * l.cell_px, top = l.map_top + (geo.height - 1 - y) * l.cell_px;
+      for (int py = top; py < top + l.cell_px; ++py)
+        std::fill_n(cache.pixels.begin() + static_cast<std::ptrdiff_t>(py) * l.width + left, l.cell_px,
+                    0xFF000000u | c);
+    }
+  }
+  Canvas canvas(l.width, l.height);
+  canvas.setPixels(cache.pixels);
+  drawOverCells(canvas.cr(), scene, style, p);
   return canvas.pixels();
 }
 

@@ -124,5 +124,39 @@ TEST(Scenes, ReplayedSceneDrawsTheRunAsItWasAtThatIteration) {
   EXPECT_TRUE(test::isPng(png.bytes));
 }
 
+TEST(MapCellCache, RedrawsOnlyChangedCellsToTheSamePixels) {
+  // A map with rooms to explore, two robots and the partition tint: each step changes the
+  // belief, the frontiers and the owners of some cells, and moves the robots.
+  const TruthMap truth = test::drawTruth(
+      {
+          "##################",
+          "#.......#........#",
+          "#.......#...##...#",
+          "#................#",
+          "#....#######.....#",
+          "#................#",
+          "##################",
+      },
+      0.1);
+  Simulation sim = twoRobots(truth, 0);
+  MapCellCache cache;
+  MapStyle style;
+  for (int k = 0; k < 25; ++k) {
+    if (k == 12) style.partition = false;  // every tinted cell changes colour at once
+    const MapScene scene = simulationScene(sim);
+    const Raster fresh = renderMapRaster(scene, style);
+    const Raster cached = renderMapRaster(scene, style, cache);
+    ASSERT_EQ(cached.width, fresh.width);
+    ASSERT_EQ(cached.height, fresh.height);
+    ASSERT_EQ(cached.argb, fresh.argb) << "iteration " << sim.iteration();
+    if (!sim.step()) break;
+  }
+  EXPECT_GT(sim.iteration(), 10);
+  // Another layout (a larger style) starts the cache again.
+  style.max_cell_px = 12;
+  const MapScene scene = simulationScene(sim);
+  EXPECT_EQ(renderMapRaster(scene, style, cache).argb, renderMapRaster(scene, style).argb);
+}
+
 }  // namespace
 }  // namespace dc::render

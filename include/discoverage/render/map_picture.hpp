@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "discoverage/core/belief_map.hpp"
 #include "discoverage/core/cell_state.hpp"
@@ -90,5 +91,19 @@ EncodedImage renderMap(const MapScene& scene, ImageFormat format, const MapStyle
 
 /// Same picture as an in-memory raster (for animations).
 Raster renderMapRaster(const MapScene& scene, const MapStyle& style = {});
+
+/// What renderMapRaster(scene, style, cache) keeps between pictures of one map: the colour of
+/// every cell and the pixels of the cell layer as last drawn. Start empty; reuse for the pictures
+/// of one run (a different layout starts it again).
+struct MapCellCache {
+  MapLayout layout;
+  std::vector<std::uint32_t> colour;  ///< 0xRRGGBB per cell
+  std::vector<std::uint32_t> pixels;  ///< background and cells, 0xFFRRGGBB, layout.width x height
+};
+
+/// The same pixels as renderMapRaster(scene, style), drawing again only the cells whose colour
+/// changed since the picture `cache` holds (belief, Void, frontier or partition tint): a frame of
+/// a large map costs one pass over its cells plus the robots, instead of drawing every cell.
+Raster renderMapRaster(const MapScene& scene, const MapStyle& style, MapCellCache& cache);
 
 }  // namespace dc::render
