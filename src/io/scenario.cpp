@@ -1,5 +1,7 @@
 #include "discoverage/io/scenario.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -142,7 +144,17 @@ void emit(YAML::Emitter& out, const nlohmann::ordered_json& j) {
   } else if (j.is_boolean()) {
     out << j.get<bool>();
   } else {
-    out << j.get<std::string>();
+    // A plain scalar cannot hold control characters (a carriage return would read back as a line
+    // break) nor keep leading or trailing blanks: such strings are written double-quoted, where
+    // they are escaped.
+    const std::string text = j.get<std::string>();
+    const bool needs_quotes =
+        !text.empty() && (text.front() == ' ' || text.back() == ' ' ||
+                          std::any_of(text.begin(), text.end(), [](char c) {
+                            return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+                          }));
+    if (needs_quotes) out << YAML::DoubleQuoted;
+    out << text;
   }
 }
 

@@ -224,5 +224,21 @@ TEST(Scenario, FormattedScenarioReadsBackBitForBit) {
   EXPECT_EQ(parseScenario(formatScenario(random), "r.yaml", "/").config.robot_count, 4);
 }
 
+// Found by fuzz_scenario: a carriage return in a plain scalar was written as it stood and read
+// back as a line break, so the written file named another map.
+TEST(Scenario, StringsWithControlCharactersOrOuterBlanksReadBack) {
+  for (const std::string name :
+       {"/maps/a.yaml\r", "/maps/tab\there.yaml", "/maps/b.yaml ", "/maps/new\nline.yaml"}) {
+    Scenario s;
+    s.map_path = name;
+    s.output_dir = " runs" + name;  // a relative directory with a leading blank
+    const std::string text = formatScenario(s);
+    const Scenario back = parseScenario(text, "saved.yaml", "/base");
+    EXPECT_EQ(back.map_path, s.map_path) << text;
+    EXPECT_EQ(back.output_dir, s.output_dir) << text;
+    EXPECT_EQ(formatScenario(back), text);
+  }
+}
+
 }  // namespace
 }  // namespace dc::io
