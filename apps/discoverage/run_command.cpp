@@ -47,6 +47,16 @@ constexpr FlagKey kFlagKeys[] = {
      "Stop as stalled when the explored area has not grown this long; 0 = auto (default)"},
     {"--coverage-iterations", "limits.coverage_iterations", "N",
      "Iterations of coverage after exploration completes (default 0)"},
+    {"--period", "robots.period", "N|[N,...]",
+     "Each robot decides every N iterations, one value or one per robot (default 1)"},
+    {"--random-phase", "robots.random_phase", "BOOL", "Seeded phase offsets of the decisions (default false)"},
+    {"--comm", "comm.model", "MODEL", "Communication: ideal (one shared map, default) or limited (own maps)"},
+    {"--comm-range", "comm.range", "METRES|inf", "Communication range [m] under limited (default inf)"},
+    {"--line-of-sight", "comm.line_of_sight", "BOOL", "Links need a clear line of sight (default false)"},
+    {"--relay", "comm.relay", "BOOL", "Multi-hop contact over the connected team (default false)"},
+    {"--latency", "comm.latency", "N", "Message delay [iterations] (default 0)"},
+    {"--loss", "comm.loss", "P", "Message loss probability in [0, 1] (default 0)"},
+    {"--bandwidth", "comm.bandwidth", "CELLS", "Map cells per iteration per link, 0 = unlimited (default 0)"},
 };
 
 struct RunOptions {

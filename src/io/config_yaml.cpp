@@ -1,5 +1,7 @@
 #include "config_yaml.hpp"
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "yaml_strict.hpp"
@@ -51,6 +53,57 @@ double parameterValue(std::string_view file, const YAML::Node& n, std::string_vi
   if (!spec.unit.empty() && spec.unit != "-" && spec.unit != "bool") expected += " [" + std::string(spec.unit) + "]";
   if (!spec.zero_word.empty()) expected += " or " + std::string(spec.zero_word);
   return scalar<double>(file, n, key, expected);
+}
+
+void readComm(std::string_view file, const YAML::Node& n, std::string_view key, CommConfig& c) {
+  checkKeys(file, n, key, {"model", "range", "line_of_sight", "relay", "latency", "loss", "bandwidth"});
+  if (const YAML::Node v = n["model"]) {
+    const std::string k = qualified(key, "model");
+    const std::string text = scalar<std::string>(file, v, k, kCommModelNames.alternatives());
+    const std::optional<CommModel> m = parseCommModel(text);
+    if (!m) fail(file, v, k, "expected " + kCommModelNames.alternatives() + ", got '" + text + "'");
+    c.model = *m;
+  }
+  if (const YAML::Node v = n["range"]) {
+    const std::string k = qualified(key, "range");
+    if (v.IsScalar() && (v.Scalar() == "inf" || v.Scalar() == ".inf" || v.Scalar() == "infinite")) {
+      c.range = std::numeric_limits<double>::infinity();
+    } else {
+      const double r = scalar<double>(file, v, k, "a number of metres or inf");
+      if (std::isnan(r) || r < 0.0) fail(file, v, k, "must be >= 0 m or inf");
+      c.range = r;
+    }
+  }
+  auto flag = [&](const char* name, bool& value) {
+    if (const YAML::Node v = n[name]) value = scalar<bool>(file, v, qualified(key, name), "true or false");
+  };
+  flag("line_of_sight", c.line_of_sight);
+  flag("relay", c.relay);
+  if (const YAML::Node v = n["latency"]) c.latency = whole(file, v, qualified(key, "latency"), 0, 1'000'000'000);
+  if (const YAML::Node v = n["loss"]) {
+    const std::string k = qualified(key, "loss");
+    const double p = scalar<double>(file, v, k, "a probability from 0 to 1");
+    if (!(p >= 0.0 && p <= 1.0)) fail(file, v, k, "must be a probability from 0 to 1");
+    c.loss = p;
+  }
+  if (const YAML::Node v = n["bandwidth"])
+    c.bandwidth = whole(file, v, qualified(key, "bandwidth"), 0, 1'000'000'000);
+}
+
+void readRobotTiming(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c) {
+  if (const YAML::Node v = n["period"]) {
+    const std::string k = qualified(key, "period");
+    std::vector<int> periods;
+    if (v.IsSequence()) {
+      if (v.size() == 0) fail(file, v, k, "expected a whole number >= 1 or a non-empty list of them");
+      for (const auto& p : v) periods.push_back(whole(file, p, k, 1, 1'000'000'000));
+    } else {
+      periods.push_back(whole(file, v, k, 1, 1'000'000'000));
+    }
+    c.decision_periods = periods;
+  }
+  if (const YAML::Node v = n["random_phase"])
+    c.random_phase = scalar<bool>(file, v, qualified(key, "random_phase"), "true or false");
 }
 
 void readLimits(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c) {

@@ -22,6 +22,12 @@ void readUnicycle(std::string_view file, const YAML::Node& n, std::string_view k
 void readRobotMotion(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c);
 /// One value of a strategy tunable: a number, or the spec's zero word ("auto") for 0.
 double parameterValue(std::string_view file, const YAML::Node& n, std::string_view key, const ParameterSpec& spec);
+/// {model, range, line_of_sight, relay, latency, loss, bandwidth} of a comm section; `range` may
+/// be `inf`. Missing keys keep `c`.
+void readComm(std::string_view file, const YAML::Node& n, std::string_view key, CommConfig& c);
+/// The keys `period` (a whole number >= 1 or a list of them, one per robot) and `random_phase`
+/// (bool) of a robots section. Missing keys keep `c`.
+void readRobotTiming(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c);
 /// {max_iterations, stall_iterations, coverage_iterations}; missing keys keep `c`.
 void readLimits(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c);
 

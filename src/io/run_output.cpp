@@ -43,7 +43,16 @@ int iterationsTo(const Simulation& sim, double fraction) {
 
 std::string metricsCsv(const Simulation& sim) {
   std::string out =
-      "iteration,explored_m2,explored_fraction,optimum_m2,frontier_cells,unemployed_robots,path_length_m\n";
+      "iteration,explored_m2,explored_fraction,optimum_m2,frontier_cells,unemployed_robots,path_length_m";
+  // Under limited communication only, so that the files of ideal runs stay as they were.
+  const bool comm = sim.knowledge() != nullptr;
+  const std::size_t robots = sim.robots().size();
+  if (comm) {
+    out += ",min_own_fraction";
+    for (std::size_t r = 0; r < robots; ++r) out += ",own_fraction_" + std::to_string(r);
+    out += ",overlap_fraction,messages_sent,messages_lost,cells_sent,links,isolated_robots";
+  }
+  out += '\n';
   for (const IterationMetrics& m : sim.history()) {
     out += std::to_string(m.iteration);
     out += ',';
@@ -58,9 +67,55 @@ std::string metricsCsv(const Simulation& sim) {
     out += std::to_string(m.unemployed_robots);
     out += ',';
     appendNumber(out, m.path_length_m);
+    if (comm) {
+      const auto k = static_cast<std::size_t>(m.iteration);
+      const CommMetrics& c = sim.commHistory()[k];
+      out += ',';
+      appendNumber(out, c.min_own_fraction);
+      for (std::size_t r = 0; r < robots; ++r) {
+        out += ',';
+        appendNumber(out, sim.ownFractionHistory()[k * robots + r]);
+      }
+      out += ',';
+      appendNumber(out, c.overlap_fraction);
+      for (const std::uint64_t v : {c.messages_sent, c.messages_lost, c.cells_sent}) out += ',' + std::to_string(v);
+      out += ',' + std::to_string(c.links) + ',' + std::to_string(c.isolated_robots);
+    }
     out += '\n';
   }
   return out;
+}
+
+static nlohmann::json communicationJson(const Simulation& sim) {
+  const std::size_t robots = sim.robots().size();
+  const auto& own = sim.ownFractionHistory();
+  const auto& comm = sim.commHistory();
+  auto first = [](auto&& holds, std::size_t count) {
+    for (std::size_t k = 0; k < count; ++k)
+      if (holds(k)) return nlohmann::json(static_cast<int>(k));
+    return nlohmann::json(nullptr);
+  };
+  nlohmann::json j;
+  j["team_knowledge_99_at"] = first([&](std::size_t k) { return comm[k].min_own_fraction >= 0.99 - 1e-9; }, comm.size());
+  // A robot's own map is complete once it holds every cell the team knew when exploration completed.
+  const int completed = sim.completedAt();
+  const double union_done = completed < 0 ? 0.0 : sim.history()[static_cast<std::size_t>(completed)].explored_fraction;
+  nlohmann::json own_complete = nlohmann::json::array(), own_99 = nlohmann::json::array();
+  for (std::size_t r = 0; r < robots; ++r) {
+    auto at = [&](std::size_t k) { return own[k * robots + r]; };
+    own_99.push_back(first([&](std::size_t k) { return at(k) >= 0.99 - 1e-9; }, comm.size()));
+    own_complete.push_back(completed < 0 ? nlohmann::json(nullptr)
+                                         : first([&](std::size_t k) { return at(k) >= union_done; }, comm.size()));
+  }
+  j["own_map_99_at"] = own_99;
+  j["own_map_completed_at"] = own_complete;
+  j["isolated_iterations"] = std::vector<int>(sim.isolatedIterations().begin(), sim.isolatedIterations().end());
+  const CommMetrics& last = comm.back();
+  j["overlap_fraction"] = last.overlap_fraction;
+  j["messages_sent"] = last.messages_sent;
+  j["messages_lost"] = last.messages_lost;
+  j["cells_sent"] = last.cells_sent;
+  return j;
 }
 
 std::string trajectoriesCsv(const Simulation& sim) {
@@ -101,6 +156,7 @@ std::string summaryJson(const Simulation& sim, const RunInfo& info) {
   j["path_length_m"] = last.path_length_m;
   j["exploration_completed_at"] = sim.completedAt() < 0 ? nlohmann::json(nullptr) : nlohmann::json(sim.completedAt());
   j["stall_limit_iterations"] = sim.stallLimit();
+  if (sim.knowledge()) j["communication"] = communicationJson(sim);
   j["config"] = configJson(sim, info);
   j["wall_time_s"] = info.wall_time_s;
   return j.dump(2) + "\n";

@@ -48,7 +48,7 @@ void readStarts(std::string_view file, const YAML::Node& s, SimConfig& c) {
 // `count` alone asks for random starts, so it drops any starts set before (by the file or an
 // earlier override); `count` with `starts` must agree with them.
 void readRobots(std::string_view file, const YAML::Node& n, SimConfig& c) {
-  checkKeys(file, n, "robots", {"count", "starts", "dynamics", "range", "speed", "radius", "unicycle"});
+  checkKeys(file, n, "robots", {"count", "starts", "dynamics", "range", "speed", "radius", "unicycle", "period", "random_phase"});
   if (const YAML::Node count = n["count"]) {
     c.robot_count = yaml::whole(file, count, "robots.count", 0, 1'000'000);
     if (c.robot_count == 0) fail(file, count, "robots.count", "need at least one robot");
@@ -62,6 +62,7 @@ void readRobots(std::string_view file, const YAML::Node& n, SimConfig& c) {
     c.robot_count = static_cast<int>(c.starts.size());
   }
   yaml::readRobotMotion(file, n, "robots", c);
+  yaml::readRobotTiming(file, n, "robots", c);
   if (const YAML::Node v = n["range"]) c.sensor_range = number(file, v, "robots.range", false);
   if (const YAML::Node v = n["speed"]) c.speed = number(file, v, "robots.speed", false);
 }
@@ -100,7 +101,7 @@ void readStrategy(std::string_view file, const YAML::Node& n, SimConfig& c) {
 
 // Applies every key present in `root` onto `s`; keys that are absent keep their value.
 void readScenario(std::string_view file, const YAML::Node& root, const std::filesystem::path& base_dir, Scenario& s) {
-  checkKeys(file, root, "", {"map", "robots", "strategy", "geodesic", "seed", "limits", "output"});
+  checkKeys(file, root, "", {"map", "robots", "strategy", "geodesic", "seed", "limits", "comm", "output"});
   if (const YAML::Node map = root["map"]) {
     s.map_path = std::filesystem::path(scalar<std::string>(file, map, "map", "a map file path"));
     if (s.map_path.is_relative()) s.map_path = base_dir / s.map_path;
@@ -111,6 +112,7 @@ void readScenario(std::string_view file, const YAML::Node& root, const std::file
   if (const YAML::Node seed = root["seed"])
     s.config.seed = scalar<unsigned long long>(file, seed, "seed", "a whole number from 0 to 18446744073709551615");
   if (const YAML::Node limits = root["limits"]) yaml::readLimits(file, limits, "limits", s.config);
+  if (const YAML::Node comm = root["comm"]) yaml::readComm(file, comm, "comm", s.config.comm);
   if (const YAML::Node output = root["output"]) {
     checkKeys(file, output, "output", {"dir"});
     if (const YAML::Node d = output["dir"]) s.output_dir = std::filesystem::path(scalar<std::string>(file, d, "output.dir", "a directory path"));
@@ -173,6 +175,9 @@ nlohmann::ordered_json scenarioJson(const Scenario& s, const std::filesystem::pa
                         {"gain", c.unicycle.gain},
                         {"heading_noise", c.unicycle.heading_noise},
                         {"position_noise", c.unicycle.position_noise}};
+  // Written only when set, so that the files of runs without them stay as they were.
+  if (!c.decision_periods.empty()) robots["period"] = c.decision_periods;
+  if (c.random_phase) robots["random_phase"] = true;
   j["robots"] = robots;
   nlohmann::ordered_json strategy;
   strategy["name"] = c.strategy;
@@ -183,6 +188,17 @@ nlohmann::ordered_json scenarioJson(const Scenario& s, const std::filesystem::pa
   j["limits"] = {{"max_iterations", c.max_iterations},
                  {"stall_iterations", c.stall_iterations},
                  {"coverage_iterations", c.coverage_iterations}};
+  if (c.comm != CommConfig{}) {
+    const CommConfig& m = c.comm;
+    // JSON has no infinity: the word the reader accepts.
+    j["comm"] = {{"model", std::string(toString(m.model))},
+                 {"range", std::isinf(m.range) ? nlohmann::ordered_json("inf") : nlohmann::ordered_json(m.range)},
+                 {"line_of_sight", m.line_of_sight},
+                 {"relay", m.relay},
+                 {"latency", m.latency},
+                 {"loss", m.loss},
+                 {"bandwidth", m.bandwidth}};
+  }
   if (s.output_dir) j["output"] = {{"dir", s.output_dir->generic_string()}};
   return j;
 }

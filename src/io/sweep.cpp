@@ -172,7 +172,7 @@ Sweep parseSweep(std::string_view yaml_text, std::string_view name,
                  ": ...}), as in scenario files");
   checkKeys(name, root, "",
             {"maps", "strategies", "team_sizes", "ranges", "speeds", "starts", "seed", "robots",
-             "geodesic", "limits"});
+             "geodesic", "limits", "comm"});
   for (const char* key : {"maps", "strategies", "team_sizes"})
     if (!root[key]) throw InputError(std::string(name), std::string(key) + ": missing (required)");
   Sweep s;
@@ -210,6 +210,7 @@ Sweep parseSweep(std::string_view yaml_text, std::string_view name,
   }
   if (const YAML::Node g = root["geodesic"]) c.distance_mode = yaml::readDistanceMode(name, g, "geodesic");
   if (const YAML::Node l = root["limits"]) yaml::readLimits(name, l, "limits", c);
+  if (const YAML::Node m = root["comm"]) yaml::readComm(name, m, "comm", c.comm);
   if (const Status valid = validateConfig(c); !valid) throw InputError(std::string(name), valid.error().message);
   // Checked with a division so that the product cannot overflow.
   std::size_t runs = 1;

@@ -1,6 +1,8 @@
 #include "discoverage/sim/config.hpp"
 
 #include <algorithm>
+#include <cassert>
+#include <random>
 #include <cmath>
 #include <sstream>
 
@@ -37,8 +39,39 @@ Status validateConfig(const SimConfig& c) {
   else if (!(c.unicycle.heading_noise >= 0.0 && std::isfinite(c.unicycle.heading_noise)) ||
            !(c.unicycle.position_noise >= 0.0 && std::isfinite(c.unicycle.position_noise)))
     e << "unicycle noise: standard deviations must be finite and >= 0";
+  else if (std::isnan(c.comm.range) || c.comm.range < 0.0)
+    e << "comm.range: must be >= 0 m or inf (got " << c.comm.range << ")";
+  else if (c.comm.latency < 0)
+    e << "comm.latency: must be >= 0 iterations (got " << c.comm.latency << ")";
+  else if (!(c.comm.loss >= 0.0 && c.comm.loss <= 1.0))
+    e << "comm.loss: must be a probability in [0, 1] (got " << c.comm.loss << ")";
+  else if (c.comm.bandwidth < 0)
+    e << "comm.bandwidth: must be >= 0 cells per iteration (0 = unlimited; got " << c.comm.bandwidth << ")";
+  else if (c.decision_periods.size() > 1 &&
+           c.decision_periods.size() != static_cast<std::size_t>(c.starts.empty() ? c.robot_count : static_cast<int>(c.starts.size())))
+    e << "robots.period: " << c.decision_periods.size() << " periods given for "
+      << (c.starts.empty() ? c.robot_count : static_cast<int>(c.starts.size())) << " robots (give one, or one per robot)";
+  else if (std::any_of(c.decision_periods.begin(), c.decision_periods.end(), [](int p) { return p < 1; }))
+    e << "robots.period: every period must be >= 1 iteration";
   if (e.str().empty()) return {};
   return Error{"configuration", e.str()};
+}
+
+std::vector<int> decisionPeriods(const SimConfig& c, int robots) {
+  if (c.decision_periods.empty()) return std::vector<int>(static_cast<std::size_t>(robots), 1);
+  if (c.decision_periods.size() == 1) return std::vector<int>(static_cast<std::size_t>(robots), c.decision_periods[0]);
+  assert(static_cast<int>(c.decision_periods.size()) == robots);
+  return c.decision_periods;
+}
+
+std::vector<int> decisionPhases(const SimConfig& c, int robots) {
+  const std::vector<int> periods = decisionPeriods(c, robots);
+  std::vector<int> phases(periods.size(), 0);
+  if (!c.random_phase) return phases;
+  std::mt19937_64 rng(phaseGeneratorSeed(c.seed));
+  for (std::size_t r = 0; r < periods.size(); ++r)
+    phases[r] = static_cast<int>(rng() % static_cast<std::uint64_t>(periods[r]));
+  return phases;
 }
 
 ControllerConfig controllerConfig(const SimConfig& c) {

@@ -64,6 +64,17 @@ Grid<std::uint8_t> inflatedFree(const TruthMap& truth, double radius) {
   return out;
 }
 
+// Under limited communication the union map serves only to judge completion: the nearest frontier
+// of each robot is as far as the field needs to go (with none reachable it covers everything).
+class NearestFrontierDemand final : public Strategy {
+ public:
+  FieldDemand fieldDemand(const GridGeometry&) const override { return {1.0, 0.0}; }
+  std::string_view name() const override { return "nearest-frontier"; }
+  void decide(const TeamView&, std::span<Decision>) override { assert(false); }
+};
+
+const NearestFrontierDemand kNearestFrontier;
+
 }  // namespace
 
 Grid<std::uint8_t> reachableFreeCells(const TruthMap& truth, std::span<const Vec2> starts) {
@@ -180,6 +191,15 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
   stall_limit_ = effectiveStallLimit(config_, truth_.geometry.widthMetres(), truth_.geometry.heightMetres());
   decisions_.resize(robots_.size());
   for (const RobotState& r : robots_) positions_.push_back(r.position);
+  periods_ = decisionPeriods(config_, robotCount());
+  phases_ = decisionPhases(config_, robotCount());
+  all_due_ = std::all_of(periods_.begin(), periods_.end(), [](int p) { return p == 1; });
+  due_.assign(robots_.size(), 1);
+  if (config_.comm.model == CommModel::Limited) {
+    knowledge_ = std::make_unique<TeamKnowledge>(truth_.geometry, config_.robot_radius, config_.comm,
+                                                 robotCount(), config_.seed, planner_.settings());
+    isolated_iterations_.assign(robots_.size(), 0);
+  }
   senseAll();
   initial_explored_m2_ = belief_.knownFreeCount() * truth_.geometry.cellArea();
   last_known_free_ = belief_.knownFreeCount();
@@ -191,6 +211,26 @@ void Simulation::senseAll() {
   belief_.clearChanges();
   for (const RobotState& r : robots_)
     sense(truth_, truth_blocking_, r.position, config_.sensor_range, belief_, sensor_scratch_);
+  if (knowledge_)
+    knowledge_->exchange(truth_, truth_blocking_, robots_, config_.sensor_range, iteration_, sensor_scratch_);
+}
+
+void Simulation::decideAll() {
+  if (!all_due_)
+    for (std::size_t r = 0; r < robots_.size(); ++r)
+      due_[r] = (iteration_ + phases_[r]) % periods_[r] == 0 ? 1 : 0;
+  if (knowledge_) {
+    knowledge_->decide(robots_, due_, *strategy_, decisions_);
+    return;
+  }
+  if (all_due_) {
+    planner_.decide(*strategy_, decisions_, profile_ ? &decide_times_ : nullptr);
+    return;
+  }
+  team_decisions_.resize(decisions_.size());
+  planner_.decide(*strategy_, team_decisions_, profile_ ? &decide_times_ : nullptr);
+  for (std::size_t r = 0; r < robots_.size(); ++r)
+    if (due_[r]) decisions_[r] = team_decisions_[r];
 }
 
 void Simulation::computeFields(bool bounded) {
@@ -200,7 +240,8 @@ void Simulation::computeFields(bool bounded) {
     positions_.push_back(r.position);
     headings_.push_back(r.heading);
   }
-  planner_.computeFields(belief_, positions_, headings_, *strategy_, bounded);
+  const Strategy& demand = knowledge_ ? static_cast<const Strategy&>(kNearestFrontier) : *strategy_;
+  planner_.computeFields(belief_, positions_, headings_, demand, bounded);
 }
 
 TeamView Simulation::currentView() {
@@ -252,7 +293,7 @@ bool Simulation::step() {
     return finish(RunStatus::Stalled);
   }
   if (iteration_ >= config_.max_iterations) return finish(RunStatus::MaxIterations);
-  planner_.decide(*strategy_, decisions_, profile_ ? &decide_times_ : nullptr);
+  decideAll();
   if (profile_) {
     // decide() as a whole lands in Heading; its timed parts are moved to their own phases.
     endPhase(Phase::Heading);
@@ -265,11 +306,12 @@ bool Simulation::step() {
     t[Phase::Heading] -= decide_times_.objective_s + decide_times_.fallback_s;
   }
   for (std::size_t i = 0; i < robots_.size(); ++i)
-    applyDynamics(config_, planner_.blocking(), truth_.geometry, decisions_[i], rng_, robots_[i]);
+    applyDynamics(config_, knowledge_ ? knowledge_->motionMask(static_cast<int>(i)) : planner_.blocking(),
+                  truth_.geometry, decisions_[i], rng_, robots_[i]);
   endPhase(Phase::Motion);
+  ++iteration_;
   senseAll();
   endPhase(Phase::Sensing);
-  ++iteration_;
   if (belief_.knownFreeCount() > last_known_free_) {
     last_known_free_ = belief_.knownFreeCount();
     last_growth_iteration_ = iteration_;
@@ -305,6 +347,34 @@ void Simulation::record() {
   }
   history_.push_back(m);
   trajectory_.insert(trajectory_.end(), robots_.begin(), robots_.end());
+  if (knowledge_) recordComm();
+}
+
+void Simulation::recordComm() {
+  const TeamKnowledge& k = *knowledge_;
+  const int n = robotCount();
+  CommMetrics c;
+  c.min_own_fraction = 1.0;
+  for (int r = 0; r < n; ++r) {
+    const double own = reachable_cells_ > 0 ? static_cast<double>(k.map(r).knownFreeCount()) / reachable_cells_ : 1.0;
+    own_fraction_history_.push_back(own);
+    c.min_own_fraction = std::min(c.min_own_fraction, own);
+    bool alone = true;
+    for (int o = 0; o < n; ++o) {
+      if (o == r || !k.inContact(r, o)) continue;
+      alone = false;
+      if (o > r) ++c.links;
+    }
+    if (alone && n > 1) {
+      ++c.isolated_robots;
+      if (iteration_ > 0) ++isolated_iterations_[static_cast<std::size_t>(r)];
+    }
+  }
+  c.overlap_fraction = reachable_cells_ > 0 ? static_cast<double>(k.overlapCells()) / reachable_cells_ : 0.0;
+  c.messages_sent = k.counters().messages_sent;
+  c.messages_lost = k.counters().messages_lost;
+  c.cells_sent = k.counters().cells_sent;
+  comm_history_.push_back(c);
 }
 
 }  // namespace dc

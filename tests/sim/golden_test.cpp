@@ -415,3 +415,35 @@ TEST(Golden, BoundedFieldsChangeNoRun) {
 
 }  // namespace
 }  // namespace dc
+
+namespace dc {
+namespace {
+
+// Limited communication without limits (infinite range, no latency, no loss, unlimited
+// bandwidth): every robot's own map changes in the shared map's order, so the pinned runs repeat
+// bit for bit, the unicycle noise included (message loss draws from its own generator).
+TEST(Golden, LimitedCommunicationWithoutLimitsRepeatsTheRuns) {
+  std::vector<std::pair<std::filesystem::path, SimConfig>> cases = {
+      {bundledMap("office.txt"), officeConfig("discoverage", 3)},
+      {bundledMap("office.txt"), officeConfig("mindist", 3)},
+      {testData() / "maps" / "two_rooms.txt", twoRoomsUnicycleConfig()}};
+  SimConfig coordinated;
+  coordinated.strategy = "coordinated";
+  coordinated.sensor_range = 0.4;
+  coordinated.robot_count = 4;
+  coordinated.seed = 3;
+  coordinated.coverage_iterations = 10;
+  cases.emplace_back(testData() / "maps" / "two_rooms.txt", coordinated);
+  for (auto& [map, c] : cases) {
+    const Outcome ideal = runCase(map, c);
+    c.comm.model = CommModel::Limited;
+    const Outcome limited = runCase(map, c);
+    EXPECT_EQ(limited.belief_hash, ideal.belief_hash) << c.strategy;
+    EXPECT_EQ(limited.trajectory_hash, ideal.trajectory_hash) << c.strategy;
+    EXPECT_EQ(limited.iterations, ideal.iterations) << c.strategy;
+    EXPECT_EQ(limited.status, ideal.status) << c.strategy;
+  }
+}
+
+}  // namespace
+}  // namespace dc

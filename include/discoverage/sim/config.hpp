@@ -11,6 +11,7 @@
 #include "discoverage/core/geodesic.hpp"
 #include "discoverage/core/result.hpp"
 #include "discoverage/explore/registry.hpp"
+#include "discoverage/sim/communication.hpp"
 
 namespace dc {
 
@@ -30,7 +31,19 @@ struct SimConfig {
   int max_iterations = 20000;  ///< hard cap
   int stall_iterations = 0;    ///< stop when explored area has not grown this long; 0 = auto
   int coverage_iterations = 0; ///< after exploration completes, keep covering this many iterations
+  CommConfig comm;             ///< communication between the robots (sim/communication.hpp)
+  /// Each robot decides every `period` iterations [iterations] (>= 1) and moves on its last
+  /// decision in between: empty = every iteration, one value = every robot, else one per robot.
+  std::vector<int> decision_periods;
+  /// Offsets robot r's decisions by a phase drawn from [0, period_r) (seeded by
+  /// phaseGeneratorSeed(seed)); false: every robot decides at iterations 0, period, 2·period, ...
+  bool random_phase = false;
 };
+
+/// The decision period [iterations] of each of `robots` robots (decision_periods expanded).
+std::vector<int> decisionPeriods(const SimConfig& config, int robots);
+/// Each robot's phase offset [iterations] in [0, period): 0, or drawn when random_phase.
+std::vector<int> decisionPhases(const SimConfig& config, int robots);
 
 /// Checks ranges; the error (Error::where "configuration") names the setting and the value.
 Status validateConfig(const SimConfig& config);

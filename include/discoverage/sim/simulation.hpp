@@ -11,6 +11,10 @@
 //  3. asks the strategy for every robot's decision from that one state (synchronous update);
 //  4. moves every robot (collision-safe dynamics), then every robot senses (ideal communication:
 //     one shared belief map).
+// Under CommModel::Limited (include/discoverage/sim/communication.hpp) the shared belief is the
+// team's union, on which completion and the metrics are judged; every robot also keeps its own map
+// (include/discoverage/sim/team_knowledge.hpp) and decides from it alone. A robot whose decision
+// period (SimConfig::decision_periods) is not due keeps its last decision.
 
 #include <chrono>
 #include <memory>
@@ -31,6 +35,7 @@
 #include "discoverage/sim/config.hpp"
 #include "discoverage/sim/motion.hpp"
 #include "discoverage/sim/phase_times.hpp"
+#include "discoverage/sim/team_knowledge.hpp"
 
 namespace dc {
 
@@ -53,6 +58,17 @@ struct IterationMetrics {
   int frontier_cells = 0;          ///< all frontier cells of the belief map
   int unemployed_robots = 0;       ///< robots without frontier in their cell (covering or idle)
   double path_length_m = 0.0;      ///< summed over robots [m]
+};
+
+/// The communication part of a metrics row, recorded under CommModel::Limited only.
+struct CommMetrics {
+  double min_own_fraction = 0.0;  ///< smallest robot's own known free cells / reachable free cells
+  double overlap_fraction = 0.0;  ///< cells found by more than one robot's own sensor / reachable
+  std::uint64_t messages_sent = 0;  ///< so far, lost ones included
+  std::uint64_t messages_lost = 0;  ///< so far
+  std::uint64_t cells_sent = 0;     ///< so far
+  int links = 0;                    ///< robot pairs in contact (direct or relayed) now
+  int isolated_robots = 0;          ///< robots in contact with nobody now
 };
 
 /// Free cells of the truth reachable (4-connected, equivalently 8-connected without corner
@@ -116,6 +132,15 @@ class Simulation {
 
   /// Metrics of every iteration so far (index = iteration).
   const std::vector<IterationMetrics>& history() const { return history_; }
+  /// Each robot's own map under CommModel::Limited (null under Ideal: the belief is shared).
+  const TeamKnowledge* knowledge() const { return knowledge_.get(); }
+  /// Under Limited, the communication metrics of every iteration (index = iteration); else empty.
+  const std::vector<CommMetrics>& commHistory() const { return comm_history_; }
+  /// Under Limited, robot r's own known free cells / reachable free cells at iteration k is
+  /// [k * robots + r]; else empty.
+  const std::vector<double>& ownFractionHistory() const { return own_fraction_history_; }
+  /// Under Limited, per robot: iterations (after iteration 0) in contact with no other robot.
+  std::span<const int> isolatedIterations() const { return isolated_iterations_; }
   /// Robot states of every iteration so far: robot r at iteration k is [k * robots + r].
   const std::vector<RobotState>& trajectory() const { return trajectory_; }
 
@@ -133,7 +158,9 @@ class Simulation {
   /// bounded: as far as the strategy's FieldDemand asks; else complete.
   void computeFields(bool bounded);
   void senseAll();
+  void decideAll();
   void record();
+  void recordComm();
   void startPhases();
   void endPhase(Phase phase);
   /// Moves the planner's stage times into their phases, taking them out of `within` (the phase
@@ -154,6 +181,15 @@ class Simulation {
   std::vector<double> headings_;
   SensorScratch sensor_scratch_;
   std::vector<Decision> decisions_;
+  // Out-of-step decisions and limited communication.
+  std::vector<int> periods_, phases_;
+  std::vector<std::uint8_t> due_;
+  bool all_due_ = true;  // every period is 1
+  std::vector<Decision> team_decisions_;
+  std::unique_ptr<TeamKnowledge> knowledge_;
+  std::vector<CommMetrics> comm_history_;
+  std::vector<double> own_fraction_history_;
+  std::vector<int> isolated_iterations_;
   PhaseTimes* profile_ = nullptr;
   DecideTimes decide_times_;
   std::chrono::steady_clock::time_point phase_start_;
