@@ -109,23 +109,32 @@ void TeamKnowledge::computeLinks(const TruthMap& truth, const Grid<std::uint8_t>
 }
 
 void TeamKnowledge::deliver(int robot, int iteration, bool lower) {
-  auto& inbox = inbox_[static_cast<std::size_t>(robot)];
+  std::vector<Message>& inbox = inbox_[static_cast<std::size_t>(robot)];
   BeliefMap& map = maps_[static_cast<std::size_t>(robot)];
-  for (auto it = inbox.begin(); it != inbox.end();) {
-    if (it->due > iteration || (it->from < robot) != lower) {
-      ++it;
+  std::size_t kept = 0;
+  for (std::size_t m = 0; m < inbox.size(); ++m) {
+    Message& msg = inbox[m];
+    if (msg.due > iteration || (msg.from < robot) != lower) {
+      if (kept != m) std::swap(inbox[kept], msg);
+      ++kept;
       continue;
     }
-    for (const auto& [cell, k] : it->cells)
-      if (map.observe(cell, k)) recordCell(robot, cell, k, it->from);
-    HeardPose& pose = heard_[pair(robot, it->from)];
-    if (it->beacon.sent_at > pose.sent_at) pose = it->beacon;
-    it = inbox.erase(it);
+    for (const auto& [cell, k] : msg.cells)
+      if (map.observe(cell, k)) recordCell(robot, cell, k, msg.from);
+    HeardPose& pose = heard_[pair(robot, msg.from)];
+    if (msg.beacon.sent_at > pose.sent_at) pose = msg.beacon;
+    msg.cells.clear();
+    spare_cells_.push_back(std::move(msg.cells));
   }
+  inbox.resize(kept);
 }
 
 void TeamKnowledge::send(int from, int to, const RobotState& state, int iteration) {
   Message m;
+  if (!spare_cells_.empty()) {
+    m.cells = std::move(spare_cells_.back());
+    spare_cells_.pop_back();
+  }
   m.due = iteration + config_.latency;
   m.from = from;
   m.beacon = HeardPose{state.position, state.heading, iteration};
@@ -139,6 +148,8 @@ void TeamKnowledge::send(int from, int to, const RobotState& state, int iteratio
   counters_.cells_sent += m.cells.size();
   if (config_.loss > 0.0 && uniform() < config_.loss) {
     ++counters_.messages_lost;  // offered again next time
+    m.cells.clear();
+    spare_cells_.push_back(std::move(m.cells));
     return;
   }
   cursor = next;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "discoverage/io/errors.hpp"
 
 namespace dc::io {
@@ -151,7 +153,7 @@ TEST(Scenario, KeySetErrorsNameTheSourceAndTheKeyWithoutALine) {
             "--flag: seed: expected a whole number from 0 to 18446744073709551615");
   EXPECT_EQ(setErrorOf(s, "robots.dynamics", "car"), "--flag: robots.dynamics: expected integrator or unicycle, got 'car'");
   EXPECT_EQ(setErrorOf(s, "robots.rnage", "1"),
-            "--flag: robots.rnage: unknown key (expected one of: count, starts, dynamics, range, speed, radius, unicycle)");
+            "--flag: robots.rnage: unknown key (expected one of: count, starts, dynamics, range, speed, radius, unicycle, period, random_phase)");
   EXPECT_NE(setErrorOf(s, "strategy.thetta", "1").find("--flag: strategy.thetta: "), std::string::npos);
   EXPECT_NE(setErrorOf(s, "strategy", "wander").find("unknown strategy"), std::string::npos);
   EXPECT_EQ(setErrorOf(s, "robots..range", "1"), "--flag: 'robots..range' is not a key (e.g. robots.range)");
@@ -222,6 +224,52 @@ TEST(Scenario, FormattedScenarioReadsBackBitForBit) {
   Scenario random;
   random.config.robot_count = 4;
   EXPECT_EQ(parseScenario(formatScenario(random), "r.yaml", "/").config.robot_count, 4);
+}
+
+}  // namespace
+}  // namespace dc::io
+
+namespace dc::io {
+namespace {
+
+TEST(Scenario, CommunicationAndDecisionPeriods) {
+  const Scenario s = parseScenario(
+      "robots: {count: 2, period: [1, 3], random_phase: true}\n"
+      "comm: {model: limited, range: 4.5, line_of_sight: true, relay: true, latency: 2, loss: 0.25, bandwidth: 40}\n",
+      "c.yaml", "/base");
+  const CommConfig& m = s.config.comm;
+  EXPECT_EQ(m.model, CommModel::Limited);
+  EXPECT_EQ(m.range, 4.5);
+  EXPECT_TRUE(m.line_of_sight && m.relay);
+  EXPECT_EQ(m.latency, 2);
+  EXPECT_EQ(m.loss, 0.25);
+  EXPECT_EQ(m.bandwidth, 40);
+  EXPECT_EQ(s.config.decision_periods, (std::vector<int>{1, 3}));
+  EXPECT_TRUE(s.config.random_phase);
+  // Read back as written, infinite range included.
+  for (const double range : {4.5, std::numeric_limits<double>::infinity()}) {
+    Scenario t = s;
+    t.config.comm.range = range;
+    const Scenario back = parseScenario(formatScenario(t, "/base"), "saved.yaml", "/base");
+    EXPECT_EQ(back.config.comm, t.config.comm);
+    EXPECT_EQ(back.config.decision_periods, t.config.decision_periods);
+    EXPECT_EQ(back.config.random_phase, t.config.random_phase);
+  }
+  // Defaults write nothing new.
+  EXPECT_EQ(formatScenario(Scenario{}, "/base").find("comm"), std::string::npos);
+  EXPECT_EQ(formatScenario(Scenario{}, "/base").find("period"), std::string::npos);
+}
+
+TEST(Scenario, BadCommunicationSettingsNameTheKey) {
+  EXPECT_EQ(errorOf("comm: {range: -1}"), "test.yaml:1: comm.range: must be >= 0 m or inf");
+  EXPECT_EQ(errorOf("comm: {loss: 1.5}"), "test.yaml:1: comm.loss: must be a probability from 0 to 1");
+  EXPECT_EQ(errorOf("comm: {latency: -1}"), "test.yaml:1: comm.latency: must be between 0 and 1000000000");
+  EXPECT_EQ(errorOf("comm: {bandwidth: -1}"), "test.yaml:1: comm.bandwidth: must be between 0 and 1000000000");
+  EXPECT_EQ(errorOf("comm: {model: radio}"), "test.yaml:1: comm.model: expected ideal or limited, got 'radio'");
+  EXPECT_NE(errorOf("comm: {rnage: 1}").find("comm.rnage: unknown key"), std::string::npos);
+  EXPECT_EQ(errorOf("robots: {period: 0}"), "test.yaml:1: robots.period: must be between 1 and 1000000000");
+  EXPECT_NE(errorOf("robots: {count: 3, period: [1, 2]}").find("robots.period: 2 periods given for 3 robots"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -10,19 +10,13 @@
 #include "discoverage/core/line_of_sight.hpp"
 #include "discoverage/core/sensor.hpp"
 #include "discoverage/sim/simulation.hpp"
+#include "run_checks.hpp"
 #include "test_maps.hpp"
 
 namespace dc {
 namespace {
 
-TruthMap randomTruth(int w, int h, double density, unsigned seed) {
-  TruthMap t{GridGeometry{w, h, 0.1, {-1.0, 0.5}}, Grid<Truth>(w, h, Truth::Free)};
-  const auto m = test::randomMask(w, h, density, seed);
-  for (int i = 0; i < m.size(); ++i) t.cells[i] = m[i] ? Truth::Obstacle : Truth::Free;
-  for (int x = 0; x < w; ++x) t.cells.at(x, 0) = t.cells.at(x, h - 1) = Truth::Obstacle;
-  for (int y = 0; y < h; ++y) t.cells.at(0, y) = t.cells.at(w - 1, y) = Truth::Obstacle;
-  return t;
-}
+using test::randomWalledTruth;
 
 // Every robot stays where it is: what a robot knows then depends on communication alone.
 class StandStill final : public Strategy {
@@ -77,7 +71,7 @@ void expectSameRun(const Simulation& a, const Simulation& b, const std::string& 
 
 TEST(Communication, LimitedWithoutLimitsEqualsIdealBitForBit) {
   const TruthMap rooms = test::roomsMap();
-  const TruthMap random = randomTruth(40, 30, 0.12, 5);
+  const TruthMap random = randomWalledTruth(40, 30, 0.12, 5);
   std::mt19937_64 rng(3);
   const std::vector<Vec2> random_starts = randomStarts(random, 3, 0.0, rng);
   ASSERT_EQ(random_starts.size(), 3u);
@@ -238,8 +232,7 @@ TEST(Communication, LineOfSightBlocksLinksThroughWalls) {
 
 TEST(Communication, NoRunCrossesAWallUnderAnySetting) {
   for (unsigned seed = 0; seed < 10; ++seed) {
-    const TruthMap truth = randomTruth(36, 28, 0.2, 500 + seed);
-    const Grid<std::uint8_t> blocking = blockingMask(truth);
+    const TruthMap truth = randomWalledTruth(36, 28, 0.2, 500 + seed);
     SimConfig c = smallConfig(seed % 3 == 0 ? "mindist" : seed % 3 == 1 ? "discoverage" : "coordinated");
     c.dynamics = seed % 2 ? DynamicsKind::Unicycle : DynamicsKind::Integrator;
     c.unicycle.heading_noise = 0.2;
@@ -260,13 +253,7 @@ TEST(Communication, NoRunCrossesAWallUnderAnySetting) {
     ASSERT_FALSE(starts.empty());
     Simulation sim = makeSim(truth, c, starts);
     sim.run();
-    const std::size_t n = starts.size();
-    const auto& t = sim.trajectory();
-    for (std::size_t k = n; k < t.size(); ++k) {
-      const Vec2 a = t[k - n].position, b = t[k].position;
-      ASSERT_EQ(truth.cells.at(truth.geometry.cellAt(b)), Truth::Free) << "seed " << seed << " state " << k;
-      ASSERT_TRUE(segmentClear(blocking, truth.geometry, a, b)) << "seed " << seed << " state " << k;
-    }
+    test::expectNeverCrossesAWall(truth, sim, "seed " + std::to_string(seed));
   }
 }
 

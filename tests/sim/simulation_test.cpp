@@ -7,20 +7,14 @@
 
 #include "discoverage/core/line_of_sight.hpp"
 #include "discoverage/core/sensor.hpp"
+#include "run_checks.hpp"
 #include "test_maps.hpp"
 
 namespace dc {
 namespace {
 
 
-TruthMap randomTruth(int w, int h, double density, unsigned seed) {
-  TruthMap t{GridGeometry{w, h, 0.1, {-1.0, 0.5}}, Grid<Truth>(w, h, Truth::Free)};
-  const auto m = test::randomMask(w, h, density, seed);
-  for (int i = 0; i < m.size(); ++i) t.cells[i] = m[i] ? Truth::Obstacle : Truth::Free;
-  for (int x = 0; x < w; ++x) t.cells.at(x, 0) = t.cells.at(x, h - 1) = Truth::Obstacle;
-  for (int y = 0; y < h; ++y) t.cells.at(0, y) = t.cells.at(w - 1, y) = Truth::Obstacle;
-  return t;
-}
+using test::randomWalledTruth;
 
 Simulation makeSim(const TruthMap& truth, SimConfig c, std::vector<Vec2> starts) {
   auto b = makeStrategy(c.strategy, c.strategy_parameters);
@@ -66,7 +60,7 @@ TEST(Simulation, MultiRobotRunsCompleteAndReportUnemployedRobots) {
 }
 
 TEST(Simulation, SameSeedSameRunBitForBit) {
-  const TruthMap truth = randomTruth(40, 30, 0.12, 9);
+  const TruthMap truth = randomWalledTruth(40, 30, 0.12, 9);
   SimConfig c = smallConfig("discoverage");
   c.dynamics = DynamicsKind::Unicycle;
   c.unicycle.heading_noise = 0.05;
@@ -90,8 +84,7 @@ TEST(Simulation, SameSeedSameRunBitForBit) {
 
 TEST(Simulation, RobotsNeverCrossWallsOnRandomMaps) {
   for (unsigned seed = 0; seed < 12; ++seed) {
-    const TruthMap truth = randomTruth(36, 28, 0.2, 300 + seed);
-    const Grid<std::uint8_t> blocking = blockingMask(truth);
+    const TruthMap truth = randomWalledTruth(36, 28, 0.2, 300 + seed);
     SimConfig c = smallConfig(seed % 2 ? "mindist" : "discoverage");
     c.dynamics = seed % 3 == 0 ? DynamicsKind::Unicycle : DynamicsKind::Integrator;
     c.unicycle.heading_noise = 0.2;
@@ -104,13 +97,7 @@ TEST(Simulation, RobotsNeverCrossWallsOnRandomMaps) {
     ASSERT_FALSE(starts.empty());
     Simulation sim = makeSim(truth, c, starts);
     sim.run();
-    const std::size_t n = starts.size();
-    const auto& t = sim.trajectory();
-    for (std::size_t k = n; k < t.size(); ++k) {
-      const Vec2 a = t[k - n].position, b = t[k].position;
-      ASSERT_EQ(truth.cells.at(truth.geometry.cellAt(b)), Truth::Free) << "seed " << seed << " step " << k;
-      ASSERT_TRUE(segmentClear(blocking, truth.geometry, a, b)) << "seed " << seed << " step " << k;
-    }
+    test::expectNeverCrossesAWall(truth, sim, "seed " + std::to_string(seed));
   }
 }
 

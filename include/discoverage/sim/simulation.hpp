@@ -101,6 +101,7 @@ class Simulation {
   void run();
   /// Marks every cell of the truth as known (Void and Obstacle as obstacle), as if the team had
   /// explored everything; for benchmarks and tests of the explored steady state (coverage).
+  /// Under limited communication only the union is revealed, not the robots' own maps.
   /// Cost O(cells).
   void revealAll();
   /// With a non-null `times`, every following step() overwrites it with the durations of its

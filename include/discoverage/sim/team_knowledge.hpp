@@ -8,7 +8,6 @@
 // planner computation per iteration: with full contact the whole team costs one planning round.
 
 #include <cstdint>
-#include <deque>
 #include <random>
 #include <span>
 #include <vector>
@@ -105,7 +104,9 @@ class TeamKnowledge {
   std::vector<std::size_t> cursors_;         // [from * n + to]: next log entry to offer
   std::vector<HeardPose> heard_;             // [robot * n + other]
   std::vector<std::uint8_t> direct_, contact_;
-  std::vector<std::deque<Message>> inbox_;   // [robot]: in sending order
+  std::vector<std::vector<Message>> inbox_;  // [robot]: in sending order
+  // Cell lists of delivered messages, kept for reuse: no allocation per message once grown.
+  std::vector<std::vector<std::pair<std::int32_t, Knowledge>>> spare_cells_;
   std::mt19937_64 loss_rng_;
   CommCounters counters_;
   Grid<std::uint8_t> found_by_;  // robots that found each cell with their own sensor (capped)
