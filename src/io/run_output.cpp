@@ -50,7 +50,7 @@ std::string metricsCsv(const Simulation& sim) {
   if (comm) {
     out += ",min_own_fraction";
     for (std::size_t r = 0; r < robots; ++r) out += ",own_fraction_" + std::to_string(r);
-    out += ",overlap_fraction,messages_sent,messages_lost,cells_sent,links,isolated_robots";
+    out += ",overlap_fraction,found_fraction_std,messages_sent,messages_lost,cells_sent,links,isolated_robots";
   }
   out += '\n';
   for (const IterationMetrics& m : sim.history()) {
@@ -78,6 +78,8 @@ std::string metricsCsv(const Simulation& sim) {
       }
       out += ',';
       appendNumber(out, c.overlap_fraction);
+      out += ',';
+      appendNumber(out, c.found_fraction_std);
       for (const std::uint64_t v : {c.messages_sent, c.messages_lost, c.cells_sent}) out += ',' + std::to_string(v);
       out += ',' + std::to_string(c.links) + ',' + std::to_string(c.isolated_robots);
     }
@@ -112,6 +114,7 @@ static nlohmann::json communicationJson(const Simulation& sim) {
   j["isolated_iterations"] = std::vector<int>(sim.isolatedIterations().begin(), sim.isolatedIterations().end());
   const CommMetrics& last = comm.back();
   j["overlap_fraction"] = last.overlap_fraction;
+  j["found_fraction_std"] = last.found_fraction_std;
   j["messages_sent"] = last.messages_sent;
   j["messages_lost"] = last.messages_lost;
   j["cells_sent"] = last.cells_sent;

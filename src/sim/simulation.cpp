@@ -371,6 +371,16 @@ void Simulation::recordComm() {
     }
   }
   c.overlap_fraction = reachable_cells_ > 0 ? static_cast<double>(k.overlapCells()) / reachable_cells_ : 0.0;
+  if (reachable_cells_ > 0) {
+    double sum = 0.0, sum2 = 0.0;
+    for (int r = 0; r < n; ++r) {
+      const double f = static_cast<double>(k.foundCells(r)) / reachable_cells_;
+      sum += f;
+      sum2 += f * f;
+    }
+    const double mean = sum / n;
+    c.found_fraction_std = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  }
   c.messages_sent = k.counters().messages_sent;
   c.messages_lost = k.counters().messages_lost;
   c.cells_sent = k.counters().cells_sent;

@@ -92,8 +92,14 @@ TEST(Communication, LimitedWithoutLimitsEqualsIdealBitForBit) {
       ideal.run();
       limited.run();
       expectSameRun(ideal, limited, what);
-      for (int r = 0; r < limited.robotCount(); ++r)
+      int found = 0;
+      for (int r = 0; r < limited.robotCount(); ++r) {
         EXPECT_EQ(limited.knowledge()->map(r).knowledge(), ideal.belief().knowledge()) << what << " robot " << r;
+        found += limited.knowledge()->foundCells(r);
+      }
+      // Every cell is found once: a robot hears of what the others found before it senses again.
+      EXPECT_EQ(limited.knowledge()->overlapCells(), 0) << what;
+      EXPECT_EQ(found, ideal.belief().knownCount()) << what;
     }
 }
 
@@ -118,6 +124,7 @@ TEST(Communication, ARobotOutOfRangeLearnsNothingFromTheOthers) {
       if (!team.step() || !solo.step()) break;
     }
     EXPECT_GT(compared, 20) << strategy;
+    EXPECT_GT(team.knowledge()->foundCells(1), 0) << strategy;
     // The other robot did find cells meanwhile.
     EXPECT_GT(others_only, 20) << strategy;
   }

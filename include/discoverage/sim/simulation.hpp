@@ -64,6 +64,9 @@ struct IterationMetrics {
 struct CommMetrics {
   double min_own_fraction = 0.0;  ///< smallest robot's own known free cells / reachable free cells
   double overlap_fraction = 0.0;  ///< cells found by more than one robot's own sensor / reachable
+  /// Standard deviation over the robots of (cells the robot found with its own sensor / reachable):
+  /// how unevenly the team shares the sensing (Explore-Bench's coverage standard deviation).
+  double found_fraction_std = 0.0;
   std::uint64_t messages_sent = 0;  ///< so far, lost ones included
   std::uint64_t messages_lost = 0;  ///< so far
   std::uint64_t cells_sent = 0;     ///< so far

@@ -67,6 +67,8 @@ class TeamKnowledge {
   const CommCounters& counters() const { return counters_; }
   /// Cells that more than one robot found with its own sensor while they were unknown to it.
   int overlapCells() const { return overlap_cells_; }
+  /// Cells `robot` found with its own sensor while they were unknown to it.
+  int foundCells(int robot) const { return found_[static_cast<std::size_t>(robot)]; }
   /// Planner computations in the latest decide() (shared ones counted once).
   int plannerRounds() const { return planner_rounds_; }
 
@@ -111,6 +113,7 @@ class TeamKnowledge {
   CommCounters counters_;
   Grid<std::uint8_t> found_by_;  // robots that found each cell with their own sensor (capped)
   int overlap_cells_ = 0;
+  std::vector<int> found_;  // [robot]
 
   // Planning, per robot; buffers reused.
   std::vector<TeamPlanner> planners_;
