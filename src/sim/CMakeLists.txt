@@ -1,6 +1,7 @@
 # sim: world = truth + belief + robots, step loop, dynamics, metrics.
 discoverage_layer(sim
   SOURCES
+  communication.cpp
   config.cpp
   experiment.cpp
   map_generators.cpp
@@ -8,5 +9,6 @@ discoverage_layer(sim
   motion.cpp
   replay.cpp
   simulation.cpp
+  team_knowledge.cpp
   PUBLIC discoverage::control
 )
