@@ -22,6 +22,7 @@ dc_add_test(core_tests
     core/geodesic_stop_test.cpp
     core/direction_field_test.cpp
     core/sweep_cells_test.cpp
+    core/frontier_clusters_test.cpp
   LIBS discoverage::core)
 # sweep_cells_test checks an internal header of the core library.
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)

@@ -27,6 +27,8 @@ std::optional<Error> checkConfig(const ControllerConfig& c) {
              c.thresholds.occupied_min <= 100))
     e << "thresholds: need 0 <= free_max < occupied_min <= 100 (got free_max " << c.thresholds.free_max
       << ", occupied_min " << c.thresholds.occupied_min << ")";
+  else if (!(c.min_frontier_size >= 0.0 && std::isfinite(c.min_frontier_size)))
+    e << "min_frontier_size: must be >= 0 m (got " << c.min_frontier_size << ")";
   if (e.str().empty()) return std::nullopt;
   return Error{"configuration", e.str()};
 }
@@ -50,7 +52,8 @@ std::optional<Error> checkGeometry(const GridGeometry& g) {
 Controller::Controller(ControllerConfig config, std::unique_ptr<Strategy> strategy)
     : config_(std::move(config)),
       strategy_(std::move(strategy)),
-      planner_(PlannerSettings{config_.speed, config_.sensor_range, config_.distance_mode}) {}
+      planner_(PlannerSettings{config_.speed, config_.sensor_range, config_.distance_mode,
+                               config_.min_frontier_size}) {}
 
 Result<Controller> Controller::make(const ControllerConfig& config,
                                     std::unique_ptr<Strategy> strategy) {

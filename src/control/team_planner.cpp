@@ -60,18 +60,27 @@ void TeamPlanner::computeFields(const BeliefMap& belief, std::span<const Vec2> p
   if (headings.data() != headings_.data()) headings_.assign(headings.begin(), headings.end());
   for ([[maybe_unused]] const Vec2 p : positions_) assert(geo.contains(geo.cellAt(p)));
   updateMasks(belief);
+  // The belief's own list at 0, so that the default plans exactly as without the setting.
+  std::span<const int> frontier = belief.frontierCells();
+  ignored_frontier_.clear();
+  if (settings_.min_frontier_size > 0.0) {
+    splitFrontierClusters(belief.frontierMask(), geo.resolution, frontier,
+                          settings_.min_frontier_size, kept_frontier_, ignored_frontier_,
+                          cluster_scratch_);
+    frontier = kept_frontier_;
+  }
   stageEnded(PlannerStage::Masks);
   GeodesicStop stop;
   if (bounded) {
     const FieldDemand demand = strategy.fieldDemand(geo);
-    if (demand.factor > 0.0) stop = {belief.frontierCells(), demand.factor, demand.margin};
+    if (demand.factor > 0.0) stop = {frontier, demand.factor, demand.margin};
   }
   computeGeodesicField(traversable_, geo, positions_, settings_.distance_mode, field_,
                        geodesic_scratch_, stop);
   stageEnded(PlannerStage::Geodesic);
   computeDirectionField(blocking_, geo, positions_, field_, directions_, direction_scratch_);
   stageEnded(PlannerStage::Directions);
-  partitionFrontiers(belief.frontierCells(), field_.owner, static_cast<int>(positions_.size()),
+  partitionFrontiers(frontier, field_.owner, static_cast<int>(positions_.size()),
                      partition_);
   stageEnded(PlannerStage::Partition);
 }

@@ -9,6 +9,7 @@ discoverage_layer(core
   direction_field.cpp
   sweep_cells.cpp
   frontier_partition.cpp
+  frontier_clusters.cpp
 )
 # The geodesic search's AVX-512 and AVX2 kernels are compiled for those instruction sets, where
 # the compiler would otherwise fuse a * b + c into one FMA (Clang's -mavx512f enables FMA); they

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "discoverage/sim/experiment.hpp"
@@ -283,6 +286,67 @@ TEST(Controller, BlacklistedRegionsHoldNoFrontierUntilTheMapKnowsThem) {
   // A centre far off the grid blacklists nothing and converts nothing out of range.
   ASSERT_TRUE(c.setBlacklist(std::vector<Vec2>{{1e300, -1e300}}, 0.5).ok());
   for (int y = 0; y < 3; ++y) EXPECT_EQ(c.belief().at(y * 4 + 1), Knowledge::Unknown) << y;
+}
+
+// 30 x 7 cells of 0.1 m from (0, 0): a dead-end corridor on row 3 (x = 1..4) whose end (0, 3) is
+// unknown, so its only frontier cell is (1, 3); a room x = 5..28 whose right side x = 29 is
+// unknown, a frontier of 7 cells (0.7 m) along x = 28.
+std::vector<std::int8_t> pocketAndRoom(GridGeometry& geo) {
+  geo = GridGeometry{30, 7, 0.1, {0.0, 0.0}};
+  std::vector<std::int8_t> cells(static_cast<std::size_t>(geo.cellCount()), 100);
+  for (int y = 0; y < 7; ++y)
+    for (int x = 5; x < 30; ++x) cells[static_cast<std::size_t>(geo.index({x, y}))] = x == 29 ? -1 : 0;
+  for (int x = 1; x < 5; ++x) cells[static_cast<std::size_t>(geo.index({x, 3}))] = 0;
+  cells[static_cast<std::size_t>(geo.index({0, 3}))] = -1;
+  return cells;
+}
+
+TEST(Controller, IgnoresFrontierClustersSmallerThanMinFrontierSize) {
+  ControllerConfig bad;
+  bad.min_frontier_size = -0.1;
+  EXPECT_NE(Controller::make(bad).error().message.find("min_frontier_size"), std::string::npos);
+  bad.min_frontier_size = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(Controller::make(bad).error().where, "configuration");
+
+  GridGeometry geo;
+  std::vector<std::int8_t> cells = pocketAndRoom(geo);
+  const std::vector<Pose> robot{{{0.65, 0.35}, 0.0}};  // cell (6, 3): the pocket is 5 cells west
+  ControllerConfig config;
+  config.strategy = "mindist";
+  Result<Controller> keep_all = Controller::make(config);
+  config.min_frontier_size = 0.3;  // between the pocket's 0.1 m and the room's 0.7 m
+  Result<Controller> ignore_small = Controller::make(config);
+  ASSERT_TRUE(keep_all.ok() && ignore_small.ok());
+  for (Controller* c : {&keep_all.value(), &ignore_small.value()}) ASSERT_TRUE(c->setMap({geo, cells}).ok());
+
+  // Nearest frontier: the pocket, unless it is ignored; then the room's far side.
+  const RobotCommand west = keep_all.value().decide(robot).value()[0];
+  EXPECT_EQ(west.decision.mode, RobotMode::Explore);
+  EXPECT_LT(std::cos(west.decision.heading), -0.99);
+  EXPECT_TRUE(keep_all.value().planner().ignoredFrontierCells().empty());
+  const auto holds = [](const Controller& c, int cell) {
+    return std::ranges::count(c.planner().frontierPartition().cells, cell) == 1;
+  };
+  const int pocket = geo.index({1, 3});
+  EXPECT_TRUE(holds(keep_all.value(), pocket));
+  const RobotCommand east = ignore_small.value().decide(robot).value()[0];
+  EXPECT_EQ(east.decision.mode, RobotMode::Explore);
+  EXPECT_GT(std::cos(east.decision.heading), 0.99);
+  EXPECT_TRUE(std::ranges::equal(ignore_small.value().planner().ignoredFrontierCells(),
+                                 std::vector<int>{pocket}));
+  // (The search that mindist bounds reaches only part of the room's frontier.)
+  EXPECT_FALSE(holds(ignore_small.value(), pocket));
+  EXPECT_GT(ignore_small.value().planner().frontierPartition().total(), 0);
+  EXPECT_FALSE(ignore_small.value().explorationComplete());
+
+  // The room's side becomes known: only the pocket is left, which is no work when ignored.
+  for (int y = 0; y < 7; ++y) cells[static_cast<std::size_t>(geo.index({29, y}))] = 100;
+  for (Controller* c : {&keep_all.value(), &ignore_small.value()}) ASSERT_TRUE(c->setMap({geo, cells}).ok());
+  ASSERT_TRUE(keep_all.value().decide(robot).ok());
+  EXPECT_FALSE(keep_all.value().explorationComplete());
+  const RobotCommand done = ignore_small.value().decide(robot).value()[0];
+  EXPECT_TRUE(ignore_small.value().explorationComplete());
+  EXPECT_NE(done.decision.mode, RobotMode::Explore);
 }
 
 TEST(MotionCommand, EnumNamesReadBack) {

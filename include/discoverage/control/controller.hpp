@@ -55,6 +55,11 @@ struct ControllerConfig {
   DynamicsKind dynamics = DynamicsKind::Integrator;  ///< which command fields to fill
   UnicycleParams unicycle;  ///< the bang-bang rule (its noise values are not used here)
   OccupancyThresholds thresholds;
+  /// [m] >= 0, finite: frontier clusters smaller than this (cells × resolution of an 8-connected
+  /// cluster, splitFrontierClusters()) are ignored, as explore_lite's min_frontier_size: no robot
+  /// targets them or counts them as work, and exploration is complete when only such clusters
+  /// remain. 0 (the default) keeps every frontier cell.
+  double min_frontier_size = 0.0;
 };
 
 /// A whole occupancy grid; `cells` has geometry.cellCount() values, row-major from cell (0, 0).
@@ -137,8 +142,9 @@ class Controller {
                                                        std::span<const Vec2> goals,
                                                        double arrive_tolerance);
 
-  /// True when the last decide() found no reachable frontier cell in any robot's Voronoi cell:
-  /// exploration is complete and the robots are covering (or idle).
+  /// True when the last decide() found no reachable frontier cell in any robot's Voronoi cell
+  /// (cells of ignored clusters, config().min_frontier_size, do not count): exploration is
+  /// complete and the robots are covering (or idle).
   bool explorationComplete() const { return exploration_complete_; }
 
   const ControllerConfig& config() const { return config_; }

@@ -8,6 +8,8 @@
 //  1. masks: the belief's known traversable cells plus every robot's own cell (traversable) and
 //     its inverse (blocking, the line-of-sight mask), kept up to date from the belief's change
 //     list (BeliefMap::changedCells) after the first full copy;
+//     the frontier cells to plan for: the belief's, less the clusters smaller than
+//     PlannerSettings::min_frontier_size (splitFrontierClusters(); all of them at 0);
 //  2. fields: multi-source geodesic distances and Voronoi owner from all robots, first-segment
 //     directions, the reachable frontier cells of each robot's cell; bounded by the strategy's
 //     FieldDemand when asked;
@@ -25,6 +27,7 @@
 
 #include "discoverage/core/belief_map.hpp"
 #include "discoverage/core/direction_field.hpp"
+#include "discoverage/core/frontier_clusters.hpp"
 #include "discoverage/core/frontier_partition.hpp"
 #include "discoverage/core/geodesic.hpp"
 #include "discoverage/explore/strategy.hpp"
@@ -36,6 +39,10 @@ struct PlannerSettings {
   double speed = 0.1;         ///< nominal travel per iteration v [m/iteration], > 0
   double sensor_range = 2.0;  ///< sensing radius r [m], > 0
   DistanceMode distance_mode = DistanceMode::Octile;
+  /// [m] >= 0, finite: frontier clusters (8-connected, splitFrontierClusters()) smaller than this
+  /// are ignored, as explore_lite's min_frontier_size: no robot targets them or counts them as
+  /// work. 0 keeps every frontier cell.
+  double min_frontier_size = 0.0;
 };
 
 /// The stages of computeFields().
@@ -74,6 +81,9 @@ class TeamPlanner {
   const GeodesicField& field() const { return field_; }
   const DirectionField& directions() const { return directions_; }
   const FrontierPartition& frontierPartition() const { return partition_; }
+  /// The belief's frontier cells in clusters smaller than settings().min_frontier_size at the last
+  /// computeFields() (in the belief's frontier order; empty at 0): left out of the partition.
+  std::span<const int> ignoredFrontierCells() const { return ignored_frontier_; }
   const Grid<std::uint8_t>& traversable() const { return traversable_; }
   const Grid<std::uint8_t>& blocking() const { return blocking_; }
   std::span<const Vec2> positions() const { return positions_; }
@@ -102,6 +112,8 @@ class TeamPlanner {
   DirectionField directions_;
   DirectionScratch direction_scratch_;
   FrontierPartition partition_;
+  std::vector<int> kept_frontier_, ignored_frontier_;
+  FrontierClusterScratch cluster_scratch_;
   bool timing_ = false;
   PlannerTimes times_;
   std::chrono::steady_clock::time_point stage_start_;
