@@ -50,6 +50,7 @@ std::unique_ptr<ExploreAdapter> ExploreAdapter::make(const AdapterConfig& a, std
   c.unicycle.heading_tolerance = a.heading_tolerance;
   c.unicycle.gain = a.gain;
   c.thresholds = {a.free_max, a.occupied_min};
+  c.min_frontier_size = a.min_frontier_size;
   if (!(a.blacklist_radius > 0.0)) {
     error = "configuration: blacklist_radius must be > 0 m";
     return nullptr;

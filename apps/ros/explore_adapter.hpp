@@ -36,6 +36,9 @@ struct AdapterConfig {
   int free_max = 19;               ///< [%] occupancy <= this is free
   int occupied_min = 65;           ///< [%] occupancy >= this is an obstacle; between: unknown
   double blacklist_radius = 0.5;   ///< [m] > 0, unknown cells this near a blacklisted point
+  /// [m] >= 0: frontier clusters (8-connected) of fewer than this / resolution cells are ignored
+  /// (explore_lite's min_frontier_size); 0 keeps all.
+  double min_frontier_size = 0.0;
 };
 
 /// The metadata of a nav_msgs/OccupancyGrid (its origin must be unrotated).
@@ -103,10 +106,12 @@ class ExploreAdapter {
   bool commandsToward(const std::vector<Pose2D>& poses,
                       const std::vector<std::pair<double, double>>& goals, double arrive_tolerance,
                       std::vector<Command>& commands, std::string& error);
-  /// True when the last decide() found no reachable, non-blacklisted frontier for any robot.
+  /// True when the last decide() found no reachable, non-blacklisted frontier for any robot
+  /// (clusters smaller than min_frontier_size do not count).
   bool explorationComplete() const;
 
-  /// Centres [m] of robot `robot`'s reachable frontier cells of the last decide().
+  /// Centres [m] of robot `robot`'s reachable frontier cells of the last decide() (without the
+  /// ignored small clusters).
   std::vector<std::pair<double, double>> frontierCells(int robot) const;
   /// Per cell of the grid, row-major from (0, 0): the robot whose geodesic Voronoi cell it lies in
   /// at the last decide(), or -1 (unreachable or not reached by a bounded search).

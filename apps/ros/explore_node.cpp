@@ -229,6 +229,7 @@ class ExploreNode {
     config_.free_max = param("free_threshold", 19);
     config_.occupied_min = param("occupied_threshold", 65);
     config_.blacklist_radius = param("blacklist_radius", 0.5);
+    config_.min_frontier_size = param("min_frontier_size", 0.0);
   }
 
   void setStatus(const std::string& s) {

@@ -32,6 +32,7 @@
     <param name="occupied_threshold" value="65"/>     <!-- [%] -->
     <param name="progress_timeout" value="30.0"/>     <!-- [s] -->
     <param name="blacklist_radius" value="0.5"/>      <!-- [m] -->
+    <param name="min_frontier_size" value="0.0"/>     <!-- [m] -->
     <param name="visualize" value="true"/>
     <param name="when_complete" value="stop"/>        <!-- stop, cover or return -->
     <param name="lock_step" value="$(arg lock_step)"/>

@@ -71,6 +71,25 @@ TEST(ExploreAdapter, DecidesTowardTheUnknownEndInTheMapFrame) {
   EXPECT_EQ(owners[5 * 40 + 30], -1);  // unknown: unreachable
 }
 
+TEST(ExploreAdapter, IgnoresFrontierClustersBelowMinFrontierSize) {
+  dc_ros::AdapterConfig config;
+  config.min_frontier_size = -1.0;
+  std::string error;
+  EXPECT_FALSE(dc_ros::ExploreAdapter::make(config, error));
+  EXPECT_NE(error.find("min_frontier_size"), std::string::npos) << error;
+  // The corridor's frontier is column x = 9, rows 1..8: 8 cells of 0.1 m = 0.8 m.
+  Corridor c;
+  for (const double size : {0.5, 0.9}) {
+    config.min_frontier_size = size;
+    auto a = make(config);
+    ASSERT_TRUE(a->setMap(c.info, c.cells.data(), c.cells.size(), error)) << error;
+    std::vector<dc_ros::Command> commands;
+    ASSERT_TRUE(a->decide({{-0.5, 2.5, 0.0}}, commands, error)) << error;
+    EXPECT_EQ(a->explorationComplete(), size > 0.8) << size;
+    EXPECT_EQ(a->frontierCells(0).empty(), size > 0.8) << size;
+  }
+}
+
 TEST(ExploreAdapter, UnicycleFacingAwayTurnsWithinTheRate) {
   dc_ros::AdapterConfig config;
   config.turn_rate = 0.3;
