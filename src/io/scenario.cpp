@@ -100,7 +100,8 @@ void readStrategy(std::string_view file, const YAML::Node& n, SimConfig& c) {
 
 // Applies every key present in `root` onto `s`; keys that are absent keep their value.
 void readScenario(std::string_view file, const YAML::Node& root, const std::filesystem::path& base_dir, Scenario& s) {
-  checkKeys(file, root, "", {"map", "robots", "strategy", "geodesic", "seed", "limits", "output"});
+  checkKeys(file, root, "",
+            {"map", "robots", "strategy", "geodesic", "min_frontier_size", "seed", "limits", "output"});
   if (const YAML::Node map = root["map"]) {
     s.map_path = std::filesystem::path(scalar<std::string>(file, map, "map", "a map file path"));
     if (s.map_path.is_relative()) s.map_path = base_dir / s.map_path;
@@ -108,6 +109,8 @@ void readScenario(std::string_view file, const YAML::Node& root, const std::file
   if (const YAML::Node robots = root["robots"]) readRobots(file, robots, s.config);
   if (const YAML::Node strategy = root["strategy"]) readStrategy(file, strategy, s.config);
   if (const YAML::Node g = root["geodesic"]) s.config.distance_mode = yaml::readDistanceMode(file, g, "geodesic");
+  if (const YAML::Node v = root["min_frontier_size"])
+    s.config.min_frontier_size = number(file, v, "min_frontier_size", true);
   if (const YAML::Node seed = root["seed"])
     s.config.seed = scalar<unsigned long long>(file, seed, "seed", "a whole number from 0 to 18446744073709551615");
   if (const YAML::Node limits = root["limits"]) yaml::readLimits(file, limits, "limits", s.config);
@@ -179,6 +182,8 @@ nlohmann::ordered_json scenarioJson(const Scenario& s, const std::filesystem::pa
   for (const auto& [name, value] : c.strategy_parameters) strategy[name] = value;
   j["strategy"] = strategy;
   j["geodesic"] = std::string(toString(c.distance_mode));
+  // Only when set: scenarios and summaries without it read and hash as before.
+  if (c.min_frontier_size > 0.0) j["min_frontier_size"] = c.min_frontier_size;
   j["seed"] = c.seed;
   j["limits"] = {{"max_iterations", c.max_iterations},
                  {"stall_iterations", c.stall_iterations},

@@ -19,6 +19,8 @@ Status validateConfig(const SimConfig& c) {
       << " m): the robot would pass cells it never senses";
   else if (!(c.robot_radius >= 0.0 && std::isfinite(c.robot_radius)))
     e << "robot_radius: must be >= 0 m (got " << c.robot_radius << ")";
+  else if (!(c.min_frontier_size >= 0.0 && std::isfinite(c.min_frontier_size)))
+    e << "min_frontier_size: must be >= 0 m (got " << c.min_frontier_size << ")";
   else if (c.max_iterations < 0)
     e << "max_iterations: must be >= 0 (got " << c.max_iterations << ")";
   else if (c.stall_iterations < 0)
@@ -51,6 +53,7 @@ ControllerConfig controllerConfig(const SimConfig& c) {
   k.distance_mode = c.distance_mode;
   k.dynamics = c.dynamics;
   k.unicycle = c.unicycle;
+  k.min_frontier_size = c.min_frontier_size;
   return k;
 }
 

@@ -160,7 +160,8 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
       truth_blocking_(blockingMask(truth_)),
       belief_(truth_.geometry, config_.robot_radius),
       rng_(config_.seed),
-      planner_(PlannerSettings{config_.speed, config_.sensor_range, config_.distance_mode}) {
+      planner_(PlannerSettings{config_.speed, config_.sensor_range, config_.distance_mode,
+                               config_.min_frontier_size}) {
   assert(strategy_ && !starts.empty());
   assert(validateConfig(config_).ok());
   assert(config_.start_headings.empty() || config_.start_headings.size() == starts.size());

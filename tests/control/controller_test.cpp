@@ -99,6 +99,16 @@ TEST(Controller, GivesTheSimulationsDecisionsBitForBit) {
   checkAgainstSimulation(c);
 }
 
+TEST(Controller, GivesTheSimulationsDecisionsWhenSmallFrontierClustersAreIgnored) {
+  SimConfig c;
+  c.robot_count = 2;
+  c.sensor_range = 0.5;
+  c.speed = 0.05;
+  c.seed = 4;
+  c.min_frontier_size = 0.3;
+  checkAgainstSimulation(c);
+}
+
 TEST(Controller, GivesTheSimulationsDecisionsWithInflationAndOtherStrategies) {
   for (const char* strategy : {"mindist", "coordinated"}) {
     SCOPED_TRACE(strategy);

@@ -31,6 +31,7 @@ strategy:
   theta: 0.4
   sigma: auto
 geodesic: any-angle
+min_frontier_size: 0.25
 seed: 42
 limits: {max_iterations: 100, stall_iterations: 50, coverage_iterations: 7}
 output: {dir: out/x}
@@ -52,6 +53,7 @@ output: {dir: out/x}
   EXPECT_EQ(s.config.strategy_parameters[1].first, "sigma");
   EXPECT_DOUBLE_EQ(s.config.strategy_parameters[1].second, 0.0);
   EXPECT_EQ(s.config.distance_mode, DistanceMode::AnyAngle);
+  EXPECT_DOUBLE_EQ(s.config.min_frontier_size, 0.25);
   EXPECT_EQ(s.config.seed, 42u);
   EXPECT_EQ(s.config.max_iterations, 100);
   EXPECT_EQ(s.config.stall_iterations, 50);
@@ -77,6 +79,7 @@ TEST(Scenario, BadValuesAreErrorsNamingTheKey) {
   EXPECT_NE(errorOf("strategy: {name: discoverage, theta: 9}\n").find("strategy.theta"), std::string::npos);
   EXPECT_NE(errorOf("geodesic: euclid\n").find("geodesic"), std::string::npos);
   EXPECT_NE(errorOf("limits: {max_iterations: -3}\n").find("limits.max_iterations"), std::string::npos);
+  EXPECT_NE(errorOf("min_frontier_size: -0.5\n").find("min_frontier_size"), std::string::npos);
 }
 
 TEST(Scenario, YamlSyntaxErrorsCarryTheLine) {
@@ -121,6 +124,8 @@ TEST(Scenario, KeysSetOneByOneReadAsInAFile) {
   setScenarioKey(s, "limits.max_iterations", "77", "--set");
   setScenarioKey(s, "geodesic", "any-angle", "--geodesic");
   setScenarioKey(s, "seed", "18446744073709551615", "--seed");
+  setScenarioKey(s, "min_frontier_size", "0.5", "--set");
+  EXPECT_DOUBLE_EQ(s.config.min_frontier_size, 0.5);
   EXPECT_DOUBLE_EQ(s.config.sensor_range, 3.5);
   EXPECT_DOUBLE_EQ(s.config.unicycle.turn_rate, 0.8);
   EXPECT_EQ(s.config.strategy_parameters, (ParameterOverrides{{"theta", 0.3}, {"sigma", 0.0}}));
@@ -197,6 +202,7 @@ TEST(Scenario, FormattedScenarioReadsBackBitForBit) {
   s.config.max_iterations = 500;
   s.config.stall_iterations = 40;
   s.config.coverage_iterations = 3;
+  s.config.min_frontier_size = 0.1 + 0.2;
   s.output_dir = "runs/lab";
   const std::string text = formatScenario(s, "/maps");
   EXPECT_NE(text.find("map: lab/lab.yaml"), std::string::npos) << text;
@@ -216,12 +222,15 @@ TEST(Scenario, FormattedScenarioReadsBackBitForBit) {
   EXPECT_EQ(back.config.max_iterations, s.config.max_iterations);
   EXPECT_EQ(back.config.stall_iterations, s.config.stall_iterations);
   EXPECT_EQ(back.config.coverage_iterations, s.config.coverage_iterations);
+  EXPECT_EQ(back.config.min_frontier_size, s.config.min_frontier_size);
   EXPECT_EQ(back.output_dir, s.output_dir);
   EXPECT_EQ(formatScenario(back, "/maps"), text);
   // Random starts are written as a count.
   Scenario random;
   random.config.robot_count = 4;
   EXPECT_EQ(parseScenario(formatScenario(random), "r.yaml", "/").config.robot_count, 4);
+  // At its default 0 min_frontier_size is left out: older scenarios and summaries stay the same.
+  EXPECT_EQ(formatScenario(random).find("min_frontier_size"), std::string::npos);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 //     name: discoverage            # discoverage | mindist | ...
 //     theta: 0.5                   # any tunable of the strategy; sigma also takes "auto"
 //   geodesic: octile               # octile | any-angle
+//   min_frontier_size: 0.0         # [m] frontier clusters smaller than this are ignored
 //   seed: 1
 //   limits: {max_iterations: 20000, stall_iterations: 0, coverage_iterations: 0}
 //   output: {dir: runs/office}     # relative to the working directory
@@ -57,7 +58,8 @@ Scenario loadScenario(const std::filesystem::path& path);
 void setScenarioKey(Scenario& scenario, std::string_view key, std::string_view value,
                     std::string_view where, const std::filesystem::path& base_dir = {});
 
-/// The scenario as YAML in the format above, every key written, numbers in shortest round-trip
+/// The scenario as YAML in the format above, every key written (min_frontier_size only when
+/// > 0, so that scenarios without it are written as before), numbers in shortest round-trip
 /// form: parseScenario of the text gives the same configuration bit for bit. The map path is
 /// written relative to `base_dir` when that is given, else as stored.
 std::string formatScenario(const Scenario& scenario, const std::filesystem::path& base_dir = {});

@@ -24,6 +24,9 @@ struct SimConfig {
   double speed = 0.1;         ///< v [m/iteration], > 0 and <= sensor_range (longer steps skip unsensed cells)
   double robot_radius = 0.0;  ///< [m] >= 0; obstacles are inflated by it for planning and motion
   DistanceMode distance_mode = DistanceMode::Octile;
+  /// [m] >= 0: frontier clusters smaller than this are ignored for planning
+  /// (PlannerSettings::min_frontier_size, explore_lite's meaning); 0 = keep all
+  double min_frontier_size = 0.0;
   std::string strategy = "discoverage";
   ParameterOverrides strategy_parameters;
   std::uint64_t seed = 1;
@@ -36,7 +39,8 @@ struct SimConfig {
 Status validateConfig(const SimConfig& config);
 
 /// The controller settings that decide as a simulation of `config` does (strategy, range, speed,
-/// radius, geodesic mode, dynamics and unicycle rule; the ROS occupancy thresholds are defaults).
+/// radius, geodesic mode, dynamics, unicycle rule and min_frontier_size; the ROS occupancy
+/// thresholds are defaults).
 ControllerConfig controllerConfig(const SimConfig& config);
 
 /// The stall limit actually used: `stall_iterations`, or when 0 twice the iterations needed to
