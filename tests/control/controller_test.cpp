@@ -97,13 +97,7 @@ TEST(Controller, GivesTheSimulationsDecisionsBitForBit) {
   c.seed = 3;
   c.coverage_iterations = 20;  // the coverage fallback too
   checkAgainstSimulation(c);
-}
-
-TEST(Controller, GivesTheSimulationsDecisionsWhenSmallFrontierClustersAreIgnored) {
-  SimConfig c;
-  c.robot_count = 2;
-  c.sensor_range = 0.5;
-  c.speed = 0.05;
+  // Small frontier clusters ignored by both.
   c.seed = 4;
   c.min_frontier_size = 0.3;
   checkAgainstSimulation(c);
