@@ -3,6 +3,7 @@ discoverage_layer(explore
   SOURCES
   coordinated_strategy.cpp
   coverage_fallback.cpp
+  discoverage_endgame_strategy.cpp
   discoverage_strategy.cpp
   frontier_targets.cpp
   heading_objective.cpp

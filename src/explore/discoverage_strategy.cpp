@@ -37,8 +37,10 @@ FieldDemand DisCoverageStrategy::fieldDemand(const GridGeometry& geometry) const
 }
 
 double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
-                                           std::vector<HeadingTerm>& out) const {
+                                           std::vector<HeadingTerm>& out,
+                                           std::vector<int>* cells_out) const {
   out.clear();
+  if (cells_out) cells_out->clear();
   const std::span<const int> cells = view.frontiers.of(robot);
   const Vec2 p = view.positions[robot];
   const GridGeometry& geo = view.geometry;
@@ -69,6 +71,7 @@ double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
     const double weight = std::exp(-d2 * inv);
     if (weight < min_weight) return;
     out.push_back({angleOf(offset), weight});
+    if (cells_out) cells_out->push_back(q);
   };
   if (nearest_only_) {
     addTerm(nearest_cell);
@@ -76,6 +79,12 @@ double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
     for (int q : cells) addTerm(q);
   }
   return sigma;
+}
+
+HeadingChoice DisCoverageStrategy::chooseHeading(std::span<const HeadingTerm> terms,
+                                                 double previous) {
+  return follow_local_ ? maximiseHeadingLocal(terms, theta_, bins_, previous, search_)
+                       : maximiseHeadingGlobal(terms, theta_, bins_, search_);
 }
 
 void DisCoverageStrategy::decide(const TeamView& view, std::span<Decision> decisions) {
@@ -91,9 +100,7 @@ void DisCoverageStrategy::decide(const TeamView& view, std::span<Decision> decis
       needs_coverage_[i] = 1;
       continue;
     }
-    const HeadingChoice c =
-        follow_local_ ? maximiseHeadingLocal(terms_, theta_, bins_, view.headings[i], search_)
-                      : maximiseHeadingGlobal(terms_, theta_, bins_, search_);
+    const HeadingChoice c = chooseHeading(terms_, view.headings[i]);
     decisions[i] = {RobotMode::Explore, c.heading, sigma};
   }
   coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "discoverage/explore/coordinated_strategy.hpp"
+#include "discoverage/explore/discoverage_endgame_strategy.hpp"
 #include "discoverage/explore/discoverage_strategy.hpp"
 #include "discoverage/explore/mindist_strategy.hpp"
 
@@ -45,6 +46,10 @@ class Registry {
     (void)add(builtIn<MinDistStrategy>("mindist", "Yamauchi, CIRA 1997 (nearest frontier)"));
     (void)add(builtIn<CoordinatedStrategy>(
         "coordinated", "Burgard, Moors, Stachniss, Schneider, IEEE T-RO 2005 (cost-utility assignment)"));
+    (void)add(builtIn<DisCoverageEndgameStrategy>(
+        "discoverage-endgame",
+        "Haumann et al., ICRA 2011 objective; nearest frontier for remnants after Yamauchi, CIRA 1997 "
+        "(a variant beyond the paper)"));
   }
 
   Status add(std::unique_ptr<Entry> e) {

@@ -110,6 +110,8 @@ TEST(FieldDemand, BoundedFieldsGiveTheSameDecisionsAsCompleteOnes) {
       {"discoverage", {{"follow_local_optimum", 0.0}}},
       {"discoverage", {{"sigma", 0.3}}},
       {"discoverage", {{"weight_cutoff", 1e-3}}},
+      {"discoverage-endgame", {}},
+      {"discoverage-endgame", {{"remnant_length", 0.5}, {"collect_range", 3.0}}},
       {"mindist", {}}};
   for (const auto& [name, overrides] : configs) {
     std::mt19937 rng(19);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -73,35 +74,36 @@ TEST(HardMaps, KindsDifferAndSeedsMatter) {
   EXPECT_GT(ac, 20);
 }
 
-// The property: case i runs on a map of kind i % 5 at resolution (i / 120) % 3 a configuration
-// chosen by (i / 5) % 24 among strategy x dynamics x radius x team size, so that the 360 cases
-// are every configuration on every kind at every resolution; under the sanitizers, every fifth.
-TEST(HardMaps, EveryStrategyDynamicsRadiusAndTeamCompletes) {
-  static constexpr const char* kStrategies[] = {"discoverage", "mindist", "coordinated"};
+// The property: with S strategies there are 8 S configurations (strategy x dynamics x radius x team
+// size); case i runs on a map of kind i % 5 at resolution (i / 40 S) % 3 the configuration
+// (i / 5) % 8 S, so that the 120 S cases are every configuration on every kind at every
+// resolution; under the sanitizers, every fifth. Returns the runs that did not complete.
+int incompleteHardMapRuns(std::span<const char* const> strategies, std::ostringstream& report) {
   static constexpr double kResolutions[] = {0.05, 0.1, 0.025};
-  const int cases = 360, stride = kAddressSanitizer ? 5 : 1;
+  const int s = static_cast<int>(strategies.size());
+  const int configurations = 8 * s, cases = 120 * s, stride = kAddressSanitizer ? 5 : 1;
   int failures = 0;
-  std::ostringstream report;
   for (int i = 0; i < cases; i += stride) {
     const auto seed = static_cast<std::uint64_t>(i + 1);
-    const int combo = (i / 5) % 24;
+    const int combo = (i / 5) % configurations;
     HardMapParams p;
     p.kind = static_cast<HardMapKind>(i % 5);
     p.seed = seed;
     p.width = 40 + static_cast<int>((seed * 7919) % 41);
     p.height = 40 + static_cast<int>((seed * 104729) % 41);
-    p.resolution = kResolutions[(i / 120) % 3];
+    p.resolution = kResolutions[(i / (5 * configurations)) % 3];
     SimConfig c;
-    c.strategy = kStrategies[combo % 3];
-    c.dynamics = (combo / 3) % 2 == 0 ? DynamicsKind::Integrator : DynamicsKind::Unicycle;
+    c.strategy = strategies[static_cast<std::size_t>(combo % s)];
+    c.dynamics = (combo / s) % 2 == 0 ? DynamicsKind::Integrator : DynamicsKind::Unicycle;
     // A radius of one cell: the 1-2-cell gaps close, 3-cell ones stay open.
-    c.robot_radius = (combo / 6) % 2 == 0 ? 0.0 : p.resolution;
-    c.robot_count = (combo / 12) % 2 == 0 ? 1 : 3;
+    c.robot_radius = (combo / (2 * s)) % 2 == 0 ? 0.0 : p.resolution;
+    c.robot_count = (combo / (4 * s)) % 2 == 0 ? 1 : 3;
     c.sensor_range = 1.0;
     c.speed = 0.1;
     c.seed = seed;
     auto made = makeSimulation(generateHardMap(p), c);
-    ASSERT_TRUE(made.ok()) << made.error().message;
+    EXPECT_TRUE(made.ok()) << made.error().message;
+    if (!made.ok()) return cases;
     Simulation& sim = *made.value();
     sim.run();
     if (sim.status() != RunStatus::Complete) {
@@ -113,7 +115,23 @@ TEST(HardMaps, EveryStrategyDynamicsRadiusAndTeamCompletes) {
              << sim.history().back().explored_fraction << "\n";
     }
   }
-  EXPECT_EQ(failures, 0) << failures << " of " << cases / stride << " runs did not complete:\n" << report.str();
+  return failures;
+}
+
+TEST(HardMaps, EveryStrategyDynamicsRadiusAndTeamCompletes) {
+  static constexpr const char* kStrategies[] = {"discoverage", "mindist", "coordinated"};
+  std::ostringstream report;
+  const int failures = incompleteHardMapRuns(kStrategies, report);
+  EXPECT_EQ(failures, 0) << failures << " runs did not complete:\n" << report.str();
+}
+
+// The end-game variant (include/discoverage/explore/discoverage_endgame_strategy.hpp), alone so
+// that the cases above stay as they are.
+TEST(HardMaps, TheEndgameVariantCompletesWithEveryDynamicsRadiusAndTeam) {
+  static constexpr const char* kStrategies[] = {"discoverage-endgame"};
+  std::ostringstream report;
+  const int failures = incompleteHardMapRuns(kStrategies, report);
+  EXPECT_EQ(failures, 0) << failures << " runs did not complete:\n" << report.str();
 }
 
 // Heads right left of x = 0.5 m and left elsewhere: from x = 0.45 m with v = 0.1 m it flips

@@ -62,9 +62,15 @@ class DisCoverageStrategy final : public Strategy {
   void decide(const TeamView& view, std::span<Decision> decisions) override;
   FieldDemand fieldDemand(const GridGeometry& geometry) const override;
 
-  /// The objective terms of one robot (for plots and tests): one per frontier cell of robot i.
-  /// Returns the sigma [m] used.
-  double objectiveTerms(const TeamView& view, int robot, std::vector<HeadingTerm>& out) const;
+  /// The objective terms of one robot (for plots and tests): one per frontier cell of robot i that
+  /// is not its own cell and weighs at least weight_cutoff. When `cells` is given it receives the
+  /// cell index of each term, in the same order (ascending). Returns the sigma [m] used; 0 with no
+  /// terms when robot i has no frontier cell but its own.
+  double objectiveTerms(const TeamView& view, int robot, std::vector<HeadingTerm>& out,
+                        std::vector<int>* cells = nullptr) const;
+  /// H's maximiser over the terms as decide() picks it (eq. 8 local climb from `previous` [rad],
+  /// or the global argmax); `terms` not empty.
+  HeadingChoice chooseHeading(std::span<const HeadingTerm> terms, double previous);
   double theta() const { return theta_; }
   int headingBins() const { return bins_; }
 

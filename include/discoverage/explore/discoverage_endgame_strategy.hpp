@@ -1,0 +1,97 @@
+#pragma once
+// DisCoverage with an end-game: the paper's objective while there is area to head for, the nearest
+// frontier (MinDist) for remnants. A variant beyond the paper; `discoverage` stays the paper method.
+//
+// Why: DisCoverage's adaptive sigma (paper V-A) sets the distance scale to the nearest frontier, so
+// a robot heads for the angular mass of all its frontier cells. Once the open area is known, what is
+// left are remnants: short frontier pieces (often single cells along walls) scattered over the map.
+// Their mass points across the map, the robot drives past the near ones and must come back for each
+// later, which is the long tail after ~100 % explored. A remnant reveals little, so the objective's
+// reason to prefer mass (heading where most can be seen) no longer holds; the nearest-first tour of
+// frontier-based exploration (Yamauchi, CIRA 1997) is then the cheap way to close them. Weighing
+// frontier cells by what they can still reveal rather than counting them follows the utility of
+// Burgard, Moors, Stachniss, Schneider (IEEE T-RO 2005); here it only decides when to hand over.
+//
+// Rule, per robot i, over its DisCoverage terms (its frontier cells but its own cell, with distance
+// weight >= weight_cutoff, exactly the set the paper objective sums):
+//  * The terms' cells are grouped into clusters (8-connected frontier cells). A cluster is a remnant
+//    when its length, cells x resolution, is at most remnant_length [m].
+//  * Hand-over: when every cluster is a remnant, the robot steers to its nearest frontier cell as
+//    MinDist does (include/discoverage/explore/frontier_targets.hpp, steerToward).
+//  * Collection on the way: when the cluster of the nearest frontier cell is a remnant within
+//    geodesic distance collect_range * r (r the sensing radius), the robot takes it first: the
+//    detour is at most that distance now, against a return trip later.
+//  * Otherwise it follows the DisCoverage heading (paper eqs. 2-8, same tunables and defaults).
+// remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
+// decides exactly as `discoverage`.
+//
+// Bounded computation: it asks for the same field as DisCoverage (fieldDemand) and reads only cells
+// with weight >= weight_cutoff, which that field always reaches, so its decisions on the bounded
+// field equal those on the complete one. With a cutoff, clusters are those of the weighted cells:
+// a cluster so far away that its cells weigh below the cutoff is not seen, as it is not by the
+// objective. Cost per robot and iteration: O(n log n) for its n weighted frontier cells on top of
+// DisCoverage's; no per-cell buffers.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "discoverage/explore/coverage_fallback.hpp"
+#include "discoverage/explore/discoverage_strategy.hpp"
+#include "discoverage/explore/strategy.hpp"
+
+namespace dc {
+
+class DisCoverageEndgameStrategy final : public Strategy {
+ public:
+  static constexpr std::array<ParameterSpec, 8> kParameters{{
+      DisCoverageStrategy::kParameters[0],  // theta
+      DisCoverageStrategy::kParameters[1],  // sigma
+      DisCoverageStrategy::kParameters[2],  // follow_local_optimum
+      DisCoverageStrategy::kParameters[4],  // heading_bins
+      DisCoverageStrategy::kParameters[5],  // weight_cutoff
+      {"remnant_length", 1.0, 0.0, 1e6, "m",
+       "a frontier cluster of at most this length (cells x resolution) is a remnant; 0 = plain "
+       "DisCoverage"},
+      {"collect_range", 1.0, 0.0, 100.0, "-",
+       "a remnant holding the nearest frontier cell is taken first when that cell is within this "
+       "many sensing radii (geodesic); 0 = only the hand-over"},
+      {"handover", 1.0, 0.0, 1.0, "bool",
+       "1 = steer to the nearest frontier cell (MinDist) when every cluster is a remnant"},
+  }};
+
+  explicit DisCoverageEndgameStrategy(const ParameterValues& values);
+  std::string_view name() const override { return "discoverage-endgame"; }
+  std::span<const ParameterSpec> parameters() const override { return kParameters; }
+  ParameterValues parameterValues() const override { return values_; }
+  void decide(const TeamView& view, std::span<Decision> decisions) override;
+  FieldDemand fieldDemand(const GridGeometry& geometry) const override {
+    return paper_.fieldDemand(geometry);
+  }
+
+  /// What decides robot i this iteration (for tests and inspection).
+  enum class Rule : std::uint8_t { None, Objective, Collect, Handover };
+  /// The rule that decides robot i in this view (None: no terms, the coverage fallback decides).
+  /// `nearest` receives its nearest frontier cell (-1 when none) and `largest_cluster` the length
+  /// [m] of its largest cluster of weighted frontier cells (0 when none).
+  Rule classify(const TeamView& view, int robot, int& nearest, double& largest_cluster);
+
+ private:
+  // Cells per 8-connected cluster of terms_cells_ (ascending): fills cluster_of_ and cluster_size_.
+  void clusterTerms(const GridGeometry& geometry);
+
+  DisCoverageStrategy paper_;
+  double remnant_length_;
+  double collect_range_;
+  bool handover_;
+  double sigma_ = 0.0;  // of the last classify() [m]
+  std::vector<HeadingTerm> terms_;
+  std::vector<int> terms_cells_;
+  std::vector<int> parent_;        // union-find over terms_cells_ positions
+  std::vector<int> cluster_size_;  // by root position
+  CoverageScratch coverage_;
+  std::vector<std::uint8_t> needs_coverage_;
+  ParameterValues values_;
+};
+
+}  // namespace dc

@@ -1,0 +1,107 @@
+#include "discoverage/explore/discoverage_endgame_strategy.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "discoverage/explore/frontier_targets.hpp"
+#include "discoverage/explore/mindist_strategy.hpp"
+
+namespace dc {
+namespace {
+
+// The paper strategy's values (its kParameters order) from the variant's.
+ParameterValues paperValues(const ParameterValues& v) {
+  assert(v.size() == DisCoverageEndgameStrategy::kParameters.size());
+  return {v[0], v[1], v[2], 0.0, v[3], v[4]};
+}
+
+int findRoot(std::vector<int>& parent, int k) {
+  while (parent[k] != k) {
+    parent[k] = parent[parent[k]];  // path halving
+    k = parent[k];
+  }
+  return k;
+}
+
+}  // namespace
+
+DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
+    : paper_(paperValues(v)),
+      remnant_length_(v.at(5)),
+      collect_range_(v.at(6)),
+      handover_(v.at(7) != 0.0),
+      values_(v) {}
+
+void DisCoverageEndgameStrategy::clusterTerms(const GridGeometry& geometry) {
+  const std::vector<int>& cells = terms_cells_;
+  const int n = static_cast<int>(cells.size());
+  assert(std::is_sorted(cells.begin(), cells.end()));
+  parent_.resize(n);
+  for (int k = 0; k < n; ++k) parent_[k] = k;
+  const auto position = [&](int q) {
+    const auto it = std::lower_bound(cells.begin(), cells.end(), q);
+    return it != cells.end() && *it == q ? static_cast<int>(it - cells.begin()) : -1;
+  };
+  const auto join = [&](int a, int b) {
+    a = findRoot(parent_, a);
+    b = findRoot(parent_, b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  };
+  // Every 8-neighbour pair is seen once from its lower-index cell: east and the row above.
+  for (int k = 0; k < n; ++k) {
+    const Cell c = geometry.cellOf(cells[k]);
+    const Cell next[] = {{c.x + 1, c.y}, {c.x - 1, c.y + 1}, {c.x, c.y + 1}, {c.x + 1, c.y + 1}};
+    for (const Cell m : next) {
+      if (!geometry.contains(m)) continue;
+      const int j = position(geometry.index(m));
+      if (j >= 0) join(k, j);
+    }
+  }
+  cluster_size_.assign(n, 0);
+  for (int k = 0; k < n; ++k) ++cluster_size_[findRoot(parent_, k)];
+}
+
+DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const TeamView& view,
+                                                                      int robot, int& nearest,
+                                                                      double& largest_cluster) {
+  nearest = MinDistStrategy::nearestFrontier(view, robot);
+  largest_cluster = 0.0;
+  sigma_ = paper_.objectiveTerms(view, robot, terms_, &terms_cells_);
+  if (terms_.empty()) return Rule::None;
+  clusterTerms(view.geometry);
+  const double res = view.geometry.resolution;
+  for (int size : cluster_size_) largest_cluster = std::max(largest_cluster, size * res);
+  if (nearest < 0) return Rule::Objective;
+  // The nearest cell may weigh below the cutoff (fixed sigma): it then has no cluster here and
+  // the paper objective decides, as it does not see it either.
+  const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
+  if (it == terms_cells_.end() || *it != nearest) return Rule::Objective;
+  const int root = findRoot(parent_, static_cast<int>(it - terms_cells_.begin()));
+  const bool remnant = cluster_size_[root] * res <= remnant_length_;
+  if (handover_ && largest_cluster <= remnant_length_) return Rule::Handover;
+  if (remnant && view.field.distance[nearest] <= collect_range_ * view.sensor_range)
+    return Rule::Collect;
+  return Rule::Objective;
+}
+
+void DisCoverageEndgameStrategy::decide(const TeamView& view, std::span<Decision> decisions) {
+  const int n = view.robotCount();
+  assert(static_cast<int>(decisions.size()) == n);
+  needs_coverage_.assign(n, 0);
+  for (int i = 0; i < n; ++i) {
+    int nearest = -1;
+    double largest = 0.0;
+    const Rule rule = classify(view, i, nearest, largest);
+    if (rule == Rule::None) {
+      needs_coverage_[i] = 1;
+      continue;
+    }
+    // Steering fails only when the first path segment has no direction; the objective then has.
+    if (rule != Rule::Objective && steerToward(view, i, nearest, decisions[i])) continue;
+    const HeadingChoice c = paper_.chooseHeading(terms_, view.headings[i]);
+    decisions[i] = {RobotMode::Explore, c.heading, sigma_};
+  }
+  coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);
+}
+
+}  // namespace dc

@@ -1,0 +1,155 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "discoverage/explore/discoverage_endgame_strategy.hpp"
+#include "explore/scene.hpp"
+
+namespace dc {
+namespace {
+
+using test::Scene;
+using test::decide;
+using test::make;
+using Rule = DisCoverageEndgameStrategy::Rule;
+
+DisCoverageEndgameStrategy makeEndgame(const ParameterOverrides& o) {
+  auto s = make("discoverage-endgame", o);
+  return *dynamic_cast<DisCoverageEndgameStrategy*>(s.get());
+}
+
+double angleGap(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi)); }
+
+// A single-cell remnant 2 m west in a dead end; the open unknown area 3 m east. The paper
+// objective heads for the mass east and would come back for the remnant later; the variant takes
+// the remnant first (within collect_range * r = 3 m).
+TEST(DisCoverageEndgame, CollectsANearRemnantOnTheWay) {
+  const Scene scene({
+      "############",
+      "#####...????",
+      "#####...????",
+      "#?..R...????",
+      "#####...????",
+      "#####...????",
+      "############",
+  });
+  const auto paper = decide(*make("discoverage"), scene);
+  ASSERT_LT(angleGap(paper[0].heading, 0.0), 1.0);  // the premise: DisCoverage heads east
+  auto s = makeEndgame({});
+  int nearest = -1;
+  double largest = 0.0;
+  EXPECT_EQ(s.classify(scene.view(), 0, nearest, largest), Rule::Collect);
+  EXPECT_EQ(nearest, scene.geo.index({2, 3}));
+  EXPECT_DOUBLE_EQ(largest, 5.0);  // the east frontier column, 5 cells of 1 m
+  const auto d = decide(s, scene);
+  EXPECT_EQ(d[0].mode, RobotMode::Explore);
+  EXPECT_NEAR(angleGap(d[0].heading, std::numbers::pi), 0.0, 1e-9);
+  EXPECT_TRUE(d[0].stop_at_goal);  // steered as MinDist steers
+
+  // Beyond the collect range, or with a remnant length below one cell, the objective decides.
+  for (const ParameterOverrides& o : {ParameterOverrides{{"collect_range", 0.5}},
+                                      ParameterOverrides{{"remnant_length", 0.5}}}) {
+    auto far = makeEndgame(o);
+    EXPECT_EQ(far.classify(scene.view(), 0, nearest, largest), Rule::Objective);
+    const auto e = decide(far, scene);
+    EXPECT_EQ(e[0].heading, paper[0].heading);
+    EXPECT_EQ(e[0].goal_distance, paper[0].goal_distance);
+  }
+}
+
+// Only remnants are left: one frontier cell 3 m west, clusters of three cells 4-6 m and 9-11 m
+// east. DisCoverage heads east for their mass; the variant hands over to the nearest cell.
+TEST(DisCoverageEndgame, HandsOverToTheNearestFrontierWhenOnlyRemnantsAreLeft) {
+  const Scene scene({
+      "##################",
+      "#########?####?###",
+      "?...R............#",
+      "##################",
+  });
+  const auto paper = decide(*make("discoverage"), scene);
+  ASSERT_LT(angleGap(paper[0].heading, 0.0), 0.5);
+  auto s = makeEndgame({{"remnant_length", 3.0}, {"collect_range", 0.0}});
+  int nearest = -1;
+  double largest = 0.0;
+  EXPECT_EQ(s.classify(scene.view(), 0, nearest, largest), Rule::Handover);
+  EXPECT_EQ(nearest, scene.geo.index({1, 1}));
+  EXPECT_DOUBLE_EQ(largest, 3.0);
+  EXPECT_NEAR(angleGap(decide(s, scene)[0].heading, std::numbers::pi), 0.0, 1e-9);
+
+  // A cluster longer than the remnant length is an area to head for: no hand-over.
+  auto shorter = makeEndgame({{"remnant_length", 2.5}, {"collect_range", 0.0}});
+  EXPECT_EQ(shorter.classify(scene.view(), 0, nearest, largest), Rule::Objective);
+  EXPECT_EQ(decide(shorter, scene)[0].heading, paper[0].heading);
+  auto off = makeEndgame({{"remnant_length", 3.0}, {"collect_range", 0.0}, {"handover", 0.0}});
+  EXPECT_EQ(off.classify(scene.view(), 0, nearest, largest), Rule::Objective);
+}
+
+// remnant_length = 0 is the paper method, decision for decision.
+TEST(DisCoverageEndgame, ZeroRemnantLengthDecidesAsDisCoverage) {
+  std::mt19937 rng(31);
+  auto paper = make("discoverage");
+  auto variant = make("discoverage-endgame", {{"remnant_length", 0.0}});
+  for (int trial = 0; trial < 40; ++trial) {
+    const Scene scene =
+        test::randomSensedScene(900u + static_cast<unsigned>(trial), rng, 1 + trial % 4, 60, 45, 0.8, 6);
+    const auto a = decide(*paper, scene);
+    const auto b = decide(*variant, scene);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].mode, b[i].mode) << trial;
+      ASSERT_EQ(a[i].heading, b[i].heading) << trial;
+      ASSERT_EQ(a[i].goal_distance, b[i].goal_distance) << trial;
+    }
+  }
+}
+
+// The clusters against a naive flood fill over the robot's frontier cells (cutoff 0: every cell
+// but its own is a term).
+TEST(DisCoverageEndgame, LargestClusterMatchesAFloodFill) {
+  std::mt19937 rng(37);
+  auto s = makeEndgame({{"weight_cutoff", 0.0}});
+  int checked = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Scene scene =
+        test::randomSensedScene(950u + static_cast<unsigned>(trial), rng, 1 + trial % 3, 50, 40, 0.7, 8);
+    const TeamView view = scene.view();
+    for (int r = 0; r < view.robotCount(); ++r) {
+      std::vector<int> cells;
+      for (int q : view.frontiers.of(r))
+        if (!view.isOwnCell(r, q)) cells.push_back(q);
+      std::vector<char> seen(cells.size(), 0);
+      int best = 0;
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        if (seen[k]) continue;
+        std::vector<std::size_t> stack{k};
+        seen[k] = 1;
+        int size = 0;
+        while (!stack.empty()) {
+          const Cell c = scene.geo.cellOf(cells[stack.back()]);
+          stack.pop_back();
+          ++size;
+          for (std::size_t j = 0; j < cells.size(); ++j) {
+            const Cell m = scene.geo.cellOf(cells[j]);
+            if (!seen[j] && std::abs(m.x - c.x) <= 1 && std::abs(m.y - c.y) <= 1) {
+              seen[j] = 1;
+              stack.push_back(j);
+            }
+          }
+        }
+        best = std::max(best, size);
+      }
+      int nearest = -1;
+      double largest = -1.0;
+      (void)s.classify(view, r, nearest, largest);
+      ASSERT_DOUBLE_EQ(largest, best * scene.geo.resolution) << trial << " robot " << r;
+      checked += best > 1;
+    }
+  }
+  EXPECT_GT(checked, 20);  // clusters of several cells were really compared
+}
+
+}  // namespace
+}  // namespace dc
