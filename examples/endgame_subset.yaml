@@ -5,7 +5,7 @@
 maps:
   - ../../shared/maps/discoverage-original/15randomblocks1.yaml
   - ../../shared/maps/discoverage-original/leere-map.yaml
-  - ../../shared/maps/public/stage_simple_rooms.yaml
+  - ../../shared/maps/discoverage-original/labyrinth-1.yaml
 strategies:
   - mindist
   - discoverage

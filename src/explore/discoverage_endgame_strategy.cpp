@@ -77,8 +77,9 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
   if (it == terms_cells_.end() || *it != nearest) return Rule::Objective;
   const int root = findRoot(parent_, static_cast<int>(it - terms_cells_.begin()));
-  const bool remnant = cluster_size_[root] * res <= remnant_length_;
-  if (handover_ && largest_cluster <= remnant_length_) return Rule::Handover;
+  const double remnant_length = remnant_length_ * view.sensor_range;
+  const bool remnant = cluster_size_[root] * res <= remnant_length;
+  if (handover_ && largest_cluster <= remnant_length) return Rule::Handover;
   if (remnant && view.field.distance[nearest] <= collect_range_ * view.sensor_range)
     return Rule::Collect;
   return Rule::Objective;

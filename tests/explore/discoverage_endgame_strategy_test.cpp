@@ -24,7 +24,8 @@ DisCoverageEndgameStrategy makeEndgame(const ParameterOverrides& o) {
 
 double angleGap(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi)); }
 
-// A single-cell remnant 2 m west in a dead end; the open unknown area 3 m east. The paper
+// A single-cell remnant 2 m west in a dead end; the open unknown area 3 m east (sensing radius 3 m:
+// remnants are clusters up to 3 m long). The paper
 // objective heads for the mass east and would come back for the remnant later; the variant takes
 // the remnant first (within collect_range * r = 3 m).
 TEST(DisCoverageEndgame, CollectsANearRemnantOnTheWay) {
@@ -50,9 +51,10 @@ TEST(DisCoverageEndgame, CollectsANearRemnantOnTheWay) {
   EXPECT_NEAR(angleGap(d[0].heading, std::numbers::pi), 0.0, 1e-9);
   EXPECT_TRUE(d[0].stop_at_goal);  // steered as MinDist steers
 
-  // Beyond the collect range, or with a remnant length below one cell, the objective decides.
+  // Beyond the collect range, or with a remnant length (0.2 r = 0.6 m) below one cell, the objective
+  // decides.
   for (const ParameterOverrides& o : {ParameterOverrides{{"collect_range", 0.5}},
-                                      ParameterOverrides{{"remnant_length", 0.5}}}) {
+                                      ParameterOverrides{{"remnant_length", 0.2}}}) {
     auto far = makeEndgame(o);
     EXPECT_EQ(far.classify(scene.view(), 0, nearest, largest), Rule::Objective);
     const auto e = decide(far, scene);
@@ -72,7 +74,7 @@ TEST(DisCoverageEndgame, HandsOverToTheNearestFrontierWhenOnlyRemnantsAreLeft) {
   });
   const auto paper = decide(*make("discoverage"), scene);
   ASSERT_LT(angleGap(paper[0].heading, 0.0), 0.5);
-  auto s = makeEndgame({{"remnant_length", 3.0}, {"collect_range", 0.0}});
+  auto s = makeEndgame({{"collect_range", 0.0}});  // remnants: up to 1 r = 3 m
   int nearest = -1;
   double largest = 0.0;
   EXPECT_EQ(s.classify(scene.view(), 0, nearest, largest), Rule::Handover);
@@ -81,10 +83,10 @@ TEST(DisCoverageEndgame, HandsOverToTheNearestFrontierWhenOnlyRemnantsAreLeft) {
   EXPECT_NEAR(angleGap(decide(s, scene)[0].heading, std::numbers::pi), 0.0, 1e-9);
 
   // A cluster longer than the remnant length is an area to head for: no hand-over.
-  auto shorter = makeEndgame({{"remnant_length", 2.5}, {"collect_range", 0.0}});
+  auto shorter = makeEndgame({{"remnant_length", 0.8}, {"collect_range", 0.0}});  // 2.4 m
   EXPECT_EQ(shorter.classify(scene.view(), 0, nearest, largest), Rule::Objective);
   EXPECT_EQ(decide(shorter, scene)[0].heading, paper[0].heading);
-  auto off = makeEndgame({{"remnant_length", 3.0}, {"collect_range", 0.0}, {"handover", 0.0}});
+  auto off = makeEndgame({{"collect_range", 0.0}, {"handover", 0.0}});
   EXPECT_EQ(off.classify(scene.view(), 0, nearest, largest), Rule::Objective);
 }
 

@@ -15,11 +15,13 @@
 // Rule, per robot i, over its DisCoverage terms (its frontier cells but its own cell, with distance
 // weight >= weight_cutoff, exactly the set the paper objective sums):
 //  * The terms' cells are grouped into clusters (8-connected frontier cells). A cluster is a remnant
-//    when its length, cells x resolution, is at most remnant_length [m].
+//    when its length, cells x resolution, is at most remnant_length * r (r the sensing radius): a
+//    piece that short is cleared by one look from near it, while the frontier of an open unknown
+//    area is an arc of about pi r or longer.
 //  * Hand-over: when every cluster is a remnant, the robot steers to its nearest frontier cell as
 //    MinDist does (include/discoverage/explore/frontier_targets.hpp, steerToward).
 //  * Collection on the way: when the cluster of the nearest frontier cell is a remnant within
-//    geodesic distance collect_range * r (r the sensing radius), the robot takes it first: the
+//    geodesic distance collect_range * r, the robot takes it first: the
 //    detour is at most that distance now, against a return trip later.
 //  * Otherwise it follows the DisCoverage heading (paper eqs. 2-8, same tunables and defaults).
 // remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
@@ -50,9 +52,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
       DisCoverageStrategy::kParameters[2],  // follow_local_optimum
       DisCoverageStrategy::kParameters[4],  // heading_bins
       DisCoverageStrategy::kParameters[5],  // weight_cutoff
-      {"remnant_length", 1.0, 0.0, 1e6, "m",
-       "a frontier cluster of at most this length (cells x resolution) is a remnant; 0 = plain "
-       "DisCoverage"},
+      {"remnant_length", 1.0, 0.0, 100.0, "-",
+       "a frontier cluster whose length (cells x resolution) is at most this many sensing radii is "
+       "a remnant, cleared by one look; 0 = plain DisCoverage"},
       {"collect_range", 1.0, 0.0, 100.0, "-",
        "a remnant holding the nearest frontier cell is taken first when that cell is within this "
        "many sensing radii (geodesic); 0 = only the hand-over"},
