@@ -72,6 +72,7 @@ dc_add_test(control_tests
 dc_add_test(sim_tests
   SOURCES
     sim/simulation_test.cpp
+    sim/explorable_test.cpp
     sim/communication_test.cpp
     sim/coordinated_simulation_test.cpp
     sim/replay_test.cpp

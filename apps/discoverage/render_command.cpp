@@ -115,7 +115,7 @@ void RunRenderHooks::begin(const Simulation& sim, const fs::path& out_dir) {
       // 2·v·r m² per iteration each.
       const SimConfig& c = sim.config();
       const double rate = static_cast<double>(sim.robots().size()) * 2.0 * c.speed * c.sensor_range;
-      const double left_m2 = sim.reachableFreeArea() - sim.history().back().explored_m2;
+      const double left_m2 = sim.explorableArea() * (1.0 - sim.history().back().explored_fraction);
       const double expected = 5.0 * std::max(0.0, left_m2) / rate + c.coverage_iterations;
       stride_ = std::max(1, static_cast<int>(std::ceil(expected / kMaxAutoFrames)));
     }

@@ -172,7 +172,7 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
     const IterationMetrics& m = sim.history().back();
     std::printf("%s: %s after %d iterations, explored %.2f %% of %.1f m2, path %.1f m, %.3f s (%.3f ms/iteration)\n",
                 c.strategy.c_str(), std::string(toString(sim.status())).c_str(), sim.iteration(),
-                100.0 * m.explored_fraction, sim.reachableFreeArea(), m.path_length_m, wall,
+                100.0 * m.explored_fraction, sim.explorableArea(), m.path_length_m, wall,
                 sim.iteration() > 0 ? 1000.0 * wall / sim.iteration() : 0.0);
     std::printf("wrote %s/{metrics.csv,trajectories.csv,summary.json}\n", out_dir.string().c_str());
     if (!pictures.empty()) std::printf("wrote %s/{%s}\n", out_dir.string().c_str(), pictures.c_str());

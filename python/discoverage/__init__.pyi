@@ -104,6 +104,9 @@ class Simulation:
     def reachable_free_area(self) -> float:
         """[m^2]"""
     @property
+    def explorable_area(self) -> float:
+        """[m^2]"""
+    @property
     def wall_time_s(self) -> float: ...
     @property
     def scenario(self) -> Scenario:

@@ -317,7 +317,11 @@ end the run; returning False stops. Returns status.)doc")
       .def_property_readonly(
           "reachable_free_area",
           [](const py::object& self) { return simOf(self).sim->reachableFreeArea(); },
-          "free area reachable from the starts [m^2]")
+          "free area reachable from the starts by a point robot [m^2]")
+      .def_property_readonly(
+          "explorable_area",
+          [](const py::object& self) { return simOf(self).sim->explorableArea(); },
+          "area this team of its radius can explore [m^2]: what explored_fraction is of")
       .def_property_readonly(
           "wall_time_s", [](const py::object& self) { return simOf(self).wall_time_s; },
           "time spent stepping so far [s] (written to summary.json)")

@@ -155,6 +155,7 @@ std::string summaryJson(const Simulation& sim, const RunInfo& info) {
   const IterationMetrics& last = sim.history().back();
   j["explored_fraction"] = last.explored_fraction;
   j["explored_m2"] = last.explored_m2;
+  j["explorable_m2"] = sim.explorableArea();
   j["reachable_free_m2"] = sim.reachableFreeArea();
   j["path_length_m"] = last.path_length_m;
   j["exploration_completed_at"] = sim.completedAt() < 0 ? nlohmann::json(nullptr) : nlohmann::json(sim.completedAt());

@@ -4,6 +4,7 @@ discoverage_layer(sim
   communication.cpp
   config.cpp
   experiment.cpp
+  explorable.cpp
   map_generators.cpp
   memory_estimate.cpp
   motion.cpp

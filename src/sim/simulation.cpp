@@ -6,6 +6,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "discoverage/sim/explorable.hpp"
+
 namespace dc {
 namespace {
 
@@ -41,29 +43,6 @@ Grid<std::int32_t> labelComponents(const Grid<std::uint8_t>& mask, std::vector<i
   return label;
 }
 
-// Truth free cells a disc robot may stand on: no obstacle, void or outside-the-map cell centre
-// within `radius`, with the same disk as the belief map's inflation so the two always agree.
-Grid<std::uint8_t> inflatedFree(const TruthMap& truth, double radius) {
-  const GridGeometry& geo = truth.geometry;
-  Grid<std::uint8_t> free(geo.width, geo.height, 0);
-  for (int i = 0; i < free.size(); ++i) free[i] = truth.cells[i] == Truth::Free;
-  if (radius <= 0.0) return free;
-  const std::vector<Cell> disk = diskOffsets(radius, geo.resolution);
-  Grid<std::uint8_t> out = free;
-  for (int y = 0; y < geo.height; ++y)
-    for (int x = 0; x < geo.width; ++x) {
-      if (!free.at(x, y)) continue;
-      for (const Cell d : disk) {
-        const int nx = x + d.x, ny = y + d.y;
-        if (!free.contains(nx, ny) || !free.at(nx, ny)) {
-          out.at(x, y) = 0;
-          break;
-        }
-      }
-    }
-  return out;
-}
-
 // Under limited communication the union map serves only to judge completion: the nearest frontier
 // of each robot is as far as the field needs to go (with none reachable it covers everything).
 class NearestFrontierDemand final : public Strategy {
@@ -78,24 +57,12 @@ const NearestFrontierDemand kNearestFrontier;
 }  // namespace
 
 Grid<std::uint8_t> reachableFreeCells(const TruthMap& truth, std::span<const Vec2> starts) {
-  const GridGeometry& geo = truth.geometry;
-  Grid<std::uint8_t> free(geo.width, geo.height, 0);
-  for (int i = 0; i < free.size(); ++i) free[i] = truth.cells[i] == Truth::Free;
-  std::vector<int> sizes;
-  const Grid<std::int32_t> label = labelComponents(free, sizes);
-  std::vector<std::uint8_t> wanted(sizes.size(), 0);
-  for (Vec2 p : starts) {
-    const Cell c = geo.cellAt(p);
-    if (geo.contains(c) && label.at(c) >= 0) wanted[label.at(c)] = 1;
-  }
-  Grid<std::uint8_t> out(geo.width, geo.height, 0);
-  for (int i = 0; i < out.size(); ++i) out[i] = label[i] >= 0 && wanted[label[i]];
-  return out;
+  return connectedCells(configurationSpace(truth, 0.0), truth.geometry, starts);
 }
 
 Status checkStarts(const TruthMap& truth, std::span<const Vec2> starts, double robot_radius) {
   const GridGeometry& geo = truth.geometry;
-  const Grid<std::uint8_t> space = inflatedFree(truth, robot_radius);
+  const Grid<std::uint8_t> space = configurationSpace(truth, robot_radius);
   std::vector<int> sizes;
   const Grid<std::int32_t> label = labelComponents(space, sizes);
   const int largest = sizes.empty() ? 0 : *std::max_element(sizes.begin(), sizes.end());
@@ -142,7 +109,7 @@ Status checkStarts(const TruthMap& truth, std::span<const Vec2> starts, double r
 
 std::vector<Vec2> randomStarts(const TruthMap& truth, int count, double robot_radius,
                                std::mt19937_64& rng) {
-  const Grid<std::uint8_t> space = inflatedFree(truth, robot_radius);
+  const Grid<std::uint8_t> space = configurationSpace(truth, robot_radius);
   std::vector<int> sizes;
   const Grid<std::int32_t> label = labelComponents(space, sizes);
   if (sizes.empty() || count <= 0) return {};
@@ -188,6 +155,8 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
   }
   const Grid<std::uint8_t> reachable = reachableFreeCells(truth_, starts);
   for (std::uint8_t v : reachable) reachable_cells_ += v;
+  explorable_ = dc::explorableCells(truth_, starts, config_.robot_radius);
+  for (std::uint8_t v : explorable_) explorable_cells_ += v;
   stall_limit_ = effectiveStallLimit(config_, truth_.geometry.widthMetres(), truth_.geometry.heightMetres());
   decisions_.resize(robots_.size());
   for (const RobotState& r : robots_) positions_.push_back(r.position);
@@ -198,6 +167,7 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
   if (config_.comm.model == CommModel::Limited) {
     knowledge_ = std::make_unique<TeamKnowledge>(truth_.geometry, config_.robot_radius, config_.comm,
                                                  robotCount(), config_.seed, planner_.settings());
+    knowledge_->countWithin(&explorable_);
     isolated_iterations_.assign(robots_.size(), 0);
   }
   senseAll();
@@ -211,6 +181,8 @@ void Simulation::senseAll() {
   belief_.clearChanges();
   for (const RobotState& r : robots_)
     sense(truth_, truth_blocking_, r.position, config_.sensor_range, belief_, sensor_scratch_);
+  for (const int i : belief_.changedCells())
+    known_explorable_ += explorable_[i] != 0 && belief_.at(i) == Knowledge::Free;
   if (knowledge_)
     knowledge_->exchange(truth_, truth_blocking_, robots_, config_.sensor_range, iteration_, sensor_scratch_);
 }
@@ -325,6 +297,7 @@ void Simulation::revealAll() {
   for (int i = 0; i < truth_.cells.size(); ++i)
     belief_.observe(i, truth_.cells[i] == Truth::Free ? Knowledge::Free : Knowledge::Obstacle);
   last_known_free_ = belief_.knownFreeCount();
+  known_explorable_ = explorable_cells_;
 }
 
 void Simulation::run() {
@@ -337,9 +310,9 @@ void Simulation::record() {
   IterationMetrics m;
   m.iteration = iteration_;
   m.explored_m2 = belief_.knownFreeCount() * geo.cellArea();
-  m.explored_fraction = reachable_cells_ > 0 ? static_cast<double>(belief_.knownFreeCount()) / reachable_cells_ : 1.0;
+  m.explored_fraction = explorable_cells_ > 0 ? static_cast<double>(known_explorable_) / explorable_cells_ : 1.0;
   const double rate = static_cast<double>(robots_.size()) * 2.0 * config_.speed * config_.sensor_range;
-  m.optimum_m2 = std::min(initial_explored_m2_ + rate * iteration_, reachableFreeArea());
+  m.optimum_m2 = std::min(initial_explored_m2_ + rate * iteration_, explorableArea());
   m.frontier_cells = static_cast<int>(belief_.frontierCells().size());
   for (const RobotState& r : robots_) {
     m.path_length_m += r.path_length;
@@ -356,7 +329,7 @@ void Simulation::recordComm() {
   CommMetrics c;
   c.min_own_fraction = 1.0;
   for (int r = 0; r < n; ++r) {
-    const double own = reachable_cells_ > 0 ? static_cast<double>(k.map(r).knownFreeCount()) / reachable_cells_ : 1.0;
+    const double own = explorable_cells_ > 0 ? static_cast<double>(k.countedFree(r)) / explorable_cells_ : 1.0;
     own_fraction_history_.push_back(own);
     c.min_own_fraction = std::min(c.min_own_fraction, own);
     bool alone = true;
@@ -370,11 +343,11 @@ void Simulation::recordComm() {
       if (iteration_ > 0) ++isolated_iterations_[static_cast<std::size_t>(r)];
     }
   }
-  c.overlap_fraction = reachable_cells_ > 0 ? static_cast<double>(k.overlapCells()) / reachable_cells_ : 0.0;
-  if (reachable_cells_ > 0) {
+  c.overlap_fraction = explorable_cells_ > 0 ? static_cast<double>(k.overlapCells()) / explorable_cells_ : 0.0;
+  if (explorable_cells_ > 0) {
     double sum = 0.0, sum2 = 0.0;
     for (int r = 0; r < n; ++r) {
-      const double f = static_cast<double>(k.foundCells(r)) / reachable_cells_;
+      const double f = static_cast<double>(k.foundCells(r)) / explorable_cells_;
       sum += f;
       sum2 += f * f;
     }

@@ -42,6 +42,7 @@ TeamKnowledge::TeamKnowledge(const GridGeometry& geometry, double inflation_radi
   view_decisions_.resize(n);
   computed_.assign(n, 0);
   found_.assign(n, 0);
+  counted_free_.assign(n, 0);
 }
 
 const Grid<std::uint8_t>& TeamKnowledge::motionMask(int robot) const {
@@ -58,6 +59,8 @@ void TeamKnowledge::recordCell(int robot, int cell, Knowledge k, int via) {
   const auto r = static_cast<std::size_t>(robot);
   logs_[r].push_back(LogEntry{cell, static_cast<std::int16_t>(via), k});
   hashes_[r] = (hashes_[r] ^ static_cast<std::uint64_t>(cell)) * kHashPrime;
+  if (counted_ && !(*counted_)[cell]) return;
+  if (k == Knowledge::Free) ++counted_free_[r];
   if (via == robot) {
     ++found_[r];
     std::uint8_t& found = found_by_[cell];

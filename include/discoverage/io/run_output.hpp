@@ -5,7 +5,10 @@
 //                     unemployed_robots,path_length_m
 //   trajectories.csv  iteration,robot,x,y,heading,mode
 //   summary.json      status, iterations, iterations_to {50,90,95,99,100}, explored_fraction,
-//                     reachable_free_m2, path_length_m, the resolved configuration, wall time
+//                     explored_m2, explorable_m2 (what explored_fraction is of,
+//                     include/discoverage/sim/explorable.hpp), reachable_free_m2 (free area
+//                     reachable by a point robot), path_length_m, the resolved configuration,
+//                     wall time
 
 #include <filesystem>
 #include <string>

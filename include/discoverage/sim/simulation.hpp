@@ -52,9 +52,11 @@ inline std::optional<RunStatus> parseRunStatus(std::string_view text) {
 /// One row of metrics.csv.
 struct IterationMetrics {
   int iteration = 0;
-  double explored_m2 = 0.0;        ///< known free area [m²]
-  double explored_fraction = 0.0;  ///< of the free area reachable from the starts
-  double optimum_m2 = 0.0;         ///< theoretical optimum (paper V-A): initial + N·2vr·k, capped
+  double explored_m2 = 0.0;  ///< known free area [m²] (may include cells outside the explorable area)
+  /// Known explorable cells / explorable cells (include/discoverage/sim/explorable.hpp): 1 exactly
+  /// when every cell the team can explore is known, whatever else it has seen.
+  double explored_fraction = 0.0;
+  double optimum_m2 = 0.0;  ///< theoretical optimum (paper V-A): initial + N·2vr·k, capped at the explorable area
   int frontier_cells = 0;          ///< all frontier cells of the belief map
   int unemployed_robots = 0;       ///< robots without frontier in their cell (covering or idle)
   double path_length_m = 0.0;      ///< summed over robots [m]
@@ -62,9 +64,11 @@ struct IterationMetrics {
 
 /// The communication part of a metrics row, recorded under CommModel::Limited only.
 struct CommMetrics {
-  double min_own_fraction = 0.0;  ///< smallest robot's own known free cells / reachable free cells
-  double overlap_fraction = 0.0;  ///< cells found by more than one robot's own sensor / reachable
-  /// Standard deviation over the robots of (cells the robot found with its own sensor / reachable):
+  // Every fraction here counts explorable cells only and divides by the explorable cell count, as
+  // explored_fraction does (include/discoverage/sim/explorable.hpp).
+  double min_own_fraction = 0.0;  ///< smallest robot's own known explorable cells / explorable cells
+  double overlap_fraction = 0.0;  ///< explorable cells found by more than one robot's own sensor / explorable
+  /// Standard deviation over the robots of (explorable cells the robot found with its own sensor / explorable):
   /// how unevenly the team shares the sensing (Explore-Bench's coverage standard deviation).
   double found_fraction_std = 0.0;
   std::uint64_t messages_sent = 0;  ///< so far, lost ones included
@@ -131,7 +135,13 @@ class Simulation {
   /// Robot positions [m] from which the most recent decisions() were taken.
   std::span<const Vec2> decisionPositions() const { return positions_; }
   const Strategy& strategy() const { return *strategy_; }
+  /// Free area reachable from the starts by a point robot (reachableFreeCells) [m²].
   double reachableFreeArea() const { return reachable_cells_ * truth_.geometry.cellArea(); }
+  /// Area this team can explore (explorableCells with config().robot_radius) [m²]: what
+  /// explored_fraction, completion and the optimum bound are judged against.
+  double explorableArea() const { return explorable_cells_ * truth_.geometry.cellArea(); }
+  /// 1 on the explorable cells (include/discoverage/sim/explorable.hpp).
+  const Grid<std::uint8_t>& explorableCells() const { return explorable_; }
   int stallLimit() const { return stall_limit_; }
 
   /// Metrics of every iteration so far (index = iteration).
@@ -144,7 +154,7 @@ class Simulation {
   const TeamKnowledge* knowledge() const { return knowledge_.get(); }
   /// Under Limited, the communication metrics of every iteration (index = iteration); else empty.
   const std::vector<CommMetrics>& commHistory() const { return comm_history_; }
-  /// Under Limited, robot r's own known free cells / reachable free cells at iteration k is
+  /// Under Limited, robot r's own known explorable cells / explorable cells at iteration k is
   /// [k * robots + r]; else empty.
   const std::vector<double>& ownFractionHistory() const { return own_fraction_history_; }
   /// Under Limited, per robot: iterations (after iteration 0) in contact with no other robot.
@@ -206,6 +216,9 @@ class Simulation {
   int iteration_ = 0;
   int completed_at_ = -1;
   int reachable_cells_ = 0;
+  Grid<std::uint8_t> explorable_;
+  int explorable_cells_ = 0;
+  int known_explorable_ = 0;  // Knowledge::Free cells of belief_ on explorable_
   double initial_explored_m2_ = 0.0;
   int last_growth_iteration_ = 0;
   int last_known_free_ = 0;

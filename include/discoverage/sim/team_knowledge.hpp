@@ -65,10 +65,16 @@ class TeamKnowledge {
   /// Whether a and b were within a direct link in the latest exchange().
   bool directLink(int a, int b) const { return direct_[pair(a, b)] != 0; }
   const CommCounters& counters() const { return counters_; }
-  /// Cells that more than one robot found with its own sensor while they were unknown to it.
+  /// From now on overlapCells, foundCells and countedFree count only cells with (*cells)[i] != 0
+  /// (null: every cell). `cells` has the maps' size and must outlive *this; call it before the
+  /// first exchange().
+  void countWithin(const Grid<std::uint8_t>* cells) { counted_ = cells; }
+  /// Counted cells that more than one robot found with its own sensor while they were unknown to it.
   int overlapCells() const { return overlap_cells_; }
-  /// Cells `robot` found with its own sensor while they were unknown to it.
+  /// Counted cells `robot` found with its own sensor while they were unknown to it.
   int foundCells(int robot) const { return found_[static_cast<std::size_t>(robot)]; }
+  /// Counted cells that `robot`'s own map knows as free, sensed or received.
+  int countedFree(int robot) const { return counted_free_[static_cast<std::size_t>(robot)]; }
   /// Planner computations in the latest decide() (shared ones counted once).
   int plannerRounds() const { return planner_rounds_; }
 
@@ -114,6 +120,8 @@ class TeamKnowledge {
   Grid<std::uint8_t> found_by_;  // robots that found each cell with their own sensor (capped)
   int overlap_cells_ = 0;
   std::vector<int> found_;  // [robot]
+  std::vector<int> counted_free_;  // [robot]
+  const Grid<std::uint8_t>* counted_ = nullptr;
 
   // Planning, per robot; buffers reused.
   std::vector<TeamPlanner> planners_;
