@@ -111,9 +111,14 @@ TEST(HardMaps, EveryStrategyDynamicsRadiusAndTeamCompletes) {
              << " radius " << c.robot_radius << " robots " << c.robot_count << " -> "
              << toString(sim.status()) << " at " << sim.iteration() << ", explored "
              << sim.history().back().explored_fraction << "\n";
+    } else if (sim.history().back().explored_fraction != 1.0) {
+      // A completed run has seen its whole explorable area, whatever the radius.
+      ++failures;
+      report << "  " << toString(p.kind) << " seed " << seed << " radius " << c.robot_radius
+             << ": complete at explored " << sim.history().back().explored_fraction << "\n";
     }
   }
-  EXPECT_EQ(failures, 0) << failures << " of " << cases / stride << " runs did not complete:\n" << report.str();
+  EXPECT_EQ(failures, 0) << failures << " of " << cases / stride << " runs did not complete, or completed below the whole explorable area:\n" << report.str();
 }
 
 // Heads right left of x = 0.5 m and left elsewhere: from x = 0.45 m with v = 0.1 m it flips
