@@ -113,6 +113,11 @@ int incompleteHardMapRuns(std::span<const char* const> strategies, std::ostrings
              << " radius " << c.robot_radius << " robots " << c.robot_count << " -> "
              << toString(sim.status()) << " at " << sim.iteration() << ", explored "
              << sim.history().back().explored_fraction << "\n";
+    } else if (sim.history().back().explored_fraction != 1.0) {
+      // A completed run has seen its whole explorable area, whatever the radius.
+      ++failures;
+      report << "  " << toString(p.kind) << " seed " << seed << " radius " << c.robot_radius
+             << ": complete at explored " << sim.history().back().explored_fraction << "\n";
     }
   }
   return failures;
@@ -122,7 +127,9 @@ TEST(HardMaps, EveryStrategyDynamicsRadiusAndTeamCompletes) {
   static constexpr const char* kStrategies[] = {"discoverage", "mindist", "coordinated"};
   std::ostringstream report;
   const int failures = incompleteHardMapRuns(kStrategies, report);
-  EXPECT_EQ(failures, 0) << failures << " runs did not complete:\n" << report.str();
+  EXPECT_EQ(failures, 0) << failures
+                         << " runs did not complete, or completed below the whole explorable area:\n"
+                         << report.str();
 }
 
 // The end-game variant (include/discoverage/explore/discoverage_endgame_strategy.hpp), alone so
@@ -131,7 +138,9 @@ TEST(HardMaps, TheEndgameVariantCompletesWithEveryDynamicsRadiusAndTeam) {
   static constexpr const char* kStrategies[] = {"discoverage-endgame"};
   std::ostringstream report;
   const int failures = incompleteHardMapRuns(kStrategies, report);
-  EXPECT_EQ(failures, 0) << failures << " runs did not complete:\n" << report.str();
+  EXPECT_EQ(failures, 0) << failures
+                         << " runs did not complete, or completed below the whole explorable area:\n"
+                         << report.str();
 }
 
 // Heads right left of x = 0.5 m and left elsewhere: from x = 0.45 m with v = 0.1 m it flips
