@@ -109,6 +109,13 @@ py::dict readRuns(const py::object& where) {
   d["unemployed_robot_iterations"] =
       column<std::int64_t>(rows, [](const R& r) { return r.unemployed_robot_iterations; });
   d["wall_time_s"] = column<double>(rows, [](const R& r) { return r.wall_time_s; });
+  d["comm_model"] = strings(rows, [](const R& r) { return std::string(dc::toString(r.comm_model)); });
+  d["comm_range_m"] = column<double>(rows, [](const R& r) { return r.comm_range; });  // inf: unlimited
+  d["comm_loss"] = column<double>(rows, [](const R& r) { return r.comm_loss; });
+  d["comm_latency_it"] = column<std::int64_t>(rows, [](const R& r) { return r.comm_latency; });
+  d["team_known_iteration"] =  // -1: never (empty in the file)
+      column<std::int64_t>(rows, [](const R& r) { return r.team_known_iteration; });
+  d["messages_sent"] = column<std::int64_t>(rows, [](const R& r) { return r.messages_sent; });
   return d;
 }
 

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <limits>
 #include <cstring>
 #include <numeric>
 #include <system_error>
@@ -27,8 +29,22 @@ constexpr std::string_view kHeader =
     "dynamics,"
     "start_index,seed,starts,status,iterations,it50,it90,it95,it99,it100,explored_fraction,path_"
     "length_m,"
-    "unemployed_robot_iterations,wall_time_s";
-constexpr std::size_t kColumns = 24;
+    "unemployed_robot_iterations,wall_time_s,comm_model,comm_range_m,comm_loss,comm_latency_it,"
+    "team_known_iteration,messages_sent";
+constexpr std::size_t kColumns = 30;
+// runs.csv before communication became a sweep axis: the first 24 columns; read as ideal runs.
+constexpr std::string_view kHeaderWithoutComm = kHeader.substr(0, kHeader.find(",comm_model"));
+constexpr std::size_t kColumnsWithoutComm = 24;
+
+std::string rangeText(double metres) {
+  return std::isinf(metres) ? std::string("inf") : detail::formatDouble(metres);
+}
+std::optional<double> parseRange(std::string_view text) {
+  if (text == "inf") return std::numeric_limits<double>::infinity();
+  const auto v = detail::parseFiniteDouble(text);
+  if (!v || *v < 0.0) return std::nullopt;
+  return v;
+}
 
 void appendField(std::string& out, std::string_view field) {
   if (field.find_first_of(",\"\n") == std::string_view::npos) {
@@ -175,12 +191,20 @@ std::string runsCsvRow(const RunRecord& r) {
   field(detail::formatDouble(r.path_length_m));
   field(std::to_string(r.unemployed_robot_iterations));
   field(detail::formatDouble(r.wall_time_s));
+  field(toString(r.comm_model));
+  field(rangeText(r.comm_range));
+  field(detail::formatDouble(r.comm_loss));
+  field(std::to_string(r.comm_latency));
+  field(r.team_known_iteration < 0 ? std::string() : std::to_string(r.team_known_iteration));
+  field(std::to_string(r.messages_sent));
   return out + "\n";
 }
 
-std::optional<RunRecord> parseRunsCsvRow(std::string_view line) {
+namespace {
+
+std::optional<RunRecord> parseRow(std::string_view line, std::size_t columns) {
   const auto fields = detail::splitCsvLine(line);
-  if (!fields || fields->size() != kColumns) return std::nullopt;
+  if (!fields || fields->size() != columns) return std::nullopt;
   const std::vector<std::string>& f = *fields;
   RunRecord r;
   r.id = f[0];
@@ -228,7 +252,32 @@ std::optional<RunRecord> parseRunsCsvRow(std::string_view line) {
   r.path_length_m = *path;
   r.unemployed_robot_iterations = *unemployed;
   r.wall_time_s = *wall;
+  if (columns == kColumnsWithoutComm) {
+    r.team_known_iteration = r.iterations_to[3];
+    return r;
+  }
+  const auto model = parseCommModel(f[24]);
+  const auto comm_range = parseRange(f[25]);
+  const auto loss = detail::parseFiniteDouble(f[26]);
+  const auto latency = parseWhole<int>(f[27]);
+  const auto known = f[28].empty() ? std::optional<int>(-1) : parseWhole<int>(f[28]);
+  const auto messages = parseWhole<long long>(f[29]);
+  if (!model || !comm_range || !loss || *loss < 0.0 || *loss > 1.0 || !latency || *latency < 0 ||
+      !known || !messages)
+    return std::nullopt;
+  r.comm_model = *model;
+  r.comm_range = *comm_range;
+  r.comm_loss = *loss;
+  r.comm_latency = *latency;
+  r.team_known_iteration = *known;
+  r.messages_sent = *messages;
   return r;
+}
+
+}  // namespace
+
+std::optional<RunRecord> parseRunsCsvRow(std::string_view line) {
+  return parseRow(line, kColumns);
 }
 
 RunsTable readRunsCsv(const std::filesystem::path& path) {
@@ -247,12 +296,14 @@ RunsTable readRunsCsv(const std::filesystem::path& path) {
     const std::string_view line(text.data() + pos, nl - pos);
     pos = nl + 1;
     if (header) {
-      if (line != kHeader)
+      if (line == kHeaderWithoutComm)
+        table.without_comm = true;
+      else if (line != kHeader)
         throw InputError(path.string(), "not a runs.csv of this version (unexpected header)", 1);
       header = false;
       continue;
     }
-    if (auto r = parseRunsCsvRow(line))
+    if (auto r = parseRow(line, table.without_comm ? kColumnsWithoutComm : kColumns))
       table.records.push_back(std::move(*r));
     else
       ++table.malformed_lines;
@@ -339,7 +390,8 @@ std::vector<RunRecord> openBatchDirectory(const std::filesystem::path& dir,
     kept.push_back(std::move(r));
   }
   const bool missing_file = !std::filesystem::exists(runsCsvPath(dir), ec);
-  if (dropped > 0 || missing_file) writeRuns(runsCsvPath(dir), kept);
+  // Rows are appended in the current format, so an older file is rewritten in it first.
+  if (dropped > 0 || missing_file || table.without_comm) writeRuns(runsCsvPath(dir), kept);
   if (repaired) *repaired = dropped;
   return kept;
 }

@@ -41,10 +41,29 @@ std::string_view metricTitle(std::size_t metric) {
   return "";
 }
 
+std::string metres(double v) {
+  return std::isinf(v) ? std::string("inf") : detail::formatDouble(v);
+}
+
+// "ideal", or the link range, loss and latency of a limited run: "c = 5 m, loss 0.3, latency 0".
+std::string commText(const CommAxes& c) {
+  if (c.model == CommModel::Ideal) return "ideal";
+  return "c = " + metres(c.range) + (std::isinf(c.range) ? "" : " m") + ", loss " +
+         detail::formatDouble(c.loss) + ", latency " + std::to_string(c.latency);
+}
+
+// The communication column appears only when some group communicates over limited links.
+bool anyLimited(const BatchSummary& s) {
+  for (const GroupSummary& g : s.groups)
+    if (g.comm.model == CommModel::Limited) return true;
+  return false;
+}
+
 template <class G>
-std::string conditionCells(const G& g) {
+std::string conditionCells(const G& g, bool comm) {
   return "| " + g.map + " | " + g.strategy + " | " + std::to_string(g.team_size) + " | " +
-         detail::formatDouble(g.range) + " | " + detail::formatDouble(g.speed) + " | ";
+         detail::formatDouble(g.range) + " | " + detail::formatDouble(g.speed) + " | " +
+         (comm ? commText(g.comm) + " | " : std::string());
 }
 
 std::string csvField(std::string_view s) {
@@ -88,15 +107,19 @@ std::vector<ReportPlotLinks> reportPlotLinks(std::span<const PlotGroup> groups) 
   std::vector<ReportPlotLinks> out;
   std::unordered_set<std::string> taken;
   for (const PlotGroup& g : groups) {
-    const std::string base = safeSlug(g.map) + "_n" + std::to_string(g.team_size) + "_r" +
-                             detail::formatDouble(g.range) + "_v" + detail::formatDouble(g.speed);
+    std::string base = safeSlug(g.map) + "_n" + std::to_string(g.team_size) + "_r" +
+                       detail::formatDouble(g.range) + "_v" + detail::formatDouble(g.speed);
+    if (g.comm.model == CommModel::Limited)
+      base += "_c" + metres(g.comm.range) + "_l" + detail::formatDouble(g.comm.loss) + "_d" +
+              std::to_string(g.comm.latency);
     std::string slug = base;
     for (int k = 2; !taken.insert(slug).second; ++k) slug = base + "-" + std::to_string(k);
     ReportPlotLinks l;
     l.heading = g.map + ", " + std::to_string(g.team_size) +
                 (g.team_size == 1 ? " robot" : " robots") + ", r = " +
                 detail::formatDouble(g.range) + " m, v = " + detail::formatDouble(g.speed) +
-                " m/iteration";
+                " m/iteration" +
+                (g.comm.model == CommModel::Limited ? ", " + commText(g.comm) : std::string());
     l.coverage = "plots/coverage_" + slug + ".png";
     l.box99 = "plots/box99_" + slug + ".png";
     out.push_back(std::move(l));
@@ -136,35 +159,42 @@ std::string reportMarkdown(const BatchSummary& s, const ReportContext& c,
   else
     out += "- No paired comparison: the sweep has no mindist variant.\n";
 
-  out +=
-      "\n## Runs\n\n| map | strategy | robots | r | v | runs | complete "
-      "|\n|---|---|---|---|---|---|---|\n";
+  const bool comm = anyLimited(s);
+  if (comm)
+    out +=
+        "- comm: communication range c [m] between robots, message loss probability and latency\n"
+        "  [iterations] (docs/model.md, \"Communication\").\n";
+  const std::string comm_head = comm ? " comm |" : "";
+  const std::string comm_rule = comm ? "---|" : "";
+  out += "\n## Runs\n\n| map | strategy | robots | r | v |" + comm_head +
+         " runs | complete |\n|---|---|---|---|---|" + comm_rule + "---|---|\n";
   for (const GroupSummary& g : s.groups) {
     const double share = g.runs > 0 ? 100.0 * g.complete / g.runs : 0.0;
-    out += conditionCells(g) + std::to_string(g.runs) + " | " + std::to_string(g.complete) + " (" +
+    out += conditionCells(g, comm) + std::to_string(g.runs) + " | " + std::to_string(g.complete) + " (" +
            fixed(share, 0) + " %) |\n";
   }
   for (std::size_t m = 0; m < kReportMetricCount; ++m) {
     const int d = digitsFor(m);
     out += "\n## " + std::string(metricTitle(m)) +
-           "\n\n| map | strategy | robots | r | v | n | excl. | mean +- std | median | 95 % CI |\n"
-           "|---|---|---|---|---|---|---|---|---|---|\n";
+           "\n\n| map | strategy | robots | r | v |" + comm_head +
+           " n | excl. | mean +- std | median | 95 % CI |\n|---|---|---|---|---|" + comm_rule +
+           "---|---|---|---|---|\n";
     for (const GroupSummary& g : s.groups) {
       const MetricSummary& ms = g.metrics[m];
       const Summary& x = ms.summary;
-      out += conditionCells(g) + std::to_string(x.n) + " | " + std::to_string(ms.not_reached) +
+      out += conditionCells(g, comm) + std::to_string(x.n) + " | " + std::to_string(ms.not_reached) +
              " | " + fixed(x.mean, d) + " +- " + fixed(x.std, d) + " | " + fixed(x.median, d) +
              " | [" + fixed(x.ci_low, d) + ", " + fixed(x.ci_high, d) + "] |\n";
     }
     if (s.paired.empty()) continue;
     out += "\n### Paired against " + s.baseline +
-           "\n\n| map | strategy | robots | r | v | pairs | unpaired | mean difference | 95 % CI | "
-           "W/T/L |\n"
-           "|---|---|---|---|---|---|---|---|---|---|\n";
+           "\n\n| map | strategy | robots | r | v |" + comm_head +
+           " pairs | unpaired | mean difference | 95 % CI | W/T/L |\n|---|---|---|---|---|" +
+           comm_rule + "---|---|---|---|---|\n";
     for (const PairedSummary& p : s.paired) {
       const PairedComparison& pc = p.metrics[m];
       const Summary& x = pc.difference;
-      out += conditionCells(p) + std::to_string(x.n) + " | " + std::to_string(pc.unpaired) + " | " +
+      out += conditionCells(p, comm) + std::to_string(x.n) + " | " + std::to_string(pc.unpaired) + " | " +
              fixed(x.mean, d) + " | [" + fixed(x.ci_low, d) + ", " + fixed(x.ci_high, d) + "] | " +
              std::to_string(pc.wins) + "/" + std::to_string(pc.ties) + "/" +
              std::to_string(pc.losses) + " |\n";
@@ -178,7 +208,7 @@ std::string reportCsv(const BatchSummary& s) {
   std::string out =
       "section,map,strategy,baseline,team_size,range_m,speed_m_per_it,metric,runs,complete,n,"
       "excluded,mean,std,"
-      "median,ci_low,ci_high,wins,ties,losses\n";
+      "median,ci_low,ci_high,wins,ties,losses,comm_model,comm_range_m,comm_loss,comm_latency_it\n";
   auto stats = [](const Summary& x, int excluded) {
     return std::to_string(x.n) + "," + std::to_string(excluded) + "," + exact(x.mean) + "," +
            exact(x.std) + "," + exact(x.median) + "," + exact(x.ci_low) + "," + exact(x.ci_high);
@@ -188,19 +218,23 @@ std::string reportCsv(const BatchSummary& s) {
            std::to_string(g.team_size) + "," + detail::formatDouble(g.range) + "," +
            detail::formatDouble(g.speed);
   };
+  auto comm = [](const CommAxes& c) {
+    return "," + std::string(toString(c.model)) + "," + metres(c.range) + "," +
+           detail::formatDouble(c.loss) + "," + std::to_string(c.latency) + "\n";
+  };
   for (const GroupSummary& g : s.groups)
     for (std::size_t m = 0; m < kReportMetricCount; ++m)
       out += "summary," + condition(g, "") + "," +
              std::string(toString(static_cast<ReportMetric>(m))) + "," + std::to_string(g.runs) +
              "," + std::to_string(g.complete) + "," +
-             stats(g.metrics[m].summary, g.metrics[m].not_reached) + ",,,\n";
+             stats(g.metrics[m].summary, g.metrics[m].not_reached) + ",,," + comm(g.comm);
   for (const PairedSummary& p : s.paired)
     for (std::size_t m = 0; m < kReportMetricCount; ++m) {
       const PairedComparison& pc = p.metrics[m];
       out += "paired," + condition(p, p.baseline) + "," +
              std::string(toString(static_cast<ReportMetric>(m))) + ",,," +
              stats(pc.difference, pc.unpaired) + "," + std::to_string(pc.wins) + "," +
-             std::to_string(pc.ties) + "," + std::to_string(pc.losses) + "\n";
+             std::to_string(pc.ties) + "," + std::to_string(pc.losses) + comm(p.comm);
     }
   return out;
 }

@@ -150,6 +150,43 @@ std::vector<T> list(std::string_view file, const YAML::Node& n, std::string_view
   return out;
 }
 
+// The comm section reads as in scenario files, except that range, loss and latency may be lists:
+// the communication axes of the sweep. Each value is checked by the scenario reader itself.
+void readCommAxes(std::string_view file, const YAML::Node& n, SweepSpec& spec) {
+  CommConfig& c = spec.base.comm;
+  YAML::Node scalars(YAML::NodeType::Map);
+  if (n.IsMap())
+    for (const auto& kv : n)
+      if (const std::string k = kv.first.as<std::string>("");
+          !(kv.second.IsSequence() && (k == "range" || k == "loss" || k == "latency")))
+        scalars[kv.first] = kv.second;
+  yaml::readComm(file, n.IsMap() ? scalars : n, "comm", c);
+  auto axis = [&](const char* key, auto& values, auto member) {
+    const YAML::Node v = n[key];
+    if (!v) {
+      values = {c.*member};
+      return;
+    }
+    values.clear();
+    for (const YAML::Node& item : items(file, v, std::string("comm.") + key)) {
+      YAML::Node one(YAML::NodeType::Map);
+      one[key] = item;
+      CommConfig read = c;
+      yaml::readComm(file, one, "comm", read);
+      for (const auto& seen : values)
+        if (seen == read.*member) fail(file, item, std::string("comm.") + key, "value listed twice");
+      values.push_back(read.*member);
+    }
+    if (c.model != CommModel::Limited && (values.size() > 1 || values[0] != CommConfig{}.*member))
+      fail(file, v, std::string("comm.") + key,
+           "is read under model: limited only; add model: limited to the comm section");
+    c.*member = values[0];
+  };
+  axis("range", spec.comm_ranges, &CommConfig::range);
+  axis("loss", spec.comm_losses, &CommConfig::loss);
+  axis("latency", spec.comm_latencies, &CommConfig::latency);
+}
+
 }  // namespace
 
 Sweep parseSweep(std::string_view yaml_text, std::string_view name,
@@ -210,13 +247,20 @@ Sweep parseSweep(std::string_view yaml_text, std::string_view name,
   }
   if (const YAML::Node g = root["geodesic"]) c.distance_mode = yaml::readDistanceMode(name, g, "geodesic");
   if (const YAML::Node l = root["limits"]) yaml::readLimits(name, l, "limits", c);
-  if (const YAML::Node m = root["comm"]) yaml::readComm(name, m, "comm", c.comm);
+  if (const YAML::Node m = root["comm"]) readCommAxes(name, m, spec);
   if (const Status valid = validateConfig(c); !valid) throw InputError(std::string(name), valid.error().message);
   // Checked with a division so that the product cannot overflow.
   std::size_t runs = 1;
   for (const std::size_t factor :
        {spec.maps.size(), spec.strategies.size(), spec.team_sizes.size(), spec.ranges.size(),
         spec.speeds.size(), static_cast<std::size_t>(spec.starts)}) {
+    if (runs > kMaxSweepRuns / factor)
+      throw InputError(std::string(name),
+                       "the sweep has more than " + std::to_string(kMaxSweepRuns) + " runs");
+    runs *= factor;
+  }
+  for (const std::size_t factor :
+       {spec.comm_ranges.size(), spec.comm_losses.size(), spec.comm_latencies.size()}) {
     if (runs > kMaxSweepRuns / factor)
       throw InputError(std::string(name),
                        "the sweep has more than " + std::to_string(kMaxSweepRuns) + " runs");

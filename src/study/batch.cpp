@@ -48,7 +48,8 @@ std::string slug(std::string_view label) {
 
 std::size_t sweepSize(const SweepSpec& s) {
   return s.maps.size() * s.team_sizes.size() * static_cast<std::size_t>(std::max(s.starts, 0)) *
-         s.strategies.size() * s.ranges.size() * s.speeds.size();
+         s.strategies.size() * s.ranges.size() * s.speeds.size() * s.comm_ranges.size() *
+         s.comm_losses.size() * s.comm_latencies.size();
 }
 
 std::uint64_t startSeed(std::uint64_t base_seed, std::string_view map_name, int team_size,
@@ -73,24 +74,35 @@ std::vector<RunSpec> expandSweep(const SweepSpec& s) {
                                              s.team_sizes[static_cast<std::size_t>(t)], st);
         for (int v = 0; v < static_cast<int>(s.strategies.size()); ++v)
           for (int r = 0; r < static_cast<int>(s.ranges.size()); ++r)
-            for (int sp = 0; sp < static_cast<int>(s.speeds.size()); ++sp) {
-              RunSpec run;
-              run.index = runs.size();
-              run.map = m;
-              run.team = t;
-              run.start = st;
-              run.strategy = v;
-              run.range = r;
-              run.speed = sp;
-              run.seed = seed;
-              run.id = s.maps[static_cast<std::size_t>(m)] + "_n" +
-                       std::to_string(s.team_sizes[static_cast<std::size_t>(t)]) + "_s" +
-                       std::to_string(st) + "_" +
-                       slug(s.strategies[static_cast<std::size_t>(v)].label) + "_r" +
-                       number(s.ranges[static_cast<std::size_t>(r)]) + "_v" +
-                       number(s.speeds[static_cast<std::size_t>(sp)]);
-              runs.push_back(std::move(run));
-            }
+            for (int sp = 0; sp < static_cast<int>(s.speeds.size()); ++sp)
+              for (int cr = 0; cr < static_cast<int>(s.comm_ranges.size()); ++cr)
+                for (int cl = 0; cl < static_cast<int>(s.comm_losses.size()); ++cl)
+                  for (int cd = 0; cd < static_cast<int>(s.comm_latencies.size()); ++cd) {
+                    RunSpec run;
+                    run.index = runs.size();
+                    run.map = m;
+                    run.team = t;
+                    run.start = st;
+                    run.strategy = v;
+                    run.range = r;
+                    run.speed = sp;
+                    run.comm_range = cr;
+                    run.comm_loss = cl;
+                    run.comm_latency = cd;
+                    run.seed = seed;
+                    run.id = s.maps[static_cast<std::size_t>(m)] + "_n" +
+                             std::to_string(s.team_sizes[static_cast<std::size_t>(t)]) + "_s" +
+                             std::to_string(st) + "_" +
+                             slug(s.strategies[static_cast<std::size_t>(v)].label) + "_r" +
+                             number(s.ranges[static_cast<std::size_t>(r)]) + "_v" +
+                             number(s.speeds[static_cast<std::size_t>(sp)]);
+                    // Ideal runs keep the ids they had before communication was an axis.
+                    if (s.base.comm.model == CommModel::Limited)
+                      run.id += "_c" + number(s.comm_ranges[static_cast<std::size_t>(cr)]) + "_l" +
+                                number(s.comm_losses[static_cast<std::size_t>(cl)]) + "_d" +
+                                std::to_string(s.comm_latencies[static_cast<std::size_t>(cd)]);
+                    runs.push_back(std::move(run));
+                  }
       }
   return runs;
 }
@@ -129,6 +141,11 @@ SimConfig runConfig(const SweepSpec& s, const RunSpec& run) {
   c.strategy_parameters = v.parameters;
   c.sensor_range = s.ranges[static_cast<std::size_t>(run.range)];
   c.speed = s.speeds[static_cast<std::size_t>(run.speed)];
+  if (c.comm.model == CommModel::Limited) {
+    c.comm.range = s.comm_ranges[static_cast<std::size_t>(run.comm_range)];
+    c.comm.loss = s.comm_losses[static_cast<std::size_t>(run.comm_loss)];
+    c.comm.latency = s.comm_latencies[static_cast<std::size_t>(run.comm_latency)];
+  }
   c.seed = run.seed;
   return c;
 }
@@ -151,6 +168,12 @@ RunResult executeRun(const SweepSpec& s, const RunSpec& run, const TruthMap& tru
   rec.speed = c.speed;
   rec.robot_radius = c.robot_radius;
   rec.seed = run.seed;
+  rec.comm_model = c.comm.model;
+  if (c.comm.model == CommModel::Limited) {
+    rec.comm_range = c.comm.range;
+    rec.comm_loss = c.comm.loss;
+    rec.comm_latency = c.comm.latency;
+  }
   rec.iterations_to.fill(-1);
 
   // The same starts as `discoverage run --seed`, so a run can be repeated there.
@@ -185,6 +208,17 @@ RunResult executeRun(const SweepSpec& s, const RunSpec& run, const TruthMap& tru
     for (std::size_t i = 0; i < kMilestones.size(); ++i)
       if (rec.iterations_to[i] < 0 && m.explored_fraction >= kMilestones[i] - 1e-9)
         rec.iterations_to[i] = m.iteration;
+  }
+  rec.team_known_iteration = rec.iterations_to[3];  // it99: under Ideal every robot knows the union
+  if (c.comm.model == CommModel::Limited) {
+    rec.team_known_iteration = -1;
+    for (std::size_t k = 0; k < sim.commHistory().size(); ++k)
+      if (sim.commHistory()[k].min_own_fraction >= 0.99 - 1e-9) {
+        rec.team_known_iteration = static_cast<int>(k);
+        break;
+      }
+    if (!sim.commHistory().empty())
+      rec.messages_sent = static_cast<long long>(sim.commHistory().back().messages_sent);
   }
   rec.explored_fraction = sim.history().back().explored_fraction;
   rec.path_length_m = sim.history().back().path_length_m;

@@ -102,19 +102,20 @@ std::vector<PlotGroup> plotGroups(std::span<const RunRecord> records) {
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return records[a].index < records[b].index;
   });
-  using Condition = std::tuple<std::string, int, double, double>;
+  using Condition = std::tuple<std::string, int, double, double, CommAxes>;
   std::map<Condition, std::size_t> group_of;
   std::vector<PlotGroup> out;
   for (const std::size_t i : order) {
     const RunRecord& r = records[i];
     const auto [it, inserted] =
-        group_of.try_emplace(Condition{r.map, r.team_size, r.range, r.speed}, out.size());
+        group_of.try_emplace(Condition{r.map, r.team_size, r.range, r.speed, commAxes(r)}, out.size());
     if (inserted) {
       PlotGroup g;
       g.map = r.map;
       g.team_size = r.team_size;
       g.range = r.range;
       g.speed = r.speed;
+      g.comm = commAxes(r);
       out.push_back(std::move(g));
     }
     PlotGroup& g = out[it->second];

@@ -164,14 +164,15 @@ BatchSummary summarizeBatch(std::span<const RunRecord> records,
   std::sort(sorted.begin(), sorted.end(),
             [](const RunRecord* a, const RunRecord* b) { return a->index < b->index; });
 
-  using Condition = std::tuple<std::string, int, double, double>;  // map, team, range, speed
+  // map, team, range, speed, communication
+  using Condition = std::tuple<std::string, int, double, double, CommAxes>;
   using Key = std::tuple<Condition, std::string>;                  // + strategy label
   std::map<Key, std::size_t> group_of;
   std::vector<std::vector<const RunRecord*>> members;
   BatchSummary out;
   for (const RunRecord* r : sorted) {
     if (out.baseline.empty() && r->strategy_name == baseline_strategy) out.baseline = r->strategy;
-    const Key key{Condition{r->map, r->team_size, r->range, r->speed}, r->strategy};
+    const Key key{Condition{r->map, r->team_size, r->range, r->speed, commAxes(*r)}, r->strategy};
     auto [it, inserted] = group_of.try_emplace(key, out.groups.size());
     if (inserted) {
       GroupSummary g;
@@ -180,6 +181,7 @@ BatchSummary summarizeBatch(std::span<const RunRecord> records,
       g.team_size = r->team_size;
       g.range = r->range;
       g.speed = r->speed;
+      g.comm = commAxes(*r);
       out.groups.push_back(g);
       members.emplace_back();
     }
@@ -208,7 +210,7 @@ BatchSummary summarizeBatch(std::span<const RunRecord> records,
   for (std::size_t g = 0; g < out.groups.size(); ++g) {
     const GroupSummary& group = out.groups[g];
     if (group.strategy == out.baseline) continue;
-    const Condition condition{group.map, group.team_size, group.range, group.speed};
+    const Condition condition{group.map, group.team_size, group.range, group.speed, group.comm};
     const auto base = group_of.find(Key{condition, out.baseline});
     PairedSummary p;
     p.map = group.map;
@@ -217,6 +219,7 @@ BatchSummary summarizeBatch(std::span<const RunRecord> records,
     p.team_size = group.team_size;
     p.range = group.range;
     p.speed = group.speed;
+    p.comm = group.comm;
     std::map<int, const RunRecord*> baseline_by_start;
     if (base != group_of.end())
       for (const RunRecord* r : members[base->second]) baseline_by_start.emplace(r->start, r);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <set>
 #include <unordered_set>
@@ -67,6 +69,59 @@ TEST(BatchOutput, RowsRoundTrip) {
   expectSame(r, *back);
   EXPECT_FALSE(parseRunsCsvRow(std::string_view(row).substr(0, row.size() / 2)));
   EXPECT_FALSE(parseRunsCsvRow(""));
+}
+
+TEST(BatchOutput, CommunicationColumnsRoundTrip) {
+  RunRecord r = sampleRecord();
+  r.comm_model = CommModel::Limited;
+  r.comm_loss = 0.3;
+  r.comm_latency = 2;
+  r.team_known_iteration = -1;
+  r.messages_sent = 1234;
+  std::string row = runsCsvRow(r);
+  EXPECT_NE(row.find(",limited,inf,0.3,2,,1234\n"), std::string::npos) << row;
+  auto back = parseRunsCsvRow(std::string_view(row).substr(0, row.size() - 1));
+  ASSERT_TRUE(back);
+  EXPECT_TRUE(std::isinf(back->comm_range));
+  EXPECT_EQ(back->comm_model, CommModel::Limited);
+  EXPECT_EQ(back->team_known_iteration, -1);
+  expectSame(r, *back);
+  r.comm_range = 2.5;
+  r.team_known_iteration = 77;
+  row = runsCsvRow(r);
+  back = parseRunsCsvRow(std::string_view(row).substr(0, row.size() - 1));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->comm_range, 2.5);
+  EXPECT_EQ(back->team_known_iteration, 77);
+  for (const char* bad : {",limited,-1,0.3,2,77,1234", ",limited,2.5,1.5,2,77,1234",
+                          ",radio,2.5,0.3,2,77,1234", ",limited,2.5,0.3,-2,77,1234"}) {
+    const std::string broken = row.substr(0, row.find(",limited,")) + bad;
+    EXPECT_FALSE(parseRunsCsvRow(broken)) << broken;
+  }
+}
+
+TEST(BatchOutput, RunsCsvWithoutCommunicationColumnsReadsAsIdealAndResumeRewritesIt) {
+  const fs::path dir = fs::temp_directory_path() / "discoverage_batch_output_test_old_format";
+  fs::remove_all(dir);
+  openBatchDirectory(dir, "sweep text", false);
+  const std::string header = runsCsvHeader().substr(0, runsCsvHeader().find(",comm_model"));
+  const std::string row = runsCsvRow(sampleRecord());
+  std::string old_row = row.substr(0, row.find(",ideal,"));
+  // The last 24-column value is the wall time; the rest were added with the comm columns.
+  writeFileAtomic(dir / "runs.csv", header + "\n" + old_row + "\n");
+  writeFileAtomic(curvePath(dir, sampleRecord().id), curveCsv(std::vector<double>{0.5}));
+  const RunsTable table = readRunsCsv(dir / "runs.csv");
+  EXPECT_TRUE(table.without_comm);
+  ASSERT_EQ(table.records.size(), 1u);
+  EXPECT_EQ(table.records[0].comm_model, CommModel::Ideal);
+  EXPECT_TRUE(std::isinf(table.records[0].comm_range));
+  EXPECT_EQ(table.records[0].team_known_iteration, sampleRecord().iterations_to[3]);
+  const std::vector<RunRecord> kept = openBatchDirectory(dir, "sweep text", true);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(readFileText(dir / "runs.csv"), runsCsvHeader() + runsCsvRow(kept[0]));
+  writeFileAtomic(dir / "runs.csv", "run_id,index,map\n");
+  EXPECT_THROW(readRunsCsv(dir / "runs.csv"), InputError);
+  fs::remove_all(dir);
 }
 
 fs::path freshDir(const std::string& name) {
@@ -294,17 +349,51 @@ TEST(BatchReport, MarkdownAndCsvShowTheStatistics) {
       << md;
   EXPECT_NE(md.find("| office | mindist | 2 | 2 | 0.1 | 1 | 1 | 16.0 +- - | 16.0 | [-, -] |"),
             std::string::npos);
+  EXPECT_EQ(md.find("comm"), std::string::npos);  // no communication column for ideal runs
   const std::string csv = reportCsv(s);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "section,map,strategy,baseline,team_size,range_m,speed_m_per_it,metric,runs,complete,n,"
             "excluded,mean,"
-            "std,median,ci_low,ci_high,wins,ties,losses");
+            "std,median,ci_low,ci_high,wins,ties,losses,comm_model,comm_range_m,comm_loss,"
+            "comm_latency_it");
   EXPECT_NE(csv.find("\nsummary,office,mindist,,2,2,0.1,it90,2,0,2,0,15,7.0710678118654755,15,"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\nsummary,office,mindist,,2,2,0.1,it100,2,0,1,1,16,,16,,,,,\n"),
+  EXPECT_NE(csv.find("\nsummary,office,mindist,,2,2,0.1,it100,2,0,1,1,16,,16,,,,,,ideal,inf,0,0\n"),
             std::string::npos)
       << csv;
+}
+
+TEST(BatchReport, LimitedRunsGetACommunicationColumnAndGroupsByIt) {
+  std::vector<RunRecord> records;
+  for (const double c : {5.0, 2.0})
+    for (const int start : {0, 1}) {
+      RunRecord r = sampleRecord();
+      r.strategy = r.strategy_name = "mindist";
+      r.comm_model = CommModel::Limited;
+      r.comm_range = c;
+      r.start = start;
+      r.index = records.size();
+      r.iterations_to = {5, c > 3 ? 10 : 30, 12, 14, 16};
+      records.push_back(r);
+    }
+  const BatchSummary s = summarizeBatch(records);
+  ASSERT_EQ(s.groups.size(), 2u);
+  const std::string md = reportMarkdown(s, {"test", 4, 4});
+  EXPECT_NE(md.find("| map | strategy | robots | r | v | comm | runs | complete |\n|---|---|---|---|---|---|---|---|"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| office | mindist | 2 | 2 | 0.1 | c = 5 m, loss 0, latency 0 | 2 | 0 | 10.0 +- 0.0 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| office | mindist | 2 | 2 | 0.1 | c = 2 m, loss 0, latency 0 | 2 | 0 | 30.0 +- 0.0 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(reportCsv(s).find(",limited,2,0,0\n"), std::string::npos);
+  const std::vector<ReportPlotLinks> links = reportPlotLinks(plotGroups(records));
+  ASSERT_EQ(links.size(), 2u);
+  EXPECT_EQ(links[0].coverage, "plots/coverage_office_n2_r2_v0.1_c5_l0_d0.png");
+  EXPECT_NE(links[1].heading.find("c = 2 m, loss 0, latency 0"), std::string::npos);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "discoverage/io/errors.hpp"
 
 namespace dc::io {
@@ -127,6 +129,58 @@ TEST(Sweep, ErrorsNameFileLineAndKey) {
   EXPECT_NE(errorOf("maps: [m.txt\n").find("sweep.yaml:"), std::string::npos);  // YAML syntax
   EXPECT_EQ(errorOf(base + "starts: 1000000\nranges: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]\n"),
             "sweep.yaml: the sweep has more than 10000000 runs");
+}
+
+TEST(Sweep, CommunicationRangeLossAndLatencyAreAxes) {
+  const Sweep s = parseSweep(R"(
+maps: [m.txt]
+strategies: [mindist, discoverage]
+team_sizes: 3
+comm: {model: limited, range: [inf, 5, 2.5], loss: [0, 0.3], latency: 2, line_of_sight: true}
+)",
+                             "sweep.yaml", "/base");
+  EXPECT_EQ(s.spec.base.comm.model, CommModel::Limited);
+  EXPECT_TRUE(s.spec.base.comm.line_of_sight);
+  ASSERT_EQ(s.spec.comm_ranges.size(), 3u);
+  EXPECT_TRUE(std::isinf(s.spec.comm_ranges[0]));
+  EXPECT_EQ(s.spec.comm_ranges[1], 5.0);
+  EXPECT_EQ(s.spec.comm_ranges[2], 2.5);
+  EXPECT_EQ(s.spec.comm_losses, (std::vector<double>{0.0, 0.3}));
+  EXPECT_EQ(s.spec.comm_latencies, (std::vector<int>{2}));
+  const std::vector<RunSpec> runs = expandSweep(s.spec);
+  ASSERT_EQ(runs.size(), 2u * 3 * 2);
+  EXPECT_EQ(runs[0].id, "m_n3_s0_mindist_r2_v0.1_cinf_l0_d2");
+  EXPECT_EQ(runs[1].id, "m_n3_s0_mindist_r2_v0.1_cinf_l0.3_d2");  // loss inside range
+  EXPECT_EQ(runs[2].id, "m_n3_s0_mindist_r2_v0.1_c5_l0_d2");
+  const SimConfig c = runConfig(s.spec, runs[3]);
+  EXPECT_EQ(c.comm.range, 5.0);
+  EXPECT_EQ(c.comm.loss, 0.3);
+  EXPECT_EQ(c.comm.latency, 2);
+  EXPECT_TRUE(c.comm.line_of_sight);
+
+  // Without a comm section the ids and the run count are those of a sweep before the axes.
+  const Sweep plain = parseSweep("maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: 1\n", "s", "/");
+  ASSERT_EQ(expandSweep(plain.spec).size(), 1u);
+  EXPECT_EQ(expandSweep(plain.spec)[0].id, "m_n1_s0_mindist_r2_v0.1");
+}
+
+TEST(Sweep, CommunicationAxisErrorsNameTheKey) {
+  const std::string base = "maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: [1]\n";
+  EXPECT_EQ(errorOf(base + "comm: {model: limited, range: [5, -1]}\n"),
+            "sweep.yaml:4: comm.range: must be >= 0 m or inf");
+  EXPECT_EQ(errorOf(base + "comm: {model: limited, loss: [0, 1.5]}\n"),
+            "sweep.yaml:4: comm.loss: must be a probability from 0 to 1");
+  EXPECT_EQ(errorOf(base + "comm: {model: limited, latency: [-1]}\n"),
+            "sweep.yaml:4: comm.latency: must be between 0 and 1000000000");
+  EXPECT_EQ(errorOf(base + "comm: {model: limited, range: [5, 5]}\n"),
+            "sweep.yaml:4: comm.range: value listed twice");
+  EXPECT_EQ(errorOf(base + "comm: {range: [5, 10]}\n"),
+            "sweep.yaml:4: comm.range: is read under model: limited only; add model: limited to "
+            "the comm section");
+  EXPECT_EQ(errorOf(base + "comm: {model: limited, relay: [true]}\n"),
+            "sweep.yaml:4: comm.relay: expected true or false");
+  EXPECT_EQ(errorOf(base + "comm: {model: limited, rnage: [5]}\n").rfind("sweep.yaml:4: comm.rnage: unknown key", 0),
+            0u);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -177,6 +179,45 @@ TEST(Batch, CoverageCheckNamesMissingDuplicatedAndUnexpectedRuns) {
   found.clear();
   for (const RunSpec& r : runs) found.push_back(r.id);
   EXPECT_TRUE(checkCoverage(runs, found).ok());
+}
+
+TEST(Batch, CommunicationRangesAreAnAxisAndInfiniteRangeEqualsTheIdealRun) {
+  SweepSpec s = tinySpec();
+  s.maps = {"a"};
+  s.strategies.resize(1);
+  s.team_sizes = {2};
+  s.ranges = {0.5};
+  s.starts = 1;
+  SweepSpec limited = s;
+  limited.base.comm.model = CommModel::Limited;
+  limited.comm_ranges = {std::numeric_limits<double>::infinity(), 0.0};
+  const std::vector<TruthMap> maps = {room()};
+  const std::vector<RunSpec> runs = expandSweep(limited);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].id, "a_n2_s0_mindist_r0.5_v0.1_cinf_l0_d0");
+  EXPECT_EQ(runs[1].id, "a_n2_s0_mindist_r0.5_v0.1_c0_l0_d0");
+  std::map<std::string, RunResult> by_id;
+  runBatch(limited, runs, maps, 1, [&](RunResult&& r) { by_id.emplace(r.record.id, std::move(r)); });
+  std::vector<RunResult> ideal;
+  runBatch(s, expandSweep(s), maps, 1, [&](RunResult&& r) { ideal.push_back(std::move(r)); });
+  ASSERT_EQ(ideal.size(), 1u);
+  const RunRecord& unlimited = by_id.at(runs[0].id).record;
+  const RunRecord& deaf = by_id.at(runs[1].id).record;
+  EXPECT_EQ(unlimited.comm_model, CommModel::Limited);
+  EXPECT_TRUE(std::isinf(unlimited.comm_range));
+  EXPECT_EQ(deaf.comm_range, 0.0);
+  EXPECT_EQ(ideal[0].record.comm_model, CommModel::Ideal);
+  EXPECT_EQ(by_id.at(runs[0].id).curve, ideal[0].curve);  // unlimited links: the ideal run
+  EXPECT_EQ(unlimited.team_known_iteration, ideal[0].record.team_known_iteration);
+  EXPECT_EQ(ideal[0].record.team_known_iteration, ideal[0].record.iterations_to[3]);
+  EXPECT_GT(unlimited.messages_sent, 0);
+  EXPECT_EQ(deaf.messages_sent, 0);  // nobody is ever in range
+  for (const RunRecord* r : {&unlimited, &deaf}) {
+    EXPECT_EQ(r->starts.size(), ideal[0].record.starts.size());  // paired: same starts
+    if (r->team_known_iteration >= 0) {
+      EXPECT_GE(r->team_known_iteration, r->iterations_to[3]);
+    }
+  }
 }
 
 }  // namespace

@@ -33,7 +33,10 @@ std::filesystem::path curvePath(const std::filesystem::path& dir, std::string_vi
 /// strategy_name, team_size, range_m, speed_m_per_it, robot_radius_m, dynamics, start_index, seed,
 /// starts ("x y;x y" [m]), status (complete|max_iterations|stalled|invalid_start), iterations,
 /// it50, it90, it95, it99, it100 (empty = never reached), explored_fraction, path_length_m,
-/// unemployed_robot_iterations, wall_time_s. Fields holding ',' or '"' are quoted as in RFC 4180.
+/// unemployed_robot_iterations, wall_time_s, comm_model (ideal|limited), comm_range_m ("inf" =
+/// unlimited), comm_loss, comm_latency_it, team_known_iteration (first iteration at which every
+/// robot's own map held 99 % of the reachable free area; empty = never), messages_sent. Readers
+/// should find columns by header name. Fields holding ',' or '"' are quoted as in RFC 4180.
 std::string runsCsvHeader();
 /// One row with newline; numbers in shortest round-trip form, so rows read back identically.
 std::string runsCsvRow(const RunRecord& record);
@@ -44,9 +47,13 @@ struct RunsTable {
   std::vector<RunRecord> records;  ///< complete, well-formed rows in file order
   int malformed_lines = 0;         ///< complete lines that did not parse (left out)
   bool partial_last_line = false;  ///< the file ended without newline (that line left out)
+  /// The file has the columns of the version before the communication columns (the first 24):
+  /// its rows read as ideal runs (comm_range infinite, team_known_iteration = it99).
+  bool without_comm = false;
 };
-/// Reads runs.csv; a missing file reads as empty. Throws InputError when the header is not
-/// runsCsvHeader() (e.g. the file is from another program or version).
+/// Reads runs.csv; a missing file reads as empty. Throws InputError when the header is neither
+/// runsCsvHeader() nor that of the version before the communication columns (e.g. the file is
+/// from another program). Resuming a batch rewrites an older runs.csv in the current format.
 RunsTable readRunsCsv(const std::filesystem::path& path);
 
 /// Text of a curve file (see the file comment).

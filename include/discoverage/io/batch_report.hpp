@@ -4,13 +4,14 @@
 //
 // report.csv is long format, one row per group and metric:
 //   section,map,strategy,baseline,team_size,range_m,speed_m_per_it,metric,runs,complete,n,excluded,
-//   mean,std,median,ci_low,ci_high,wins,ties,losses
+//   mean,std,median,ci_low,ci_high,wins,ties,losses,comm_model,comm_range_m,comm_loss,
+//   comm_latency_it   (comm_range_m "inf" = unlimited; under ideal: inf, 0, 0)
 // section "summary": statistics of the metric over the group's runs that have it (n), `excluded`
 // runs lacking it; section "paired": statistics of the per-start difference strategy - baseline
 // (n pairs, `excluded` unpaired), wins = strategy lower. Empty cells: not applicable / NaN.
 //
 // Plots (drawn by the render layer, see apps/discoverage/report_plots.cpp): per plot group
-// (map x team size x range x speed, study/plot_statistics.hpp) DIR/plots/coverage_<slug>.png and
+// (map x team size x range x speed x communication, study/plot_statistics.hpp) DIR/plots/coverage_<slug>.png and
 // DIR/plots/box99_<slug>.png, linked from report.md under "## Plots", one "###" heading per group.
 
 #include <cstddef>

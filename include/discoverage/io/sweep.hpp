@@ -21,8 +21,14 @@
 //                heading_noise: 0, position_noise: 0}
 //   geodesic: octile                # octile | any-angle
 //   limits: {max_iterations: 20000, stall_iterations: 0, coverage_iterations: 0}
+//   comm:                           # as in scenario files; range, loss and latency may be lists
+//     model: limited                # (axes of the sweep, read under model: limited only)
+//     range: [inf, 10, 5]           # [m]
+//     loss: [0, 0.3]
+//     latency: 0                    # [iterations]
+//     line_of_sight: true
 //
-// The robots, geodesic and limits sections read exactly as in scenario files (one reader, the
+// The robots, geodesic, limits and comm sections read exactly as in scenario files (one reader, the
 // same key names); team size, range and speed are lists here (the axes of the sweep), so they
 // are team_sizes, ranges and speeds, and robots: holds the rest.
 //

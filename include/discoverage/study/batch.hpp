@@ -1,14 +1,16 @@
 #pragma once
-// Batch sweeps: the cartesian product of maps, strategy variants, team sizes, sensing ranges and
-// speeds over seeded random start configurations, enumerated in a fixed order, sharded, and run
+// Batch sweeps: the cartesian product of maps, strategy variants, team sizes, sensing ranges,
+// speeds and (under limited communication) communication ranges, losses and latencies over seeded
+// random start configurations, enumerated in a fixed order, sharded, and run
 // on worker threads. No file access here (maps come in loaded, results go out through a sink);
 // sweep files are parsed in include/discoverage/io/sweep.hpp, outputs in io/batch_output.hpp.
 //
 // Enumeration order (outermost first): map, team size, start index, strategy variant, range,
-// speed, each in the order of the sweep file. Run index = position in that order (0-based).
-// Run id = "<map>_n<team>_s<start>_<variant slug>_r<range>_v<speed>", e.g.
-// "office_n4_s3_discoverage-theta=0.3_r2_v0.1" (numbers in shortest round-trip form): it depends
-// on the parameter values only, not on the position, so it stays valid when lists grow.
+// speed, communication range, loss, latency, each in the order of the sweep file. Run index =
+// position in that order (0-based). Run id = "<map>_n<team>_s<start>_<variant slug>_r<range>_v<speed>",
+// e.g. "office_n4_s3_discoverage-theta=0.3_r2_v0.1" (numbers in shortest round-trip form), and
+// under CommModel::Limited followed by "_c<comm range>_l<loss>_d<latency>" ("_cinf_l0.3_d0"): it
+// depends on the parameter values only, not on the position, so it stays valid when lists grow.
 //
 // Paired design: the start configuration of (map, team size, start index) is drawn from a seed
 // derived from (base seed, map name, team size, start index) only, so every strategy variant,
@@ -18,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -45,10 +48,17 @@ struct SweepSpec {
   std::vector<int> team_sizes;              ///< robots per team, > 0
   std::vector<double> ranges;               ///< sensing radii r [m], > 0
   std::vector<double> speeds;               ///< v [m/iteration], > 0
+  /// Communication axes, read under base.comm.model == Limited only (else each holds the single
+  /// value of base.comm): link range [m] (>= 0, infinity allowed), message loss probability
+  /// [0, 1], latency [iterations] (>= 0).
+  std::vector<double> comm_ranges{std::numeric_limits<double>::infinity()};
+  std::vector<double> comm_losses{0.0};
+  std::vector<int> comm_latencies{0};
   int starts = 1;          ///< seeded random start configurations per (map, team size), > 0
   std::uint64_t seed = 1;  ///< base seed
   /// Robot radius, dynamics, unicycle parameters, geodesic mode and limits shared by all runs;
-  /// its robot count, starts, strategy, range, speed and seed are replaced per run.
+  /// its robot count, starts, strategy, range, speed, communication range, loss, latency and
+  /// seed are replaced per run.
   SimConfig base;
 };
 
@@ -57,6 +67,7 @@ struct RunSpec {
   std::size_t index = 0;  ///< position in the enumeration order
   std::string id;         ///< stable run id (see the file comment)
   int map = 0, team = 0, start = 0, strategy = 0, range = 0, speed = 0;
+  int comm_range = 0, comm_loss = 0, comm_latency = 0;
   std::uint64_t seed = 0;  ///< start configuration seed, startSeed(...)
 };
 
@@ -119,7 +130,30 @@ struct RunRecord {
   double path_length_m = 0.0;                 ///< summed over robots, at the end [m]
   long long unemployed_robot_iterations = 0;  ///< sum over iterations 0..end of unemployed robots
   double wall_time_s = 0.0;                   ///< simulation time (not comparable across machines)
+  /// Communication of the run (sim/communication.hpp); under Ideal range is infinite, loss and
+  /// latency 0.
+  CommModel comm_model = CommModel::Ideal;
+  double comm_range = std::numeric_limits<double>::infinity();  ///< [m]
+  double comm_loss = 0.0;                                       ///< probability
+  int comm_latency = 0;                                         ///< [iterations]
+  /// First iteration at which every robot's own map held >= 99 % of the reachable free area
+  /// (under Ideal: it99); -1 = never.
+  int team_known_iteration = -1;
+  long long messages_sent = 0;  ///< under Limited, lost ones included; else 0
 };
+
+/// The communication part of a run's condition, for grouping results (report, plots).
+struct CommAxes {
+  CommModel model = CommModel::Ideal;
+  double range = std::numeric_limits<double>::infinity();  ///< [m]
+  double loss = 0.0;                                       ///< probability
+  int latency = 0;                                         ///< [iterations]
+  auto operator<=>(const CommAxes&) const = default;
+  bool operator==(const CommAxes&) const = default;
+};
+inline CommAxes commAxes(const RunRecord& r) {
+  return {r.comm_model, r.comm_range, r.comm_loss, r.comm_latency};
+}
 
 struct RunResult {
   RunRecord record;

@@ -53,12 +53,14 @@ struct BoxStats {
 /// Box-plot statistics of `values`; NaN marks a missing value (counted in `missing`).
 BoxStats boxStatistics(std::span<const double> values);
 
-/// The runs of one plot group: one map x team size x range x speed, split by strategy variant.
-/// The same conditions as the report's groups (statistics.hpp) without the strategy.
+/// The runs of one plot group: one map x team size x range x speed x communication, split by
+/// strategy variant. The same conditions as the report's groups (statistics.hpp) without the
+/// strategy.
 struct PlotGroup {
   std::string map;
   int team_size = 0;
   double range = 0.0, speed = 0.0;
+  CommAxes comm;
   std::vector<std::string> strategies;            ///< variant labels, by lowest run index
   std::vector<std::vector<std::size_t>> members;  ///< members[s]: indices into `records` of strategies[s], by run index
 };

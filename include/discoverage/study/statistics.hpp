@@ -55,22 +55,24 @@ struct MetricSummary {
   int not_reached = 0;  ///< runs excluded because they lack it
 };
 
-/// One map x strategy variant x team size (x range x speed) cell of the report.
+/// One map x strategy variant x team size (x range x speed x communication) cell of the report.
 struct GroupSummary {
   std::string map, strategy;
   int team_size = 0;
   double range = 0.0, speed = 0.0;
+  CommAxes comm;
   int runs = 0;      ///< records in the group
   int complete = 0;  ///< of which RunOutcome::Complete
   std::array<MetricSummary, kReportMetricCount> metrics;
 };
 
-/// A strategy variant against the baseline in the same map, team size, range and speed; pairs are
-/// matched by start index (same start configuration).
+/// A strategy variant against the baseline in the same map, team size, range, speed and
+/// communication; pairs are matched by start index (same start configuration).
 struct PairedSummary {
   std::string map, strategy, baseline;
   int team_size = 0;
   double range = 0.0, speed = 0.0;
+  CommAxes comm;
   std::array<PairedComparison, kReportMetricCount> metrics;
 };
 
