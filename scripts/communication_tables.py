@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Markdown tables and a chart CSV from the runs.csv of a communication sweep.
 
-Usage: scripts/communication_tables.py DIR [--chart-csv OUT.csv] [--unlimited-x METRES]
+Usage: scripts/communication_tables.py DIR [--ideal IDEAL_DIR] [--chart-csv OUT.csv]
+                                       [--unlimited-x METRES]
 
 Per strategy, message loss and communication range: complete runs and the mean explored
 fraction at the end; the mean over every map, team size and start
@@ -9,7 +10,9 @@ of the iterations to 99 % of the reachable free area (it99; runs that never reac
 out and counted), the same relative to unlimited range for the same strategy and loss, and the
 iterations until every robot's own map held 99 % (team_known_iteration). --chart-csv writes the
 means as rows strategy,loss,comm_range_x,explored_percent,complete,it99,team_known for `discoverage plot`, with unlimited
-range drawn at --unlimited-x (default 20) m. Reads columns by header name; never writes into DIR.
+range drawn at --unlimited-x (default 20) m. --ideal adds a first column from a batch of the same
+maps, team sizes and starts under ideal communication. Reads columns by header name; never writes
+into DIR.
 """
 import argparse
 import csv
@@ -27,11 +30,17 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dir")
     ap.add_argument("--chart-csv")
+    ap.add_argument("--ideal")
     ap.add_argument("--unlimited-x", type=float, default=20.0)
     a = ap.parse_args()
     path = Path(a.dir) / "runs.csv"
     with path.open(newline="") as f:
         rows = list(csv.DictReader(f))
+    ideal = {}
+    if a.ideal:
+        with (Path(a.ideal) / "runs.csv").open(newline="") as f:
+            for r in csv.DictReader(f):
+                ideal.setdefault(r["strategy"], []).append(r)
     if not rows or "comm_range_m" not in rows[0]:
         sys.exit(f"{path}: no runs with communication columns")
     it99, known, runs = defaultdict(list), defaultdict(list), defaultdict(int)
@@ -54,13 +63,16 @@ def main():
     def label(c):
         return "∞" if math.isinf(c) else f"{c:g} m"
 
-    def table(title, cell):
+    def table(title, cell, ideal_cell=None):
+        ideal_cell = ideal_cell if ideal else None
         print(f"\n{title}\n")
-        print("| strategy | loss | " + " | ".join(label(c) for c in ranges) + " |")
-        print("|---|---|" + "---|" * len(ranges))
+        head = ["ideal"] if ideal_cell else []
+        print("| strategy | loss | " + " | ".join(head + [label(c) for c in ranges]) + " |")
+        print("|---|---|" + "---|" * (len(ranges) + len(head)))
         for s in strategies:
             for p in losses:
-                print(f"| {s} | {p:g} | " + " | ".join(cell((s, p, c)) for c in ranges) + " |")
+                first = [ideal_cell(ideal.get(s, []))] if ideal_cell else []
+                print(f"| {s} | {p:g} | " + " | ".join(first + [cell((s, p, c)) for c in ranges]) + " |")
 
     def count(values, key):
         missing = runs[key] - len(values[key])
@@ -79,9 +91,12 @@ def main():
 
 
     table("Complete runs of all runs, and the mean explored fraction of the reachable free area at the end:",
-          lambda k: f"{complete[k]}/{runs[k]}, {100 * mean(explored[k]):.1f} %")
+          lambda k: f"{complete[k]}/{runs[k]}, {100 * mean(explored[k]):.1f} %",
+          lambda rs: f"{sum(r['status'] == 'complete' for r in rs)}/{len(rs)}, "
+                     f"{100 * mean([float(r['explored_fraction']) for r in rs]):.1f} %")
     table("Mean iterations to 99 % explored (union of the team's maps):",
-          lambda k: f"{mean(it99[k]):.0f}{count(it99, k)}" if it99[k] else "-")
+          lambda k: f"{mean(it99[k]):.0f}{count(it99, k)}" if it99[k] else "-",
+          lambda rs: f"{mean([int(r['it99']) for r in rs if r['it99']]):.0f}")
     table("Relative to unlimited range (same strategy and loss), over the runs that reached 99 % in both:",
           lambda k: ratio(k))
     table("Mean iterations until every robot's own map held 99 %:",
