@@ -8,8 +8,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/harness.sh"
 # The report draws text (fontconfig, whose suppressed leaks LSan would list on stderr under the
 # asan preset): keep stderr for the program's own output.
 export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0"
-rows() {  # rows DIR: runs.csv without header and wall time, sorted
-  tail -n +2 "$1/runs.csv" | sed 's/,[^,]*$//' | sort
+rows() {  # rows DIR: runs.csv without header and the wall_time_s column (found by name), sorted
+  # The labels of this sweep hold no comma, so splitting at every comma is safe here.
+  awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_time_s") w = i; next }
+                    { $w = ""; print }' "$1/runs.csv" | sort
 }
 same_rows() { diff <(rows "$1") <(rows "$2") >/dev/null; }
 row_count() { echo $(($(wc -l <"$1/runs.csv") - 1)); }

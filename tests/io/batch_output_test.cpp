@@ -383,12 +383,9 @@ TEST(BatchReport, LimitedRunsGetACommunicationColumnAndGroupsByIt) {
   EXPECT_NE(md.find("| map | strategy | robots | r | v | comm | runs | complete |\n|---|---|---|---|---|---|---|---|"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| office | mindist | 2 | 2 | 0.1 | c = 5 m, loss 0, latency 0 | 2 | 0 | 10.0 +- 0.0 |"),
-            std::string::npos)
-      << md;
-  EXPECT_NE(md.find("| office | mindist | 2 | 2 | 0.1 | c = 2 m, loss 0, latency 0 | 2 | 0 | 30.0 +- 0.0 |"),
-            std::string::npos)
-      << md;
+  for (const char* row : {"| office | mindist | 2 | 2 | 0.1 | c = 5 m, loss 0, latency 0 | 2 | 0 | 10.0 +- 0.0 |",
+                          "| office | mindist | 2 | 2 | 0.1 | c = 2 m, loss 0, latency 0 | 2 | 0 | 30.0 +- 0.0 |"})
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
   EXPECT_NE(reportCsv(s).find(",limited,2,0,0\n"), std::string::npos);
   const std::vector<ReportPlotLinks> links = reportPlotLinks(plotGroups(records));
   ASSERT_EQ(links.size(), 2u);

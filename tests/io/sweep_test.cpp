@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "discoverage/io/errors.hpp"
 
@@ -166,19 +167,17 @@ comm: {model: limited, range: [inf, 5, 2.5], loss: [0, 0.3], latency: 2, line_of
 
 TEST(Sweep, CommunicationAxisErrorsNameTheKey) {
   const std::string base = "maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: [1]\n";
-  EXPECT_EQ(errorOf(base + "comm: {model: limited, range: [5, -1]}\n"),
-            "sweep.yaml:4: comm.range: must be >= 0 m or inf");
-  EXPECT_EQ(errorOf(base + "comm: {model: limited, loss: [0, 1.5]}\n"),
-            "sweep.yaml:4: comm.loss: must be a probability from 0 to 1");
-  EXPECT_EQ(errorOf(base + "comm: {model: limited, latency: [-1]}\n"),
-            "sweep.yaml:4: comm.latency: must be between 0 and 1000000000");
-  EXPECT_EQ(errorOf(base + "comm: {model: limited, range: [5, 5]}\n"),
-            "sweep.yaml:4: comm.range: value listed twice");
-  EXPECT_EQ(errorOf(base + "comm: {range: [5, 10]}\n"),
-            "sweep.yaml:4: comm.range: is read under model: limited only; add model: limited to "
-            "the comm section");
-  EXPECT_EQ(errorOf(base + "comm: {model: limited, relay: [true]}\n"),
-            "sweep.yaml:4: comm.relay: expected true or false");
+  const std::pair<const char*, const char*> cases[] = {
+      {"{model: limited, range: [5, -1]}", "comm.range: must be >= 0 m or inf"},
+      {"{model: limited, loss: [0, 1.5]}", "comm.loss: must be a probability from 0 to 1"},
+      {"{model: limited, latency: [-1]}", "comm.latency: must be between 0 and 1000000000"},
+      {"{model: limited, range: [5, 5]}", "comm.range: value listed twice"},
+      {"{range: [5, 10]}",
+       "comm.range: is read under model: limited only; add model: limited to the comm section"},
+      {"{model: limited, relay: [true]}", "comm.relay: expected true or false"},
+  };
+  for (const auto& [comm, message] : cases)
+    EXPECT_EQ(errorOf(base + "comm: " + comm + "\n"), std::string("sweep.yaml:4: ") + message);
   EXPECT_EQ(errorOf(base + "comm: {model: limited, rnage: [5]}\n").rfind("sweep.yaml:4: comm.rnage: unknown key", 0),
             0u);
 }
