@@ -32,6 +32,11 @@ MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& 
   e.terms.push_back({"team planner (masks, fields, scratch)",
                      TeamPlanner::estimateMemoryBytes(geometry, robots, config.distance_mode)});
   e.terms.push_back({"strategy", strategy.estimateMemoryBytes(geometry, robots, config.distance_mode)});
+  if (config.comm.model == CommModel::Limited)
+    e.terms.push_back({"robots' own maps, logs, messages and planners",
+                       TeamKnowledge::estimateMemoryBytes(geometry, robots, config.comm,
+                                                          static_cast<std::size_t>(disk),
+                                                          config.distance_mode)});
   e.terms.push_back({"history", grownCapacity(rounds) * sizeof(IterationMetrics) +
                                     grownCapacity(rounds * team) * sizeof(RobotState)});
   return e;
@@ -40,7 +45,8 @@ MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& 
 std::size_t Simulation::memoryBytes() const {
   return truth_.cells.capacityBytes() + truth_blocking_.capacityBytes() + belief_.memoryBytes() +
          planner_.memoryBytes() + strategy_->memoryBytes() + capacityBytes(history_) +
-         capacityBytes(trajectory_) + capacityBytes(robots_) + capacityBytes(decisions_);
+         capacityBytes(trajectory_) + capacityBytes(robots_) + capacityBytes(decisions_) +
+         (knowledge_ ? knowledge_->memoryBytes() : 0);
 }
 
 }  // namespace dc

@@ -1,6 +1,7 @@
 #include "discoverage/sim/team_knowledge.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -236,6 +237,46 @@ void TeamKnowledge::decide(std::span<const RobotState> robots, std::span<const s
     planned_by_[ru] = source;
     decisions[ru] = view_decisions_[static_cast<std::size_t>(source)][self];
   }
+}
+
+std::size_t TeamKnowledge::memoryBytes() const {
+  std::size_t bytes = capacityBytes(maps_) + capacityBytes(logs_) + capacityBytes(hashes_) +
+                      capacityBytes(cursors_) + capacityBytes(heard_) + capacityBytes(direct_) +
+                      capacityBytes(contact_) + capacityBytes(inbox_) + capacityBytes(spare_cells_) +
+                      found_by_.capacityBytes() + capacityBytes(found_) + capacityBytes(planners_) +
+                      capacityBytes(planned_by_) + capacityBytes(computed_) +
+                      capacityBytes(component_) + capacityBytes(stack_);
+  for (const BeliefMap& m : maps_) bytes += m.memoryBytes();
+  for (const auto& log : logs_) bytes += capacityBytes(log);
+  for (const auto& inbox : inbox_) {
+    bytes += capacityBytes(inbox);
+    for (const Message& m : inbox) bytes += capacityBytes(m.cells);
+  }
+  for (const auto& cells : spare_cells_) bytes += capacityBytes(cells);
+  for (const TeamPlanner& p : planners_) bytes += p.memoryBytes();
+  for (std::size_t r = 0; r < maps_.size(); ++r)
+    bytes += capacityBytes(view_ids_[r]) + capacityBytes(view_positions_[r]) +
+             capacityBytes(view_headings_[r]) + capacityBytes(view_decisions_[r]);
+  return bytes;
+}
+
+std::size_t TeamKnowledge::estimateMemoryBytes(const GridGeometry& geometry, int robots,
+                                               const CommConfig& config,
+                                               std::size_t cells_per_message, DistanceMode mode) {
+  const auto n = static_cast<std::size_t>(geometry.cellCount());
+  const auto team = static_cast<std::size_t>(std::max(robots, 1));
+  // Lists grown by push_back hold up to twice their size.
+  const auto grown = [](std::size_t size) { return size == 0 ? std::size_t{0} : std::bit_ceil(size); };
+  std::size_t per_message = std::min(n, cells_per_message);
+  if (config.bandwidth > 0) per_message = std::min(per_message, static_cast<std::size_t>(config.bandwidth));
+  const std::size_t messages = (team - 1) * (static_cast<std::size_t>(std::max(config.latency, 0)) + 1);
+  const std::size_t per_robot =
+      BeliefMap::estimateMemoryBytes(geometry, n) + grown(n) * sizeof(LogEntry) +
+      messages * (sizeof(Message) + grown(per_message) * sizeof(std::pair<std::int32_t, Knowledge>)) +
+      sizeof(BeliefMap) + sizeof(TeamPlanner) + TeamPlanner::estimateMemoryBytes(geometry, robots, mode) +
+      team * (sizeof(std::size_t) + sizeof(HeardPose) + 2) +
+      2 * team * (sizeof(int) + sizeof(Vec2) + sizeof(double) + sizeof(Decision));
+  return n + team * per_robot;
 }
 
 }  // namespace dc

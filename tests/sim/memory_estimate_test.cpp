@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <string>
 
+#include "discoverage/core/belief_map.hpp"
 #include "discoverage/explore/registry.hpp"
 #include "discoverage/sim/experiment.hpp"
 #include "test_maps.hpp"
@@ -31,11 +32,13 @@ struct Case {
   DistanceMode mode;
   int size;
   double density;
+  CommModel comm = CommModel::Ideal;
 };
 
 void expectEstimateCovers(const Case& c) {
   SCOPED_TRACE(c.strategy + " robots " + std::to_string(c.robots) + " size " +
-               std::to_string(c.size) + " density " + std::to_string(c.density));
+               std::to_string(c.size) + " density " + std::to_string(c.density) + " comm " +
+               std::string(toString(c.comm)));
   SimConfig config;
   config.strategy = c.strategy;
   config.robot_count = c.robots;
@@ -45,6 +48,13 @@ void expectEstimateCovers(const Case& c) {
   config.sensor_range = 6.0;
   config.speed = 0.5;
   config.max_iterations = 150;
+  // Limited: links of 4 m with a latency, so the robots part, each plans on its own map, and
+  // messages wait in the inboxes.
+  config.comm.model = c.comm;
+  if (c.comm == CommModel::Limited) {
+    config.comm.range = 4.0;
+    config.comm.latency = 2;
+  }
   const TruthMap truth = blocksMap(c.size, c.size, c.density, 7);
   auto strategy = makeStrategy(c.strategy, {});
   ASSERT_TRUE(strategy.ok());
@@ -66,7 +76,9 @@ TEST(MemoryEstimate, CoversWhatARunHoldsAndNotFarMore) {
                         Case{"mindist", 4, DistanceMode::Octile, 300, 0.0},
                         Case{"coordinated", 4, DistanceMode::Octile, 300, 0.1},
                         Case{"coordinated", 1, DistanceMode::Octile, 200, 0.0},
-                        Case{"discoverage", 2, DistanceMode::AnyAngle, 100, 0.1}})
+                        Case{"discoverage", 2, DistanceMode::AnyAngle, 100, 0.1},
+                        Case{"discoverage", 4, DistanceMode::Octile, 300, 0.0, CommModel::Limited},
+                        Case{"coordinated", 3, DistanceMode::Octile, 200, 0.0, CommModel::Limited}})
     expectEstimateCovers(c);
 }
 
@@ -85,6 +97,10 @@ TEST(MemoryEstimate, GrowsWithTheMapAndForCoordinatedWithTheTeam) {
   const auto own = estimateRunMemory(large, config, *coordinated.value()).total();
   // Four fields of their own cost more than the shared one.
   EXPECT_GT(own, shared + 4 * estimateFieldBytes(large));
+  // Under limited communication every robot holds a map and a planner of its own.
+  config.comm.model = CommModel::Limited;
+  const auto limited = estimateRunMemory(large, config, *discoverage.value()).total();
+  EXPECT_GT(limited, shared + 4 * (BeliefMap::estimateMemoryBytes(large, 0) + estimateFieldBytes(large)));
 }
 
 }  // namespace

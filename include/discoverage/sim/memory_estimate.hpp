@@ -35,8 +35,10 @@ struct MemoryEstimate {
 /// Heap memory [bytes] a Simulation of `config` on a map of `geometry` holds while it runs, with
 /// `strategy` deciding (the object the run will use; only its estimateMemoryBytes() is read):
 /// ground truth and its blocking mask, the belief map, the team planner (masks, geodesic and
-/// direction fields with their scratch, partition), the strategy's own buffers, and the recorded
-/// history for `config.max_iterations` iterations. Frontier-sized lists are counted for up to a
+/// direction fields with their scratch, partition), the strategy's own buffers, under limited
+/// communication (config.comm) each robot's own map, log, messages and planner
+/// (TeamKnowledge::estimateMemoryBytes), and the recorded history for `config.max_iterations`
+/// iterations. Frontier-sized lists are counted for up to a
 /// sixteenth of the cells being frontier at once. The robot count is config.starts.size(), or
 /// config.robot_count when no starts are given. Not counted: the map file and decoded image while
 /// loading (freed before the run starts), and what apps add (pictures, output buffers).

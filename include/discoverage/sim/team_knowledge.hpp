@@ -72,6 +72,18 @@ class TeamKnowledge {
   /// Planner computations in the latest decide() (shared ones counted once).
   int plannerRounds() const { return planner_rounds_; }
 
+  /// Bytes of heap storage held now: the robots' maps, logs, messages and planners.
+  std::size_t memoryBytes() const;
+  /// What memoryBytes() comes to for `robots` robots on `geometry` with `config` and distances in
+  /// `mode` [bytes]. Each robot is counted with a map that learns every cell (its change list too:
+  /// it is cleared only when the robot plans for itself), a log of every cell and a planner of its
+  /// own; a link with latency L holds up to L + 1 messages of at most `cells_per_message` cells
+  /// (what a robot senses in one round; at most `bandwidth` when limited). A message carrying a
+  /// longer backlog (the first one after a separation) is not counted beyond that.
+  static std::size_t estimateMemoryBytes(const GridGeometry& geometry, int robots,
+                                         const CommConfig& config, std::size_t cells_per_message,
+                                         DistanceMode mode);
+
  private:
   struct LogEntry {
     std::int32_t cell;
