@@ -54,7 +54,9 @@ class Scenario:
                  **options: Option) -> None:
         """options: strategy, robots, start, range [m], speed [m/it], robot_radius [m], dynamics,
         theta [rad], sigma [m] | "auto", geodesic, seed, max_iterations, stall_iterations,
-        coverage_iterations, params={name: value}, set={"dotted.key": value}."""
+        coverage_iterations, period [iterations] | [per robot], random_phase, comm ("ideal" |
+        "limited"), comm_range [m], line_of_sight, relay, latency [iterations], loss [0, 1],
+        bandwidth [cells/iteration/link], params={name: value}, set={"dotted.key": value}."""
     def set(self, key: str, value: Option) -> None: ...
     def save(self, path: PathLike) -> None: ...
     def to_yaml(self) -> str: ...

@@ -35,6 +35,15 @@ constexpr Keyword kKeywords[] = {
     {"max_iterations", "limits.max_iterations", "--max-iterations"},
     {"stall_iterations", "limits.stall_iterations", "--stall-iterations"},
     {"coverage_iterations", "limits.coverage_iterations", "--coverage-iterations"},
+    {"period", "robots.period", "--period"},
+    {"random_phase", "robots.random_phase", "--random-phase"},
+    {"comm", "comm.model", "--comm"},
+    {"comm_range", "comm.range", "--comm-range"},
+    {"line_of_sight", "comm.line_of_sight", "--line-of-sight"},
+    {"relay", "comm.relay", "--relay"},
+    {"latency", "comm.latency", "--latency"},
+    {"loss", "comm.loss", "--loss"},
+    {"bandwidth", "comm.bandwidth", "--bandwidth"},
 };
 
 std::string keywordList() {
