@@ -26,7 +26,7 @@ CASES = [
 def test_bad_options_raise_the_clis_message(cli, keywords, flags, tmp_path):
     expected = cli_error(cli("run", OFFICE, *flags, "--out", tmp_path, check=False))
     # The CLI knows the built-in strategies; this process also those other tests registered.
-    builtin = {"discoverage", "mindist", "coordinated"}
+    builtin = {"discoverage", "mindist", "coordinated", "discoverage-endgame"}
     registered = [s["name"] for s in dc.strategies() if s["name"] not in builtin]
     if "(available: " in expected and registered:
         expected = expected[:-1] + ", " + ", ".join(registered) + ")"

@@ -61,15 +61,28 @@ def test_the_registry_lists_strategies_with_their_parameters():
     assert listed["py_mindist"]["citation"] == "test: MinDist in Python"
 
 
-@pytest.mark.parametrize("name", ["py_mindist", "py_mindist_goal"])
-def test_a_python_mindist_reproduces_the_builtin_mindist(name):
+def test_a_python_mindist_reproduces_the_builtin_mindist():
+    # Answering with the goal cell steers as MinDist does, up to its first corner.
     builtin = dc.Simulation(str(OFFICE), strategy="mindist")
     builtin.run()
-    python = dc.Simulation(str(OFFICE), strategy=name)
+    python = dc.Simulation(str(OFFICE), strategy="py_mindist_goal")
     python.run()
     assert builtin.status == python.status == "complete"
     same_run(builtin, python)
-    assert python.strategy == name
+    assert python.strategy == "py_mindist_goal"
+
+
+def test_a_python_heading_strategy_takes_full_steps():
+    # A bare heading is a direction, not a place: the robot moves the full v along it, so the
+    # heading form of MinDist heads where MinDist heads but does not stop at the path's corner.
+    builtin = dc.Simulation(str(OFFICE), strategy="mindist")
+    python = dc.Simulation(str(OFFICE), strategy="py_mindist")
+    builtin.step()
+    python.step()
+    assert python.trajectory["heading"][1] == builtin.trajectory["heading"][1]
+    python.run()
+    assert python.status == "complete"
+    assert python.strategy == "py_mindist"
 
 
 def test_a_python_mindist_team_with_coverage_reproduces_mindist():
@@ -117,7 +130,7 @@ def test_exceptions_in_a_strategy_reach_the_caller():
 
 def test_batch_runs_python_strategies_like_builtin_ones(tmp_path):
     sweep = tmp_path / "sweep.yaml"
-    sweep.write_text(f"maps: [{ROOMS_MAP}]\nstrategies: [mindist, py_mindist]\nteam_sizes: [1, 2]\n"
+    sweep.write_text(f"maps: [{ROOMS_MAP}]\nstrategies: [mindist, py_mindist_goal]\nteam_sizes: [1, 2]\n"
                      "starts: 2\nseed: 3\nlimits: {max_iterations: 600}\n")
     assert dc.batch(sweep, tmp_path / "out", jobs=2) == 8
     runs = dc.read_runs(tmp_path / "out")
@@ -129,7 +142,7 @@ def test_batch_runs_python_strategies_like_builtin_ones(tmp_path):
                                              float(runs["path_length_m"][i]), runs["starts"][i])
     assert len(by_key) == 4
     for pair in by_key.values():
-        assert pair["mindist"] == pair["py_mindist"]
+        assert pair["mindist"] == pair["py_mindist_goal"]
     assert dc.batch(sweep, tmp_path / "out", resume=True) == 0  # everything done already
     with pytest.raises(ValueError, match="shard"):
         dc.batch(sweep, tmp_path / "other", shard="3/2")
