@@ -91,6 +91,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() {
+  // The undo stack outlives timer_ (members die in reverse order) and clears itself when it dies,
+  // which emits indexChanged; refresh() must not run then on members already gone.
+  undo_.disconnect();
   timer_.stop();
   if (worker_.joinable()) worker_.join();
 }
