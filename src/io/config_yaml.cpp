@@ -56,7 +56,8 @@ double parameterValue(std::string_view file, const YAML::Node& n, std::string_vi
 }
 
 void readComm(std::string_view file, const YAML::Node& n, std::string_view key, CommConfig& c) {
-  checkKeys(file, n, key, {"model", "range", "line_of_sight", "relay", "latency", "loss", "bandwidth"});
+  checkKeys(file, n, key,
+            {"model", "range", "line_of_sight", "relay", "latency", "loss", "bandwidth", "forget_after"});
   if (const YAML::Node v = n["model"]) {
     const std::string k = qualified(key, "model");
     const std::string text = scalar<std::string>(file, v, k, kCommModelNames.alternatives());
@@ -88,6 +89,8 @@ void readComm(std::string_view file, const YAML::Node& n, std::string_view key, 
   }
   if (const YAML::Node v = n["bandwidth"])
     c.bandwidth = whole(file, v, qualified(key, "bandwidth"), 0, 1'000'000'000);
+  if (const YAML::Node v = n["forget_after"])
+    c.forget_after = whole(file, v, qualified(key, "forget_after"), 0, 1'000'000'000);
 }
 
 void readRobotTiming(std::string_view file, const YAML::Node& n, std::string_view key, SimConfig& c) {

@@ -214,7 +214,8 @@ nlohmann::ordered_json scenarioJson(const Scenario& s, const std::filesystem::pa
                  {"relay", m.relay},
                  {"latency", m.latency},
                  {"loss", m.loss},
-                 {"bandwidth", m.bandwidth}};
+                 {"bandwidth", m.bandwidth},
+                 {"forget_after", m.forget_after}};
   }
   if (s.output_dir) j["output"] = {{"dir", s.output_dir->generic_string()}};
   return j;

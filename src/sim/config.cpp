@@ -49,6 +49,8 @@ Status validateConfig(const SimConfig& c) {
     e << "comm.loss: must be a probability in [0, 1] (got " << c.comm.loss << ")";
   else if (c.comm.bandwidth < 0)
     e << "comm.bandwidth: must be >= 0 cells per iteration (0 = unlimited; got " << c.comm.bandwidth << ")";
+  else if (c.comm.forget_after < 0)
+    e << "comm.forget_after: must be >= 0 iterations (0 = auto; got " << c.comm.forget_after << ")";
   else if (c.decision_periods.size() > 1 &&
            c.decision_periods.size() != static_cast<std::size_t>(c.starts.empty() ? c.robot_count : static_cast<int>(c.starts.size())))
     e << "robots.period: " << c.decision_periods.size() << " periods given for "

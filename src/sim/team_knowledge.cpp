@@ -44,6 +44,7 @@ TeamKnowledge::TeamKnowledge(const GridGeometry& geometry, double inflation_radi
   computed_.assign(n, 0);
   found_.assign(n, 0);
   counted_free_.assign(n, 0);
+  forget_after_ = forgetAfter(config, settings.sensor_range, settings.speed);
 }
 
 const Grid<std::uint8_t>& TeamKnowledge::motionMask(int robot) const {
@@ -167,6 +168,7 @@ void TeamKnowledge::exchange(const TruthMap& truth, const Grid<std::uint8_t>& tr
                              SensorScratch& scratch) {
   assert(static_cast<int>(robots.size()) == robotCount());
   const int n = robotCount();
+  now_ = iteration;
   computeLinks(truth, truth_blocking, robots);
   for (int r = 0; r < n; ++r) {
     deliver(r, iteration, true);
@@ -213,6 +215,7 @@ void TeamKnowledge::decide(std::span<const RobotState> robots, std::span<const s
       const HeardPose own{robots[static_cast<std::size_t>(o)].position, robots[static_cast<std::size_t>(o)].heading, 0};
       const HeardPose& p = o == r ? own : heard_[pair(r, o)];
       if (p.sent_at < 0) continue;
+      if (o != r && now_ - p.sent_at > forget_after_) continue;  // may be far from there by now
       if (o == r) self = ids.size();
       ids.push_back(o);
       positions.push_back(p.position);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <sstream>
 
 #include "discoverage/core/line_of_sight.hpp"
 #include "discoverage/core/sensor.hpp"
@@ -17,6 +18,8 @@ namespace dc {
 namespace {
 
 using test::randomWalledTruth;
+
+constexpr unsigned kStaleCases = 24;
 
 // Every robot stays where it is: what a robot knows then depends on communication alone.
 class StandStill final : public Strategy {
@@ -269,6 +272,52 @@ TEST(Communication, NoRunCrossesAWallUnderAnySetting) {
   }
 }
 
+// Robots that lose contact behind walls: with the last heard positions kept for ever, frontiers
+// near a robot heard long ago stay in that robot's cell of the partition, and robots can wait on
+// each other's stale positions until the stall limit. Forgetting them after forgetAfter() ends
+// that: every run completes.
+int stalledRunsBehindWalls(int forget_after, std::ostringstream& report) {
+  int stalled = 0;
+  for (unsigned seed = 0; seed < kStaleCases; ++seed) {
+    const TruthMap truth = randomWalledTruth(44, 32, 0.22, 900 + seed);
+    SimConfig c = smallConfig(seed % 3 == 0 ? "mindist" : seed % 3 == 1 ? "discoverage" : "coordinated");
+    c.max_iterations = 4000;
+    c.seed = seed;
+    c.comm = unlimited();
+    c.comm.range = 0.8;
+    c.comm.line_of_sight = true;
+    c.comm.relay = true;
+    c.comm.forget_after = forget_after;
+    std::mt19937_64 rng(seed);
+    const std::vector<Vec2> starts = randomStarts(truth, 3, 0.0, rng);
+    if (starts.empty()) continue;
+    Simulation sim = makeSim(truth, c, starts);
+    sim.run();
+    if (sim.status() != RunStatus::Complete) {
+      ++stalled;
+      report << "  seed " << seed << " " << c.strategy << ": " << toString(sim.status()) << " at "
+             << sim.iteration() << "\n";
+    }
+  }
+  return stalled;
+}
+
+TEST(Communication, StalePositionsDoNotHoldFrontiersForEver) {
+  std::ostringstream kept, forgotten;
+  // The failure this guards against must show without forgetting, or the test proves nothing.
+  EXPECT_GT(stalledRunsBehindWalls(1'000'000'000, kept), 0) << "no run stalled with stale positions kept";
+  EXPECT_EQ(stalledRunsBehindWalls(0, forgotten), 0) << forgotten.str();
+}
+
+TEST(Communication, PositionsAreForgottenAfterTheirAgeAndNeverWhileInContact) {
+  CommConfig c;
+  EXPECT_EQ(forgetAfter(c, 2.0, 0.1), 20);  // one sensing range at speed v
+  c.forget_after = 7;
+  EXPECT_EQ(forgetAfter(c, 2.0, 0.1), 7);
+  c.latency = 9;  // a robot in contact hears positions latency iterations old
+  EXPECT_EQ(forgetAfter(c, 2.0, 0.1), 10);
+}
+
 TEST(OutOfStep, ARobotKeepsItsCommandBetweenItsDecisions) {
   const TruthMap truth = test::roomsMap();
   for (const CommModel model : {CommModel::Ideal, CommModel::Limited}) {
@@ -320,6 +369,7 @@ TEST(CommConfig, BadSettingsNameTheKey) {
   EXPECT_NE(message([](SimConfig& c) { c.comm.latency = -1; }).find("comm.latency"), std::string::npos);
   EXPECT_NE(message([](SimConfig& c) { c.comm.loss = 1.5; }).find("comm.loss"), std::string::npos);
   EXPECT_NE(message([](SimConfig& c) { c.comm.bandwidth = -2; }).find("comm.bandwidth"), std::string::npos);
+  EXPECT_NE(message([](SimConfig& c) { c.comm.forget_after = -1; }).find("comm.forget_after"), std::string::npos);
   EXPECT_NE(message([](SimConfig& c) { c.decision_periods = {0}; }).find("robots.period"), std::string::npos);
   EXPECT_NE(message([](SimConfig& c) { c.robot_count = 3; c.decision_periods = {1, 2}; }).find("robots.period"),
             std::string::npos);

@@ -45,9 +45,19 @@ struct CommConfig {
   int latency = 0;             ///< [iterations] from sending to delivery, >= 0
   double loss = 0.0;           ///< probability [0, 1] that a message is lost
   int bandwidth = 0;           ///< [cells per iteration per link], >= 0; 0 = unlimited
+  /// [iterations] >= 0: a robot leaves out of its partition the robots it has not heard of for
+  /// longer than this, so that frontiers near a stale position are not left to a robot that may
+  /// be far away by now. 0 = auto: the iterations a robot needs to move one sensing range
+  /// (ceil(r / v)), and always more than `latency`; see forgetAfter().
+  int forget_after = 0;
 
   bool operator==(const CommConfig&) const = default;
 };
+
+/// The age [iterations] beyond which a last heard position is left out of a robot's partition:
+/// `config.forget_after`, or for 0 ceil(sensor_range / speed); at least latency + 1, so that a
+/// robot in contact never forgets the others (sensor_range [m] > 0, speed [m/iteration] > 0).
+int forgetAfter(const CommConfig& config, double sensor_range, double speed);
 
 /// Seed of the message-loss generator of a run seeded `seed` (splitmix64 of a tagged seed, so it
 /// is independent of the dynamics generator seeded `seed`).

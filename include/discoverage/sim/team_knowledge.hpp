@@ -145,6 +145,8 @@ class TeamKnowledge {
   std::vector<std::uint8_t> computed_;
   std::vector<int> component_, stack_;
   int planner_rounds_ = 0;
+  int forget_after_ = 0;  // forgetAfter() of the run
+  int now_ = 0;           // iteration of the latest exchange()
 };
 
 }  // namespace dc
