@@ -15,6 +15,7 @@
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/memory_budget.hpp"
+#include "discoverage/io/run_options.hpp"
 #include "discoverage/io/run_output.hpp"
 #include "discoverage/io/scenario.hpp"
 #include "discoverage/sim/experiment.hpp"
@@ -22,48 +23,10 @@
 namespace dc::app {
 namespace {
 
-// Each flag is a key of the scenario format, set through the scenario reader: flags and files
-// accept the same values and report the same errors. Flags apply in the order of this table,
-// then --param and --set in the order given.
-struct FlagKey {
-  const char* flag;
-  const char* key;
-  const char* type;
-  const char* help;
-};
-constexpr FlagKey kFlagKeys[] = {
-    {"--strategy", "strategy", "NAME", "Exploration strategy (see `discoverage strategies`)"},
-    {"--robots", "robots.count", "N", "Number of robots at random seeded starts"},
-    {"--start", "robots.starts", "STARTS", "Start positions \"x,y;x,y\" [m] (optional heading: x,y,h [rad])"},
-    {"--range", "robots.range", "METRES", "Sensing radius r [m] (default 2)"},
-    {"--speed", "robots.speed", "METRES", "Speed v [m/iteration] (default 0.1)"},
-    {"--robot-radius", "robots.radius", "METRES", "Robot radius [m]; obstacles are inflated by it (default 0)"},
-    {"--dynamics", "robots.dynamics", "KIND", "integrator (default) or unicycle"},
-    {"--theta", "strategy.theta", "RADIANS", "DisCoverage angular standard deviation theta [rad] (default 0.5)"},
-    {"--sigma", "strategy.sigma", "METRES|auto", "DisCoverage distance standard deviation sigma [m] or 'auto' (default auto)"},
-    {"--geodesic", "geodesic", "MODE", "Geodesic distances: octile (default) or any-angle"},
-    {"--seed", "seed", "SEED", "Seed for random starts and noise, 0 to 2^64-1 (default 1)"},
-    {"--max-iterations", "limits.max_iterations", "N", "Iteration cap (default 20000)"},
-    {"--stall-iterations", "limits.stall_iterations", "N",
-     "Stop as stalled when the explored area has not grown this long; 0 = auto (default)"},
-    {"--coverage-iterations", "limits.coverage_iterations", "N",
-     "Iterations of coverage after exploration completes (default 0)"},
-    {"--period", "robots.period", "N|[N,...]",
-     "Each robot decides every N iterations, one value or one per robot (default 1)"},
-    {"--random-phase", "robots.random_phase", "BOOL", "Seeded phase offsets of the decisions (default false)"},
-    {"--comm", "comm.model", "MODEL", "Communication: ideal (one shared map, default) or limited (own maps)"},
-    {"--comm-range", "comm.range", "METRES|inf", "Communication range [m] under limited (default inf)"},
-    {"--line-of-sight", "comm.line_of_sight", "BOOL", "Links need a clear line of sight (default false)"},
-    {"--relay", "comm.relay", "BOOL", "Multi-hop contact over the connected team (default false)"},
-    {"--latency", "comm.latency", "N", "Message delay [iterations] (default 0)"},
-    {"--loss", "comm.loss", "P", "Message loss probability in [0, 1] (default 0)"},
-    {"--bandwidth", "comm.bandwidth", "CELLS", "Map cells per iteration per link, 0 = unlimited (default 0)"},
-};
-
 struct RunOptions {
   std::string scenario;
   std::string map;
-  std::vector<std::string> values = std::vector<std::string>(std::size(kFlagKeys));
+  std::vector<std::string> values = std::vector<std::string>(io::runOptions().size());
   std::vector<std::string> params, sets;
   std::string out;
   std::string memory_limit;
@@ -96,10 +59,12 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   if (!scenario_path.empty()) scenario = io::loadScenario(scenario_path);
   SimConfig& c = scenario.config;
   if (!o.map.empty()) scenario.map_path = o.map;
-  for (std::size_t i = 0; i < std::size(kFlagKeys); ++i) {
-    const FlagKey& f = kFlagKeys[i];
-    if (!given(cmd, f.flag)) continue;
-    const std::string value = std::string_view(f.flag) == "--start" ? io::startListYaml(o.values[i]) : o.values[i];
+  // Flags apply in the order of io::runOptions(), then --param and --set in the order given.
+  for (std::size_t i = 0; i < io::runOptions().size(); ++i) {
+    const io::RunOption& f = io::runOptions()[i];
+    const std::string flag(f.flag);
+    if (!given(cmd, flag.c_str())) continue;
+    const std::string value = f.flag == "--start" ? io::startListYaml(o.values[i]) : o.values[i];
     io::setScenarioKey(scenario, f.key, value, f.flag);
   }
   for (const std::string& kv : o.params) {
@@ -195,10 +160,11 @@ std::function<int()> addRunCommand(CLI::App& app) {
              "Flags override the scenario file.");
   cmd->add_option("scenario", opts->scenario, "Scenario file (YAML)")->check(CLI::ExistingFile);
   cmd->add_option("--map", opts->map, "Map: ROS map_server YAML, or a text map (.txt)")->check(CLI::ExistingFile);
-  for (std::size_t i = 0; i < std::size(kFlagKeys); ++i) {
-    const FlagKey& f = kFlagKeys[i];
-    cmd->add_option(f.flag, opts->values[i], std::string(f.help) + "  [scenario key " + f.key + "]")
-        ->type_name(f.type);
+  for (std::size_t i = 0; i < io::runOptions().size(); ++i) {
+    const io::RunOption& f = io::runOptions()[i];
+    cmd->add_option(std::string(f.flag), opts->values[i],
+                    std::string(f.help) + "  [scenario key " + std::string(f.key) + "]")
+        ->type_name(std::string(f.type));
   }
   cmd->add_option("--param", opts->params, "Any strategy tunable as NAME=VALUE (see `discoverage strategies`)")
       ->type_name("NAME=VALUE");

@@ -56,7 +56,8 @@ class Scenario:
         theta [rad], sigma [m] | "auto", geodesic, seed, max_iterations, stall_iterations,
         coverage_iterations, period [iterations] | [per robot], random_phase, comm ("ideal" |
         "limited"), comm_range [m], line_of_sight, relay, latency [iterations], loss [0, 1],
-        bandwidth [cells/iteration/link], params={name: value}, set={"dotted.key": value}."""
+        bandwidth [cells/iteration/link],
+        forget_after [iterations], params={name: value}, set={"dotted.key": value}."""
     def set(self, key: str, value: Option) -> None: ...
     def save(self, path: PathLike) -> None: ...
     def to_yaml(self) -> str: ...

@@ -9,46 +9,15 @@
 
 #include "common.hpp"
 #include "discoverage/io/errors.hpp"
+#include "discoverage/io/run_options.hpp"
 
 namespace dcpy {
 namespace {
 
-// The keywords of `discoverage run`, in the order the CLI applies its flags
-// (kFlagKeys in apps/discoverage/run_command.cpp): keyword, scenario key, flag.
-struct Keyword {
-  const char* name;
-  const char* key;
-  const char* flag;
-};
-constexpr Keyword kKeywords[] = {
-    {"strategy", "strategy", "--strategy"},
-    {"robots", "robots.count", "--robots"},
-    {"start", "robots.starts", "--start"},
-    {"range", "robots.range", "--range"},
-    {"speed", "robots.speed", "--speed"},
-    {"robot_radius", "robots.radius", "--robot-radius"},
-    {"dynamics", "robots.dynamics", "--dynamics"},
-    {"theta", "strategy.theta", "--theta"},
-    {"sigma", "strategy.sigma", "--sigma"},
-    {"geodesic", "geodesic", "--geodesic"},
-    {"seed", "seed", "--seed"},
-    {"max_iterations", "limits.max_iterations", "--max-iterations"},
-    {"stall_iterations", "limits.stall_iterations", "--stall-iterations"},
-    {"coverage_iterations", "limits.coverage_iterations", "--coverage-iterations"},
-    {"period", "robots.period", "--period"},
-    {"random_phase", "robots.random_phase", "--random-phase"},
-    {"comm", "comm.model", "--comm"},
-    {"comm_range", "comm.range", "--comm-range"},
-    {"line_of_sight", "comm.line_of_sight", "--line-of-sight"},
-    {"relay", "comm.relay", "--relay"},
-    {"latency", "comm.latency", "--latency"},
-    {"loss", "comm.loss", "--loss"},
-    {"bandwidth", "comm.bandwidth", "--bandwidth"},
-};
-
 std::string keywordList() {
   std::string out;
-  for (const Keyword& k : kKeywords) out += std::string(out.empty() ? "" : ", ") + k.name;
+  for (const dc::io::RunOption& o : dc::io::runOptions())
+    out += (out.empty() ? "" : ", ") + dc::io::keywordOf(o);
   return out + ", params, set";
 }
 
@@ -89,16 +58,18 @@ void applyRunOptions(dc::io::Scenario& scenario, const py::dict& options) {
   for (const auto& [name, value] : options) {
     const std::string n = py::str(name);
     bool known = n == "params" || n == "set";
-    for (const Keyword& k : kKeywords) known = known || n == k.name;
+    for (const dc::io::RunOption& o : dc::io::runOptions()) known = known || n == dc::io::keywordOf(o);
     if (!known) throw py::type_error("unknown option '" + n + "' (options: " + keywordList() + ")");
   }
-  for (const Keyword& k : kKeywords) {
-    if (!options.contains(k.name)) continue;
-    const py::object value = options[k.name];
-    const bool start_text = std::string_view(k.name) == "start" && py::isinstance<py::str>(value);
+  // The CLI's named options as keywords, applied in the CLI's order.
+  for (const dc::io::RunOption& o : dc::io::runOptions()) {
+    const std::string name = dc::io::keywordOf(o);
+    if (!options.contains(name)) continue;
+    const py::object value = options[name.c_str()];
+    const bool start_text = o.flag == "--start" && py::isinstance<py::str>(value);
     const std::string text =
         start_text ? dc::io::startListYaml(value.cast<std::string>()) : yamlText(value);
-    dc::io::setScenarioKey(scenario, k.key, text, k.flag);
+    dc::io::setScenarioKey(scenario, o.key, text, o.flag);
   }
   if (options.contains("params"))
     for (const auto& [name, value] : options["params"].cast<py::dict>())

@@ -34,6 +34,7 @@ discoverage_layer(io
   comparison_table.cpp
   config_yaml.cpp
   memory_budget.cpp
+  run_options.cpp
   run_output.cpp
   run_reader.cpp
   scenario.cpp

@@ -40,6 +40,7 @@ check "negative comm range" expect_exit 2 "^discoverage: error: --comm-range: co
 check "loss above 1" expect_exit 2 "^discoverage: error: --loss: comm.loss: must be a probability from 0 to 1$" run --map "$map" --loss 1.5 --out "$tmp/e"
 check "negative latency" expect_exit 2 "^discoverage: error: --latency: comm.latency: must be between 0 and" run --map "$map" --latency -1 --out "$tmp/e"
 check "negative bandwidth" expect_exit 2 "^discoverage: error: --bandwidth: comm.bandwidth: must be between 0 and" run --map "$map" --bandwidth -3 --out "$tmp/e"
+check "negative forget-after" expect_exit 2 "^discoverage: error: --forget-after: comm.forget_after: must be between 0 and" run --map "$map" --forget-after -1 --out "$tmp/e"
 check "unknown comm model" expect_exit 2 "^discoverage: error: --comm: comm.model: expected" run --map "$map" --comm radio --out "$tmp/e"
 check "zero period" expect_exit 2 "^discoverage: error: --period: robots.period: must be between 1 and" run --map "$map" --period 0 --out "$tmp/e"
 check "periods for the wrong team" expect_exit 2 "robots.period: 2 periods given for 3 robots" run --map "$map" --robots 3 --period "[1,2]" --out "$tmp/e"

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "discoverage/io/errors.hpp"
+#include "discoverage/io/run_options.hpp"
 
 namespace dc::io {
 namespace {
@@ -115,6 +119,28 @@ TEST(Scenario, StartListsAndSigma) {
   EXPECT_EQ(parseSigma("1.5"), 1.5);
   EXPECT_FALSE(parseSigma("-1"));
   EXPECT_FALSE(parseSigma("abc"));
+}
+
+// The named options of `discoverage run` and of Python are keys the scenario reader knows: a bad
+// value is refused for what it is, never as an unknown key.
+TEST(RunOptions, EveryOptionIsAScenarioKeyWithItsOwnFlagAndKeyword) {
+  std::vector<std::string> flags, keywords;
+  for (const RunOption& o : runOptions()) {
+    Scenario s;
+    const std::string e = setErrorOf(s, o.key, "{not: [a, value]}");
+    EXPECT_NE(e, "") << o.key;
+    EXPECT_EQ(e.find("unknown key"), std::string::npos) << e;
+    EXPECT_NE(e.find(o.key), std::string::npos) << e;
+    EXPECT_EQ(o.flag.substr(0, 2), "--");
+    flags.emplace_back(o.flag);
+    keywords.push_back(keywordOf(o));
+  }
+  std::sort(flags.begin(), flags.end());
+  std::sort(keywords.begin(), keywords.end());
+  EXPECT_EQ(std::adjacent_find(flags.begin(), flags.end()), flags.end());
+  EXPECT_EQ(std::adjacent_find(keywords.begin(), keywords.end()), keywords.end());
+  EXPECT_EQ(keywordOf(RunOption{"--robot-radius", "", "", ""}), "robot_radius");
+  EXPECT_EQ(keywordOf(RunOption{"--seed", "", "", ""}), "seed");
 }
 
 TEST(Scenario, KeysSetOneByOneReadAsInAFile) {
