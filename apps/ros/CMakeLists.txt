@@ -69,8 +69,8 @@ if(DISCOVERAGE_BUILD_TESTS)
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_ros_test.sh ${mode}
                        $<TARGET_FILE:discoverage_explore_node>
                        $<TARGET_FILE:discoverage_ros_reference>)
-      # Serial: wall-clock driven, it must not compete with the rest of the suite for the cores.
-      set_tests_properties(ros_explore_${mode} PROPERTIES TIMEOUT 180 RUN_SERIAL ON)
+      # Wall-clock driven: scripts/test.sh runs the ros_e2e tests after the rest, four at a time.
+      set_tests_properties(ros_explore_${mode} PROPERTIES TIMEOUT 180 LABELS ros_e2e)
     endforeach()
     # The whole loop: the sim node on the bundled office with 3 robots and the explore node, one
     # for the team or one per robot; goals to the sim node's move_base stand-ins; return_to_init
@@ -80,7 +80,7 @@ if(DISCOVERAGE_BUILD_TESTS)
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_office_test.sh
                        $<TARGET_FILE:discoverage_sim_node> $<TARGET_FILE:discoverage_explore_node>
                        ${PROJECT_SOURCE_DIR}/data/maps/office.txt ${layout})
-      set_tests_properties(ros_office_${layout} PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
+      set_tests_properties(ros_office_${layout} PROPERTIES TIMEOUT 240 LABELS ros_e2e)
     endforeach()
     # Lock-step: the sim node and the explore node give `discoverage run`'s run of the office
     # scenario with 3 unicycle robots, pose for pose (about 10 s here).
@@ -88,12 +88,12 @@ if(DISCOVERAGE_BUILD_TESTS)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_lockstep_test.sh
                      $<TARGET_FILE:discoverage_sim_node> $<TARGET_FILE:discoverage_explore_node>
                      $<TARGET_FILE:discoverage> ${PROJECT_SOURCE_DIR}/data/scenarios/office.yaml)
-    set_tests_properties(ros_lockstep_office PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
+    set_tests_properties(ros_lockstep_office PROPERTIES TIMEOUT 240 LABELS ros_e2e)
     # A map with a rotated origin is refused with an error and a latched ~status.
     add_test(NAME ros_rotated_map
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/run_rotated_map_test.sh
                      $<TARGET_FILE:discoverage_explore_node>)
-    set_tests_properties(ros_rotated_map PROPERTIES TIMEOUT 60 RUN_SERIAL ON)
+    set_tests_properties(ros_rotated_map PROPERTIES TIMEOUT 60 LABELS ros_e2e)
   else()
     message(STATUS "discoverage: /usr/bin/python3 or rosmaster missing: no ROS integration test")
   endif()
