@@ -103,8 +103,10 @@ dc_add_test(allocation_tests SOURCES sim/allocation_test.cpp LIBS discoverage::s
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)  # the render tests decode PNGs with Cairo
+find_package(GIF REQUIRED)  # and GIFs with giflib
 dc_add_test(render_tests
   SOURCES
+    render/animation_encoder_test.cpp
     render/colours_test.cpp
     render/map_picture_test.cpp
     render/plot_test.cpp
@@ -112,7 +114,7 @@ dc_add_test(render_tests
     render/figures_test.cpp
     render/demo_pictures_test.cpp
     render/chart_test.cpp
-  LIBS discoverage::render PkgConfig::TEST_CAIRO)
+  LIBS discoverage::render PkgConfig::TEST_CAIRO GIF::GIF)
 
 if(DISCOVERAGE_HAVE_MP4)
   # One ctest entry with its own timeout: encoding and decoding are the slowest render tests.
@@ -127,6 +129,7 @@ endif()
 add_test(NAME cli_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:discoverage>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli_end_to_end PROPERTIES ENVIRONMENT "DISCOVERAGE_HAVE_MP4=${DISCOVERAGE_HAVE_MP4}")
 add_test(NAME cli_batch_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/batch_cli_test.sh $<TARGET_FILE:discoverage>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)

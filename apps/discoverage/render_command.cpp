@@ -35,20 +35,14 @@ constexpr int kLastFrameDelayCs = 200;
 constexpr const char* kAnimateCost =
     "0.3 s of CPU time without an animation, 1.4-2.0 s with a GIF and 1.5-1.8 s with an MP4";
 
-bool isMp4(const std::string& name) { return fs::path(name).extension() == ".mp4"; }
-
-// A file name (no directory) ending in .gif or .mp4, and .mp4 only when this build can write it.
+// A file name (no directory) whose extension names an encoder this build has.
 CLI::Validator animationName() {
   return CLI::Validator(
       [](std::string& name) -> std::string {
-        const fs::path p(name);
-        if (p.filename() != p || (p.extension() != ".gif" && p.extension() != ".mp4"))
+        if (fs::path(name).filename() != fs::path(name))
           return "expected a file name ending in .gif or .mp4 (written in the output directory), got '" + name + "'";
-        if (isMp4(name) && !render::mp4Available())
-          return "this build cannot write MP4: FFmpeg's libraries (Debian: libavcodec-dev libavformat-dev "
-                 "libswscale-dev, see scripts/install-deps.sh) were not found when it was configured; install "
-                 "them and configure again, or write a .gif";
-        return {};
+        const Result<render::AnimationFormat> format = render::animationFormatOf(name);
+        return format ? std::string() : format.error().message;
       },
       "NAME.gif|NAME.mp4");
 }
@@ -123,24 +117,21 @@ void RunRenderHooks::begin(const Simulation& sim, const fs::path& out_dir) {
     const render::Raster first = render::renderMapRaster(sceneOf(sim), kAnimationStyle, frame_cells_);
     io::AtomicFileStream* file = animation_file_.get();
     auto sink = [file](std::span<const std::uint8_t> b) { file->write(b); };
-    if (isMp4(options.animate))
-      mp4_ = std::make_unique<render::Mp4Encoder>(first.width, first.height, sink);
-    else
-      gif_ = std::make_unique<render::GifEncoder>(first.width, first.height, sink);
+    // The option's check accepted the name, so the format is known and this build has it.
+    animation_ = render::makeAnimationEncoder(render::animationFormatOf(options.animate).value(), first.width,
+                                              first.height, sink);
     addFrame(first, sim.iteration(), kFrameDelayCs);
   }
   if (options.snapshots > 0) afterStep(sim);
 }
 
 void RunRenderHooks::addFrame(const render::Raster& frame, int iteration, int delay_cs) {
-  if (gif_)
-    gif_->addFrame(frame, delay_cs);
-  else
-    mp4_->addFrame(frame, delay_cs);
+  animation_->addFrame(frame, delay_cs);
   last_frame_iteration_ = iteration;
   // Runs much longer than expected: keep the frame count growing slowly (the stride doubles at
   // 300 frames, and again every further 100).
-  if (auto_stride_ && frameCount() >= kMaxAutoFrames && (frameCount() - kMaxAutoFrames) % 100 == 0)
+  const int frames = animation_->frameCount();
+  if (auto_stride_ && frames >= kMaxAutoFrames && (frames - kMaxAutoFrames) % 100 == 0)
     stride_ *= 2;
 }
 
@@ -151,7 +142,7 @@ void RunRenderHooks::afterStep(const Simulation& sim) {
                render::renderMap(sceneOf(sim), format_));
     last_snapshot_iteration_ = k;
   }
-  if ((gif_ || mp4_) && k - last_frame_iteration_ >= stride_)
+  if (animation_ && k - last_frame_iteration_ >= stride_)
     addFrame(render::renderMapRaster(sceneOf(sim), kAnimationStyle, frame_cells_), k, kFrameDelayCs);
 }
 
@@ -165,13 +156,12 @@ std::string RunRenderHooks::finish(const Simulation& sim) {
     last_snapshot_iteration_ = k;
   }
   if (options.snapshots > 0) add("snapshots/");
-  if (gif_ || mp4_) {
+  if (animation_) {
     // The final state, held on screen before the animation loops (or the video ends).
     addFrame(render::renderMapRaster(sceneOf(sim), kAnimationStyle, frame_cells_), k, kLastFrameDelayCs);
-    if (gif_) gif_->finish();
-    if (mp4_) mp4_->finish();
+    animation_->finish();
     animation_file_->commit();
-    add(options.animate + " (" + std::to_string(frameCount()) + " frames)");
+    add(options.animate + " (" + std::to_string(animation_->frameCount()) + " frames)");
   }
   if (options.render) add(writeMapAndProgress(out_dir_, format_, sceneOf(sim), sim.history(), sim.config().strategy));
   return wrote;

@@ -11,8 +11,7 @@
 #include <string>
 
 #include "discoverage/io/file_stream.hpp"
-#include "discoverage/render/gif_encoder.hpp"
-#include "discoverage/render/mp4_encoder.hpp"
+#include "discoverage/render/animation_encoder.hpp"
 #include "discoverage/render/image.hpp"
 #include "discoverage/render/map_picture.hpp"
 #include "discoverage/sim/simulation.hpp"
@@ -48,11 +47,9 @@ class RunRenderHooks {
   bool auto_stride_ = false;
   int last_frame_iteration_ = -1;
   int last_snapshot_iteration_ = -1;
-  int frameCount() const { return gif_ ? gif_->frameCount() : mp4_->frameCount(); }
   render::MapCellCache frame_cells_;  // the animation's map cells as last drawn
   std::unique_ptr<io::AtomicFileStream> animation_file_;
-  std::unique_ptr<render::GifEncoder> gif_;  // --animate=NAME.gif
-  std::unique_ptr<render::Mp4Encoder> mp4_;  // --animate=NAME.mp4
+  std::unique_ptr<render::AnimationEncoder> animation_;  // --animate=NAME.gif|NAME.mp4
 };
 
 /// Registers the picture options on the `run` subcommand.

@@ -66,7 +66,12 @@ check "map.png is a PNG" bash -c "head -c 8 '$tmp/r/map.png' | od -An -tx1 | gre
 check "progress.png written" test -s "$tmp/r/progress.png"
 check "snapshots written" test -s "$tmp/r/snapshots/iter_000000.png" -a -s "$tmp/r/snapshots/iter_000020.png"
 check "animation is a GIF" bash -c "head -c 6 '$tmp/r/run.gif' | grep -q GIF89a"
-check "--animate=NAME.mp4 writes an MP4, or says the build cannot" bash -c "if '$bin' run --map '$map' --range 0.4 --start '0.55,0.25' --max-iterations 30 --animate=video.mp4 --out '$tmp/mp4' -q 2>'$tmp/mp4.err'; then test \"\$(head -c 8 '$tmp/mp4/video.mp4' | tail -c 4)\" = ftyp; else grep -q 'this build cannot write MP4' '$tmp/mp4.err'; fi"
+# DISCOVERAGE_HAVE_MP4 (set by ctest) says whether this build was configured with FFmpeg.
+if [ "${DISCOVERAGE_HAVE_MP4:-OFF}" = ON ]; then
+  check "--animate=NAME.MP4 writes an MP4" bash -c "'$bin' run --map '$map' --range 0.4 --start '0.55,0.25' --max-iterations 30 --animate=VIDEO.MP4 --out '$tmp/mp4' -q && test \"\$(head -c 8 '$tmp/mp4/VIDEO.MP4' | tail -c 4)\" = ftyp"
+else
+  check "--animate=NAME.mp4 without FFmpeg is refused" expect_exit 2 "^discoverage: error: --animate: this build has no MP4 support .*write a .gif instead" run --map "$map" --animate=video.mp4 --out "$tmp/e"
+fi
 check "--animate=NAME.avi is refused" expect_exit 2 "expected a file name ending in .gif or .mp4" run --map "$map" --animate=run.avi --out "$tmp/e"
 check "--animate=dir/NAME.gif is refused" expect_exit 2 "expected a file name ending in .gif or .mp4" run --map "$map" --animate=sub/run.gif --out "$tmp/e"
 check "no temporary picture files" bash -c "! (ls -a '$tmp/r'; ls -a '$tmp/r/snapshots') | grep -q tmp"

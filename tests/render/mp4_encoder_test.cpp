@@ -3,6 +3,8 @@
 // picture close to the one encoded.
 #include "discoverage/render/mp4_encoder.hpp"
 
+#include "discoverage/render/animation_encoder.hpp"
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -146,6 +148,24 @@ TEST(Mp4Encoder, WritesAVideoThatDecodesToEveryFrameWithItsDuration) {
   EXPECT_EQ(d.duration_cs, total_cs);
   EXPECT_LT(d.mean_luma_error, 1.0);  // the picture survives the encoding
   EXPECT_TRUE(enc.codecName() == "libx264" || enc.codecName() == "mpeg4") << enc.codecName();
+}
+
+TEST(Mp4Encoder, MadeThroughTheAnimationInterfaceDecodesToEveryFrame) {
+  std::vector<std::uint8_t> file;
+  const Result<AnimationFormat> format = animationFormatOf("clip.MP4");
+  ASSERT_TRUE(format) << format.error().message;
+  ASSERT_EQ(format.value(), AnimationFormat::Mp4);
+  std::unique_ptr<AnimationEncoder> enc = makeAnimationEncoder(
+      format.value(), 64, 48, [&](std::span<const std::uint8_t> b) { file.insert(file.end(), b.begin(), b.end()); });
+  for (int k = 0; k < 6; ++k) enc->addFrame(movingSquare(64, 48, k), 5);
+  enc->finish();
+  EXPECT_EQ(enc->frameCount(), 6);
+  const Decoded d = decode(file);
+  EXPECT_EQ(d.frames, 6);
+  EXPECT_EQ(d.width, 64);
+  EXPECT_EQ(d.height, 48);
+  EXPECT_EQ(d.duration_cs, 30);
+  EXPECT_LT(d.mean_luma_error, 1.0);
 }
 
 TEST(Mp4Encoder, SameFramesSameBytes) {

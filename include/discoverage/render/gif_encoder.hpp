@@ -6,10 +6,9 @@
 // flicker between frames. Only the rectangle that changed since the previous frame is stored.
 
 #include <cstdint>
-#include <functional>
 #include <memory>
-#include <span>
 
+#include "discoverage/render/animation_encoder.hpp"
 #include "discoverage/render/image.hpp"
 
 namespace dc::render {
@@ -17,22 +16,18 @@ namespace dc::render {
 /// An exception thrown by the sink (e.g. a full disk) leaves the call that was writing — the
 /// constructor, addFrame or finish — as that same exception; running out of memory throws
 /// std::bad_alloc. After either, the encoder may only be destroyed.
-class GifEncoder {
+class GifEncoder final : public AnimationEncoder {
  public:
-  using Sink = std::function<void(std::span<const std::uint8_t>)>;
-
   /// Starts a looping animation of width x height px (> 0, <= 65535) and writes the header to `sink`.
   GifEncoder(int width, int height, Sink sink);
-  ~GifEncoder();
-  GifEncoder(const GifEncoder&) = delete;
-  GifEncoder& operator=(const GifEncoder&) = delete;
+  ~GifEncoder() override;
 
   /// Encodes one frame shown for `delay_cs` centiseconds (1..65535). Contract: same size as the
   /// animation, finish() not yet called.
-  void addFrame(const Raster& frame, int delay_cs);
+  void addFrame(const Raster& frame, int delay_cs) override;
   /// Writes the trailer. Further addFrame calls are contract violations.
-  void finish();
-  int frameCount() const { return frames_; }
+  void finish() override;
+  int frameCount() const override { return frames_; }
 
  private:
   struct Impl;

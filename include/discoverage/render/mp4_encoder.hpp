@@ -11,12 +11,10 @@
 // Optional at build time: when CMake does not find the FFmpeg libraries the build still succeeds,
 // mp4Available() is false and the encoder may not be constructed.
 
-#include <cstdint>
-#include <functional>
 #include <memory>
-#include <span>
 #include <string>
 
+#include "discoverage/render/animation_encoder.hpp"
 #include "discoverage/render/image.hpp"
 
 namespace dc::render {
@@ -26,25 +24,21 @@ bool mp4Available();
 
 /// An exception thrown by the sink leaves finish() as that same exception; running out of memory
 /// throws std::bad_alloc. After either, the encoder may only be destroyed.
-class Mp4Encoder {
+class Mp4Encoder final : public AnimationEncoder {
  public:
-  using Sink = std::function<void(std::span<const std::uint8_t>)>;
-
   /// A video of width x height px (> 0; odd sizes are padded by one background-coloured column or
   /// row, as the 4:2:0 colour format needs even sizes). Contract: mp4Available().
   Mp4Encoder(int width, int height, Sink sink);
-  ~Mp4Encoder();
-  Mp4Encoder(const Mp4Encoder&) = delete;
-  Mp4Encoder& operator=(const Mp4Encoder&) = delete;
+  ~Mp4Encoder() override;
 
   /// Encodes one frame shown for `delay_cs` centiseconds (>= 1), as GifEncoder::addFrame (the
   /// video has a variable frame rate: each frame keeps its own duration). Contract: same size as
   /// the video, finish() not yet called.
-  void addFrame(const Raster& frame, int delay_cs);
+  void addFrame(const Raster& frame, int delay_cs) override;
   /// Flushes the encoder, writes the container's index and gives the file to the sink. Further
   /// addFrame calls are contract violations.
-  void finish();
-  int frameCount() const { return frames_; }
+  void finish() override;
+  int frameCount() const override { return frames_; }
   /// The FFmpeg encoder in use ("libx264" or "mpeg4").
   const std::string& codecName() const;
 
