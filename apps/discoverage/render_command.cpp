@@ -185,7 +185,7 @@ std::shared_ptr<RunRenderHooks> addRunRenderOptions(CLI::App* run) {
                 "bundled office run takes " + std::string(kAnimateCost) + " (docs/performance.md)")
       ->check(animationName());
   run->add_option("--animate-every", o.animate_every,
-                  "A GIF frame every K iterations (default: chosen from the theoretical optimum so that a typical "
+                  "An animation frame every K iterations (default: chosen from the theoretical optimum so that a typical "
                   "run has at most ~300 frames; longer runs then double the step at 300 frames and every 100 after)")
       ->check(positiveWhole());
   return hooks;

@@ -17,12 +17,15 @@
 namespace dc::render {
 namespace {
 
-TEST(AnimationFormatOf, PicksTheFormatByExtensionIgnoringCase) {
+TEST(AnimationFormatOf, PicksGifByExtensionIgnoringCase) {
   for (const char* name : {"run.gif", "RUN.GIF", "a.b.Gif", "x.gif"}) {
     const Result<AnimationFormat> f = animationFormatOf(name);
     ASSERT_TRUE(f) << name << ": " << f.error().message;
     EXPECT_EQ(f.value(), AnimationFormat::Gif) << name;
   }
+}
+
+TEST(AnimationFormatOf, PicksMp4ByExtensionIgnoringCase) {
   if (!mp4Available()) GTEST_SKIP() << "this build has no MP4 support (DISCOVERAGE_MP4=OFF or no FFmpeg)";
   for (const char* name : {"run.mp4", "RUN.MP4", "clip.Mp4"}) {
     const Result<AnimationFormat> f = animationFormatOf(name);

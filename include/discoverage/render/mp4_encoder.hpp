@@ -1,7 +1,8 @@
 #pragma once
 // MP4 video encoder (FFmpeg's libavcodec, libavformat and libswscale), the video sibling of
-// GifEncoder: the same frames and delays in, an H.264 (libx264) or, where the FFmpeg build lacks
-// libx264, an MPEG-4 Part 2 video out, usually a tenth of the GIF's size on real maps.
+// GifEncoder behind the same AnimationEncoder interface: the same frames and delays in, an H.264
+// (libx264) or, where the FFmpeg build lacks libx264, an MPEG-4 Part 2 video out, usually a tenth
+// of the GIF's size on real maps.
 //
 // The render layer opens no files: frames are encoded as they are added into an MP4 held in
 // memory (the container's index is written last and its sizes are patched by seeking, so it
