@@ -112,6 +112,7 @@ dc_add_test(render_tests
     render/figures_test.cpp
     render/demo_pictures_test.cpp
     render/chart_test.cpp
+    render/comm_picture_test.cpp
   LIBS discoverage::render PkgConfig::TEST_CAIRO)
 
 if(DISCOVERAGE_HAVE_MP4)

@@ -19,6 +19,7 @@
 #include "discoverage/render/figures.hpp"
 #include "discoverage/render/map_picture.hpp"
 #include "discoverage/render/plot.hpp"
+#include "discoverage/render/scenes.hpp"
 #include "discoverage/sim/replay.hpp"
 
 namespace dc::app {
@@ -205,9 +206,17 @@ namespace {
 
 struct RenderOptions {
   std::string run_dir, format = "png", map, out;
-  int iteration = -1, robot = 0;
-  bool objective = false, star = false, quiet = false;
+  int iteration = -1, robot = 0, own_map = -1;
+  bool objective = false, star = false, quiet = false, links = false, heard = false;
 };
+
+// The flag of the first communication layer asked for, or null.
+const char* commFlag(const RenderOptions& o) {
+  if (o.own_map >= 0) return "--own-map";
+  if (o.links) return "--links";
+  if (o.heard) return "--heard";
+  return nullptr;
+}
 
 int executeRender(const RenderOptions& o) {
   const render::ImageFormat format = formatOf(o.format);
@@ -228,6 +237,12 @@ int executeRender(const RenderOptions& o) {
   if (o.iteration > last_iteration)
     throw io::InputError("--iteration", "the run has iterations 0 to " + std::to_string(last_iteration) + ", got " +
                                             std::to_string(o.iteration));
+  const char* comm_flag = commFlag(o);
+  if (comm_flag && run.config.comm.model != CommModel::Limited)
+    throw io::InputError(comm_flag, "the run used ideal communication (one map shared by the whole team): it has no "
+                                    "own maps, links or last heard positions; run it with --comm limited");
+  if (o.own_map >= run.robot_count)
+    throw io::InputError("--own-map", "expected 0.." + std::to_string(run.robot_count - 1));
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   if (progress) std::fprintf(stderr, "replaying %zu iterations...", run.metrics.size());
   const ReplayedState state = replayState(truth, run.config, run.trajectory, run.robot_count, o.iteration);
@@ -237,7 +252,21 @@ int executeRender(const RenderOptions& o) {
   io::createDirectories(out);
   const std::size_t n = static_cast<std::size_t>(run.robot_count);
   const std::span<const RobotState> upto(run.trajectory.data(), (static_cast<std::size_t>(state.iteration) + 1) * n);
-  const render::MapScene scene = sceneOf(state.belief, truth, state.field, upto, run.robot_count, run.config);
+  render::MapScene scene = sceneOf(state.belief, truth, state.field, upto, run.robot_count, run.config);
+  std::unique_ptr<TeamKnowledge> knowledge;
+  render::CommMarks marks;
+  if (comm_flag) {
+    knowledge = replayKnowledge(truth, run.config, run.trajectory, run.robot_count, state.iteration);
+    const int viewer = o.own_map >= 0 ? o.own_map : o.robot;
+    marks = render::commMarks(*knowledge, o.heard ? viewer : -1);
+    if (o.links) scene.links = marks.links;
+    scene.heard = marks.heard;
+    if (o.own_map >= 0) {
+      // The union's partition is not the robot's: its own one is computed on what it knows.
+      scene.belief = &knowledge->map(o.own_map);
+      scene.owner = nullptr;
+    }
+  }
   const std::span<const IterationMetrics> metrics(run.metrics.data(), static_cast<std::size_t>(state.iteration) + 1);
   std::string wrote = writeMapAndProgress(out, format, scene, metrics, run.config.strategy);
 
@@ -304,7 +333,18 @@ std::function<int()> addRenderCommand(CLI::App& app) {
   cmd->add_flag("--star", o->star,
                 "Also write star_iterNNNNNN_robotR.<format>: --robot's frontier cells, their geodesic paths and "
                 "their star-shaped transforms q* = T_p(q)");
-  cmd->add_option("--robot", o->robot, "Robot of --objective and --star (default 0)")->check(nonNegativeWhole());
+  cmd->add_option("--robot", o->robot, "Robot of --objective, --star and --heard (default 0)")->check(nonNegativeWhole());
+  cmd->add_option("--own-map", o->own_map,
+                  "Runs with --comm limited: draw robot N's own map (0-based, as --robot) in map.<format> instead of "
+                  "the team's union, without the partition tint")
+      ->check(nonNegativeWhole());
+  cmd->add_flag("--links", o->links,
+                "Runs with --comm limited: draw the direct communication links in range at that iteration as "
+                "segments between the linked robots");
+  cmd->add_flag("--heard", o->heard,
+                "Runs with --comm limited: draw where the robot of --own-map (else --robot) last heard each other "
+                "robot, as a hollow ring in that robot's colour labelled with the age in iterations (dashed: older "
+                "than comm.forget_after, left out of its partition)");
   cmd->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   return [o] { return executeRender(*o); };
 }

@@ -95,6 +95,26 @@ void drawBorder(cairo_t* cr, const MapLayout& l) {
   cairo_stroke(cr);
 }
 
+// Hollow rings of `body` px radius in the heard robot's colour (dashed when forgotten), the age
+// in iterations above to the right; clipped to the map by the caller.
+void drawHeard(cairo_t* cr, const MapScene& s, const Frame& f, double body, double lw) {
+  const double k = f.layout.scale;
+  for (const HeardMark& h : s.heard) {
+    assert(h.robot >= 0 && h.robot < s.robot_count && h.age >= 0);
+    const double cx = f.x(h.position.x), cy = f.y(h.position.y);
+    cairo_arc(cr, cx, cy, body, 0.0, 2.0 * M_PI);
+    setColour(cr, robotColour(h.robot));
+    cairo_set_line_width(cr, lw);
+    const double dash[] = {3.0 * k, 2.0 * k};
+    if (h.forgotten) cairo_set_dash(cr, dash, 2, 0.0);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+    detail::setFont(cr, kStripFontPx * k * 0.9, true);
+    setColour(cr, colours::kInk);
+    detail::drawText(cr, std::to_string(h.age), cx + body * 0.8, cy - body * 0.8, 0.0, 1.0);
+  }
+}
+
 void drawRobots(cairo_t* cr, const MapScene& s, const MapStyle& style, const Frame& f) {
   if (s.robot_count <= 0 || s.trajectory.empty()) return;
   const auto n = static_cast<std::size_t>(s.robot_count);
@@ -141,13 +161,25 @@ void drawRobots(cairo_t* cr, const MapScene& s, const MapStyle& style, const Fra
       cairo_stroke(cr);
     }
   }
-  // Bodies last, so that no trajectory or disk covers a robot.
+  // At least min_robot_px and a third of a cell, so robots stay visible on coarse and fine maps.
+  const double body =
+      std::max({s.robot_radius * f.px_per_m(), style.min_robot_px * k, 0.35 * f.layout.cell_px});
+  if (style.links)
+    for (const RobotLink& link : s.links) {
+      assert(link.a != link.b && link.a >= 0 && link.b >= 0 && link.a < s.robot_count && link.b < s.robot_count);
+      const Vec2 a = s.trajectory[(iterations - 1) * n + static_cast<std::size_t>(link.a)].position;
+      const Vec2 b = s.trajectory[(iterations - 1) * n + static_cast<std::size_t>(link.b)].position;
+      cairo_move_to(cr, f.x(a.x), f.y(a.y));
+      cairo_line_to(cr, f.x(b.x), f.y(b.y));
+      setColour(cr, colours::kLink);
+      cairo_set_line_width(cr, lw);
+      cairo_stroke(cr);
+    }
+  if (style.heard) drawHeard(cr, s, f, body, lw);
+  // Bodies last, so that no trajectory, link or disk covers a robot.
   for (std::size_t r = 0; r < n; ++r) {
     const RobotState& now = s.trajectory[(iterations - 1) * n + r];
     const double cx = f.x(now.position.x), cy = f.y(now.position.y);
-    // At least min_robot_px and a third of a cell, so robots stay visible on coarse and fine maps.
-    const double body =
-        std::max({s.robot_radius * f.px_per_m(), style.min_robot_px * k, 0.35 * f.layout.cell_px});
     cairo_arc(cr, cx, cy, body, 0.0, 2.0 * M_PI);
     setColour(cr, robotColour(static_cast<int>(r)));
     cairo_fill_preserve(cr);
@@ -183,10 +215,12 @@ void drawTitle(cairo_t* cr, const std::string& title, const MapLayout& l) {
 // The strip below the map: the scale bar with its label on the first row, and the legend of the
 // robot and cell colours right-aligned after it when it fits there, else on rows of its own below,
 // wrapped at the map's width.
+enum class Swatch : std::uint8_t { Square, Disc, Line, Ring };
+
 struct LegendItem {
   std::string name;
   std::uint32_t colour;
-  bool robot = false;  // a disc swatch instead of a square
+  Swatch swatch = Swatch::Square;
   double x = 0.0;      // [px] left edge of the swatch
   int row = 0;
 };
@@ -214,13 +248,17 @@ Strip planStrip(cairo_t* cr, const MapScene& s, const MapStyle& style, const Map
 
   if (style.robot_legend && s.robot_count >= 2 && !s.trajectory.empty())
     for (int r = 0; r < s.robot_count; ++r)
-      strip.items.push_back({"robot " + std::to_string(r + 1), toHex(robotColour(r)), true});
+      strip.items.push_back({"robot " + std::to_string(r + 1), toHex(robotColour(r)), Swatch::Disc});
   for (const auto& [name, colour] : std::initializer_list<std::pair<const char*, std::uint32_t>>{
            {"unknown", colours::kUnknown}, {"free", colours::kFree},
            {"frontier", colours::kFrontier}, {"obstacle", colours::kObstacle}})
     strip.items.push_back({name, colour});
   if (s.truth && std::find(s.truth->begin(), s.truth->end(), Truth::Void) != s.truth->end())
     strip.items.push_back({"outside", colours::kVoid});
+  if (style.links && !s.links.empty() && !s.trajectory.empty())
+    strip.items.push_back({"link", colours::kLink, Swatch::Line});
+  if (style.heard && !s.heard.empty() && !s.trajectory.empty())
+    strip.items.push_back({"last heard (age)", colours::kInk, Swatch::Ring});
 
   const double swatch = swatchPx(k), gap = 6.0 * k, spacing = 14.0 * k;
   std::vector<double> widths;
@@ -277,15 +315,34 @@ void drawStrip(cairo_t* cr, const Strip& strip, const MapLayout& l) {
   const double swatch = swatchPx(k), gap = 6.0 * k;
   for (const LegendItem& it : strip.items) {
     const double iy = rowY(l, it.row);
-    if (it.robot)
-      cairo_arc(cr, it.x + swatch / 2, iy, swatch / 2, 0.0, 2.0 * M_PI);
-    else
-      cairo_rectangle(cr, it.x + 0.5, iy - swatch / 2 + 0.5, swatch, swatch);
-    setColour(cr, it.colour);
-    cairo_fill_preserve(cr);
+    switch (it.swatch) {
+      case Swatch::Line:
+        cairo_move_to(cr, it.x, iy);
+        cairo_line_to(cr, it.x + swatch, iy);
+        setColour(cr, it.colour);
+        cairo_set_line_width(cr, 3.0 * k);
+        cairo_stroke(cr);
+        break;
+      case Swatch::Ring:
+        cairo_arc(cr, it.x + swatch / 2, iy, swatch / 2 - k, 0.0, 2.0 * M_PI);
+        setColour(cr, it.colour);
+        cairo_set_line_width(cr, 2.0 * k);
+        cairo_stroke(cr);
+        break;
+      case Swatch::Disc:
+      case Swatch::Square:
+        if (it.swatch == Swatch::Disc)
+          cairo_arc(cr, it.x + swatch / 2, iy, swatch / 2, 0.0, 2.0 * M_PI);
+        else
+          cairo_rectangle(cr, it.x + 0.5, iy - swatch / 2 + 0.5, swatch, swatch);
+        setColour(cr, it.colour);
+        cairo_fill_preserve(cr);
+        setColour(cr, colours::kInk);
+        cairo_set_line_width(cr, k);
+        cairo_stroke(cr);
+        break;
+    }
     setColour(cr, colours::kInk);
-    cairo_set_line_width(cr, k);
-    cairo_stroke(cr);
     detail::drawText(cr, it.name, it.x + swatch + gap, iy, 0.0, 0.5);
   }
 }

@@ -36,4 +36,22 @@ MapScene replayedScene(const ReplayedState& state, const Simulation& sim) {
   return scene;
 }
 
+CommMarks commMarks(const TeamKnowledge& knowledge, int robot) {
+  const int n = knowledge.robotCount();
+  assert(robot < n);
+  CommMarks marks;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (knowledge.directLink(a, b)) marks.links.push_back({a, b});
+  if (robot < 0) return marks;
+  for (int o = 0; o < n; ++o) {
+    if (o == robot) continue;
+    const HeardPose& p = knowledge.heard(robot, o);
+    if (p.sent_at < 0) continue;
+    const int age = knowledge.latestIteration() - p.sent_at;
+    marks.heard.push_back({o, p.position, age, age > knowledge.forgetAfterIterations()});
+  }
+  return marks;
+}
+
 }  // namespace dc::render

@@ -55,4 +55,27 @@ ReplayedState replayState(const TruthMap& truth, const SimConfig& config,
   return s;
 }
 
+std::unique_ptr<TeamKnowledge> replayKnowledge(const TruthMap& truth, const SimConfig& config,
+                                               std::span<const RobotState> trajectory, int robot_count,
+                                               int iteration) {
+  assert(config.comm.model == CommModel::Limited);
+  assert(robot_count > 0 && !trajectory.empty() && trajectory.size() % static_cast<std::size_t>(robot_count) == 0);
+  const auto n = static_cast<std::size_t>(robot_count);
+  const int iterations = static_cast<int>(trajectory.size() / n);
+  const int last = iteration < 0 || iteration >= iterations ? iterations - 1 : iteration;
+  // The settings Simulation gives its planner: they fix forgetAfter().
+  const PlannerSettings settings{.speed = config.speed,
+                                 .sensor_range = config.sensor_range,
+                                 .distance_mode = config.distance_mode,
+                                 .min_frontier_size = config.min_frontier_size};
+  auto knowledge = std::make_unique<TeamKnowledge>(truth.geometry, config.robot_radius, config.comm, robot_count,
+                                                   config.seed, settings);
+  const Grid<std::uint8_t> blocking = blockingMask(truth);
+  SensorScratch scratch;
+  for (int k = 0; k <= last; ++k)
+    knowledge->exchange(truth, blocking, trajectory.subspan(static_cast<std::size_t>(k) * n, n), config.sensor_range,
+                        k, scratch);
+  return knowledge;
+}
+
 }  // namespace dc

@@ -39,6 +39,7 @@ inline constexpr std::uint32_t kBackground = 0xFFFFFF;  ///< margins and plot ba
 inline constexpr std::uint32_t kInk = 0x222222;       ///< text, axes, scale bar
 inline constexpr std::uint32_t kGridLine = 0xE3E3E3;  ///< plot grid
 inline constexpr std::uint32_t kOptimum = 0x555555;   ///< theoretical optimum line
+inline constexpr std::uint32_t kLink = 0x0072B2;      ///< communication links (Okabe-Ito blue)
 }  // namespace colours
 
 /// Number of distinct robot colours before they repeat.

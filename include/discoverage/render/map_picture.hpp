@@ -19,6 +19,24 @@
 
 namespace dc::render {
 
+/// A communication link between robots `a` and `b` (indices < MapScene::robot_count, a != b),
+/// drawn as a segment in colours::kLink between their current poses.
+struct RobotLink {
+  int a = 0;
+  int b = 0;
+  friend bool operator==(const RobotLink&, const RobotLink&) = default;
+};
+
+/// Where robot `robot` was when the robot whose view is drawn last heard of it: a hollow ring in
+/// robot's colour, labelled with the age.
+struct HeardMark {
+  int robot = 0;           ///< whose pose (its colour), < MapScene::robot_count
+  Vec2 position;           ///< [m]
+  int age = 0;             ///< [iterations] since the beacon was sent, >= 0
+  bool forgotten = false;  ///< too old to be used in the partition: the ring is dashed
+  friend bool operator==(const HeardMark&, const HeardMark&) = default;
+};
+
 /// What to draw. All pointers/spans stay owned by the caller; only `belief` is required.
 struct MapScene {
   const BeliefMap* belief = nullptr;
@@ -36,6 +54,11 @@ struct MapScene {
   int robot_count = 0;
   double sensor_range = 0.0;  ///< sensing disk radius [m]; 0 = no disk
   double robot_radius = 0.0;  ///< body radius [m]; drawn at least MapStyle::min_robot_px and 0.35 cells
+  /// Communication links at the drawn iteration (limited communication); needs the trajectory.
+  std::span<const RobotLink> links;
+  /// Last heard positions of the others as one robot knows them (limited communication); drawn
+  /// with the robots, so it needs the trajectory too.
+  std::span<const HeardMark> heard;
 };
 
 /// How to draw it.
@@ -46,6 +69,8 @@ struct MapStyle {
   bool partition = true;     ///< tint by `owner` when given
   bool trajectories = true;  ///< draw the trajectories
   bool sensing_disks = true; ///< draw the sensing disks
+  bool links = true;         ///< draw MapScene::links
+  bool heard = true;         ///< draw MapScene::heard
   bool scale_bar = true;     ///< draw the scale bar strip below the map
   double min_robot_px = 6.0; ///< smallest drawn robot body radius [px]
   /// Optional title in a strip above the map (one line, bold; cut with "..." when wider than the
@@ -76,7 +101,8 @@ struct MapLayout {
 
 /// The layout renderMap uses for this scene. cell_px = clamp(max_image_px / longer side in cells,
 /// min_cell_px, max_cell_px). The strip below the map holds the scale bar and, right-aligned after
-/// it, the legend (robots, then cell colours); when the legend does not fit there it wraps onto
+/// it, the legend (robots, then cell colours, then "link" and "last heard (age)" when those
+/// layers are drawn and not empty); when the legend does not fit there it wraps onto
 /// rows of its own at the map's width, which makes the picture taller. Contract: as renderMap.
 MapLayout mapLayout(const MapScene& scene, const MapStyle& style = {});
 /// The layout of a scene of this geometry without robots or Void cells (the cells are where

@@ -2,9 +2,12 @@
 // Map scenes of a simulation, for renderMap: its current state, or an earlier iteration of its
 // run rebuilt with replayState (include/discoverage/sim/replay.hpp).
 
+#include <vector>
+
 #include "discoverage/render/map_picture.hpp"
 #include "discoverage/sim/replay.hpp"
 #include "discoverage/sim/simulation.hpp"
+#include "discoverage/sim/team_knowledge.hpp"
 
 namespace dc::render {
 
@@ -18,5 +21,15 @@ MapScene simulationScene(const Simulation& sim);
 /// iteration. Refers into both, which must outlive it. Contract: state.iteration <=
 /// sim.iteration().
 MapScene replayedScene(const ReplayedState& state, const Simulation& sim);
+
+/// The communication marks of a `limited` run's knowledge at its latest exchange: the direct
+/// links (each pair once, a < b, in index order) and, for `robot` >= 0, what that robot last
+/// heard of every other robot it has heard of (in robot order; age = latestIteration() - sent_at,
+/// forgotten when older than forgetAfterIterations()). Point MapScene::links / heard at them.
+struct CommMarks {
+  std::vector<RobotLink> links;
+  std::vector<HeardMark> heard;
+};
+CommMarks commMarks(const TeamKnowledge& knowledge, int robot);
 
 }  // namespace dc::render

@@ -4,6 +4,7 @@
 // the truth), so sensing again at every recorded position reproduces the belief map exactly,
 // whatever the order; the shared fields then follow from the positions as in Simulation.
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "discoverage/explore/strategy.hpp"
 #include "discoverage/sim/config.hpp"
 #include "discoverage/sim/motion.hpp"
+#include "discoverage/sim/team_knowledge.hpp"
 
 namespace dc {
 
@@ -53,5 +55,17 @@ struct ReplayedState {
 /// they do in any recorded run (asserted by the field computation).
 ReplayedState replayState(const TruthMap& truth, const SimConfig& config,
                           std::span<const RobotState> trajectory, int robot_count, int iteration = -1);
+
+/// Under CommModel::Limited, what every robot knew after iteration `iteration` (-1 or past the
+/// end = the last recorded one): each robot's own map, what it last heard of the others and the
+/// links of that iteration, as TeamKnowledge held them in the run. Links, deliveries, losses and
+/// sensing depend only on the recorded poses, the truth and the seed, not on the decisions, so
+/// calling TeamKnowledge::exchange with the recorded poses of every iteration up to `iteration`
+/// reproduces them exactly (the planners are left unused). `config` as recorded (its comm model
+/// must be Limited, asserted); `trajectory` as for replayState. Cost: the run's exchanges, without
+/// its planning.
+std::unique_ptr<TeamKnowledge> replayKnowledge(const TruthMap& truth, const SimConfig& config,
+                                               std::span<const RobotState> trajectory, int robot_count,
+                                               int iteration = -1);
 
 }  // namespace dc

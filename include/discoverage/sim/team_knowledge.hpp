@@ -64,6 +64,12 @@ class TeamKnowledge {
   bool inContact(int a, int b) const { return contact_[pair(a, b)] != 0; }
   /// Whether a and b were within a direct link in the latest exchange().
   bool directLink(int a, int b) const { return direct_[pair(a, b)] != 0; }
+  /// Iteration of the latest exchange() (0 before the first).
+  int latestIteration() const { return now_; }
+  /// Age [iterations] beyond which a heard pose is left out of the partition of the robot that
+  /// heard it (forgetAfter(config, sensor range, speed) of the run): heard(r, o) is used by r when
+  /// latestIteration() - sent_at <= forgetAfterIterations().
+  int forgetAfterIterations() const { return forget_after_; }
   const CommCounters& counters() const { return counters_; }
   /// From now on overlapCells, foundCells and countedFree count only cells with (*cells)[i] != 0
   /// (null: every cell). `cells` has the maps' size and must outlive *this; call it before the
