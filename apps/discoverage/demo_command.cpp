@@ -1,5 +1,6 @@
 // `discoverage demo`: the paper's experiments on the bundled scenarios, as figures and a table.
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -151,6 +152,47 @@ void epuck(const Writer& write, render::ImageFormat format) {
         "trajectories of both robots");
 }
 
+// Three robots that hear each other only within 3 m and in line of sight (relayed over the
+// team) on the office: robot 1's own map halfway through the run, the links of that iteration
+// and where robot 1 last heard the others.
+void officeCommunication(const DemoOptions& o, const Writer& write, render::ImageFormat format) {
+  const LoadedScenario s = load("office.yaml");
+  SimConfig c = s.scenario.config;
+  c.starts = {{1.0, 5.0}, {1.6, 4.6}, {1.6, 5.4}};
+  c.start_headings.clear();
+  c.robot_count = 3;
+  c.comm.model = CommModel::Limited;
+  c.comm.range = 3.0;
+  c.comm.line_of_sight = true;
+  c.comm.relay = true;
+  if (o.quick) c.max_iterations = std::min(c.max_iterations, kQuickOfficeIterations);
+  const FinishedRun run = simulate(s, c);
+  const Simulation& sim = *run.sim;
+  const int robots = sim.robotCount();
+  // Halfway to completion, or the first iteration after it with both a link to draw and a robot
+  // out of contact (the figure is about both).
+  const int end = sim.completedAt() >= 0 ? sim.completedAt() : sim.iteration();
+  const std::vector<CommMetrics>& comm = sim.commHistory();
+  const auto shown = std::find_if(comm.begin() + end / 2, comm.begin() + end + 1,
+                                  [](const CommMetrics& m) { return m.links > 0 && m.isolated_robots > 0; });
+  const int mid = shown == comm.begin() + end + 1 ? end / 2 : static_cast<int>(shown - comm.begin());
+  const ReplayedState state = replayState(sim.truth(), sim.config(), sim.trajectory(), robots, mid);
+  const std::unique_ptr<TeamKnowledge> knowledge =
+      replayKnowledge(sim.truth(), sim.config(), sim.trajectory(), robots, mid);
+  const render::CommMarks marks = render::commMarks(*knowledge, 0);
+  render::MapScene scene = render::replayedScene(state, sim);
+  scene.belief = &knowledge->map(0);
+  scene.owner = nullptr;  // the union's partition, not robot 1's
+  scene.links = marks.links;
+  scene.heard = marks.heard;
+  render::MapStyle style;
+  style.sensing_disks = false;
+  style.title = "Limited communication (3 m, line of sight, relay): robot 1's own map, iteration " +
+                std::to_string(mid);
+  write("comm_office." + std::string(render::extension(format)), render::renderMap(scene, format, style),
+        "limited communication: robot 1's own map, links, last heard positions (" + runSummary(sim) + ")");
+}
+
 int executeDemo(const DemoOptions& o) {
   const auto format = render::parseImageFormat(o.format);
   if (!format) throw io::InputError("--format", "expected png, svg or pdf, got '" + o.format + "'");
@@ -158,6 +200,7 @@ int executeDemo(const DemoOptions& o) {
   const Writer write{o.out, o.quiet};
   office(o, write, *format);
   epuck(write, *format);
+  officeCommunication(o, write, *format);
   return 0;
 }
 
@@ -174,8 +217,9 @@ std::function<int()> addDemoCommand(CLI::App& app) {
       "time),\n"
       "fig5a... (stages of the two e-puck run: start, a robot unemployed and employed again, "
       "exploration\n"
-      "complete, final coverage) and fig5j (both e-pucks' trajectories). Same bytes on every run, "
-      "apart\n"
+      "complete, final coverage), fig5j (both e-pucks' trajectories) and comm_office (three robots\n"
+      "with a 3 m line-of-sight communication range in the office: robot 1's own map halfway through,\n"
+      "the links in range and where it last heard the others). Same bytes on every run, apart\n"
       "from the wall times in the tables.");
   cmd->add_option("--out", o->out, "Output directory (default demo)");
   cmd->add_option("--format", o->format, "Figure format: png (default), svg or pdf")

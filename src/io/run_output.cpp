@@ -41,17 +41,22 @@ int iterationsTo(const Simulation& sim, double fraction) {
   return -1;
 }
 
-std::string metricsCsv(const Simulation& sim) {
+std::string metricsCsvHeader(CommModel model, int robots) {
   std::string out =
       "iteration,explored_m2,explored_fraction,optimum_m2,frontier_cells,unemployed_robots,path_length_m";
   // Under limited communication only, so that the files of ideal runs stay as they were.
-  const bool comm = sim.knowledge() != nullptr;
-  const std::size_t robots = sim.robots().size();
-  if (comm) {
+  if (model == CommModel::Limited) {
     out += ",min_own_fraction";
-    for (std::size_t r = 0; r < robots; ++r) out += ",own_fraction_" + std::to_string(r);
+    for (int r = 0; r < robots; ++r) out += ",own_fraction_" + std::to_string(r);
     out += ",overlap_fraction,found_fraction_std,messages_sent,messages_lost,cells_sent,links,isolated_robots";
   }
+  return out;
+}
+
+std::string metricsCsv(const Simulation& sim) {
+  const bool comm = sim.knowledge() != nullptr;
+  const std::size_t robots = sim.robots().size();
+  std::string out = metricsCsvHeader(comm ? CommModel::Limited : CommModel::Ideal, static_cast<int>(robots));
   out += '\n';
   for (const IterationMetrics& m : sim.history()) {
     out += std::to_string(m.iteration);

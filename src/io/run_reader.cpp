@@ -1,5 +1,6 @@
 #include "discoverage/io/run_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -9,6 +10,7 @@
 
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/read_file.hpp"
+#include "discoverage/io/run_output.hpp"
 #include "discoverage/io/scenario.hpp"
 #include "csv_line.hpp"
 
@@ -122,10 +124,12 @@ RunOutputs parseRunOutputs(std::string_view summary, std::string_view metrics, s
     throw InputError(summary_path.string(), "robots.count does not match robots.starts");
 
   const std::filesystem::path metrics_path = dir / "metrics.csv";
-  const Csv m = readCsv(metrics_path.string(), metrics,
-                        "iteration,explored_m2,explored_fraction,optimum_m2,frontier_cells,unemployed_robots,path_length_m");
+  const std::string header = metricsCsvHeader(out.config.comm.model, out.robot_count);
+  const Csv m = readCsv(metrics_path.string(), metrics, header);
+  // Only the first 7 columns are read; the communication columns of a limited run follow them.
+  const auto columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
-    checkColumns(m, i, 7);
+    checkColumns(m, i, columns);
     IterationMetrics im;
     im.iteration = integer(m, i, 0);
     if (im.iteration != static_cast<int>(i))

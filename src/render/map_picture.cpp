@@ -109,9 +109,16 @@ void drawHeard(cairo_t* cr, const MapScene& s, const Frame& f, double body, doub
     if (h.forgotten) cairo_set_dash(cr, dash, 2, 0.0);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
+    // On a light backing, so that the age stays readable over walls and trajectories.
+    const std::string age = std::to_string(h.age);
     detail::setFont(cr, kStripFontPx * k * 0.9, true);
+    const detail::TextSize size = detail::measure(cr, age);
+    const double lx = cx + body * 0.8, ly = cy - body * 0.8, pad = 1.5 * k;
+    cairo_rectangle(cr, lx - pad, ly - size.ascent - pad, size.width + 2 * pad, size.ascent + 2 * pad);
+    setColour(cr, colours::kBackground, 0.8);
+    cairo_fill(cr);
     setColour(cr, colours::kInk);
-    detail::drawText(cr, std::to_string(h.age), cx + body * 0.8, cy - body * 0.8, 0.0, 1.0);
+    detail::drawText(cr, age, lx, ly, 0.0, 1.0);
   }
 }
 

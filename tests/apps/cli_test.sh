@@ -76,6 +76,13 @@ check "render redraws the same progress" cmp -s "$tmp/r/progress.png" "$tmp/rr/p
 check "render svg" bash -c "'$bin' render '$tmp/r' --format svg --out '$tmp/rs' -q && grep -q '<svg' '$tmp/rs/map.svg' && grep -q '<svg' '$tmp/rs/progress.svg'"
 check "render pdf" bash -c "'$bin' render '$tmp/r' --format pdf --out '$tmp/rp' -q && head -c 4 '$tmp/rp/map.pdf' | grep -q '%PDF'"
 check "render objective and star" bash -c "'$bin' render '$tmp/r' --iteration 5 --objective --star --robot 1 --out '$tmp/ro' -q && test -s '$tmp/ro/objective_iter000005_robot1.png' && test -s '$tmp/ro/star_iter000005_robot1.png'"
+check "render a limited run's own map, links and heard positions" bash -c "'$bin' render '$tmp/comm' --iteration 10 --own-map 1 --links --heard --out '$tmp/rc' -q && test -s '$tmp/rc/map.png' && '$bin' render '$tmp/comm' --iteration 10 --out '$tmp/rcu' -q && ! cmp -s '$tmp/rc/map.png' '$tmp/rcu/map.png'"
+check "render --links alone draws on the union" bash -c "'$bin' render '$tmp/comm' --iteration 10 --links --out '$tmp/rcl' -q && test -s '$tmp/rcl/map.png'"
+for flag in "--own-map 0" --links --heard; do
+  check "render $flag refused on an ideal run" expect_exit 2 "^discoverage: error: ${flag%% *}: the run used ideal communication (one map shared by the whole team): it has no own maps, links or last heard positions; run it with --comm limited$" render "$tmp/r" $flag --out "$tmp/e"
+done
+check "render --own-map beyond the team" expect_exit 2 "^discoverage: error: --own-map: expected 0..1$" render "$tmp/comm" --own-map 2 --out "$tmp/e"
+check "render help lists the communication layers" bash -c "'$bin' render --help | grep -q -- --own-map && '$bin' render --help | grep -q -- --links && '$bin' render --help | grep -q -- --heard"
 check "run --render-format svg" bash -c "'$bin' run --map '$map' --range 0.4 --start '0.55,0.25' --render --render-format svg --out '$tmp/rsv' -q && test -s '$tmp/rsv/map.svg'"
 check "render not a run dir" expect_exit 2 "summary.json" render "$tmp"
 check "render bad format" expect_exit 2 "format" render "$tmp/r" --format bmp

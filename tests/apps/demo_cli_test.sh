@@ -29,13 +29,15 @@ for f in fig5a fig5b fig5c fig5d fig5e fig5j; do check "$f.png size" expect_png 
 for f in fig4a.png fig4b.png fig4c.png fig4_table.csv fig4_table.md fig5a.png fig5b.png fig5c.png fig5d.png fig5e.png fig5j.png; do
   check "prints where $f went" grep -q "wrote $tmp/a/$f " "$tmp/a.log"
 done
+check "comm_office.png size" expect_png "$tmp/a/comm_office.png" 1638x963
+check "prints where comm_office.png went" grep -q "wrote $tmp/a/comm_office.png .*limited communication" "$tmp/a.log"
 check "unemployment stages" bash -c "grep 'fig5b' '$tmp/a.log' | grep -q 'unemployed' && grep 'fig5c' '$tmp/a.log' | grep -q 'exploring again'"
 check "csv header" grep -qx "strategy,status,iterations,iterations_to_90,iterations_to_99,iterations_to_100,path_length_m,wall_time_s" "$tmp/a/fig4_table.csv"
 check "csv rows" bash -c "[ \$(wc -l < '$tmp/a/fig4_table.csv') -eq 3 ] && grep -q '^discoverage,' '$tmp/a/fig4_table.csv' && grep -q '^mindist,' '$tmp/a/fig4_table.csv' && ! awk -F, 'NF != 8' '$tmp/a/fig4_table.csv' | grep -q ."
 check "markdown header" grep -q "^| strategy | status | iterations | to 90 % | to 99 % | to 100 % | path length \[m\] | wall time \[s\] |$" "$tmp/a/fig4_table.md"
 check "no temporary files left" bash -c "! ls -a '$tmp/a' | grep -q tmp"
 check "rerun with -q prints nothing" bash -c "[ -z \"\$('$bin' demo --quick --out '$tmp/b' -q)\" ]"
-for f in fig4a fig4b fig4c fig5a fig5b fig5c fig5d fig5e fig5j; do
+for f in fig4a fig4b fig4c fig5a fig5b fig5c fig5d fig5e fig5j comm_office; do
   check "$f.png identical on a rerun" cmp -s "$tmp/a/$f.png" "$tmp/b/$f.png"
 done
 check "table identical apart from wall times" bash -c "diff <(cut -d, -f1-7 '$tmp/a/fig4_table.csv') <(cut -d, -f1-7 '$tmp/b/fig4_table.csv')"

@@ -7,6 +7,7 @@
 #include "discoverage/io/atomic_file.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/file_stream.hpp"
+#include "discoverage/io/read_file.hpp"
 #include "discoverage/io/run_output.hpp"
 #include "test_maps.hpp"
 
@@ -56,6 +57,35 @@ TEST(RunReader, ReadsBackWhatARunWrote) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("trajectories.csv"), std::string::npos) << e.what();
   }
+  fs::remove_all(dir);
+}
+
+TEST(RunReader, ReadsALimitedRunWithItsCommunicationColumns) {
+  const TruthMap truth = test::drawTruth({"##########", "#........#", "#...##...#", "#........#", "##########"}, 0.1);
+  SimConfig c;
+  c.sensor_range = 0.3;
+  c.robot_radius = 0.0;
+  c.comm.model = CommModel::Limited;
+  c.comm.range = 0.4;
+  auto b = makeStrategy("discoverage", {});
+  Simulation sim(truth, c, {{0.15, 0.15}, {0.85, 0.35}}, std::move(b).value());
+  sim.run();
+  const fs::path dir = freshDir("run_reader_limited");
+  writeRunOutputs(dir, sim, {"some/map.txt", 0.0});
+  const RunOutputs r = loadRunOutputs(dir);
+  EXPECT_EQ(r.config.comm, sim.config().comm);
+  ASSERT_EQ(r.metrics.size(), sim.history().size());
+  EXPECT_EQ(r.metrics.back().explored_m2, sim.history().back().explored_m2);
+  EXPECT_EQ(r.metrics.back().path_length_m, sim.history().back().path_length_m);
+  // The communication columns belong to limited runs: an ideal summary with them is refused.
+  const std::string summary = readFileText(dir / "summary.json");
+  const std::string metrics = readFileText(dir / "metrics.csv");
+  const std::string trajectories = readFileText(dir / "trajectories.csv");
+  std::string ideal = summary;
+  const auto at = ideal.find("\"limited\"");
+  ASSERT_NE(at, std::string::npos);
+  ideal.replace(at, 9, "\"ideal\"");
+  EXPECT_THROW(parseRunOutputs(ideal, metrics, trajectories, dir), InputError);
   fs::remove_all(dir);
 }
 

@@ -26,6 +26,9 @@ struct RunInfo {
 int iterationsTo(const Simulation& sim, double fraction);
 
 std::string metricsCsv(const Simulation& sim);
+/// The first line of metricsCsv (no newline) for a run of `robots` robots under `model`: the
+/// communication columns only under CommModel::Limited.
+std::string metricsCsvHeader(CommModel model, int robots);
 std::string trajectoriesCsv(const Simulation& sim);
 /// summary.json text (pretty-printed JSON).
 std::string summaryJson(const Simulation& sim, const RunInfo& info);
