@@ -317,7 +317,9 @@ std::function<int()> addRenderCommand(CLI::App& app) {
       "render",
       "Redraw the pictures of a finished run from its output directory without running it again:\n"
       "map.<format> and progress.<format>. The belief is rebuilt by sensing again along trajectories.csv\n"
-      "on the map recorded in summary.json.");
+      "on the map recorded in summary.json. For a run with --comm limited, --own-map, --links and --heard\n"
+      "draw a robot's own map, the communication links and the last heard positions (its exchanges are\n"
+      "replayed too).");
   cmd->add_option("run_dir", o->run_dir, "Output directory of a run (summary.json, metrics.csv, trajectories.csv)")
       ->required()
       ->check(CLI::ExistingDirectory);
