@@ -8,8 +8,9 @@
 namespace dc {
 namespace {
 
-TEST(Replay, RebuildsTheBeliefAndFieldsOfARun) {
-  const TruthMap truth = test::drawTruth(
+// Two rooms joined by a door and a gap, 20 x 8 cells of 0.1 m.
+TruthMap twoRooms() {
+  return test::drawTruth(
       {
           "####################",
           "#........#.........#",
@@ -21,6 +22,10 @@ TEST(Replay, RebuildsTheBeliefAndFieldsOfARun) {
           "####################",
       },
       0.1);
+}
+
+TEST(Replay, RebuildsTheBeliefAndFieldsOfARun) {
+  const TruthMap truth = twoRooms();
   SimConfig c;
   c.sensor_range = 0.4;
   c.robot_radius = 0.05;
@@ -48,18 +53,7 @@ TEST(Replay, RebuildsTheBeliefAndFieldsOfARun) {
 }
 
 TEST(Replay, RebuildsEachRobotsKnowledgeOfALimitedRun) {
-  const TruthMap truth = test::drawTruth(
-      {
-          "####################",
-          "#........#.........#",
-          "#........#....##...#",
-          "#..................#",
-          "####.#####.........#",
-          "#........#.........#",
-          "#..................#",
-          "####################",
-      },
-      0.1);
+  const TruthMap truth = twoRooms();
   SimConfig c;
   c.sensor_range = 0.4;
   c.robot_radius = 0.05;
