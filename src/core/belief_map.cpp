@@ -38,7 +38,6 @@ BeliefMap::BeliefMap(const GridGeometry& geometry, double inflation_radius)
       unknown_neighbours_(geometry.width, geometry.height, 0),
       traversable_(geometry.width, geometry.height, 0),
       inflated_(geometry.width, geometry.height, 0),
-      frontier_pos_(static_cast<std::size_t>(geometry.cellCount()), -1),
       frontier_mask_(geometry.width, geometry.height, 0),
       inflation_offsets_(diskOffsets(inflation_radius, geometry.resolution)) {
   assert(geometry.width >= 0 && geometry.height >= 0 && geometry.resolution > 0.0);
@@ -75,18 +74,18 @@ bool BeliefMap::hasOpenUnknownNeighbour(int index) const {
 void BeliefMap::updateFrontier(int index) {
   const bool should = knowledge_[index] == Knowledge::Free && unknown_neighbours_[index] > 0 &&
                       hasOpenUnknownNeighbour(index);
-  int& pos = frontier_pos_[static_cast<std::size_t>(index)];
-  if (should == (pos >= 0)) return;
+  if (should == (frontier_mask_[index] != 0)) return;
   frontier_mask_[index] = should ? 1 : 0;
   if (should) {
-    pos = static_cast<int>(frontier_list_.size());
+    frontier_pos_.set(index, static_cast<int>(frontier_list_.size()));
     frontier_list_.push_back(index);
   } else {
+    const int pos = frontier_pos_.find(index);
     const int last = frontier_list_.back();
     frontier_list_[static_cast<std::size_t>(pos)] = last;
-    frontier_pos_[static_cast<std::size_t>(last)] = pos;
+    if (last != index) frontier_pos_.set(last, pos);
+    frontier_pos_.erase(index);
     frontier_list_.pop_back();
-    pos = -1;  // `pos` still refers to index's slot: last may equal index
   }
   changed_box_.extend(geometry_.cellOf(index));
 }
@@ -129,7 +128,7 @@ bool BeliefMap::observe(int index, Knowledge k) {
     // A neighbour can only stop being a frontier: when its last unknown neighbour goes, or when
     // a new obstacle closes the corner in front of its last open diagonal unknown neighbour.
     --unknown_neighbours_[j];
-    if (frontier_pos_[static_cast<std::size_t>(j)] >= 0) updateFrontier(j);
+    if (frontier_mask_[j] != 0) updateFrontier(j);
   }
 
   if (k == Knowledge::Free) {
@@ -145,7 +144,7 @@ bool BeliefMap::observe(int index, Knowledge k) {
 
 std::size_t BeliefMap::memoryBytes() const {
   return knowledge_.capacityBytes() + unknown_neighbours_.capacityBytes() +
-         traversable_.capacityBytes() + inflated_.capacityBytes() + capacityBytes(frontier_pos_) +
+         traversable_.capacityBytes() + inflated_.capacityBytes() + frontier_pos_.memoryBytes() +
          frontier_mask_.capacityBytes() + capacityBytes(frontier_list_) +
          capacityBytes(inflation_offsets_) + capacityBytes(changed_cells_);
 }
@@ -153,8 +152,9 @@ std::size_t BeliefMap::memoryBytes() const {
 std::size_t BeliefMap::estimateMemoryBytes(const GridGeometry& geometry,
                                            std::size_t changes_per_round) {
   const auto n = static_cast<std::size_t>(geometry.cellCount());
-  const std::size_t grids = n * (sizeof(Knowledge) + 4 * sizeof(std::uint8_t) + sizeof(int));
-  const std::size_t frontier = 2 * (n / 16 + 1) * sizeof(int);
+  const std::size_t grids = n * (sizeof(Knowledge) + 4 * sizeof(std::uint8_t));
+  const std::size_t frontier =
+      2 * (n / 16 + 1) * sizeof(int) + CellPositions::estimateMemoryBytes(n / 16 + 1);
   const std::size_t changes = 2 * std::min(n, changes_per_round) * sizeof(int);
   return grids + frontier + changes;
 }

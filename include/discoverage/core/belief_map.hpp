@@ -6,8 +6,9 @@
 // Knowledge is monotone: a cell goes from Unknown to Free or Obstacle once and never changes again
 // (the first observation wins). Every derived structure relies on this and is updated locally:
 //  * Frontiers: each cell keeps the number of its in-map 8-neighbours that are still Unknown, so a
-//    change re-evaluates only the 3x3 neighbourhood, in O(1) per cell. The frontier list has an
-//    index-of-position array for O(1) membership and O(1) swap-with-last removal.
+//    change re-evaluates only the 3x3 neighbourhood, in O(1) per cell. Membership is a 0/1 mask;
+//    the frontier list's positions sit in a hash table sized by the frontier (CellPositions), for
+//    O(1) swap-with-last removal without a 4-byte index per cell.
 //    A diagonal Unknown neighbour counts only when the two cells beside the diagonal step are not
 //    both known obstacles (the same no-corner-cutting rule as motion and line of sight): the cell
 //    in the corner of two walls can never be seen (every sight line to it touches a wall square),
@@ -21,6 +22,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "discoverage/core/cell_positions.hpp"
 #include "discoverage/core/cell_state.hpp"
 #include "discoverage/core/grid.hpp"
 
@@ -59,7 +61,7 @@ struct CellBox {
 std::vector<Cell> diskOffsets(double radius, double resolution);
 
 /// A team's shared knowledge of the environment with incremental frontiers and traversability.
-/// Memory: 9 bytes per cell plus the frontier and change lists (memoryBytes). Not thread-safe for
+/// Memory: 5 bytes per cell plus the frontier and change lists (memoryBytes). Not thread-safe for
 /// concurrent writes.
 class BeliefMap {
  public:
@@ -79,7 +81,7 @@ class BeliefMap {
   /// Frontier = known-free cell with at least one Unknown cell among its 8 neighbours (cells outside
   /// the map do not count as unknown; a diagonal neighbour only when the two cells beside that
   /// diagonal are not both known obstacles, see above). O(1).
-  bool isFrontier(int index) const { return frontier_pos_[static_cast<std::size_t>(index)] >= 0; }
+  bool isFrontier(int index) const { return frontier_mask_[index] != 0; }
   /// Indices of all frontier cells, without duplicates. Order is deterministic (depends only on the
   /// sequence of observe calls); a removal moves the last element into the removed slot.
   const std::vector<int>& frontierCells() const { return frontier_list_; }
@@ -142,7 +144,7 @@ class BeliefMap {
   Grid<std::uint8_t> unknown_neighbours_;
   Grid<std::uint8_t> traversable_;
   Grid<std::uint8_t> inflated_;
-  std::vector<int> frontier_pos_;  // position in frontier_list_, or -1
+  CellPositions frontier_pos_;  // position in frontier_list_ of each frontier cell
   Grid<std::uint8_t> frontier_mask_;
   std::vector<int> frontier_list_;
   std::vector<Cell> inflation_offsets_;
