@@ -367,18 +367,17 @@ void restoreKeysAfter(const SearchResult& found, std::span<const int> settled, Q
   }
 }
 
-// The field's settle order: the search's, in grid indices. Unpadding after the search (rather
-// than the search also writing grid indices) saves a grid-sized buffer, 4 bytes per cell, at the
-// cost of one sequential pass over the settled cells, which the copy it replaces made anyway.
-void unpadOrder(std::span<const int> settled, bool vector_unpack, const Padding& pad,
-                std::vector<int>& order) {
-  order.resize(settled.size());
+// The field's settle order in grid indices, from the search's padded indices in the same buffer:
+// the search writes its order into the field's (whose previous contents prepareField has used by
+// then), which saves a grid-sized buffer, 4 bytes per cell, for one sequential pass over the
+// settled cells.
+void unpadOrder(std::span<int> order, bool vector_unpack, const Padding& pad) {
   std::size_t first = 0;
 #if DC_GEODESIC_VECTOR_KERNELS
-  if (vector_unpack) first = avx512::unpadAll(pad, settled.data(), settled.size(), order.data());
+  if (vector_unpack) first = avx512::unpadAll(pad, order.data(), order.size(), order.data());
 #endif
   (void)vector_unpack;
-  for (std::size_t i = first; i < settled.size(); ++i) order[i] = unpad(pad, settled[i]);
+  for (std::size_t i = first; i < order.size(); ++i) order[i] = unpad(pad, order[i]);
 }
 
 // After a search that left the field in the keys: one pass writes the field and restores every
@@ -406,8 +405,8 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
 
   Queue q = emptyQueue(scratch.buckets);
   seed(keys, q, pad, geometry, sources);
-  if (scratch.settle_order.size() < n) scratch.settle_order.resize(n);
-  int* order = scratch.settle_order.data();
+  out.order.resize(n);  // leaves the cells unwritten (DefaultInitAllocator)
+  int* order = out.order.data();
   const auto res = static_cast<float>(geometry.resolution);
   const FieldWriter writer{unpacker(w, res, ~std::uint32_t{0}), out.distance.data(),
                            out.owner.data(), out.parent.data()};
@@ -421,8 +420,8 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   } else {
     unpackField(found, vector_unpack, keys, pad, h, res, out);
   }
-  out.order.reserve(n);  // once: the order never needs more, and never reallocates again
-  unpadOrder(settled, vector_unpack, pad, out.order);
+  out.order.resize(found.settled);
+  unpadOrder(out.order, vector_unpack, pad);
   if (rule.flags != nullptr) clearTargetFlags(stop, pad, scratch);
   out.complete = found.stop_bucket < 0;
   out.reach = out.complete ? kInf : static_cast<float>(found.stop_bucket) * res;
@@ -610,7 +609,7 @@ std::size_t estimateFieldBytes(const GridGeometry& geometry) {
 std::size_t GeodesicScratch::memoryBytes() const {
   const Buffers& b = buffers_;
   std::size_t bytes = capacityBytes(b.settled) + capacityBytes(b.keys) +
-                      capacityBytes(b.keys_mask) + capacityBytes(b.settle_order) +
+                      capacityBytes(b.keys_mask) +
                       capacityBytes(b.target_flags) +
                       capacityBytes(b.nearest_target) + capacityBytes(b.source_cells) +
                       capacityBytes(b.heap) + b.blocking.capacityBytes();
@@ -628,7 +627,7 @@ std::size_t GeodesicScratch::estimateMemoryBytes(const GridGeometry& geometry, D
     return 3 * n + n * sizeof(Buffers::HeapEntry);
   }
   const std::size_t bucket = std::max<std::size_t>(16 * (w + h), 1024);
-  return padded * (sizeof(std::uint64_t) + 1) + n * (1 + sizeof(int)) +
+  return padded * (sizeof(std::uint64_t) + 1) + n +
          4 * bucket * sizeof(std::int32_t);
 }
 

@@ -58,7 +58,9 @@ struct GeodesicField {
   /// Reached cells in the order they were settled. Every cell appears after its parent.
   /// AnyAngle: distances are non-decreasing. Octile: non-decreasing up to one bucket width, i.e.
   /// distance[order[i]] < distance[order[j]] + res for i < j (cells inside a bucket are unsorted).
-  std::vector<int> order;
+  /// Its storage, reserved for every cell, is also the Octile search's working order (the
+  /// allocator leaves the part beyond size() unwritten, so a small field touches little of it).
+  std::vector<int, DefaultInitAllocator<int>> order;
   DistanceMode mode = DistanceMode::Octile;  ///< the mode that produced the field
   GridGeometry geometry;                     ///< the geometry it was computed on
   /// False when a GeodesicStop ended the search early: then only the cells at distance < `reach`
@@ -133,7 +135,6 @@ struct GeodesicScratch {
     std::vector<std::uint8_t> keys_mask;
     int keys_width = 0;   // Octile: grid size `keys` was built for
     int keys_height = 0;
-    std::vector<int> settle_order;  // Octile: settle order being built (padded indices), grid-sized
     std::vector<std::uint8_t> target_flags;  // GeodesicStop targets, padded layout (Octile) or plain
     std::vector<float> nearest_target;       // GeodesicStop: per source, nearest target so far
     std::vector<int> source_cells;           // GeodesicStop: per source, the cell containing it

@@ -15,7 +15,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "discoverage/core/geometry.hpp"
@@ -24,10 +28,32 @@
 namespace dc {
 
 /// Bytes of heap storage a vector holds (capacity x element size).
-template <class T>
-std::size_t capacityBytes(const std::vector<T>& v) {
+template <class T, class Allocator>
+std::size_t capacityBytes(const std::vector<T, Allocator>& v) {
   return v.capacity() * sizeof(T);
 }
+
+/// std::allocator whose elements made without a value are default-initialised, so that resize()
+/// of a vector of trivial values leaves the new elements unwritten (and their pages untouched)
+/// instead of zeroing them: for buffers that are sized once and then written by their users.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
 
 /// Dense 2-D array of T, width x height cells, row-major with row 0 at the bottom.
 template <class T>
