@@ -13,14 +13,15 @@
 
 #include "discoverage/core/direction_field.hpp"
 #include "discoverage/render/colours.hpp"
+#include "discoverage/render/scenes.hpp"
 
 namespace dc::studio {
 
 namespace {
 
 constexpr std::array<std::string_view, kLayerCount> kNames{
-    "truth",    "frontiers", "partition", "disks",     "trajectories",
-    "headings", "distance",  "star",      "directions"};
+    "truth",    "frontiers", "partition", "disks",   "trajectories", "headings",
+    "distance", "star",      "directions", "own-map", "links",        "heard"};
 constexpr std::array<std::string_view, kLayerCount> kTitles{
     "Ground truth (instead of belief)",
     "Frontier cells per robot",
@@ -30,18 +31,22 @@ constexpr std::array<std::string_view, kLayerCount> kTitles{
     "Headings and goal points",
     "Selected robot: geodesic distance",
     "Selected robot: transformed frontier T_p(q)",
-    "Selected robot: first-segment directions"};
+    "Selected robot: first-segment directions",
+    "Selected robot: own map (limited communication)",
+    "Communication links",
+    "Selected robot: last heard positions"};
 
 // Everything a scene points to, kept alive while it is drawn.
 struct SceneData {
   std::vector<RobotState> starts;
   std::optional<TeamView> view;
+  render::CommMarks comm;
   render::MapScene scene;
   render::MapStyle style;
 };
 
-void buildScene(Document& doc, const LayerSet& layers, bool want_view, int max_image_px,
-                SceneData& d) {
+void buildScene(Document& doc, const LayerSet& layers, int selected, bool want_view,
+                int max_image_px, SceneData& d) {
   Simulation* sim = doc.simulation();
   const SimConfig& c = sim ? sim->config() : doc.scenario().config;
   if (sim && want_view) d.view.emplace(sim->currentView());
@@ -72,6 +77,17 @@ void buildScene(Document& doc, const LayerSet& layers, bool want_view, int max_i
   d.style.partition = layers[Layer::Partition];
   d.style.trajectories = layers[Layer::Trajectories];
   d.style.sensing_disks = layers[Layer::Disks];
+  // Limited communication: what the team knows, as `discoverage render --own-map/--links/--heard`.
+  const TeamKnowledge* knowledge = sim ? sim->knowledge() : nullptr;
+  if (!knowledge) return;
+  const bool own = selected >= 0 && selected < knowledge->robotCount();
+  d.comm = render::commMarks(*knowledge, own && layers[Layer::Heard] ? selected : -1);
+  if (layers[Layer::Links]) d.scene.links = d.comm.links;
+  d.scene.heard = d.comm.heard;
+  if (own && layers[Layer::OwnMap] && !layers[Layer::Truth]) {
+    d.scene.belief = &knowledge->map(selected);
+    d.scene.owner = nullptr;  // the union's partition, not the robot's
+  }
 }
 
 QImage toQImage(const render::Raster& r) {
@@ -142,7 +158,7 @@ void viewScene(Document& doc, const LayerSet& layers, int selected, int max_imag
   const bool stepped_fields = !exact && sim && sim->iteration() > 0;
   const bool want_view =
       sel_layers || (!stepped_fields && (layers[Layer::Partition] || layers[Layer::Frontiers]));
-  buildScene(doc, layers, want_view, max_image_px, d);
+  buildScene(doc, layers, selected, want_view, max_image_px, d);
 }
 }  // namespace
 

@@ -19,7 +19,7 @@
 
 namespace dc::studio {
 
-/// The layers, each a toggle. Number key k+1 toggles layer k.
+/// The layers, each a toggle. Number key k+1 toggles layer k (k < 9), key 0 layer 9.
 enum class Layer : std::uint8_t {
   Truth,          ///< draw the ground truth instead of the team's belief
   Frontiers,      ///< each robot's reachable frontier cells marked in its colour
@@ -30,19 +30,25 @@ enum class Layer : std::uint8_t {
   Distance,       ///< selected robot: geodesic distance over its Voronoi cell (heat map)
   StarTransform,  ///< selected robot: T_p(q) of its frontier cells with the segments from q
   Directions,     ///< selected robot: first-segment directions e(p, q), decimated arrows
+  OwnMap,         ///< limited communication: the selected robot's own map instead of the union
+  Links,          ///< limited communication: the links in range now
+  Heard,          ///< limited communication: where the selected robot last heard the others
 };
-inline constexpr int kLayerCount = 9;
+inline constexpr int kLayerCount = 12;
 
 /// Short name of a layer ("truth", "frontiers", "partition", "disks", "trajectories", "headings",
-/// "distance", "star", "directions"): the --layers names of the headless mode.
+/// "distance", "star", "directions", "own-map", "links", "heard"): the --layers names of the
+/// headless mode.
 std::string_view layerName(Layer layer);
 /// Display name for menus.
 std::string_view layerTitle(Layer layer);
 std::optional<Layer> parseLayer(std::string_view name);
 
 struct LayerSet {
-  /// Default: frontiers, partition, disks, trajectories and headings on.
-  std::array<bool, kLayerCount> on{false, true, true, true, true, true, false, false, false};
+  /// Default: frontiers, partition, disks, trajectories, headings, links and last heard positions
+  /// on (the last two draw nothing without limited communication).
+  std::array<bool, kLayerCount> on{false, true, true, true, true, true, false, false, false,
+                                   false, true, true};
   bool operator[](Layer l) const { return on[static_cast<std::size_t>(l)]; }
   void set(Layer l, bool value) { on[static_cast<std::size_t>(l)] = value; }
 };
@@ -59,7 +65,9 @@ struct Frame {
 };
 
 /// Renders the document's current state. `selected_robot` (or -1) picks the robot of the
-/// Distance, StarTransform and Directions layers. The map area's longer side is at most
+/// Distance, StarTransform, Directions, OwnMap and Heard layers. With the OwnMap layer (limited
+/// communication and a selected robot) the map is that robot's own and the partition tint is
+/// left out, as `discoverage render --own-map` draws it. The map area's longer side is at most
 /// `max_image_px` [px]. With a simulation and `exact`, the partition, the frontiers and the
 /// selected-robot layers use the complete fields of the current positions
 /// (Simulation::currentView), as `discoverage render` does; without `exact` (while playing), the

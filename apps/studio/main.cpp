@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption layers("layers",
                                   "layers to show, comma separated (replaces the default set): "
                                   "truth, frontiers, partition, disks, trajectories, headings, "
-                                  "distance, star, directions",
+                                  "distance, star, directions, own-map, links, heard",
                                   "LIST");
   const QCommandLineOption robot("select-robot",
                                  "select robot K (1-based) for the selected-robot layers", "K");

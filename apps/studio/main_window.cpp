@@ -194,7 +194,8 @@ void MainWindow::buildActions() {
     QAction* a = view->addAction(qs(layerTitle(layer)));
     a->setCheckable(true);
     a->setChecked(layers_[layer]);
-    a->setShortcut(QKeySequence(Qt::Key_1 + i));
+    if (i < 9) a->setShortcut(QKeySequence(Qt::Key_1 + i));  // 1..9, then 0; the rest by menu
+    if (i == 9) a->setShortcut(QKeySequence(Qt::Key_0));
     connect(a, &QAction::toggled, this, [this, layer](bool on) {
       layers_.set(layer, on);
       refresh();

@@ -477,6 +477,44 @@ class StudioTest : public QObject {
     QCOMPARE(window.selectedRobot(), 0);
   }
 
+  // Limited communication: the selected robot's own map, the links in range and its last heard
+  // positions are layers. Out of range from the start, a robot's own map lacks what the others
+  // saw: more unknown cells than the union; in range, the links are drawn in their colour.
+  void limitedCommunicationLayers() {
+    MainWindow window;
+    window.setErrorHandler([](const QString& m) { QFAIL(qPrintable(m)); });
+    window.resize(1200, 800);
+    QVERIFY(window.openPath(q(kOffice)));
+    Document& doc = window.document();
+    doc.setKey("robots.count", "3");
+    doc.setKey("comm.model", "limited");
+    doc.setKey("comm.range", "0.05");
+    window.resetSimulation();
+    QVERIFY(doc.simulation() != nullptr && doc.simulation()->knowledge() != nullptr);
+    window.stepNow(80);
+    window.selectRobot(0);
+    for (int i = 0; i < kLayerCount; ++i) window.setLayer(static_cast<Layer>(i), false);
+    const Frame unionFrame = window.currentFrame();
+    const int union_unknown =
+        countPixels(unionFrame.image, render::colours::kUnknown, mapArea(unionFrame));
+    window.setLayer(Layer::OwnMap, true);
+    const Frame own = window.currentFrame();
+    QVERIFY(countPixels(own.image, render::colours::kUnknown, mapArea(own)) > union_unknown);
+    window.setLayer(Layer::Heard, true);
+    QVERIFY(!window.currentFrame().image.isNull());
+
+    doc.setKey("comm.range", "inf");
+    window.resetSimulation();
+    window.stepNow(20);
+    window.setLayer(Layer::Links, false);
+    QCOMPARE(countPixels(window.currentFrame().image, render::colours::kLink,
+                         mapArea(window.currentFrame())),
+             0);
+    window.setLayer(Layer::Links, true);
+    QVERIFY(countPixels(window.currentFrame().image, render::colours::kLink,
+                        mapArea(window.currentFrame())) > 10);
+  }
+
   // Step N runs on the timer: the event loop turns while it steps, and it stops after N iterations
   // with the state of N synchronous steps.
   void stepNRunsOnTheTimer() {
