@@ -181,10 +181,7 @@ void officeCommunication(const DemoOptions& o, const Writer& write, render::Imag
       replayKnowledge(sim.truth(), sim.config(), sim.trajectory(), robots, mid);
   const render::CommMarks marks = render::commMarks(*knowledge, 0);
   render::MapScene scene = render::replayedScene(state, sim);
-  scene.belief = &knowledge->map(0);
-  scene.owner = nullptr;  // the union's partition, not robot 1's
-  scene.links = marks.links;
-  scene.heard = marks.heard;
+  render::showCommunication(scene, *knowledge, marks, 0, true);  // robot 1's own map
   render::MapStyle style;
   style.sensing_disks = false;
   style.title = "Limited communication (3 m, line of sight, relay): robot 1's own map, iteration " +

@@ -249,13 +249,7 @@ int executeRender(const RenderOptions& o) {
     knowledge = replayKnowledge(truth, run.config, run.trajectory, run.robot_count, state.iteration);
     const int viewer = o.own_map >= 0 ? o.own_map : o.robot;
     marks = render::commMarks(*knowledge, o.heard ? viewer : -1);
-    if (o.links) scene.links = marks.links;
-    scene.heard = marks.heard;
-    if (o.own_map >= 0) {
-      // The union's partition is not the robot's: its own one is computed on what it knows.
-      scene.belief = &knowledge->map(o.own_map);
-      scene.owner = nullptr;
-    }
+    render::showCommunication(scene, *knowledge, marks, o.own_map, o.links);
   }
   const std::span<const IterationMetrics> metrics(run.metrics.data(), static_cast<std::size_t>(state.iteration) + 1);
   std::string wrote = writeMapAndProgress(out, format, scene, metrics, run.config.strategy);

@@ -82,12 +82,8 @@ void buildScene(Document& doc, const LayerSet& layers, int selected, bool want_v
   if (!knowledge) return;
   const bool own = selected >= 0 && selected < knowledge->robotCount();
   d.comm = render::commMarks(*knowledge, own && layers[Layer::Heard] ? selected : -1);
-  if (layers[Layer::Links]) d.scene.links = d.comm.links;
-  d.scene.heard = d.comm.heard;
-  if (own && layers[Layer::OwnMap] && !layers[Layer::Truth]) {
-    d.scene.belief = &knowledge->map(selected);
-    d.scene.owner = nullptr;  // the union's partition, not the robot's
-  }
+  const bool own_map = own && layers[Layer::OwnMap] && !layers[Layer::Truth];
+  render::showCommunication(d.scene, *knowledge, d.comm, own_map ? selected : -1, layers[Layer::Links]);
 }
 
 QImage toQImage(const render::Raster& r) {

@@ -54,4 +54,14 @@ CommMarks commMarks(const TeamKnowledge& knowledge, int robot) {
   return marks;
 }
 
+void showCommunication(MapScene& scene, const TeamKnowledge& knowledge, const CommMarks& marks,
+                       int own_map, bool links) {
+  assert(own_map < knowledge.robotCount());
+  if (links) scene.links = marks.links;
+  scene.heard = marks.heard;
+  if (own_map < 0) return;
+  scene.belief = &knowledge.map(own_map);
+  scene.owner = nullptr;
+}
+
 }  // namespace dc::render

@@ -32,4 +32,11 @@ struct CommMarks {
 };
 CommMarks commMarks(const TeamKnowledge& knowledge, int robot);
 
+/// Points `scene` at a limited run's communication: `marks`' links (when `links`) and last heard
+/// positions, and for `own_map` >= 0 that robot's own map instead of the union, without the
+/// partition tint (the union's partition is not the robot's). `knowledge` and `marks` must
+/// outlive the scene. Contract: own_map < knowledge.robotCount().
+void showCommunication(MapScene& scene, const TeamKnowledge& knowledge, const CommMarks& marks,
+                       int own_map, bool links);
+
 }  // namespace dc::render
