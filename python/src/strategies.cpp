@@ -48,7 +48,7 @@ class PythonStrategy final : public dc::Strategy {
   std::string_view name() const override { return name_; }
   std::span<const dc::ParameterSpec> parameters() const override { return specs_; }
   dc::ParameterValues parameterValues() const override { return values_; }
-  dc::FieldDemand fieldDemand(const dc::GridGeometry&) const override { return demand_; }
+  dc::FieldDemand fieldDemand(const dc::GridGeometry&, int) const override { return demand_; }
 
   void decide(const dc::TeamView& view, std::span<dc::Decision> decisions) override {
     const int n = view.robotCount();

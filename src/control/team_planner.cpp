@@ -75,7 +75,7 @@ void TeamPlanner::computeFields(const BeliefMap& belief, std::span<const Vec2> p
   stageEnded(PlannerStage::Masks);
   GeodesicStop stop;
   if (bounded) {
-    const FieldDemand demand = strategy.fieldDemand(geo);
+    const FieldDemand demand = strategy.fieldDemand(geo, static_cast<int>(positions_.size()));
     if (demand.factor > 0.0) stop = {frontier, demand.factor, demand.margin};
   }
   computeGeodesicField(traversable_, geo, positions_, settings_.distance_mode, field_,

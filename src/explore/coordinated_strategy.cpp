@@ -43,7 +43,7 @@ void CoordinatedStrategy::computeRobotFields(const TeamView& view) {
   }
 }
 
-void CoordinatedStrategy::computeCosts(const TeamView& view) {
+double CoordinatedStrategy::computeCosts(const TeamView& view) {
   const GridGeometry& geo = view.geometry;
   // The partition groups cells by Voronoi owner; one global index order makes the tie rule
   // independent of the partition.
@@ -67,10 +67,22 @@ void CoordinatedStrategy::computeCosts(const TeamView& view) {
       longest = std::max(longest, d);
     }
   }
-  if (longest <= 0.0) return;
-  const double inv = 1.0 / longest;
-  for (double& c : cost_)
-    if (c != kInf) c *= inv;
+  return longest;
+}
+
+void CoordinatedStrategy::assignNearest(double longest) {
+  assignments_.clear();
+  std::size_t best = targets_.size();
+  double best_d = kInf;
+  // Strict <: the lowest cell index on ties, as in assignGreedily.
+  for (std::size_t k = 0; k < targets_.size(); ++k) {
+    if (cost_[k] < best_d) {
+      best_d = cost_[k];
+      best = k;
+    }
+  }
+  if (best == targets_.size()) return;
+  assignments_.push_back({0, targets_[best], 1.0 - beta_ * (best_d / longest)});
 }
 
 void CoordinatedStrategy::assignGreedily(double range) {
@@ -115,9 +127,18 @@ void CoordinatedStrategy::decide(const TeamView& view, std::span<Decision> decis
   assert(range > 0.0 && "TeamView::sensor_range must be set when utility_range is 0");
 
   computeRobotFields(view);
-  computeCosts(view);
-  assigned_.assign(static_cast<std::size_t>(n), 0);
-  assignGreedily(range);
+  const double longest = computeCosts(view);
+  if (n == 1 && beta_ > 0.0) {
+    assignNearest(longest);
+  } else {
+    if (longest > 0.0) {
+      const double inv = 1.0 / longest;
+      for (double& c : cost_)
+        if (c != kInf) c *= inv;
+    }
+    assigned_.assign(static_cast<std::size_t>(n), 0);
+    assignGreedily(range);
+  }
 
   needs_coverage_.assign(static_cast<std::size_t>(n), 1);
   const GridGeometry& geo = view.geometry;

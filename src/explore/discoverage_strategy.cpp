@@ -25,7 +25,7 @@ constexpr double kOctileOverestimate = 1.0825;
 constexpr double kSeedSlack = 4.0;
 }  // namespace
 
-FieldDemand DisCoverageStrategy::fieldDemand(const GridGeometry& geometry) const {
+FieldDemand DisCoverageStrategy::fieldDemand(const GridGeometry& geometry, int /*robot_count*/) const {
   if (nearest_only_) return {1.0, 0.0};
   if (cutoff_ <= 0.0) return {};
   // Weight exp(-d^2 / 2 sigma^2) < cutoff beyond d = k sigma (see the header).

@@ -47,7 +47,7 @@ Grid<std::int32_t> labelComponents(const Grid<std::uint8_t>& mask, std::vector<i
 // of each robot is as far as the field needs to go (with none reachable it covers everything).
 class NearestFrontierDemand final : public Strategy {
  public:
-  FieldDemand fieldDemand(const GridGeometry&) const override { return {1.0, 0.0}; }
+  FieldDemand fieldDemand(const GridGeometry&, int) const override { return {1.0, 0.0}; }
   std::string_view name() const override { return "nearest-frontier"; }
   void decide(const TeamView&, std::span<Decision>) override { assert(false); }
 };

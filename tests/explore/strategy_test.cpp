@@ -112,16 +112,26 @@ TEST(FieldDemand, BoundedFieldsGiveTheSameDecisionsAsCompleteOnes) {
       {"discoverage", {{"weight_cutoff", 1e-3}}},
       {"discoverage-endgame", {}},
       {"discoverage-endgame", {{"remnant_length", 0.5}, {"collect_range", 3.0}}},
-      {"mindist", {}}};
+      {"mindist", {}},
+      {"coordinated", {}},
+      {"coordinated", {{"beta", 3.0}}}};
   for (const auto& [name, overrides] : configs) {
     std::mt19937 rng(19);
     auto strategy = make(name, overrides);
+    const bool coordinated = std::string_view(name) == "coordinated";
     int bounded = 0;
     for (int trial = 0; trial < 60; ++trial) {
+      const int robots = 1 + trial % 3;
       Scene scene =
-          test::randomSensedScene(700u + static_cast<unsigned>(trial), rng, 1 + trial % 3, 120, 90, 1.0, 12);
+          test::randomSensedScene(700u + static_cast<unsigned>(trial), rng, robots, 120, 90, 1.0, 12);
       const auto complete = decide(*strategy, scene);
-      const FieldDemand demand = strategy->fieldDemand(scene.geo);
+      const FieldDemand demand = strategy->fieldDemand(scene.geo, robots);
+      // coordinated bounds a lone robot's field only: a team's costs are normalised by the
+      // largest robot-target distance, which needs every field complete.
+      if (coordinated && robots > 1) {
+        ASSERT_EQ(demand.factor, 0.0) << name;
+        continue;
+      }
       ASSERT_GT(demand.factor, 0.0) << name;
       scene.compute({scene.belief.frontierCells(), demand.factor, demand.margin});
       if (scene.field.complete) continue;
@@ -136,7 +146,8 @@ TEST(FieldDemand, BoundedFieldsGiveTheSameDecisionsAsCompleteOnes) {
         ASSERT_EQ(partial[i].goal_distance, complete[i].goal_distance) << name << " trial " << trial;
       }
     }
-    EXPECT_GT(bounded, 15) << name;  // the comparison is about fields that really were bounded
+    // The comparison is about fields that really were bounded (coordinated: its 20 lone-robot trials).
+    EXPECT_GT(bounded, coordinated ? 8 : 15) << name;
   }
 }
 

@@ -99,8 +99,8 @@ class CountBounded final : public Strategy {
   std::string_view name() const override { return inner_->name(); }
   std::span<const ParameterSpec> parameters() const override { return inner_->parameters(); }
   ParameterValues parameterValues() const override { return inner_->parameterValues(); }
-  FieldDemand fieldDemand(const GridGeometry& geometry) const override {
-    return inner_->fieldDemand(geometry);
+  FieldDemand fieldDemand(const GridGeometry& geometry, int robot_count) const override {
+    return inner_->fieldDemand(geometry, robot_count);
   }
   void decide(const TeamView& view, std::span<Decision> decisions) override {
     if (!view.field.complete) ++count_;

@@ -25,7 +25,9 @@
 // Cost per iteration: one geodesic field and one direction field per robot, O(N * cells), plus
 // the assignment, O(N^2 * T) for N robots and T frontier cells. A lone robot's fields are the
 // view's own (the shared field of one source is its single-source field), so one robot costs no
-// field of its own. T <= cells, so the per-robot fields
+// field of its own; with beta > 0 every utility is 1 for it, the largest U - beta V is at its
+// nearest target whatever D is, so it takes that target by comparing distances and asks for the
+// shared field only out to it (fieldDemand), exactly MinDist's work. T <= cells, so the per-robot fields
 // dominate for the team sizes of interest and the targets are not downsampled.
 // Memory: about 17 bytes per cell per robot, grown once and reused.
 
@@ -64,6 +66,12 @@ class CoordinatedStrategy final : public Strategy {
   ParameterValues parameterValues() const override { return values_; }
   /// Contract (asserted): view.sensor_range > 0 when utility_range is 0.
   void decide(const TeamView& view, std::span<Decision> decisions) override;
+  /// A lone robot with beta > 0 takes its nearest target (every utility is 1), so it needs the
+  /// field only out to there, as MinDist; otherwise the complete field: D normalises every cost
+  /// by the largest robot-target distance, which only the complete fields tell.
+  FieldDemand fieldDemand(const GridGeometry& /*geometry*/, int robot_count) const override {
+    return robot_count == 1 && beta_ > 0.0 ? FieldDemand{1.0, 0.0} : FieldDemand{};
+  }
   /// The per-robot fields, their scratch and the cost table.
   std::size_t memoryBytes() const override;
   /// A geodesic and a direction field per robot (none for a lone robot, which uses the view's),
@@ -81,8 +89,10 @@ class CoordinatedStrategy final : public Strategy {
 
  private:
   void computeRobotFields(const TeamView& view);
-  void computeCosts(const TeamView& view);
+  // Robot-target distances into cost_; returns the largest finite one.
+  double computeCosts(const TeamView& view);
   void assignGreedily(double range);
+  void assignNearest(double longest);
 
   double beta_;
   double utility_range_;  // [m], 0 = sensor range

@@ -67,8 +67,8 @@ class DisCoverageEndgameStrategy final : public Strategy {
   std::span<const ParameterSpec> parameters() const override { return kParameters; }
   ParameterValues parameterValues() const override { return values_; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
-  FieldDemand fieldDemand(const GridGeometry& geometry) const override {
-    return paper_.fieldDemand(geometry);
+  FieldDemand fieldDemand(const GridGeometry& geometry, int robot_count) const override {
+    return paper_.fieldDemand(geometry, robot_count);
   }
 
   /// What decides robot i this iteration (for tests and inspection).

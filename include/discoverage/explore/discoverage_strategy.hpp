@@ -60,7 +60,7 @@ class DisCoverageStrategy final : public Strategy {
   std::span<const ParameterSpec> parameters() const override { return kParameters; }
   ParameterValues parameterValues() const override { return values_; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
-  FieldDemand fieldDemand(const GridGeometry& geometry) const override;
+  FieldDemand fieldDemand(const GridGeometry& geometry, int robot_count) const override;
 
   /// The objective terms of one robot (for plots and tests): one per frontier cell of robot i that
   /// is not its own cell and weighs at least weight_cutoff. When `cells` is given it receives the

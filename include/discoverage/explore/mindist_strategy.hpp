@@ -23,7 +23,9 @@ class MinDistStrategy final : public Strategy {
   ParameterValues parameterValues() const override { return values_; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
   /// Only the nearest frontier matters: the field is needed out to it (exact, no approximation).
-  FieldDemand fieldDemand(const GridGeometry& /*geometry*/) const override { return {1.0, 0.0}; }
+  FieldDemand fieldDemand(const GridGeometry& /*geometry*/, int /*robot_count*/) const override {
+    return {1.0, 0.0};
+  }
 
   /// The nearest frontier cell of robot i by geodesic distance (ties: lowest cell index), leaving
   /// out the robot's own cell (TeamView::isOwnCell); -1 when there is none.

@@ -122,9 +122,12 @@ class Strategy {
   /// The part of the shared field decide() reads; by default all of it. A strategy asking for less
   /// must decide as it would on the complete field, exactly or within a tolerance it documents.
   /// Whenever some robot is not exploring (coverage fallback, idle) after a decision on a bounded
-  /// field, the simulator recomputes the complete field and asks again.
-  virtual FieldDemand fieldDemand(const GridGeometry& geometry) const {
+  /// field, the simulator recomputes the complete field and asks again. `robot_count` is the
+  /// number of robots (field sources) the field is computed for: the whole team, or under limited
+  /// communication the robots a robot's own planner knows of.
+  virtual FieldDemand fieldDemand(const GridGeometry& geometry, int robot_count) const {
     (void)geometry;
+    (void)robot_count;
     return {};
   }
   /// Registry name, e.g. "discoverage".
