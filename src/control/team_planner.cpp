@@ -154,7 +154,7 @@ std::size_t TeamPlanner::estimateMemoryBytes(const GridGeometry& geometry, int r
   const auto robots = static_cast<std::size_t>(std::max(robot_count, 1));
   const std::size_t partition = 2 * (n / 16 + 1) * sizeof(int) + (robots + 1) * sizeof(int);
   const std::size_t per_robot = 2 * (sizeof(int) + sizeof(Vec2) + sizeof(double));
-  return 2 * n + estimateFieldBytes(geometry) + GeodesicScratch::estimateMemoryBytes(geometry, mode) +
+  return 2 * n + estimateFieldBytes(geometry, mode) + GeodesicScratch::estimateMemoryBytes(geometry, mode) +
          estimateDirectionFieldBytes(geometry) + DirectionScratch::estimateMemoryBytes(geometry) +
          partition + robots * per_robot;
 }

@@ -293,17 +293,43 @@ Cell cellContaining(Vec2 p) {
 // 16, 32 and 64 (BM_DirectionField at 1024^2, random blocks with 16 sources).
 constexpr std::size_t kWalkPrefetch = 64;
 
+// Parents of an Octile field, from its move codes: one byte per cell to read instead of four.
+struct MoveParents {
+  const std::uint8_t* move;
+  std::int32_t step[GeodesicField::kReachedByMove + 8];  // offset back to the parent, by code
+
+  explicit MoveParents(const GeodesicField& field) : move(field.parent_move.data()), step{} {
+    for (int k = 0; k < 8; ++k)
+      step[GeodesicField::kReachedByMove + k] =
+          GeodesicField::kGridMoves[k][0] + GeodesicField::kGridMoves[k][1] * field.geometry.width;
+  }
+  std::int32_t operator[](int q) const {
+    const int code = move[q];
+    assert(code < GeodesicField::kReachedByMove + 8);
+    return code < GeodesicField::kReachedByMove ? -1 : q - step[code];
+  }
+  void prefetch(int q) const { __builtin_prefetch(move + q); }
+};
+
+// Parents of an AnyAngle field: its pivots.
+struct PivotParents {
+  const std::int32_t* pivot;
+  std::int32_t operator[](int q) const { return pivot[q]; }
+  void prefetch(int q) const { __builtin_prefetch(pivot + q); }
+};
+
 // First corners from visibility and parents, for fields with few hidden cells (many are resolved
 // by resolveInSettleOrder instead): visible cells and seeds are their own first corner, every
 // other reached cell inherits its parent's. One sequential pass settles the first group and finds
 // the rest (none in open rooms), which is reached by its parent chains, each walked up to a
 // resolved cell and written back, so every cell is resolved once.
-void resolveByChains(const GeodesicField& field, const Grid<std::uint8_t>& visible,
-                     Grid<std::int32_t>& first_corner, std::vector<std::int32_t>& chain) {
+template <class Parents>
+void resolveByChains(const GeodesicField& field, const Parents& parent,
+                     const Grid<std::uint8_t>& visible, Grid<std::int32_t>& first_corner,
+                     std::vector<std::int32_t>& chain) {
   constexpr std::int32_t kPending = -2;
   const int n = first_corner.size();
   const std::int32_t* owner = field.owner.data();
-  const std::int32_t* parent = field.parent.data();
   const std::uint8_t* vis = visible.data();
   std::int32_t* fc = first_corner.data();
   std::size_t pending = 0;
@@ -349,9 +375,10 @@ void resolveByChains(const GeodesicField& field, const Grid<std::uint8_t>& visib
 }
 
 // The same result in the field's settle order, where every parent comes before its children.
-void resolveInSettleOrder(const GeodesicField& field, const Grid<std::uint8_t>& visible,
-                          Grid<std::int32_t>& first_corner, bool prefetch) {
-  const std::int32_t* parent = field.parent.data();
+template <class Parents>
+void resolveInSettleOrder(const GeodesicField& field, const Parents& parent,
+                          const Grid<std::uint8_t>& visible, Grid<std::int32_t>& first_corner,
+                          bool prefetch) {
   const std::uint8_t* vis = visible.data();
   std::int32_t* fc = first_corner.data();
   const int* order = field.order.data();
@@ -367,7 +394,7 @@ void resolveInSettleOrder(const GeodesicField& field, const Grid<std::uint8_t>& 
   for (std::size_t i = 0; i < count; ++i) {
     const int ahead = order[std::min(i + kWalkPrefetch, count - 1)];
     __builtin_prefetch(fc + ahead, 1);
-    __builtin_prefetch(parent + ahead);
+    parent.prefetch(ahead);
     __builtin_prefetch(vis + ahead);
     resolve(order[i]);
   }
@@ -477,11 +504,19 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   const bool settle_order =
       field.order.size() < sparse_limit || cells <= detail::kCachedGridCells ||
       examined * kSettleWalkShare < (kSettleWalkShare - 1) * field.order.size();
-  if (settle_order) {
-    if (stale_corners) std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
-    resolveInSettleOrder(field, out.visible, out.first_corner, cells > detail::kCachedGridCells);
+  auto resolve = [&](const auto& parents) {
+    if (settle_order) {
+      if (stale_corners) std::fill(out.first_corner.begin(), out.first_corner.end(), -1);
+      resolveInSettleOrder(field, parents, out.visible, out.first_corner,
+                           cells > detail::kCachedGridCells);
+    } else {
+      resolveByChains(field, parents, out.visible, out.first_corner, scratch.chain);
+    }
+  };
+  if (field.mode == DistanceMode::AnyAngle) {
+    resolve(PivotParents{field.pivot.data()});
   } else {
-    resolveByChains(field, out.visible, out.first_corner, scratch.chain);
+    resolve(MoveParents(field));
   }
   // The next call clears few reached cells one by one, and many by fills.
   out.many_reached = field.order.size() >= sparse_limit;

@@ -43,6 +43,15 @@ struct Offset {
 constexpr Offset kNeighbours[8] = {{1, 0, 1.0f},    {-1, 0, 1.0f},   {0, 1, 1.0f},
                                    {0, -1, 1.0f},   {1, 1, kSqrt2},  {-1, 1, kSqrt2},
                                    {1, -1, kSqrt2}, {-1, -1, kSqrt2}};
+// The field's parent_move codes name these moves.
+constexpr bool sameMoves() {
+  for (int k = 0; k < 8; ++k)
+    if (kNeighbours[k].dx != GeodesicField::kGridMoves[k][0] ||
+        kNeighbours[k].dy != GeodesicField::kGridMoves[k][1])
+      return false;
+  return true;
+}
+static_assert(sameMoves());
 
 // Internally every distance is in grid units (res = 1) so that bucket indices are exact floors;
 // the field is scaled to metres once at the end.
@@ -52,7 +61,7 @@ struct Search {
   int h;
   float* dist;
   std::int32_t* owner;
-  std::int32_t* parent;
+  std::int32_t* parent;  // the field's pivots
 
   bool free(int x, int y) const {
     return x >= 0 && y >= 0 && x < w && y < h && trav[y * w + x] != 0;
@@ -232,8 +241,8 @@ void restoreKeys(std::uint64_t* keys, std::span<const int> cells) {
   for (const int u : cells) keys[u] = kUnreached;
 }
 
-Unpacker unpacker(int w, float resolution, std::uint32_t reached_below) {
-  return {{1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1}, resolution, reached_below};
+Unpacker unpacker(float resolution, std::uint32_t reached_below) {
+  return {resolution, reached_below};
 }
 
 // Every cell from the keys, one sequential pass, which also turns every traversable cell's key
@@ -242,18 +251,18 @@ void unpackAll(bool vector_unpack, std::uint64_t* keys, const Padding& pad, int 
                const Unpacker& u, GeodesicField& out) {
   float* dist = out.distance.data();
   std::int32_t* owner = out.owner.data();
-  std::int32_t* parent = out.parent.data();
+  std::uint8_t* parent_move = out.parent_move.data();
   for (int y = 0; y < h; ++y) {
     std::uint64_t* row = keys + paddedIndex(pad, 0, y);
     const int base = y * pad.w;
     int first = 0;
 #if DC_GEODESIC_VECTOR_KERNELS
-    if (vector_unpack) first = avx512::unpackRow(row, pad.w, base, u, dist, owner, parent);
+    if (vector_unpack) first = avx512::unpackRow(row, pad.w, base, u, dist, owner, parent_move);
 #endif
     (void)vector_unpack;
     for (int x = first; x < pad.w; ++x) {
       const std::uint64_t k = row[x];
-      unpackKey(u, k, base + x, dist, owner, parent);
+      unpackKey(u, k, base + x, dist, owner, parent_move);
       row[x] = k == kBlocked ? kBlocked : kUnreached;
     }
   }
@@ -276,24 +285,25 @@ FieldPlan prepareField(GeodesicField& out, int w, int h) {
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   const bool sized = out.distance.width() == w && out.distance.height() == h &&
                      out.owner.width() == w && out.owner.height() == h &&
-                     out.parent.width() == w && out.parent.height() == h;
+                     out.parent_move.width() == w && out.parent_move.height() == h;
   const std::size_t sparse_limit = n / 4;
   const bool was_sparse = sized && out.order.size() < sparse_limit;
   const bool write_as_settled = n <= detail::kCachedGridCells || was_sparse;
   if (!sized) {
     out.distance.reset(w, h, kInf);
     out.owner.reset(w, h, -1);
-    out.parent.reset(w, h, -1);
+    out.parent_move.reset(w, h, GeodesicField::kNotReached);
+    out.pivot = {};  // an AnyAngle field's
   } else if (was_sparse) {
     for (const int q : out.order) {
       out.distance[q] = kInf;
       out.owner[q] = -1;
-      out.parent[q] = -1;
+      out.parent_move[q] = GeodesicField::kNotReached;
     }
   } else if (write_as_settled) {
     std::fill(out.distance.begin(), out.distance.end(), kInf);
     std::fill(out.owner.begin(), out.owner.end(), -1);
-    std::fill(out.parent.begin(), out.parent.end(), -1);
+    std::fill(out.parent_move.begin(), out.parent_move.end(), GeodesicField::kNotReached);
   }
   // Grids that stay in cache gain nothing from prefetching.
   const bool prefetch = n > detail::kCachedGridCells;
@@ -386,7 +396,7 @@ void unpackField(const SearchResult& found, bool vector_unpack, std::uint64_t* k
                  const Padding& pad, int h, float res, GeodesicField& out) {
   const std::uint32_t below =
       found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
-  unpackAll(vector_unpack, keys, pad, h, unpacker(pad.w, res, below), out);
+  unpackAll(vector_unpack, keys, pad, h, unpacker(res, below), out);
 }
 
 void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
@@ -408,8 +418,8 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   out.order.resize(n);  // leaves the cells unwritten (DefaultInitAllocator)
   int* order = out.order.data();
   const auto res = static_cast<float>(geometry.resolution);
-  const FieldWriter writer{unpacker(w, res, ~std::uint32_t{0}), out.distance.data(),
-                           out.owner.data(), out.parent.data()};
+  const FieldWriter writer{unpacker(res, ~std::uint32_t{0}), out.distance.data(),
+                           out.owner.data(), out.parent_move.data()};
   const SearchKernel kernel = resolveSearchKernel(scratch_handle.kernel);
   const SearchResult found = searchOn(kernel, plan.mode, keys, q, pad, order, writer, rule);
   const std::span<const int> settled(order, found.settled);
@@ -574,7 +584,8 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
 
   out.distance.reset(w, h, kInf);
   out.owner.reset(w, h, -1);
-  out.parent.reset(w, h, -1);
+  out.pivot.reset(w, h, -1);
+  out.parent_move = {};  // an Octile field's
   out.order.clear();
   out.order.reserve(n);
   scratch.settled.assign(n, 0);
@@ -584,7 +595,7 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
   scratch.heap.reserve(n);
   if (scratch.target_flags.size() < n) scratch.target_flags.resize(n, 0);
   for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(t)] = 1;
-  Search s{traversable, w, h, out.distance.data(), out.owner.data(), out.parent.data()};
+  Search s{traversable, w, h, out.distance.data(), out.owner.data(), out.pivot.data()};
   const float unsettled = runAnyAngle(s, out, scratch, geometry, sources, stop);
   for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(t)] = 0;
 
@@ -598,12 +609,14 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
 
 std::size_t memoryBytes(const GeodesicField& field) {
   return field.distance.capacityBytes() + field.owner.capacityBytes() +
-         field.parent.capacityBytes() + capacityBytes(field.order);
+         field.parent_move.capacityBytes() + field.pivot.capacityBytes() +
+         capacityBytes(field.order);
 }
 
-std::size_t estimateFieldBytes(const GridGeometry& geometry) {
+std::size_t estimateFieldBytes(const GridGeometry& geometry, DistanceMode mode) {
   const auto n = static_cast<std::size_t>(geometry.cellCount());
-  return n * (sizeof(float) + 2 * sizeof(std::int32_t) + sizeof(int));
+  const std::size_t parent = mode == DistanceMode::AnyAngle ? sizeof(std::int32_t) : sizeof(std::uint8_t);
+  return n * (sizeof(float) + sizeof(std::int32_t) + parent + sizeof(int));
 }
 
 std::size_t GeodesicScratch::memoryBytes() const {

@@ -87,9 +87,8 @@ SearchResult search(SearchMode mode, std::uint64_t* keys, Queue& q, const Paddin
 }
 
 int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u, float* dist,
-              std::int32_t* owner, std::int32_t* parent) {
-  const __m256i steps = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(u.step));
-  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+              std::int32_t* owner, std::uint8_t* parent_move) {
+  const __m512i code_mask = _mm512_set1_epi64(0xFF);
   const __m256i below = _mm256_set1_epi32(static_cast<std::int32_t>(u.reached_below));
   const __m256 res = _mm256_set1_ps(u.res);
   const __m256 inf = _mm256_set1_ps(kInf);
@@ -108,14 +107,9 @@ int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u, float*
     const __m256i own = _mm512_cvtepi64_epi32(_mm512_srli_epi64(k, 8));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(owner + base + x),
                         _mm256_mask_and_epi32(none, reached, own, _mm256_set1_epi32(0xFFFFFF)));
-    const __m256i move = _mm256_sub_epi32(
-        _mm256_and_si256(_mm512_cvtepi64_epi32(k), _mm256_set1_epi32(0xFF)), _mm256_set1_epi32(2));
-    const auto has_parent =
-        static_cast<__mmask8>(reached & _mm256_cmplt_epu32_mask(move, _mm256_set1_epi32(8)));
-    const __m256i q = _mm256_add_epi32(_mm256_set1_epi32(base + x), lanes);
-    _mm256_storeu_si256(
-        reinterpret_cast<__m256i*>(parent + base + x),
-        _mm256_mask_sub_epi32(none, has_parent, q, _mm256_permutevar8x32_epi32(steps, move)));
+    // The key's low byte is the parent move code; 0 where unreached.
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(parent_move + base + x),
+                     _mm512_cvtepi64_epi8(_mm512_maskz_and_epi64(reached, k, code_mask)));
     _mm512_storeu_si512(row + x, _mm512_mask_mov_epi64(zero, traversable, unreached));
   }
   return x;

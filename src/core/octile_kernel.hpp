@@ -31,7 +31,8 @@ constexpr float kSqrt2 = 1.41421356237309505f;
 
 // Octile search on a padded working grid of 64-bit keys, one per cell, with a 1-cell border:
 //   key = float bits of the distance [grid units] << 32 | owner << 8 | code,
-//   code 1 = seed (parent -1), 2 + k = reached by move kNeighbours[k] (geodesic.cpp), kBlocked = 0
+//   code 1 = seed (parent -1), 2 + k = reached by move kNeighbours[k] (geodesic.cpp; the codes
+//   of GeodesicField::parent_move, which stores the code itself), kBlocked = 0
 //   for blocked and border cells, kUnreached = all ones.
 // Distances are >= 0, so their float bits order like the values and one unsigned comparison of
 // keys is the whole update rule: shorter wins, then the lower source index, then (irrelevant to the
@@ -97,8 +98,7 @@ void finishStopBucket(StopRule& rule, const std::uint64_t* keys, const int* orde
 // Field values of one key (octile_search.inl: unpackKey); `reached_below` = distance bits of the
 // first unsettled bucket (a stopped search leaves tentative keys behind) or all ones.
 struct Unpacker {
-  int step[8];  // unpadded parent offset per move code - 2
-  float res;    // [m] per grid unit
+  float res;  // [m] per grid unit
   std::uint32_t reached_below;
 };
 
@@ -108,7 +108,7 @@ struct FieldWriter {
   Unpacker unpack;
   float* dist;
   std::int32_t* owner;
-  std::int32_t* parent;
+  std::uint8_t* parent_move;  // the key's code (GeodesicField::parent_move), 0 where unreached
 };
 
 struct SearchResult {
@@ -145,7 +145,7 @@ SearchResult search(SearchMode mode, std::uint64_t* keys, Queue& q, const Paddin
 // unpackAll's row pass (geodesic.cpp), eight cells at a time; returns the cells done (a multiple
 // of 8), whose keys it also turns back into blocked / unreached ones.
 int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u, float* dist,
-              std::int32_t* owner, std::int32_t* parent);
+              std::int32_t* owner, std::uint8_t* parent_move);
 // Padded to grid indices (unpad), eight at a time; returns the entries done.
 std::size_t unpadAll(const Padding& pad, const int* padded, std::size_t count, int* out);
 }  // namespace avx512

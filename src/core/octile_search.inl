@@ -38,16 +38,15 @@ inline int unpad(const Padding& pad, std::ptrdiff_t u) {
 }
 
 inline void unpackKey(const Unpacker& u, std::uint64_t k, int q, float* dist, std::int32_t* owner,
-                      std::int32_t* parent) {
+                      std::uint8_t* parent_move) {
   const bool reached = k + 1 > 1 && distanceBits(k) < u.reached_below;  // not blocked/unreached
-  const auto move = static_cast<unsigned>(k & 0xFFu) - 2u;
   dist[q] = reached ? floatOf(distanceBits(k)) * u.res : kInf;
   owner[q] = reached ? static_cast<std::int32_t>((k >> 8) & 0xFFFFFFu) : -1;
-  parent[q] = reached && move < 8u ? q - u.step[move] : -1;
+  parent_move[q] = reached ? static_cast<std::uint8_t>(k & 0xFFu) : std::uint8_t{0};
 }
 
 inline void writeSettled(const FieldWriter& out, int q, std::uint64_t k) {
-  unpackKey(out.unpack, k, q, out.dist, out.owner, out.parent);
+  unpackKey(out.unpack, k, q, out.dist, out.owner, out.parent_move);
 }
 
 // Prefetch distance of the search [cells in settle order]; 24 measured best among 6, 8, 12, 16,

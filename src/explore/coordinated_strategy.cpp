@@ -169,7 +169,7 @@ std::size_t CoordinatedStrategy::estimateMemoryBytes(const GridGeometry& geometr
   if (robot_count < 2) return 0;
   const auto robots = static_cast<std::size_t>(robot_count);
   const std::size_t targets = 2 * (static_cast<std::size_t>(geometry.cellCount()) / 16 + 1);
-  return robots * (estimateFieldBytes(geometry) + estimateDirectionFieldBytes(geometry)) +
+  return robots * (estimateFieldBytes(geometry, mode) + estimateDirectionFieldBytes(geometry)) +
          GeodesicScratch::estimateMemoryBytes(geometry, mode) +
          DirectionScratch::estimateMemoryBytes(geometry) +
          targets * (sizeof(int) + sizeof(Vec2) + sizeof(double) + robots * sizeof(double));

@@ -104,7 +104,7 @@ EncodedImage renderStarTransform(const StarScene& s, ImageFormat format, int wid
         for (int guard = 0; c >= 0 && guard < geo.cellCount(); ++guard) {
           w = geo.cellCentre(c);
           cairo_line_to(cr, p.x(w.x), p.y(w.y));
-          c = s.field->parent[c];
+          c = s.field->parent(c);
         }
         cairo_line_to(cr, p.x(s.robot.x), p.y(s.robot.y));
       }

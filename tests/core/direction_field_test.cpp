@@ -170,7 +170,7 @@ TEST(DirectionField, StarTransformProperties) {
         }
         // The first corner is visible from p and no farther than q along the path.
         const int c = s.dir.first_corner[q];
-        EXPECT_TRUE(s.dir.visible[c] || s.field.parent[c] < 0);
+        EXPECT_TRUE(s.dir.visible[c] || s.field.parent(c) < 0);
         EXPECT_LE(s.field.distance[c], dg);
       }
     }
@@ -212,7 +212,7 @@ TEST(DirectionField, FirstCornersFollowTheSettleOrderRecursionAndBuffersAreReusa
       std::vector<int> ref(static_cast<std::size_t>(w * h), -1);
       std::size_t hidden = 0;
       for (int q : s.field.order) {
-        const int par = s.field.parent[q];
+        const int par = s.field.parent(q);
         ref[q] = (s.dir.visible[q] || par < 0) ? q : ref[par];
         hidden += !s.dir.visible[q] && par >= 0;
       }

@@ -69,10 +69,10 @@ TEST(GeodesicStop, ReachedCellsAreExactAndEverythingWithinTheBoundIsReached) {
         if (bounded.owner[i] >= 0) {
           ASSERT_EQ(bounded.distance[i], full.distance[i]) << "map " << map << " cell " << i;
           ASSERT_EQ(bounded.owner[i], full.owner[i]);
-          ASSERT_EQ(bounded.parent[i], full.parent[i]);
+          ASSERT_EQ(bounded.parent(i), full.parent(i));
         } else {
           ASSERT_EQ(bounded.distance[i], kInfF);
-          ASSERT_EQ(bounded.parent[i], -1);
+          ASSERT_EQ(bounded.parent(i), -1);
           // Unreached by the bounded search: beyond both the promise and the reported reach.
           ASSERT_TRUE(full.owner[i] < 0 || (full.distance[i] > bound * (1.0 - 1e-6) &&
                                             full.distance[i] >= bounded.reach * (1.0f - 1e-6f)))
@@ -145,7 +145,8 @@ TEST(GeodesicStop, ReuseAlongAnExplorationEqualsFreshComputation) {
       computeGeodesicField(known, geo, src, mode, fresh, fresh_scratch, stop);
       ASSERT_EQ(reused.distance, fresh.distance) << "step " << step;
       ASSERT_EQ(reused.owner, fresh.owner) << "step " << step;
-      ASSERT_EQ(reused.parent, fresh.parent) << "step " << step;
+      ASSERT_EQ(reused.parent_move, fresh.parent_move) << "step " << step;
+      ASSERT_EQ(reused.pivot, fresh.pivot) << "step " << step;
       ASSERT_EQ(reused.order, fresh.order) << "step " << step;
       ASSERT_EQ(reused.complete, fresh.complete) << "step " << step;
       const auto blocking = test::invertMask(known);

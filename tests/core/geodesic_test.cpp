@@ -92,7 +92,7 @@ TEST(Geodesic, OctileMatchesPerSourceReferenceOnRandomMaps) {
       if (best == kInf) {
         EXPECT_TRUE(std::isinf(field.distance[i]));
         EXPECT_EQ(field.owner[i], -1);
-        EXPECT_EQ(field.parent[i], -1);
+        EXPECT_EQ(field.parent(i), -1);
         continue;
       }
       ++reached;
@@ -100,7 +100,7 @@ TEST(Geodesic, OctileMatchesPerSourceReferenceOnRandomMaps) {
       const int own = field.owner[i];
       ASSERT_GE(own, 0);
       EXPECT_NEAR(ref[own][i], best, 1e-4 * best + 1e-6);
-      const int par = field.parent[i];
+      const int par = field.parent(i);
       if (par < 0) {
         // A seed: exact Euclidean distance from its source point to its centre.
         EXPECT_NEAR(field.distance[i], distance(sources[own], geo.cellCentre(i)), 1e-5);
@@ -120,8 +120,8 @@ TEST(Geodesic, OctileMatchesPerSourceReferenceOnRandomMaps) {
     for (std::size_t k = 0; k < field.order.size(); ++k) pos[field.order[k]] = static_cast<int>(k);
     float running_max = 0.0f;
     for (int v : field.order) {
-      if (field.parent[v] >= 0) {
-        EXPECT_LT(pos[field.parent[v]], pos[v]);
+      if (field.parent(v) >= 0) {
+        EXPECT_LT(pos[field.parent(v)], pos[v]);
       }
       EXPECT_GT(field.distance[v] + geo.resolution * (1.0 + 1e-5), running_max);
       running_max = std::max(running_max, field.distance[v]);
@@ -242,7 +242,7 @@ void expectKernelEqualsPortable(SearchKernel kernel) {
           << toString(kernel) << " map " << map << " cell " << i;
     }
     EXPECT_EQ(simd.owner, portable.owner) << toString(kernel) << " map " << map;
-    EXPECT_EQ(simd.parent, portable.parent) << toString(kernel) << " map " << map;
+    EXPECT_EQ(simd.parent_move, portable.parent_move) << toString(kernel) << " map " << map;
     EXPECT_EQ(simd.order, portable.order) << toString(kernel) << " map " << map;
     EXPECT_EQ(simd.complete, portable.complete) << toString(kernel) << " map " << map;
     EXPECT_EQ(std::bit_cast<std::uint32_t>(simd.reach),
@@ -285,7 +285,8 @@ TEST(Geodesic, ReusedBuffersGiveTheSameFieldAsFreshOnes) {
       computeGeodesicField(trav, geo, sources, mode, fresh, fresh_scratch);
       EXPECT_EQ(reused.distance, fresh.distance);
       EXPECT_EQ(reused.owner, fresh.owner);
-      EXPECT_EQ(reused.parent, fresh.parent);
+      EXPECT_EQ(reused.parent_move, fresh.parent_move);
+      EXPECT_EQ(reused.pivot, fresh.pivot);
       EXPECT_EQ(reused.order, fresh.order);
     }
   }
@@ -308,7 +309,7 @@ TEST(Geodesic, AnyAngleIsNeverShorterThanEuclideanAndParentsSeeTheirChildren) {
       const int own = field.owner[v];
       const Vec2 c = geo.cellCentre(v);
       EXPECT_GE(field.distance[v], distance(sources[own], c) * (1.0 - 1e-6));
-      const int par = field.parent[v];
+      const int par = field.parent(v);
       const Vec2 pivot = par < 0 ? sources[own] : geo.cellCentre(par);
       EXPECT_TRUE(segmentClear(blocking, geo, pivot, c));
       const double via = (par < 0 ? 0.0 : field.distance[par]) + distance(pivot, c);

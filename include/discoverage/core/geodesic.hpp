@@ -51,10 +51,14 @@ inline std::optional<DistanceMode> parseDistanceMode(std::string_view text) {
 struct GeodesicField {
   Grid<float> distance;      ///< geodesic distance [m] from the nearest source; +infinity where unreachable
   Grid<std::int32_t> owner;  ///< index of the nearest source (geodesic Voronoi partition); -1 where unreachable
-  /// Previous cell index on the shortest path; -1 for cells reached directly from their source point
-  /// (and for unreachable cells: check `owner`). Octile: always an 8-neighbour. AnyAngle: the previous
-  /// vertex of the any-angle path (a pivot cell, visible from the cell, possibly far away).
-  Grid<std::int32_t> parent;
+  /// Octile: how each cell was reached, one byte per cell (4 bytes fewer than a cell index):
+  /// kReachedFromSource for cells seeded from their source point, kReachedByMove + k for a step
+  /// kGridMoves[k] from the parent, kNotReached elsewhere. AnyAngle: empty (see `pivot`).
+  /// Read it through parent().
+  Grid<std::uint8_t> parent_move;
+  /// AnyAngle: the previous vertex of the any-angle path (a pivot cell, visible from the cell,
+  /// possibly far away), -1 for seeds and unreached cells. Octile: empty.
+  Grid<std::int32_t> pivot;
   /// Reached cells in the order they were settled. Every cell appears after its parent.
   /// AnyAngle: distances are non-decreasing. Octile: non-decreasing up to one bucket width, i.e.
   /// distance[order[i]] < distance[order[j]] + res for i < j (cells inside a bucket are unsorted).
@@ -68,13 +72,33 @@ struct GeodesicField {
   bool complete = true;
   /// [m] every reachable cell at a geodesic distance below this is reached; +infinity when complete.
   float reach = std::numeric_limits<float>::infinity();
+
+  /// parent_move codes.
+  static constexpr std::uint8_t kNotReached = 0;
+  static constexpr std::uint8_t kReachedFromSource = 1;
+  static constexpr std::uint8_t kReachedByMove = 2;
+  /// The 8 grid moves (dx, dy) [cells] of the Octile graph, orthogonal first; a diagonal (dx, dy)
+  /// passes the cells (dx, 0) and (0, dy).
+  static constexpr int kGridMoves[8][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
+                                           {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
+
+  /// Previous cell index on the shortest path to cell q; -1 for cells reached directly from their
+  /// source point (and for unreachable cells: check `owner`). Octile: always an 8-neighbour.
+  /// AnyAngle: the previous vertex of the any-angle path.
+  int parent(int q) const {
+    if (mode == DistanceMode::AnyAngle) return pivot[q];
+    const int code = parent_move[q];
+    if (code < kReachedByMove) return -1;
+    const int* d = kGridMoves[code - kReachedByMove];
+    return q - d[0] - d[1] * geometry.width;
+  }
 };
 
 /// Bytes of heap storage a field holds (capacities of its grids and its order).
 std::size_t memoryBytes(const GeodesicField& field);
-/// What memoryBytes() of a field computed on `geometry` comes to: its three grids and its order,
-/// which reserves room for every cell [bytes].
-std::size_t estimateFieldBytes(const GridGeometry& geometry);
+/// What memoryBytes() of a field computed on `geometry` in `mode` comes to: its grids and its
+/// order, which reserves room for every cell [bytes].
+std::size_t estimateFieldBytes(const GridGeometry& geometry, DistanceMode mode = DistanceMode::Octile);
 
 /// Optional early end of a search (bounded computation), for users that only need the field out to
 /// a multiple of the distance to the nearest target of each source, e.g. a strategy whose frontier
@@ -153,7 +177,7 @@ struct GeodesicScratch {
 ///
 /// Each source seeds the cell containing it and its (up to 8) traversable neighbours with the true
 /// Euclidean distance from the source point to their centres (a diagonal neighbour only when both
-/// orthogonal cells between are traversable); these seeds get parent -1. Then the 8-connected graph
+/// orthogonal cells between are traversable); these seeds get parent -1 (kReachedFromSource). Then the 8-connected graph
 /// is searched with costs res and sqrt(2)*res (no corner cutting). In AnyAngle mode a neighbour v of
 /// u is additionally offered the straight segment from u's pivot (parent[u], or the source point
 /// when parent[u] == -1) whenever that segment is clear (segmentClear on the inverted traversable
