@@ -17,6 +17,7 @@ dc_add_test(core_tests
     core/enum_names_test.cpp
     core/line_of_sight_test.cpp
     core/belief_map_test.cpp
+    core/cell_bits_test.cpp
     core/cell_positions_test.cpp
     core/sensor_test.cpp
     core/geodesic_test.cpp

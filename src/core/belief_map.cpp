@@ -35,9 +35,8 @@ BeliefMap::BeliefMap(const GridGeometry& geometry, double inflation_radius)
     : geometry_(geometry),
       inflation_radius_(inflation_radius),
       knowledge_(geometry.width, geometry.height, Knowledge::Unknown),
-      unknown_neighbours_(geometry.width, geometry.height, 0),
+      neighbourhood_(geometry.width, geometry.height, 0),
       traversable_(geometry.width, geometry.height, 0),
-      inflated_(geometry.width, geometry.height, 0),
       frontier_mask_(geometry.width, geometry.height, 0),
       inflation_offsets_(diskOffsets(inflation_radius, geometry.resolution)) {
   assert(geometry.width >= 0 && geometry.height >= 0 && geometry.resolution > 0.0);
@@ -48,10 +47,10 @@ BeliefMap::BeliefMap(const GridGeometry& geometry, double inflation_radius)
     for (int x = 0; x < w; ++x) {
       const int nx = 1 + (x > 0) + (x + 1 < w);
       const int ny = 1 + (y > 0) + (y + 1 < h);
-      unknown_neighbours_.at(x, y) = static_cast<std::uint8_t>(nx * ny - 1);
       // The nearest cell outside the map is always straight across the nearest edge.
       const int to_outside = std::min({x + 1, y + 1, w - x, h - y});
-      inflated_.at(x, y) = withinRadius(to_outside, 0, inflation_radius, geometry.resolution) ? 1 : 0;
+      const bool inflated = withinRadius(to_outside, 0, inflation_radius, geometry.resolution);
+      neighbourhood_.at(x, y) = static_cast<std::uint8_t>((nx * ny - 1) | (inflated ? kInflated : 0));
     }
 }
 
@@ -72,7 +71,7 @@ bool BeliefMap::hasOpenUnknownNeighbour(int index) const {
 }
 
 void BeliefMap::updateFrontier(int index) {
-  const bool should = knowledge_[index] == Knowledge::Free && unknown_neighbours_[index] > 0 &&
+  const bool should = knowledge_[index] == Knowledge::Free && unknownNeighbourCount(index) > 0 &&
                       hasOpenUnknownNeighbour(index);
   if (should == (frontier_mask_[index] != 0)) return;
   frontier_mask_[index] = should ? 1 : 0;
@@ -98,8 +97,8 @@ void BeliefMap::stampInflation(Cell centre) {
     const int y = centre.y + off.y;
     if (x < 0 || y < 0 || x >= w || y >= h) continue;
     const int j = y * w + x;
-    if (inflated_[j]) continue;
-    inflated_[j] = 1;
+    if (neighbourhood_[j] & kInflated) continue;
+    neighbourhood_[j] = static_cast<std::uint8_t>(neighbourhood_[j] | kInflated);
     if (traversable_[j]) {
       traversable_[j] = 0;
       changed_box_.extend({x, y});
@@ -124,16 +123,16 @@ bool BeliefMap::observe(int index, Knowledge k) {
     const int y = c.y + kNeighbourDy[n];
     if (x < 0 || y < 0 || x >= w || y >= h) continue;
     const int j = y * w + x;
-    assert(unknown_neighbours_[j] > 0);
+    assert(unknownNeighbourCount(j) > 0);
     // A neighbour can only stop being a frontier: when its last unknown neighbour goes, or when
     // a new obstacle closes the corner in front of its last open diagonal unknown neighbour.
-    --unknown_neighbours_[j];
+    --neighbourhood_[j];  // the count is the low bits and above 0
     if (frontier_mask_[j] != 0) updateFrontier(j);
   }
 
   if (k == Knowledge::Free) {
     ++known_free_;
-    if (!inflated_[index]) traversable_[index] = 1;
+    if (!isInflated(index)) traversable_[index] = 1;
     updateFrontier(index);
   } else {
     ++known_obstacle_;
@@ -143,8 +142,8 @@ bool BeliefMap::observe(int index, Knowledge k) {
 }
 
 std::size_t BeliefMap::memoryBytes() const {
-  return knowledge_.capacityBytes() + unknown_neighbours_.capacityBytes() +
-         traversable_.capacityBytes() + inflated_.capacityBytes() + frontier_pos_.memoryBytes() +
+  return knowledge_.capacityBytes() + neighbourhood_.capacityBytes() +
+         traversable_.capacityBytes() + frontier_pos_.memoryBytes() +
          frontier_mask_.capacityBytes() + capacityBytes(frontier_list_) +
          capacityBytes(inflation_offsets_) + capacityBytes(changed_cells_);
 }
@@ -152,7 +151,7 @@ std::size_t BeliefMap::memoryBytes() const {
 std::size_t BeliefMap::estimateMemoryBytes(const GridGeometry& geometry,
                                            std::size_t changes_per_round) {
   const auto n = static_cast<std::size_t>(geometry.cellCount());
-  const std::size_t grids = n * (sizeof(Knowledge) + 4 * sizeof(std::uint8_t));
+  const std::size_t grids = n * (sizeof(Knowledge) + 3 * sizeof(std::uint8_t));
   const std::size_t frontier =
       2 * (n / 16 + 1) * sizeof(int) + CellPositions::estimateMemoryBytes(n / 16 + 1);
   const std::size_t changes = 2 * std::min(n, changes_per_round) * sizeof(int);

@@ -27,7 +27,8 @@ MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& 
   const auto changes = static_cast<std::size_t>(std::min(static_cast<double>(n), disk * static_cast<double>(team)));
   const auto rounds = static_cast<std::uint64_t>(std::max(config.max_iterations, 0)) + 1;
   MemoryEstimate e;
-  e.terms.push_back({"ground truth, its blocking mask and the explorable cells", 3 * n});
+  e.terms.push_back({"ground truth, its blocking mask and the explorable cells",
+                     2 * n + (n + 63) / 64 * sizeof(std::uint64_t)});
   e.terms.push_back({"belief map", BeliefMap::estimateMemoryBytes(geometry, changes)});
   e.terms.push_back({"team planner (masks, fields, scratch)",
                      TeamPlanner::estimateMemoryBytes(geometry, robots, config.distance_mode)});

@@ -158,8 +158,8 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
   }
   const Grid<std::uint8_t> reachable = reachableFreeCells(truth_, starts);
   for (std::uint8_t v : reachable) reachable_cells_ += v;
-  explorable_ = dc::explorableCells(truth_, starts, config_.robot_radius);
-  for (std::uint8_t v : explorable_) explorable_cells_ += v;
+  explorable_ = CellBits(dc::explorableCells(truth_, starts, config_.robot_radius));
+  explorable_cells_ = explorable_.count();
   stall_limit_ = effectiveStallLimit(config_, truth_.geometry.widthMetres(), truth_.geometry.heightMetres());
   decisions_.resize(robots_.size());
   for (const RobotState& r : robots_) positions_.push_back(r.position);
@@ -185,7 +185,7 @@ void Simulation::senseAll() {
   for (const RobotState& r : robots_)
     sense(truth_, truth_blocking_, r.position, config_.sensor_range, belief_, sensor_scratch_);
   for (const int i : belief_.changedCells())
-    known_explorable_ += explorable_[i] != 0 && belief_.at(i) == Knowledge::Free;
+    known_explorable_ += explorable_[i] && belief_.at(i) == Knowledge::Free;
   if (knowledge_)
     knowledge_->exchange(truth_, truth_blocking_, robots_, config_.sensor_range, iteration_, sensor_scratch_);
 }

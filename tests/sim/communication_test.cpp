@@ -103,8 +103,9 @@ TEST(Communication, LimitedWithoutLimitsEqualsIdealBitForBit) {
       // Every cell is found once: a robot hears of what the others found before it senses again.
       // Only explorable cells count (the same denominator as explored_fraction).
       int known_explorable = 0;
-      for (int i = 0; i < ideal.explorableCells().size(); ++i)
-        known_explorable += ideal.explorableCells()[i] && ideal.belief().at(i) == Knowledge::Free;
+      const CellBits& explorable = ideal.explorableCells();
+      for (int i = 0; i < explorable.size(); ++i)
+        known_explorable += explorable[i] && ideal.belief().at(i) == Knowledge::Free;
       EXPECT_EQ(limited.knowledge()->overlapCells(), 0) << what;
       EXPECT_EQ(found, known_explorable) << what;
       EXPECT_EQ(limited.knowledge()->countedFree(0), known_explorable) << what;

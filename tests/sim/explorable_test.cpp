@@ -186,7 +186,7 @@ TEST(Explorable, ACompletedRunWithARadiusHasExploredFractionExactlyOne) {
       ASSERT_EQ(sim.status(), RunStatus::Complete) << what;
       ++completed;
       EXPECT_EQ(sim.history().back().explored_fraction, 1.0) << what;
-      const Grid<std::uint8_t>& e = sim.explorableCells();
+      const Grid<std::uint8_t> e = sim.explorableCells().toGrid();
       for (int i = 0; i < e.size(); ++i)
         if (e[i]) {
           ASSERT_EQ(sim.belief().at(i), Knowledge::Free) << what << " cell " << i;

@@ -61,7 +61,7 @@ struct CellBox {
 std::vector<Cell> diskOffsets(double radius, double resolution);
 
 /// A team's shared knowledge of the environment with incremental frontiers and traversability.
-/// Memory: 5 bytes per cell plus the frontier and change lists (memoryBytes). Not thread-safe for
+/// Memory: 4 bytes per cell plus the frontier and change lists (memoryBytes). Not thread-safe for
 /// concurrent writes.
 class BeliefMap {
  public:
@@ -92,9 +92,9 @@ class BeliefMap {
   /// 1 where a robot centre may be: known free and not inflated-blocked; 0 elsewhere.
   const Grid<std::uint8_t>& traversable() const { return traversable_; }
   bool isTraversable(int index) const { return traversable_[index] != 0; }
-  /// 1 where a cell centre lies within the inflation radius of a known obstacle centre or of the
-  /// outside of the map (regardless of the cell's own knowledge).
-  const Grid<std::uint8_t>& inflated() const { return inflated_; }
+  /// True where the cell centre lies within the inflation radius of a known obstacle centre or of
+  /// the outside of the map (regardless of the cell's own knowledge).
+  bool isInflated(int index) const { return (neighbourhood_[index] & kInflated) != 0; }
   /// The precomputed inflation disk (see diskOffsets).
   const std::vector<Cell>& inflationOffsets() const { return inflation_offsets_; }
 
@@ -102,7 +102,7 @@ class BeliefMap {
   int knownObstacleCount() const { return known_obstacle_; }  ///< number of Knowledge::Obstacle cells
   int knownCount() const { return known_free_ + known_obstacle_; }
   /// Number of Unknown cells among the in-map 8-neighbours of a cell (0..8).
-  int unknownNeighbourCount(int index) const { return unknown_neighbours_[index]; }
+  int unknownNeighbourCount(int index) const { return neighbourhood_[index] & kUnknownCount; }
 
   /// Sets a cell's knowledge. k must be Free or Obstacle. Only Unknown cells change (a cell's first
   /// observation wins; known cells never revert). Frontier flags/list and traversability are updated
@@ -140,10 +140,12 @@ class BeliefMap {
 
   GridGeometry geometry_{};
   double inflation_radius_ = 0.0;
+  // Per cell: the number of Unknown in-map 8-neighbours (low bits) and the inflation flag.
+  static constexpr std::uint8_t kUnknownCount = 0x0F;
+  static constexpr std::uint8_t kInflated = 0x80;
   Grid<Knowledge> knowledge_;
-  Grid<std::uint8_t> unknown_neighbours_;
+  Grid<std::uint8_t> neighbourhood_;
   Grid<std::uint8_t> traversable_;
-  Grid<std::uint8_t> inflated_;
   CellPositions frontier_pos_;  // position in frontier_list_ of each frontier cell
   Grid<std::uint8_t> frontier_mask_;
   std::vector<int> frontier_list_;

@@ -26,6 +26,7 @@
 
 #include "discoverage/control/team_planner.hpp"
 #include "discoverage/core/belief_map.hpp"
+#include "discoverage/core/cell_bits.hpp"
 #include "discoverage/core/cell_state.hpp"
 #include "discoverage/core/direction_field.hpp"
 #include "discoverage/core/frontier_partition.hpp"
@@ -140,8 +141,8 @@ class Simulation {
   /// Area this team can explore (explorableCells with config().robot_radius) [m²]: what
   /// explored_fraction, completion and the optimum bound are judged against.
   double explorableArea() const { return explorable_cells_ * truth_.geometry.cellArea(); }
-  /// 1 on the explorable cells (include/discoverage/sim/explorable.hpp).
-  const Grid<std::uint8_t>& explorableCells() const { return explorable_; }
+  /// The explorable cells (include/discoverage/sim/explorable.hpp), one bit per cell.
+  const CellBits& explorableCells() const { return explorable_; }
   int stallLimit() const { return stall_limit_; }
 
   /// Metrics of every iteration so far (index = iteration).
@@ -216,7 +217,7 @@ class Simulation {
   int iteration_ = 0;
   int completed_at_ = -1;
   int reachable_cells_ = 0;
-  Grid<std::uint8_t> explorable_;
+  CellBits explorable_;
   int explorable_cells_ = 0;
   int known_explorable_ = 0;  // Knowledge::Free cells of belief_ on explorable_
   double initial_explored_m2_ = 0.0;

@@ -14,6 +14,7 @@
 
 #include "discoverage/control/team_planner.hpp"
 #include "discoverage/core/belief_map.hpp"
+#include "discoverage/core/cell_bits.hpp"
 #include "discoverage/core/sensor.hpp"
 #include "discoverage/explore/strategy.hpp"
 #include "discoverage/sim/communication.hpp"
@@ -71,10 +72,10 @@ class TeamKnowledge {
   /// latestIteration() - sent_at <= forgetAfterIterations().
   int forgetAfterIterations() const { return forget_after_; }
   const CommCounters& counters() const { return counters_; }
-  /// From now on overlapCells, foundCells and countedFree count only cells with (*cells)[i] != 0
-  /// (null: every cell). `cells` has the maps' size and must outlive *this; call it before the
-  /// first exchange().
-  void countWithin(const Grid<std::uint8_t>* cells) { counted_ = cells; }
+  /// From now on overlapCells, foundCells and countedFree count only the cells in *cells (null:
+  /// every cell). `cells` has the maps' size and must outlive *this; call it before the first
+  /// exchange().
+  void countWithin(const CellBits* cells) { counted_ = cells; }
   /// Counted cells that more than one robot found with its own sensor while they were unknown to it.
   int overlapCells() const { return overlap_cells_; }
   /// Counted cells `robot` found with its own sensor while they were unknown to it.
@@ -139,7 +140,7 @@ class TeamKnowledge {
   int overlap_cells_ = 0;
   std::vector<int> found_;  // [robot]
   std::vector<int> counted_free_;  // [robot]
-  const Grid<std::uint8_t>* counted_ = nullptr;
+  const CellBits* counted_ = nullptr;
 
   // Planning, per robot; buffers reused.
   std::vector<TeamPlanner> planners_;
