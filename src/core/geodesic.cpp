@@ -103,6 +103,13 @@ void seedSources(Search& s, const GridGeometry& geometry, std::span<const Vec2> 
   }
 }
 
+// Target flags: one bit per cell.
+bool flagged(const std::uint64_t* flags, std::size_t i) { return ((flags[i >> 6] >> (i & 63)) & 1u) != 0; }
+void setFlag(std::vector<std::uint64_t>& flags, std::size_t i) { flags[i >> 6] |= std::uint64_t{1} << (i & 63); }
+// Clears every flag of the word holding i: the flags set are exactly the targets', all cleared.
+void clearFlagWord(std::vector<std::uint64_t>& flags, std::size_t i) { flags[i >> 6] = 0; }
+std::size_t flagWords(std::size_t cells) { return (cells + 63) / 64; }
+
 // GeodesicStop's bound once every source has its nearest target distance (any unit).
 double stopLimit(std::span<const float> nearest, double factor, double margin) {
   double limit = 0.0;
@@ -126,7 +133,7 @@ void finishStopBucket(StopRule& rule, const std::uint64_t* keys, const int* orde
                       std::size_t to) {
   for (std::size_t i = from; i < to; ++i) {
     const int u = order[i];
-    if (rule.flags[u] == 0) continue;
+    if (!flagged(rule.flags, static_cast<std::size_t>(u))) continue;
     const auto own = static_cast<std::size_t>((keys[u] >> 8) & 0xFFFFFFu);
     if (u == rule.source_cells[own]) continue;
     const float d = floatOf(distanceBits(keys[u]));
@@ -323,10 +330,10 @@ StopRule stopRuleFor(const GeodesicStop& stop, const GridGeometry& geometry,
   const int h = geometry.height;
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   const std::size_t padded = static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2);
-  if (scratch.target_flags.size() < padded) scratch.target_flags.resize(padded, 0);
+  if (scratch.target_flags.size() < flagWords(padded)) scratch.target_flags.resize(flagWords(padded), 0);
   for (const int t : stop.targets) {
     assert(t >= 0 && static_cast<std::size_t>(t) < n);
-    scratch.target_flags[static_cast<std::size_t>(paddedIndex(pad, t % w, t / w))] = 1;
+    setFlag(scratch.target_flags, static_cast<std::size_t>(paddedIndex(pad, t % w, t / w)));
   }
   scratch.nearest_target.assign(sources.size(), kInf);
   scratch.source_cells.resize(sources.size());
@@ -347,7 +354,7 @@ StopRule stopRuleFor(const GeodesicStop& stop, const GridGeometry& geometry,
 // The target flags stopRuleFor set, cleared for the next call.
 void clearTargetFlags(const GeodesicStop& stop, const Padding& pad, GeodesicBuffers& scratch) {
   for (const int t : stop.targets)
-    scratch.target_flags[static_cast<std::size_t>(paddedIndex(pad, t % pad.w, t / pad.w))] = 0;
+    clearFlagWord(scratch.target_flags, static_cast<std::size_t>(paddedIndex(pad, t % pad.w, t / pad.w)));
 }
 
 SearchResult searchOn(SearchKernel kernel, SearchMode mode, std::uint64_t* keys, Queue& q,
@@ -493,7 +500,7 @@ float runAnyAngle(Search& s, GeodesicField& out, GeodesicBuffers& scratch,
     }
     settled[u] = 1;
     out.order.push_back(u);
-    if (stopping && missing > 0 && scratch.target_flags[static_cast<std::size_t>(u)] != 0) {
+    if (stopping && missing > 0 && flagged(scratch.target_flags.data(), static_cast<std::size_t>(u))) {
       const auto own = static_cast<std::size_t>(s.owner[u]);
       if (u != scratch.source_cells[own] && scratch.nearest_target[own] == kInf) {
         scratch.nearest_target[own] = top.distance;
@@ -593,11 +600,11 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
   for (std::size_t i = 0; i < n; ++i)
     scratch.blocking.data()[i] = traversable.data()[i] != 0 ? 0 : 1;
   scratch.heap.reserve(n);
-  if (scratch.target_flags.size() < n) scratch.target_flags.resize(n, 0);
-  for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(t)] = 1;
+  if (scratch.target_flags.size() < flagWords(n)) scratch.target_flags.resize(flagWords(n), 0);
+  for (const int t : stop.targets) setFlag(scratch.target_flags, static_cast<std::size_t>(t));
   Search s{traversable, w, h, out.distance.data(), out.owner.data(), out.pivot.data()};
   const float unsettled = runAnyAngle(s, out, scratch, geometry, sources, stop);
-  for (const int t : stop.targets) scratch.target_flags[static_cast<std::size_t>(t)] = 0;
+  for (const int t : stop.targets) clearFlagWord(scratch.target_flags, static_cast<std::size_t>(t));
 
   // One sequential (vectorisable) pass; infinity stays infinity.
   const float res = static_cast<float>(geometry.resolution);
@@ -636,11 +643,13 @@ std::size_t GeodesicScratch::estimateMemoryBytes(const GridGeometry& geometry, D
   const std::size_t n = w * h;
   const std::size_t padded = (w + 2) * (h + 2);
   if (mode == DistanceMode::AnyAngle) {
-    // settled flags, blocking mask, target flags, and a heap reserved for every cell
-    return 3 * n + n * sizeof(Buffers::HeapEntry);
+    // settled flags, blocking mask, target flags (a bit per cell), and a heap reserved for
+    // every cell
+    return 2 * n + flagWords(n) * sizeof(std::uint64_t) + n * sizeof(Buffers::HeapEntry);
   }
   const std::size_t bucket = std::max<std::size_t>(16 * (w + h), 1024);
-  return padded * (sizeof(std::uint64_t) + 1) + n +
+  // keys, target flags (a bit per cell), the mask copy
+  return padded * sizeof(std::uint64_t) + flagWords(padded) * sizeof(std::uint64_t) + n +
          4 * bucket * sizeof(std::int32_t);
 }
 

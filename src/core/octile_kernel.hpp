@@ -80,7 +80,7 @@ struct Padding {
 // GeodesicStop in grid units over padded indices. A source's nearest target is known exactly once
 // the bucket holding it is finished: every cell below the bucket's upper edge is settled then.
 struct StopRule {
-  const std::uint8_t* flags = nullptr;  // padded target flags; null = never stop
+  const std::uint64_t* flags = nullptr;  // padded target flags, a bit per cell; null = never stop
   float* nearest = nullptr;             // per source [grid units], +inf until found
   const int* source_cells = nullptr;    // per source, padded index of its own cell
   std::size_t source_count = 0;

@@ -159,7 +159,9 @@ struct GeodesicScratch {
     std::vector<std::uint8_t> keys_mask;
     int keys_width = 0;   // Octile: grid size `keys` was built for
     int keys_height = 0;
-    std::vector<std::uint8_t> target_flags;  // GeodesicStop targets, padded layout (Octile) or plain
+    // GeodesicStop targets, one bit per cell (bit i & 63 of word i >> 6), padded layout (Octile)
+    // or plain
+    std::vector<std::uint64_t> target_flags;
     std::vector<float> nearest_target;       // GeodesicStop: per source, nearest target so far
     std::vector<int> source_cells;           // GeodesicStop: per source, the cell containing it
     struct HeapEntry {
