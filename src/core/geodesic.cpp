@@ -61,7 +61,7 @@ struct Search {
   int h;
   float* dist;
   std::int32_t* owner;
-  std::int32_t* parent;  // the field's pivots
+  std::int32_t* pivot;  // the field's (AnyAngle) parents
 
   bool free(int x, int y) const {
     return x >= 0 && y >= 0 && x < w && y < h && trav[y * w + x] != 0;
@@ -72,7 +72,7 @@ struct Search {
     if (cand < dist[v] || (cand == dist[v] && own < owner[v])) {
       dist[v] = cand;
       owner[v] = own;
-      parent[v] = par;
+      pivot[v] = par;
       return true;
     }
     return false;
@@ -248,10 +248,6 @@ void restoreKeys(std::uint64_t* keys, std::span<const int> cells) {
   for (const int u : cells) keys[u] = kUnreached;
 }
 
-Unpacker unpacker(float resolution, std::uint32_t reached_below) {
-  return {resolution, reached_below};
-}
-
 // Every cell from the keys, one sequential pass, which also turns every traversable cell's key
 // back into "unreached" for the next call.
 void unpackAll(bool vector_unpack, std::uint64_t* keys, const Padding& pad, int h,
@@ -403,7 +399,7 @@ void unpackField(const SearchResult& found, bool vector_unpack, std::uint64_t* k
                  const Padding& pad, int h, float res, GeodesicField& out) {
   const std::uint32_t below =
       found.stop_bucket < 0 ? ~std::uint32_t{0} : bitsOf(static_cast<float>(found.stop_bucket));
-  unpackAll(vector_unpack, keys, pad, h, unpacker(res, below), out);
+  unpackAll(vector_unpack, keys, pad, h, Unpacker{res, below}, out);
 }
 
 void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
@@ -425,7 +421,7 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
   out.order.resize(n);  // leaves the cells unwritten (DefaultInitAllocator)
   int* order = out.order.data();
   const auto res = static_cast<float>(geometry.resolution);
-  const FieldWriter writer{unpacker(res, ~std::uint32_t{0}), out.distance.data(),
+  const FieldWriter writer{Unpacker{res, ~std::uint32_t{0}}, out.distance.data(),
                            out.owner.data(), out.parent_move.data()};
   const SearchKernel kernel = resolveSearchKernel(scratch_handle.kernel);
   const SearchResult found = searchOn(kernel, plan.mode, keys, q, pad, order, writer, rule);
@@ -493,7 +489,7 @@ float runAnyAngle(Search& s, GeodesicField& out, GeodesicBuffers& scratch,
         if (settled[e.cell]) continue;
         s.dist[e.cell] = kInf;
         s.owner[e.cell] = -1;
-        s.parent[e.cell] = -1;
+        s.pivot[e.cell] = -1;
       }
       heap.clear();
       return top.distance;
@@ -510,7 +506,7 @@ float runAnyAngle(Search& s, GeodesicField& out, GeodesicBuffers& scratch,
     const int x = u % w;
     const int y = u / w;
     const std::int32_t own = s.owner[u];
-    const std::int32_t pu = s.parent[u];
+    const std::int32_t pu = s.pivot[u];
     const Vec2 pivot = pu < 0 ? geometry.toGridUnits(sources[static_cast<std::size_t>(own)])
                               : Vec2{pu % w + 0.5, pu / w + 0.5};
     const double d_pivot = pu < 0 ? 0.0 : static_cast<double>(s.dist[pu]);
