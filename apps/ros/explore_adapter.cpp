@@ -167,7 +167,7 @@ std::vector<std::pair<double, double>> ExploreAdapter::frontierCells(int robot) 
 }
 
 std::vector<std::int32_t> ExploreAdapter::owners() const {
-  const dc::Grid<std::int32_t>& owner = impl_->controller.planner().field().owner;
+  const dc::Grid<std::int16_t>& owner = impl_->controller.planner().field().owner;
   std::vector<std::int32_t> out;
   if (!hasMap()) return out;
   const dc::GridGeometry& g = impl_->controller.belief().geometry();

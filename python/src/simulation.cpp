@@ -436,7 +436,7 @@ end the run; returning False stops. Returns status.)doc")
           "owner",
           viewProperty(
               [](const dc::Simulation& s) -> auto& { return s.field().owner; }, true),
-          (std::string("int32 geodesic Voronoi owner (robot index), -1 where unreached.") +
+          (std::string("int16 geodesic Voronoi owner (robot index), -1 where unreached.") +
            kViewNote)
               .c_str())
       .def_property_readonly(

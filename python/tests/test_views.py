@@ -28,7 +28,7 @@ def test_views_are_read_only_and_shaped_like_the_map(sim):
             view[0, 0] = 1
         with pytest.raises(ValueError):
             view.setflags(write=True)  # NumPy refuses: the base is not a writeable array
-    assert sim.distance.dtype == np.float32 and sim.owner.dtype == np.int32
+    assert sim.distance.dtype == np.float32 and sim.owner.dtype == np.int16
 
 
 def test_views_share_the_simulations_storage(sim):

@@ -329,7 +329,7 @@ void resolveByChains(const GeodesicField& field, const Parents& parent,
                      std::vector<std::int32_t>& chain) {
   constexpr std::int32_t kPending = -2;
   const int n = first_corner.size();
-  const std::int32_t* owner = field.owner.data();
+  const std::int16_t* owner = field.owner.data();
   const std::uint8_t* vis = visible.data();
   std::int32_t* fc = first_corner.data();
   std::size_t pending = 0;
@@ -480,7 +480,7 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
     if (seesNothing(p)) continue;
     const Cell own = cellContaining(p);
     const int own_index = geometry.index(own);
-    if (field.owner[own_index] == static_cast<std::int32_t>(s))
+    if (field.owner[own_index] == static_cast<int>(s))
       out.visible[own_index] = segmentClear(blocking, p, Vec2{own.x + 0.5, own.y + 0.5}) ? 1 : 0;
   }
   std::size_t examined = sweepSources(direct, kAlongRows);

@@ -5,7 +5,7 @@
 
 namespace dc {
 
-void partitionFrontiers(std::span<const int> frontier_cells, const Grid<std::int32_t>& owner,
+void partitionFrontiers(std::span<const int> frontier_cells, const Grid<std::int16_t>& owner,
                         int robot_count, FrontierPartition& out) {
   assert(robot_count >= 0);
   out.offsets.assign(static_cast<std::size_t>(robot_count) + 1, 0);

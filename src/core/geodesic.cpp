@@ -60,7 +60,7 @@ struct Search {
   int w;
   int h;
   float* dist;
-  std::int32_t* owner;
+  std::int16_t* owner;
   std::int32_t* pivot;  // the field's (AnyAngle) parents
 
   bool free(int x, int y) const {
@@ -71,7 +71,7 @@ struct Search {
   bool offer(int v, float cand, std::int32_t own, std::int32_t par) {
     if (cand < dist[v] || (cand == dist[v] && own < owner[v])) {
       dist[v] = cand;
-      owner[v] = own;
+      owner[v] = static_cast<std::int16_t>(own);
       pivot[v] = par;
       return true;
     }
@@ -253,7 +253,7 @@ void restoreKeys(std::uint64_t* keys, std::span<const int> cells) {
 void unpackAll(bool vector_unpack, std::uint64_t* keys, const Padding& pad, int h,
                const Unpacker& u, GeodesicField& out) {
   float* dist = out.distance.data();
-  std::int32_t* owner = out.owner.data();
+  std::int16_t* owner = out.owner.data();
   std::uint8_t* parent_move = out.parent_move.data();
   for (int y = 0; y < h; ++y) {
     std::uint64_t* row = keys + paddedIndex(pad, 0, y);
@@ -405,7 +405,8 @@ void unpackField(const SearchResult& found, bool vector_unpack, std::uint64_t* k
 void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
          std::span<const Vec2> sources, const GeodesicStop& stop, GeodesicField& out,
          GeodesicScratch& scratch_handle) {
-  assert(sources.size() < static_cast<std::size_t>(kMaxSources) && "too many sources");
+  static_assert(kMaxGeodesicSources < kMaxSources, "owners must fit the keys' owner bits");
+  assert(sources.size() <= static_cast<std::size_t>(kMaxGeodesicSources) && "too many sources");
   GeodesicBuffers& scratch = GeodesicScratchAccess::of(scratch_handle);
   const int w = geometry.width;
   const int h = geometry.height;
@@ -574,6 +575,7 @@ void computeGeodesicField(const Grid<std::uint8_t>& traversable, const GridGeome
                           std::span<const Vec2> sources, DistanceMode mode, GeodesicField& out,
                           GeodesicScratch& scratch_handle, const GeodesicStop& stop) {
   assert(traversable.width() == geometry.width && traversable.height() == geometry.height);
+  assert(sources.size() <= static_cast<std::size_t>(kMaxGeodesicSources) && "too many sources");
   const int w = geometry.width;
   const int h = geometry.height;
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
@@ -619,7 +621,7 @@ std::size_t memoryBytes(const GeodesicField& field) {
 std::size_t estimateFieldBytes(const GridGeometry& geometry, DistanceMode mode) {
   const auto n = static_cast<std::size_t>(geometry.cellCount());
   const std::size_t parent = mode == DistanceMode::AnyAngle ? sizeof(std::int32_t) : sizeof(std::uint8_t);
-  return n * (sizeof(float) + sizeof(std::int32_t) + parent + sizeof(int));
+  return n * (sizeof(float) + sizeof(std::int16_t) + parent + sizeof(int));
 }
 
 std::size_t GeodesicScratch::memoryBytes() const {

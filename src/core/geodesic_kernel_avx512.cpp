@@ -87,7 +87,7 @@ SearchResult search(SearchMode mode, std::uint64_t* keys, Queue& q, const Paddin
 }
 
 int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u, float* dist,
-              std::int32_t* owner, std::uint8_t* parent_move) {
+              std::int16_t* owner, std::uint8_t* parent_move) {
   const __m512i code_mask = _mm512_set1_epi64(0xFF);
   const __m256i below = _mm256_set1_epi32(static_cast<std::int32_t>(u.reached_below));
   const __m256 res = _mm256_set1_ps(u.res);
@@ -105,8 +105,10 @@ int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u, float*
     _mm256_storeu_ps(dist + base + x,
                      _mm256_mask_mul_ps(inf, reached, _mm256_castsi256_ps(bits), res));
     const __m256i own = _mm512_cvtepi64_epi32(_mm512_srli_epi64(k, 8));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(owner + base + x),
-                        _mm256_mask_and_epi32(none, reached, own, _mm256_set1_epi32(0xFFFFFF)));
+    // Owners are below kMaxGeodesicSources, so narrowing to 16 bits keeps them (and -1).
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(owner + base + x),
+                     _mm256_cvtepi32_epi16(
+                         _mm256_mask_and_epi32(none, reached, own, _mm256_set1_epi32(0xFFFFFF))));
     // The key's low byte is the parent move code; 0 where unreached.
     _mm_storel_epi64(reinterpret_cast<__m128i*>(parent_move + base + x),
                      _mm512_cvtepi64_epi8(_mm512_maskz_and_epi64(reached, k, code_mask)));

@@ -5,7 +5,7 @@
 
 namespace dc {
 
-bool segmentClear(const Grid<std::uint8_t>& blocking, Vec2 a, Vec2 b) {
+bool segmentClear(BlockingView blocking, Vec2 a, Vec2 b) {
   const Cell ca{static_cast<int>(std::floor(a.x)), static_cast<int>(std::floor(a.y))};
   const Cell cb{static_cast<int>(std::floor(b.x)), static_cast<int>(std::floor(b.y))};
   if (!blocking.contains(ca) || !blocking.contains(cb)) return false;

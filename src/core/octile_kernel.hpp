@@ -107,7 +107,7 @@ struct Unpacker {
 struct FieldWriter {
   Unpacker unpack;
   float* dist;
-  std::int32_t* owner;
+  std::int16_t* owner;
   std::uint8_t* parent_move;  // the key's code (GeodesicField::parent_move), 0 where unreached
 };
 
@@ -145,7 +145,7 @@ SearchResult search(SearchMode mode, std::uint64_t* keys, Queue& q, const Paddin
 // unpackAll's row pass (geodesic.cpp), eight cells at a time; returns the cells done (a multiple
 // of 8), whose keys it also turns back into blocked / unreached ones.
 int unpackRow(std::uint64_t* row, int count, int base, const Unpacker& u, float* dist,
-              std::int32_t* owner, std::uint8_t* parent_move);
+              std::int16_t* owner, std::uint8_t* parent_move);
 // Padded to grid indices (unpad), eight at a time; returns the entries done.
 std::size_t unpadAll(const Padding& pad, const int* padded, std::size_t count, int* out);
 }  // namespace avx512

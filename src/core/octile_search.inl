@@ -37,11 +37,11 @@ inline int unpad(const Padding& pad, std::ptrdiff_t u) {
   return static_cast<int>(u - pad.w - 1 - 2 * yp);
 }
 
-inline void unpackKey(const Unpacker& u, std::uint64_t k, int q, float* dist, std::int32_t* owner,
+inline void unpackKey(const Unpacker& u, std::uint64_t k, int q, float* dist, std::int16_t* owner,
                       std::uint8_t* parent_move) {
   const bool reached = k + 1 > 1 && distanceBits(k) < u.reached_below;  // not blocked/unreached
   dist[q] = reached ? floatOf(distanceBits(k)) * u.res : kInf;
-  owner[q] = reached ? static_cast<std::int32_t>((k >> 8) & 0xFFFFFFu) : -1;
+  owner[q] = reached ? static_cast<std::int16_t>((k >> 8) & 0xFFFFFFu) : std::int16_t{-1};
   parent_move[q] = reached ? static_cast<std::uint8_t>(k & 0xFFu) : std::uint8_t{0};
 }
 

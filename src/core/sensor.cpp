@@ -138,7 +138,7 @@ namespace {
 // `shadowed(m)` may report a midpoint m whose segment provably crosses another blocker; such a face
 // is not traced.
 template <class Shadowed>
-bool anyFaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b, Shadowed&& shadowed) {
+bool anyFaceVisible(BlockingView truth_blocking, Vec2 pg, Cell b, Shadowed&& shadowed) {
   constexpr double kFaceInset = 1e-3;
   const double cx = b.x + 0.5, cy = b.y + 0.5;
   auto visible = [&](Vec2 m) { return !shadowed(m) && segmentClear(truth_blocking, pg, m); };
@@ -154,7 +154,7 @@ constexpr auto kNoShadowTable = [](Vec2) { return false; };
 
 }  // namespace
 
-bool blockerSurfaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b) {
+bool blockerSurfaceVisible(BlockingView truth_blocking, Vec2 pg, Cell b) {
   return anyFaceVisible(truth_blocking, pg, b, kNoShadowTable);
 }
 
@@ -164,7 +164,7 @@ Grid<std::uint8_t> blockingMask(const TruthMap& truth) {
   return mask;
 }
 
-int senseReference(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position,
+int senseReference(const TruthMap& truth, BlockingView truth_blocking, Vec2 position,
                    double range, BeliefMap& belief) {
   assert(range > 0.0);
   const GridGeometry& g = truth.geometry;
@@ -184,7 +184,7 @@ int senseReference(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocki
   return changed;
 }
 
-int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position, double range,
+int sense(const TruthMap& truth, BlockingView truth_blocking, Vec2 position, double range,
           BeliefMap& belief, SensorScratch& scratch) {
   assert(range > 0.0);
   const GridGeometry& g = truth.geometry;

@@ -78,17 +78,15 @@ int DirectCells::markOwnedRun(std::uint8_t* vis, std::ptrdiff_t first, std::ptrd
                               int count, std::int32_t source, bool& owned) const {
   int i = 0;
 #if defined(__SSE2__)
-  const __m128i wanted = _mm_set1_epi32(source);
+  const __m128i wanted = _mm_set1_epi16(static_cast<std::int16_t>(source));
   for (; i + 8 <= count; i += 8) {
     const std::ptrdiff_t low = groupLow(first, step, i, 8);
     std::uint64_t blocked;
     std::memcpy(&blocked, blocking + low, 8);
     if (blocked != 0) break;
-    const __m128i e0 =
-        _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(owner + low)), wanted);
-    const __m128i e1 =
-        _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(owner + low + 4)), wanted);
-    const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32(e0, e1), _mm_setzero_si128());
+    const __m128i equal =
+        _mm_cmpeq_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(owner + low)), wanted);
+    const __m128i bytes = _mm_packs_epi16(equal, _mm_setzero_si128());
     const std::uint64_t marks =
         static_cast<std::uint64_t>(_mm_cvtsi128_si64(bytes)) & 0x0101010101010101u;
     if (marks == 0) continue;
@@ -122,33 +120,31 @@ int TransposedCodes::markOwnedRun(std::uint8_t* vis, std::ptrdiff_t first, std::
   return scalarRun(*this, vis, first, step, i, count, source, owned);
 }
 
-void transposeCodes(const Grid<std::uint8_t>& blocking, const Grid<std::int32_t>& owner,
+void transposeCodes(const Grid<std::uint8_t>& blocking, const Grid<std::int16_t>& owner,
                     Grid<std::uint8_t>& codes_t) {
   const int w = blocking.width();
   const int h = blocking.height();
   assert(owner.width() == w && owner.height() == h);
   if (codes_t.width() != h || codes_t.height() != w) codes_t.reset(h, w);
   const std::uint8_t* blk = blocking.data();
-  const std::int32_t* own = owner.data();
+  const std::int16_t* own = owner.data();
   std::uint8_t* out = codes_t.data();
   auto code = [&](std::ptrdiff_t i) {
-    assert(own[i] < static_cast<std::int32_t>(TransposedCodes::kMaxSources));
+    assert(own[i] < static_cast<std::int16_t>(TransposedCodes::kMaxSources));
     return blk[i] != 0 ? TransposedCodes::kBlockingCode : static_cast<std::uint8_t>(own[i] + 1);
   };
   forEachTile(w, h, [&](int y0, int x0, int y1, int x1) {
 #if defined(__SSE2__)
     if (y1 - y0 == 16 && x1 - x0 == 16) {
-      const __m128i one = _mm_set1_epi32(1);
+      const __m128i one = _mm_set1_epi16(1);
       const __m128i zero = _mm_setzero_si128();
       __m128i r[16];
       for (int i = 0; i < 16; ++i) {
         const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y0 + i) * w + x0;
         const auto* o = reinterpret_cast<const __m128i*>(own + row);
-        // owner + 1 lies in [0, kMaxSources]: the saturating packs keep it.
-        const __m128i lo = _mm_packs_epi32(_mm_add_epi32(_mm_loadu_si128(o), one),
-                                           _mm_add_epi32(_mm_loadu_si128(o + 1), one));
-        const __m128i hi = _mm_packs_epi32(_mm_add_epi32(_mm_loadu_si128(o + 2), one),
-                                           _mm_add_epi32(_mm_loadu_si128(o + 3), one));
+        // owner + 1 lies in [0, kMaxSources]: the saturating pack keeps it.
+        const __m128i lo = _mm_add_epi16(_mm_loadu_si128(o), one);
+        const __m128i hi = _mm_add_epi16(_mm_loadu_si128(o + 1), one);
         const __m128i free = _mm_cmpeq_epi8(load16(blk + row), zero);
         r[i] = _mm_or_si128(_mm_packus_epi16(lo, hi), _mm_andnot_si128(free, _mm_set1_epi8(-1)));
       }

@@ -24,7 +24,7 @@ inline std::ptrdiff_t groupLow(std::ptrdiff_t first, std::ptrdiff_t step, int i,
 /// The real grids, indexed like them.
 struct DirectCells {
   const std::uint8_t* blocking;  ///< != 0 blocks
-  const std::int32_t* owner;     ///< owner source per cell, -1 = reached by none
+  const std::int16_t* owner;     ///< owner source per cell, -1 = reached by none
 
   bool blocks(std::ptrdiff_t i) const { return blocking[i] != 0; }
   bool owned(std::ptrdiff_t i, std::int32_t source) const { return owner[i] == source; }
@@ -66,7 +66,7 @@ struct TransposedCodes {
 
 /// codes_t (h x w) = the transposed codes of `blocking` and `owner` (w x h). Contract: every
 /// owner index is below TransposedCodes::kMaxSources and blocking cells are owned by none.
-void transposeCodes(const Grid<std::uint8_t>& blocking, const Grid<std::int32_t>& owner,
+void transposeCodes(const Grid<std::uint8_t>& blocking, const Grid<std::int16_t>& owner,
                     Grid<std::uint8_t>& codes_t);
 
 /// visible (w x h) |= the transpose of visible_t (h x w).

@@ -32,9 +32,9 @@ void coverageDecisions(const TeamView& view, std::span<const std::uint8_t> needs
   // Row-major passes over the owner grid read memory in order (the settle order jumps between the
   // robots' wavefronts); f(x, y, o) for every cell owned by a robot o that needs coverage.
   auto forEachCoveredCell = [&](auto&& f) {
-    const std::int32_t* owner = view.field.owner.data();
+    const std::int16_t* owner = view.field.owner.data();
     for (int y = 0; y < geo.height; ++y) {
-      const std::int32_t* row = owner + static_cast<std::ptrdiff_t>(y) * geo.width;
+      const std::int16_t* row = owner + static_cast<std::ptrdiff_t>(y) * geo.width;
       for (int x = 0; x < geo.width; ++x) {
         const int o = row[x];
         if (o >= 0 && needs_coverage[static_cast<std::size_t>(o)]) f(x, y, static_cast<std::size_t>(o));

@@ -52,7 +52,7 @@ void readStarts(std::string_view file, const YAML::Node& s, SimConfig& c) {
 void readRobots(std::string_view file, const YAML::Node& n, SimConfig& c) {
   checkKeys(file, n, "robots", {"count", "starts", "dynamics", "range", "speed", "radius", "unicycle", "period", "random_phase"});
   if (const YAML::Node count = n["count"]) {
-    c.robot_count = yaml::whole(file, count, "robots.count", 0, 1'000'000);
+    c.robot_count = yaml::whole(file, count, "robots.count", 0, kMaxGeodesicSources);
     if (c.robot_count == 0) fail(file, count, "robots.count", "need at least one robot");
     c.starts.clear();
     c.start_headings.clear();

@@ -12,6 +12,10 @@ Status validateConfig(const SimConfig& c) {
   std::ostringstream e;
   if (c.starts.empty() && c.robot_count <= 0)
     e << "robots: need at least one robot (got " << c.robot_count << ")";
+  else if ((c.starts.empty() ? c.robot_count : static_cast<long long>(c.starts.size())) > kMaxGeodesicSources)
+    e << "robots: at most " << kMaxGeodesicSources << " robots (got "
+      << (c.starts.empty() ? c.robot_count : static_cast<long long>(c.starts.size()))
+      << "): the partition stores robot indices in 16 bits";
   else if (!(c.sensor_range > 0.0 && std::isfinite(c.sensor_range)))
     e << "range: sensing range must be a positive number of metres (got " << c.sensor_range << ")";
   else if (!(c.speed > 0.0 && std::isfinite(c.speed)))

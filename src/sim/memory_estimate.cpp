@@ -27,8 +27,7 @@ MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& 
   const auto changes = static_cast<std::size_t>(std::min(static_cast<double>(n), disk * static_cast<double>(team)));
   const auto rounds = static_cast<std::uint64_t>(std::max(config.max_iterations, 0)) + 1;
   MemoryEstimate e;
-  e.terms.push_back({"ground truth, its blocking mask and the explorable cells",
-                     2 * n + (n + 63) / 64 * sizeof(std::uint64_t)});
+  e.terms.push_back({"ground truth and the explorable cells", n + (n + 63) / 64 * sizeof(std::uint64_t)});
   e.terms.push_back({"belief map", BeliefMap::estimateMemoryBytes(geometry, changes)});
   e.terms.push_back({"team planner (masks, fields, scratch)",
                      TeamPlanner::estimateMemoryBytes(geometry, robots, config.distance_mode)});
@@ -44,7 +43,7 @@ MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& 
 }
 
 std::size_t Simulation::memoryBytes() const {
-  return truth_.cells.capacityBytes() + truth_blocking_.capacityBytes() + explorable_.capacityBytes() + belief_.memoryBytes() +
+  return truth_.cells.capacityBytes() + explorable_.capacityBytes() + belief_.memoryBytes() +
          planner_.memoryBytes() + strategy_->memoryBytes() + capacityBytes(history_) +
          capacityBytes(trajectory_) + capacityBytes(robots_) + capacityBytes(decisions_) +
          (knowledge_ ? knowledge_->memoryBytes() : 0);

@@ -15,10 +15,9 @@ BeliefMap replayBelief(const TruthMap& truth, double sensor_range, double robot_
   const std::size_t end = last_iteration < 0 ? iterations
                                              : std::min(iterations, static_cast<std::size_t>(last_iteration) + 1);
   BeliefMap belief(truth.geometry, robot_radius);
-  const Grid<std::uint8_t> blocking = blockingMask(truth);
   SensorScratch scratch;
   for (std::size_t k = 0; k < end * n; ++k) {
-    sense(truth, blocking, trajectory[k].position, sensor_range, belief, scratch);
+    sense(truth, truth.cells, trajectory[k].position, sensor_range, belief, scratch);
     // The change report is not needed; clearing keeps its memory bounded.
     belief.clearChanges();
   }
@@ -70,10 +69,9 @@ std::unique_ptr<TeamKnowledge> replayKnowledge(const TruthMap& truth, const SimC
                                  .min_frontier_size = config.min_frontier_size};
   auto knowledge = std::make_unique<TeamKnowledge>(truth.geometry, config.robot_radius, config.comm, robot_count,
                                                    config.seed, settings);
-  const Grid<std::uint8_t> blocking = blockingMask(truth);
   SensorScratch scratch;
   for (int k = 0; k <= last; ++k)
-    knowledge->exchange(truth, blocking, trajectory.subspan(static_cast<std::size_t>(k) * n, n), config.sensor_range,
+    knowledge->exchange(truth, truth.cells, trajectory.subspan(static_cast<std::size_t>(k) * n, n), config.sensor_range,
                         k, scratch);
   return knowledge;
 }

@@ -135,7 +135,6 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
     : truth_(std::move(truth)),
       config_(std::move(config)),
       strategy_(std::move(strategy)),
-      truth_blocking_(blockingMask(truth_)),
       belief_(truth_.geometry, config_.robot_radius),
       rng_(config_.seed),
       planner_(PlannerSettings{.speed = config_.speed,
@@ -183,11 +182,11 @@ void Simulation::senseAll() {
   // The change report is not used here; clearing it keeps its memory bounded.
   belief_.clearChanges();
   for (const RobotState& r : robots_)
-    sense(truth_, truth_blocking_, r.position, config_.sensor_range, belief_, sensor_scratch_);
+    sense(truth_, truth_.cells, r.position, config_.sensor_range, belief_, sensor_scratch_);
   for (const int i : belief_.changedCells())
     known_explorable_ += explorable_[i] && belief_.at(i) == Knowledge::Free;
   if (knowledge_)
-    knowledge_->exchange(truth_, truth_blocking_, robots_, config_.sensor_range, iteration_, sensor_scratch_);
+    knowledge_->exchange(truth_, truth_.cells, robots_, config_.sensor_range, iteration_, sensor_scratch_);
 }
 
 void Simulation::decideAll() {

@@ -77,7 +77,7 @@ void TeamKnowledge::logChanges(int robot, std::size_t begin, int via) {
   for (std::size_t k = begin; k < changed.size(); ++k) recordCell(robot, changed[k], map.at(changed[k]), via);
 }
 
-void TeamKnowledge::computeLinks(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking,
+void TeamKnowledge::computeLinks(const TruthMap& truth, BlockingView truth_blocking,
                                  std::span<const RobotState> robots) {
   const int n = robotCount();
   const double range2 = config_.range * config_.range;
@@ -163,7 +163,7 @@ void TeamKnowledge::send(int from, int to, const RobotState& state, int iteratio
   inbox_[static_cast<std::size_t>(to)].push_back(std::move(m));
 }
 
-void TeamKnowledge::exchange(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking,
+void TeamKnowledge::exchange(const TruthMap& truth, BlockingView truth_blocking,
                              std::span<const RobotState> robots, double sensor_range, int iteration,
                              SensorScratch& scratch) {
   assert(static_cast<int>(robots.size()) == robotCount());

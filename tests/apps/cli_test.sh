@@ -102,7 +102,7 @@ check "a memory limit that fits" "$bin" run --map "$map" --range 0.4 --start "0.
 # budget refuses it from the header (libpng would have called it invalid).
 printf '\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\x40\0\0\0\x40\0\x08\0\0\0\0\0\0\0\0' > "$tmp/bomb.png"
 printf 'image: bomb.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' > "$tmp/bomb.yaml"
-check "a huge PNG is refused before decoding" expect_exit 2 "bomb.yaml: a run on 16384 x 16384 cells with 4 robots needs about 1[0-9.]* GiB (estimate), more than the memory limit 1.00 GiB" run --map "$tmp/bomb.yaml" --robots 4 --memory-limit 1G --out "$tmp/e"
+check "a huge PNG is refused before decoding" expect_exit 2 "bomb.yaml: a run on 16384 x 16384 cells with 4 robots needs about [0-9][0-9.]* GiB (estimate), more than the memory limit 1.00 GiB" run --map "$tmp/bomb.yaml" --robots 4 --memory-limit 1G --out "$tmp/e"
 check "batch refuses parallel runs above the limit" bash -c "printf 'maps: [\"$map\"]\nstrategies: [discoverage]\nteam_sizes: [1, 2]\nstarts: 2\n' > '$tmp/ml_sweep.yaml' && out=\$('$bin' batch '$tmp/ml_sweep.yaml' --out '$tmp/mlb' --jobs 2 --memory-limit 1K 2>&1); test \$? -eq 2 && grep -q '2 parallel runs on .* more than the memory limit 1.00 KiB; raise the limit with --memory-limit SIZE' <<<\"\$out\""
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

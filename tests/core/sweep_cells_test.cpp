@@ -10,7 +10,7 @@ namespace {
 
 // Random blocking (about `density`) and owners in [0, sources) on the free cells.
 void randomCells(int w, int h, double density, int sources, unsigned seed,
-                 Grid<std::uint8_t>& blocking, Grid<std::int32_t>& owner) {
+                 Grid<std::uint8_t>& blocking, Grid<std::int16_t>& owner) {
   std::mt19937 rng(seed);
   std::bernoulli_distribution blocked(density);
   std::uniform_int_distribution<int> source(-1, sources - 1);
@@ -18,7 +18,7 @@ void randomCells(int w, int h, double density, int sources, unsigned seed,
   owner.reset(w, h, -1);
   for (int i = 0; i < blocking.size(); ++i) {
     blocking[i] = blocked(rng) ? 1 : 0;
-    if (!blocking[i]) owner[i] = source(rng);
+    if (!blocking[i]) owner[i] = static_cast<std::int16_t>(source(rng));
   }
 }
 
@@ -29,7 +29,7 @@ TEST(SweepCells, TransposedCodesAndMergeEqualNaiveTransposes) {
   for (const auto& size : sizes) {
     const int w = size[0], h = size[1];
     Grid<std::uint8_t> blocking;
-    Grid<std::int32_t> owner;
+    Grid<std::int16_t> owner;
     randomCells(w, h, 0.2, static_cast<int>(TransposedCodes::kMaxSources), seed++, blocking, owner);
     Grid<std::uint8_t> codes_t;
     transposeCodes(blocking, owner, codes_t);
@@ -72,7 +72,7 @@ TEST(SweepCells, OwnedRunsEqualTheCellByCellReference) {
   const int n = 400;
   for (int trial = 0; trial < 300; ++trial) {
     Grid<std::uint8_t> blocking;
-    Grid<std::int32_t> owner;
+    Grid<std::int16_t> owner;
     // Sparse blocking, so that long runs take the grouped tests; a few sources share the runs.
     randomCells(n, 1, trial % 3 == 0 ? 0.0 : 0.01 * (trial % 7), 1 + trial % 4, 100u + trial,
                 blocking, owner);

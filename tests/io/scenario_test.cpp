@@ -319,6 +319,8 @@ TEST(Scenario, BadCommunicationSettingsNameTheKey) {
   EXPECT_EQ(errorOf("comm: {model: radio}"), "test.yaml:1: comm.model: expected ideal or limited, got 'radio'");
   EXPECT_NE(errorOf("comm: {rnage: 1}").find("comm.rnage: unknown key"), std::string::npos);
   EXPECT_EQ(errorOf("robots: {period: 0}"), "test.yaml:1: robots.period: must be between 1 and 1000000000");
+  // Owners are 16-bit robot indices (GeodesicField::owner): a larger team is refused, by name.
+  EXPECT_EQ(errorOf("robots: {count: 32768}"), "test.yaml:1: robots.count: must be between 0 and 32767");
   EXPECT_NE(errorOf("robots: {count: 3, period: [1, 2]}").find("robots.period: 2 periods given for 3 robots"),
             std::string::npos);
 }

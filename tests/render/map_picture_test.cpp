@@ -83,7 +83,7 @@ TEST(MapPicture, VoidPartitionAndRobots) {
   const BeliefMap belief = drawBelief(kRows);
   Grid<Truth> truth(6, 4, Truth::Free);
   truth.at(5, 0) = Truth::Void;
-  Grid<std::int32_t> owner(6, 4, -1);
+  Grid<std::int16_t> owner(6, 4, -1);
   owner.at(1, 2) = 1;
   // Robot 0 at the lower-left corner of cell (2, 2), robot 1 far right.
   const std::vector<RobotState> traj = {{{0.0, 3.0}, 0.0, 0.0, RobotMode::Explore},

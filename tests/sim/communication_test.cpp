@@ -366,6 +366,9 @@ TEST(CommConfig, BadSettingsNameTheKey) {
     const Status s = validateConfig(c);
     return s.ok() ? std::string() : s.error().message;
   };
+  EXPECT_NE(message([](SimConfig& c) { c.robot_count = kMaxGeodesicSources + 1; }).find("robots: at most 32767"),
+            std::string::npos);
+  EXPECT_EQ(message([](SimConfig& c) { c.robot_count = kMaxGeodesicSources; }), "");
   EXPECT_NE(message([](SimConfig& c) { c.comm.range = -1.0; }).find("comm.range"), std::string::npos);
   EXPECT_NE(message([](SimConfig& c) { c.comm.latency = -1; }).find("comm.latency"), std::string::npos);
   EXPECT_NE(message([](SimConfig& c) { c.comm.loss = 1.5; }).find("comm.loss"), std::string::npos);

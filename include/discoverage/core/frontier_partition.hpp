@@ -26,7 +26,7 @@ struct FrontierPartition {
 
 /// Assigns every frontier cell with owner[cell] >= 0 to that owner; frontier cells no robot can
 /// reach (owner -1) are left out. No allocation once `out` has grown.
-void partitionFrontiers(std::span<const int> frontier_cells, const Grid<std::int32_t>& owner,
+void partitionFrontiers(std::span<const int> frontier_cells, const Grid<std::int16_t>& owner,
                         int robot_count, FrontierPartition& out);
 
 }  // namespace dc

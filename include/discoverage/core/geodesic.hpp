@@ -47,10 +47,16 @@ inline std::optional<DistanceMode> parseDistanceMode(std::string_view text) {
   return kDistanceModeNames.parse(text);
 }
 
+/// Most sources one geodesic computation tells apart: owners are stored as 16-bit indices
+/// (2 bytes per cell instead of 4), so a team has at most this many robots.
+inline constexpr int kMaxGeodesicSources = 32767;
+
 /// Result of a multi-source geodesic computation over the traversable cells.
 struct GeodesicField {
-  Grid<float> distance;      ///< geodesic distance [m] from the nearest source; +infinity where unreachable
-  Grid<std::int32_t> owner;  ///< index of the nearest source (geodesic Voronoi partition); -1 where unreachable
+  Grid<float> distance;  ///< geodesic distance [m] from the nearest source; +infinity where unreachable
+  /// Index of the nearest source (geodesic Voronoi partition), below kMaxGeodesicSources; -1 where
+  /// unreachable.
+  Grid<std::int16_t> owner;
   /// Octile: how each cell was reached, one byte per cell (4 bytes fewer than a cell index):
   /// kReachedFromSource for cells seeded from their source point, kReachedByMove + k for a step
   /// kGridMoves[k] from the parent, kNotReached elsewhere. AnyAngle: empty (see `pivot`).
@@ -194,7 +200,7 @@ struct GeodesicScratch {
 /// parent -1 and otherwise a fixed direction order decides (deterministic, otherwise unspecified).
 ///
 /// Contract (asserted): traversable has geometry's size; every source lies inside the grid on a
-/// traversable cell; Octile: fewer than 2^24 sources and geodesic distances below 2^24 - 4 cells
+/// traversable cell; at most kMaxGeodesicSources sources; Octile: geodesic distances below 2^24 - 4 cells
 /// (float grid units stop resolving a step beyond that). An empty `sources` yields an
 /// all-unreachable field.
 /// `stop` may end the search early (see GeodesicStop); the field then has complete == false and

@@ -23,6 +23,7 @@
 #include "discoverage/core/cell_state.hpp"
 #include "discoverage/core/geometry.hpp"
 #include "discoverage/core/grid.hpp"
+#include "discoverage/core/line_of_sight.hpp"
 
 namespace dc {
 
@@ -60,24 +61,26 @@ class SensorScratch {
 };
 
 /// Senses from world position `position` [m] with range `range` [m] > 0 and records the result in
-/// `belief` (see the definition at the top of this file). `truth_blocking` is
-/// blockingMask(truth); belief, truth and truth_blocking must have the same geometry. Cells already
+/// `belief` (see the definition at the top of this file). `truth_blocking` is truth.cells itself
+/// (what blocks there is nonzero) or blockingMask(truth); belief, truth and truth_blocking must
+/// have the same geometry. Cells already
 /// known in `belief` are skipped (they cannot change). Returns the number of cells that changed.
 /// Cost: O((r/res)²) plus one ray per cell the angular tables cannot decide (near shadow edges);
 /// when the unknown cells in range are few, one ray each, O(targets · r/res) instead.
-int sense(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position, double range,
+int sense(const TruthMap& truth, BlockingView truth_blocking, Vec2 position, double range,
           BeliefMap& belief, SensorScratch& scratch);
 
 /// Reference kernel with the same contract as sense(): one segmentClear per cell in range
 /// (O((r/res)³)). Meant for tests and benchmarks.
-int senseReference(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking, Vec2 position,
+int senseReference(const TruthMap& truth, BlockingView truth_blocking, Vec2 position,
                    double range, BeliefMap& belief);
 
 /// True when the segment from `pg` (grid units) to the middle of a face of blocking cell `b` turned
 /// toward `pg` (moved 1e-3 cells inside b) is clear: the sensor's ray hits b's surface.
-bool blockerSurfaceVisible(const Grid<std::uint8_t>& truth_blocking, Vec2 pg, Cell b);
+bool blockerSurfaceVisible(BlockingView truth_blocking, Vec2 pg, Cell b);
 
-/// truth_blocking[i] = 1 for Truth::Obstacle and Truth::Void, 0 for Truth::Free (compute once per map).
+/// truth_blocking[i] = 1 for Truth::Obstacle and Truth::Void, 0 for Truth::Free: a 0/1 copy of what
+/// truth.cells already says (for tests and tools that want a plain mask).
 Grid<std::uint8_t> blockingMask(const TruthMap& truth);
 
 }  // namespace dc

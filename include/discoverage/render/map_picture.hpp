@@ -46,7 +46,7 @@ struct MapScene {
   /// Optional geodesic Voronoi owner per cell (GeodesicField::owner; -1 = none): known free cells
   /// owned by robot i are tinted with robot i's colour (only when robot_count >= 2: with one robot
   /// the partition is trivial and free space stays white).
-  const Grid<std::int32_t>* owner = nullptr;
+  const Grid<std::int16_t>* owner = nullptr;
   /// Robot states over time in Simulation::trajectory() layout: robot r at iteration k is
   /// trajectory[k * robot_count + r]. The last iteration gives the robots' current poses; earlier
   /// ones the trajectories. May be empty (no robots drawn).

@@ -189,7 +189,6 @@ class Simulation {
   TruthMap truth_;
   SimConfig config_;
   std::unique_ptr<Strategy> strategy_;
-  Grid<std::uint8_t> truth_blocking_;
   BeliefMap belief_;
   std::vector<RobotState> robots_;
   std::mt19937_64 rng_;

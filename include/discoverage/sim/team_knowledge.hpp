@@ -44,7 +44,7 @@ class TeamKnowledge {
 
   /// Links, deliveries, sensing and sending of iteration `iteration` (>= 0, increasing) for the
   /// robots in `robots` (their current poses), sensing with `sensor_range` [m] on the truth.
-  void exchange(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking,
+  void exchange(const TruthMap& truth, BlockingView truth_blocking,
                 std::span<const RobotState> robots, double sensor_range, int iteration,
                 SensorScratch& scratch);
 
@@ -113,7 +113,7 @@ class TeamKnowledge {
   std::size_t pair(int a, int b) const {
     return static_cast<std::size_t>(a) * maps_.size() + static_cast<std::size_t>(b);
   }
-  void computeLinks(const TruthMap& truth, const Grid<std::uint8_t>& truth_blocking,
+  void computeLinks(const TruthMap& truth, BlockingView truth_blocking,
                     std::span<const RobotState> robots);
   /// Applies the messages to `robot` due at `iteration` whose sender is below (`lower`) or above it.
   void deliver(int robot, int iteration, bool lower);
