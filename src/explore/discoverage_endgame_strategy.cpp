@@ -30,6 +30,7 @@ DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
       remnant_length_(v.at(5)),
       collect_range_(v.at(6)),
       handover_(v.at(7) != 0.0),
+      wall_gap_(v.at(8)),
       values_(v) {}
 
 void DisCoverageEndgameStrategy::clusterTerms(const GridGeometry& geometry) {
@@ -61,6 +62,36 @@ void DisCoverageEndgameStrategy::clusterTerms(const GridGeometry& geometry) {
   for (int k = 0; k < n; ++k) ++cluster_size_[findRoot(parent_, k)];
 }
 
+void DisCoverageEndgameStrategy::countWallGaps(const BeliefMap& belief) {
+  const GridGeometry& g = belief.geometry();
+  const int n = static_cast<int>(terms_cells_.size());
+  gap_unknown_.assign(n, 0);
+  gap_touching_.assign(n, 0);
+  for (int k = 0; k < n; ++k) {
+    const int root = findRoot(parent_, k);
+    const Cell c = g.cellOf(terms_cells_[k]);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell u{c.x + dx, c.y + dy};
+        if (!g.contains(u) || belief.isKnown(g.index(u))) continue;
+        ++gap_unknown_[root];
+        bool wall = false;
+        for (int ey = -1; ey <= 1 && !wall; ++ey)
+          for (int ex = -1; ex <= 1 && !wall; ++ex) {
+            const Cell w{u.x + ex, u.y + ey};
+            wall = g.contains(w) && belief.at(g.index(w)) == Knowledge::Obstacle;
+          }
+        gap_touching_[root] += wall ? 1 : 0;
+      }
+  }
+}
+
+bool DisCoverageEndgameStrategy::isRemnant(int root, double remnant_length, double res) const {
+  if (cluster_size_[root] * res > remnant_length) return false;
+  if (wall_gap_ <= 0.0 || gap_unknown_[root] == 0) return true;
+  return gap_touching_[root] >= wall_gap_ * gap_unknown_[root];
+}
+
 DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const TeamView& view,
                                                                       int robot, int& nearest,
                                                                       double& largest_cluster) {
@@ -69,18 +100,24 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   sigma_ = paper_.objectiveTerms(view, robot, terms_, &terms_cells_);
   if (terms_.empty()) return Rule::None;
   clusterTerms(view.geometry);
+  if (wall_gap_ > 0.0) countWallGaps(view.belief);
   const double res = view.geometry.resolution;
-  for (int size : cluster_size_) largest_cluster = std::max(largest_cluster, size * res);
+  const double remnant_length = remnant_length_ * view.sensor_range;
+  bool all_remnants = true;
+  for (int k = 0; k < static_cast<int>(cluster_size_.size()); ++k) {
+    if (cluster_size_[k] == 0) continue;  // not a root
+    largest_cluster = std::max(largest_cluster, cluster_size_[k] * res);
+    all_remnants = all_remnants && isRemnant(k, remnant_length, res);
+  }
   if (nearest < 0) return Rule::Objective;
   // The nearest cell may weigh below the cutoff (fixed sigma): it then has no cluster here and
   // the paper objective decides, as it does not see it either.
   const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
   if (it == terms_cells_.end() || *it != nearest) return Rule::Objective;
   const int root = findRoot(parent_, static_cast<int>(it - terms_cells_.begin()));
-  const double remnant_length = remnant_length_ * view.sensor_range;
-  const bool remnant = cluster_size_[root] * res <= remnant_length;
-  if (handover_ && largest_cluster <= remnant_length) return Rule::Handover;
-  if (remnant && view.field.distance[nearest] <= collect_range_ * view.sensor_range)
+  if (handover_ && all_remnants) return Rule::Handover;
+  if (isRemnant(root, remnant_length, res) &&
+      view.field.distance[nearest] <= collect_range_ * view.sensor_range)
     return Rule::Collect;
   return Rule::Objective;
 }

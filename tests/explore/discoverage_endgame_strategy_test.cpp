@@ -63,6 +63,47 @@ TEST(DisCoverageEndgame, CollectsANearRemnantOnTheWay) {
   }
 }
 
+// A short frontier beside a gap in a seen wall is a remnant and collected; one as short across an
+// opening with unknown space beyond, between the opening's sides, is not (wall_gap, default 1):
+// the objective decides, as DisCoverage. With length alone (wall_gap 0) both are collected.
+TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
+  // The open unknown area east draws the objective; the gap (one cell) and the opening (three
+  // cells, its middle cell away from the sides) lie south of the robot, nearer.
+  const Scene gap({
+      "#############",
+      "#.......?????",
+      "#...R...?????",
+      "#.......?????",
+      "#.......?????",
+      "###?#########",
+  });
+  const Scene opening({
+      "#############",
+      "#.......?????",
+      "#...R...?????",
+      "#.......?????",
+      "#.......?????",
+      "##???########",
+      "#?????#######",
+      "#?????#######",
+  });
+  const ParameterOverrides wide{{"remnant_length", 3.0}, {"collect_range", 3.0}, {"handover", 0.0}};
+  int nearest = -1;
+  double largest = 0.0;
+  auto s = makeEndgame(wide);
+  EXPECT_EQ(s.classify(gap.view(), 0, nearest, largest), Rule::Collect);
+  EXPECT_EQ(gap.geo.cellOf(nearest).y, 1);  // beside the gap, in the row above the wall
+  EXPECT_EQ(s.classify(opening.view(), 0, nearest, largest), Rule::Objective);
+  const auto paper = decide(*make("discoverage"), opening);
+  const auto d = decide(s, opening);
+  EXPECT_EQ(d[0].heading, paper[0].heading);
+  ParameterOverrides length_alone = wide;
+  length_alone.push_back({"wall_gap", 0.0});
+  auto by_length = makeEndgame(length_alone);
+  EXPECT_EQ(by_length.classify(gap.view(), 0, nearest, largest), Rule::Collect);
+  EXPECT_EQ(by_length.classify(opening.view(), 0, nearest, largest), Rule::Collect);
+}
+
 // Only remnants are left: one frontier cell 3 m west, clusters of three cells 4-6 m and 9-11 m
 // east. DisCoverage heads east for their mass; the variant hands over to the nearest cell.
 TEST(DisCoverageEndgame, HandsOverToTheNearestFrontierWhenOnlyRemnantsAreLeft) {

@@ -17,7 +17,14 @@
 //  * The terms' cells are grouped into clusters (8-connected frontier cells). A cluster is a remnant
 //    when its length, cells x resolution, is at most remnant_length * r (r the sensing radius): a
 //    piece that short is cleared by one look from near it, while the frontier of an open unknown
-//    area is an arc of about pi r or longer.
+//    area is an arc of about pi r or longer; and when it lies beside a gap in a seen wall: of the
+//    unknown cells beside its cells (8-neighbours, counted once per frontier cell beside them) at
+//    least the fraction wall_gap have a known obstacle among their own 8-neighbours. The frontier
+//    across a corridor or a room opening is as short, but the unknown cells beyond it lie in the
+//    open between the opening's sides, away from known obstacles: with length alone the robot
+//    took openings for remnants and explored them nearest-first, later to 99 % than DisCoverage in
+//    mazes and houses (docs/endgame.md). An opening of one or two cells passes the test (its
+//    unknown cells touch both sides); openings that narrow admit no robot wider than a cell.
 //  * Hand-over: when every cluster is a remnant, the robot steers to its nearest frontier cell as
 //    MinDist does (include/discoverage/explore/frontier_targets.hpp, steerToward).
 //  * Collection on the way: when the cluster of the nearest frontier cell is a remnant within
@@ -25,14 +32,14 @@
 //    detour is at most that distance now, against a return trip later.
 //  * Otherwise it follows the DisCoverage heading (paper eqs. 2-8, same tunables and defaults).
 // remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
-// decides exactly as `discoverage`.
+// decides exactly as `discoverage`; wall_gap = 0 judges remnants by length alone.
 //
 // Bounded computation: it asks for the same field as DisCoverage (fieldDemand) and reads only cells
 // with weight >= weight_cutoff, which that field always reaches, so its decisions on the bounded
 // field equal those on the complete one. With a cutoff, clusters are those of the weighted cells:
 // a cluster so far away that its cells weigh below the cutoff is not seen, as it is not by the
 // objective. Cost per robot and iteration: O(n log n) for its n weighted frontier cells on top of
-// DisCoverage's; no per-cell buffers.
+// DisCoverage's (the wall-gap count reads 81 belief cells per frontier cell); no per-cell buffers.
 
 #include <array>
 #include <cstdint>
@@ -46,7 +53,7 @@ namespace dc {
 
 class DisCoverageEndgameStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 8> kParameters{{
+  static constexpr std::array<ParameterSpec, 9> kParameters{{
       DisCoverageStrategy::kParameters[0],  // theta
       DisCoverageStrategy::kParameters[1],  // sigma
       DisCoverageStrategy::kParameters[2],  // follow_local_optimum
@@ -60,6 +67,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
        "many sensing radii (geodesic); 0 = only the hand-over"},
       {"handover", 1.0, 0.0, 1.0, "bool",
        "1 = steer to the nearest frontier cell (MinDist) when every cluster is a remnant"},
+      {"wall_gap", 1.0, 0.0, 1.0, "-",
+       "a short cluster is a remnant only when at least this fraction of the unknown cells beside "
+       "it touch a known obstacle (a gap in a seen wall, not an opening); 0 = length alone"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);
@@ -81,16 +91,24 @@ class DisCoverageEndgameStrategy final : public Strategy {
  private:
   // Cells per 8-connected cluster of terms_cells_ (ascending): fills cluster_of_ and cluster_size_.
   void clusterTerms(const GridGeometry& geometry);
+  // Per cluster root: the unknown 8-neighbours of its cells (counted once per cell beside them)
+  // and how many of those have a known obstacle among their own 8-neighbours.
+  void countWallGaps(const BeliefMap& belief);
+  // Short enough, and (with wall_gap) beside a gap in a seen wall.
+  bool isRemnant(int root, double remnant_length, double res) const;
 
   DisCoverageStrategy paper_;
   double remnant_length_;
   double collect_range_;
   bool handover_;
+  double wall_gap_;
   double sigma_ = 0.0;  // of the last classify() [m]
   std::vector<HeadingTerm> terms_;
   std::vector<int> terms_cells_;
   std::vector<int> parent_;        // union-find over terms_cells_ positions
   std::vector<int> cluster_size_;  // by root position
+  std::vector<int> gap_unknown_;   // by root position (countWallGaps)
+  std::vector<int> gap_touching_;  // by root position
   CoverageScratch coverage_;
   std::vector<std::uint8_t> needs_coverage_;
   ParameterValues values_;
