@@ -35,16 +35,12 @@ def value(row, metric):
     return float(text) if text not in ("", None) else None
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("dirs", nargs="+")
-    ap.add_argument("--metric", default="it99")
-    ap.add_argument("--candidate", required=True, help="strategy label (runs.csv column 'strategy')")
-    ap.add_argument("--baseline", required=True)
-    a = ap.parse_args()
-    runs = defaultdict(dict)  # (map, team) -> start -> strategy -> value
+def load(dirs, metric):
+    """(map, team) -> start index -> strategy label -> metric value (None where missing), and the
+    groups in the order first seen."""
+    runs = defaultdict(dict)
     order = []
-    for d in a.dirs:
+    for d in dirs:
         path = Path(d) / "runs.csv"
         if not path.is_file():
             sys.exit(f"{path}: missing")
@@ -53,26 +49,46 @@ def main():
                 key = (row["map"], int(row["team_size"]))
                 if key not in runs:
                     order.append(key)
-                runs[key].setdefault(row["start_index"], {})[row["strategy"]] = value(row, a.metric)
+                runs[key].setdefault(row["start_index"], {})[row["strategy"]] = value(row, metric)
+    return runs, sorted(order, key=lambda k: (k[1], k[0]))
+
+
+def paired(starts, candidate, baseline):
+    """The baseline's and candidate's values and the paired differences over the starts both have,
+    and (mean, half width of the 95 % Student-t interval) of the differences, None for under 2."""
+    base = [s[baseline] for s in starts.values() if s.get(baseline) is not None]
+    cand = [s[candidate] for s in starts.values() if s.get(candidate) is not None]
+    diffs = [s[candidate] - s[baseline] for s in starts.values()
+             if s.get(candidate) is not None and s.get(baseline) is not None]
+    interval = None
+    if len(diffs) >= 2:
+        interval = (statistics.mean(diffs),
+                    t975(len(diffs) - 1) * statistics.stdev(diffs) / math.sqrt(len(diffs)))
+    return base, cand, diffs, interval
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dirs", nargs="+")
+    ap.add_argument("--metric", default="it99")
+    ap.add_argument("--candidate", required=True, help="strategy label (runs.csv column 'strategy')")
+    ap.add_argument("--baseline", required=True)
+    a = ap.parse_args()
+    runs, groups = load(a.dirs, a.metric)
     print(f"| map | robots | {a.metric} {a.baseline} | {a.metric} {a.candidate} | "
           f"paired {a.candidate} − {a.baseline} [95 % CI] | W / T / L |")
     print("|---|---|---|---|---|---|")
     below = above = neither = 0
-    for key in sorted(order, key=lambda k: (k[1], k[0])):
-        starts = runs[key]
-        base = [s[a.baseline] for s in starts.values() if s.get(a.baseline) is not None]
-        cand = [s[a.candidate] for s in starts.values() if s.get(a.candidate) is not None]
-        diffs = [s[a.candidate] - s[a.baseline] for s in starts.values()
-                 if s.get(a.candidate) is not None and s.get(a.baseline) is not None]
+    for key in groups:
+        base, cand, diffs, interval = paired(runs[key], a.candidate, a.baseline)
         def ms(xs):
             if not xs:
                 return "-"
             sd = statistics.stdev(xs) if len(xs) > 1 else 0.0
             return f"{statistics.mean(xs):.0f} ± {sd:.0f}" if a.metric != "path_length_m" else \
                 f"{statistics.mean(xs):.1f} ± {sd:.1f}"
-        if len(diffs) >= 2:
-            m = statistics.mean(diffs)
-            h = t975(len(diffs) - 1) * statistics.stdev(diffs) / math.sqrt(len(diffs))
+        if interval is not None:
+            m, h = interval
             ci = f"{m:.1f} [{m - h:.1f}, {m + h:.1f}]"
             if m + h < 0:
                 below += 1
