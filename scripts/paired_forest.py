@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Forest plot of paired differences of one strategy variant against others, per map and team size.
 
-Usage: scripts/paired_forest.py --candidate A --panel METRIC:BASELINE [--panel ...] --out F.png DIR...
+Usage: scripts/paired_forest.py --candidate A --panel METRIC:BASELINE [--panel ...] [--team N]
+                               --out F.png DIR...
 
 One panel per --panel: for every group (map x team size, from the runs.csv of the batch
 directories), the mean paired difference candidate - baseline of METRIC over the starts both have,
@@ -28,6 +29,7 @@ def main():
     ap.add_argument("--candidate", required=True, help="strategy label (runs.csv column 'strategy')")
     ap.add_argument("--panel", action="append", required=True, metavar="METRIC:BASELINE",
                     help="e.g. it99:discoverage; repeat for more panels")
+    ap.add_argument("--team", type=int, help="only the groups of this team size")
     ap.add_argument("--title", default="")
     ap.add_argument("--out", required=True, help="PNG file to write")
     a = ap.parse_args()
@@ -42,6 +44,10 @@ def main():
     labels = None
     for ax, (metric, baseline) in zip(axes[0], panels):
         runs, groups = load(a.dirs, metric)
+        if a.team is not None:
+            groups = [g for g in groups if g[1] == a.team]
+        if not groups:
+            sys.exit("paired_forest.py: error: no groups" + (f" of team size {a.team}" if a.team else ""))
         if labels is None:
             labels = [f"{m} ({n})" for m, n in groups]
             fig.set_size_inches(4.2 * len(panels), 1.2 + 0.28 * len(groups))

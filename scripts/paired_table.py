@@ -8,7 +8,8 @@ runs that reached the milestone for it*), and the paired difference A - B over t
 (mean with a 95 % Student-t interval, wins / ties / losses of A; lower is better). Ends with a
 count of groups whose interval lies below zero, above zero, or contains zero. `discoverage report`
 pairs every variant only against mindist; this pairs any two (e.g. a variant against discoverage).
-Metrics: any numeric runs.csv column (it90, it99, it100, iterations, path_length_m). Never writes.
+Metrics: any numeric runs.csv column (it90, it99, it100, iterations, path_length_m), or the
+difference of two (iterations-it99: the tail after 99 %). Never writes.
 """
 import argparse
 import csv
@@ -29,6 +30,10 @@ def t975(df):
 
 
 def value(row, metric):
+    if "-" in metric:  # a difference of two columns, e.g. the tail iterations-it99
+        first, second = metric.split("-", 1)
+        a, b = value(row, first), value(row, second)
+        return a - b if a is not None and b is not None else None
     if metric == "path_length_m" and row["status"] != "complete":
         return None
     text = row.get(metric, "")

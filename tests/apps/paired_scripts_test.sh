@@ -33,9 +33,15 @@ check "a start without the baseline's value is not paired" grep -qF "| m | 2 | 5
 check "the count of intervals" grep -qF "above zero in 1, containing zero in 1" <<<"$out"
 path="$(/usr/bin/python3 "$scripts/paired_table.py" "$tmp/a" "$tmp/b" --metric path_length_m --candidate B --baseline A)"
 check "path lengths only of complete runs" grep -qF "| m | 2 | 10.0 ± 0.0 | 12.0 ± 0.0 | 2.0 [2.0, 2.0] | 0 / 0 / 2 |" <<<"$path"
+tail="$(/usr/bin/python3 "$scripts/paired_table.py" "$tmp/a" "$tmp/b" --metric path_length_m-it99 --candidate B --baseline A)"
+check "a difference of two columns" grep -qF "| m | 1 | -90 ± 0 | -108 ± 10 | -18.0 [-42.8, 6.8] | 3 / 0 / 0 |" <<<"$tail"
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   check "the forest plot is a PNG" bash -c "/usr/bin/python3 '$scripts/paired_forest.py' '$tmp/a' '$tmp/b' --candidate B \
     --panel it99:A --panel path_length_m:A --out '$tmp/f.png' && head -c 8 '$tmp/f.png' | od -An -tx1 | grep -q '89 50 4e 47'"
+  check "one team size" /usr/bin/python3 "$scripts/paired_forest.py" "$tmp/a" "$tmp/b" --candidate B --panel it99:A \
+    --team 2 --out "$tmp/t.png"
+  check "a team size without groups is refused" bash -c "! /usr/bin/python3 '$scripts/paired_forest.py' '$tmp/a' --candidate B \
+    --panel it99:A --team 7 --out '$tmp/u.png' 2>/dev/null"
   check "no temporary picture left" bash -c "! ls '$tmp' | grep -q tmp"
   check "a bad panel is refused by name" bash -c "! /usr/bin/python3 '$scripts/paired_forest.py' '$tmp/a' --candidate B \
     --panel it99 --out '$tmp/g.png' 2>'$tmp/err' && grep -q 'expected METRIC:BASELINE' '$tmp/err'"
