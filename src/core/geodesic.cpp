@@ -406,7 +406,6 @@ void run(const Grid<std::uint8_t>& traversable, const GridGeometry& geometry,
          std::span<const Vec2> sources, const GeodesicStop& stop, GeodesicField& out,
          GeodesicScratch& scratch_handle) {
   static_assert(kMaxGeodesicSources < kMaxSources, "owners must fit the keys' owner bits");
-  assert(sources.size() <= static_cast<std::size_t>(kMaxGeodesicSources) && "too many sources");
   GeodesicBuffers& scratch = GeodesicScratchAccess::of(scratch_handle);
   const int w = geometry.width;
   const int h = geometry.height;

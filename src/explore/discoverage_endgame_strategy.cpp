@@ -15,6 +15,17 @@ ParameterValues paperValues(const ParameterValues& v) {
   return {v[0], v[1], v[2], 0.0, v[3], v[4]};
 }
 
+// True when one of the 8 neighbours of `u` is a known obstacle.
+bool besideKnownObstacle(const BeliefMap& belief, Cell u) {
+  const GridGeometry& g = belief.geometry();
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const Cell w{u.x + dx, u.y + dy};
+      if (g.contains(w) && belief.at(g.index(w)) == Knowledge::Obstacle) return true;
+    }
+  return false;
+}
+
 int findRoot(std::vector<int>& parent, int k) {
   while (parent[k] != k) {
     parent[k] = parent[parent[k]];  // path halving
@@ -75,13 +86,7 @@ void DisCoverageEndgameStrategy::countWallGaps(const BeliefMap& belief) {
         const Cell u{c.x + dx, c.y + dy};
         if (!g.contains(u) || belief.isKnown(g.index(u))) continue;
         ++gap_unknown_[root];
-        bool wall = false;
-        for (int ey = -1; ey <= 1 && !wall; ++ey)
-          for (int ex = -1; ex <= 1 && !wall; ++ex) {
-            const Cell w{u.x + ex, u.y + ey};
-            wall = g.contains(w) && belief.at(g.index(w)) == Knowledge::Obstacle;
-          }
-        gap_touching_[root] += wall ? 1 : 0;
+        gap_touching_[root] += besideKnownObstacle(belief, u) ? 1 : 0;
       }
   }
 }

@@ -75,7 +75,7 @@ void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const
   const std::uint64_t one = estimateRunMemory(geometry, config, strategy).total();
   const std::uint64_t estimate = one * static_cast<std::uint64_t>(std::max(runs_at_once, 1));
   if (estimate <= budget) return;
-  const int robots = config.starts.empty() ? config.robot_count : static_cast<int>(config.starts.size());
+  const int robots = static_cast<int>(teamSize(config));
   const std::string runs = runs_at_once > 1 ? std::to_string(runs_at_once) + " parallel runs" : "a run";
   throw InputError(what, runs + " on " + std::to_string(geometry.width) + " x " +
                              std::to_string(geometry.height) + " cells with " +

@@ -12,9 +12,8 @@ Status validateConfig(const SimConfig& c) {
   std::ostringstream e;
   if (c.starts.empty() && c.robot_count <= 0)
     e << "robots: need at least one robot (got " << c.robot_count << ")";
-  else if ((c.starts.empty() ? c.robot_count : static_cast<long long>(c.starts.size())) > kMaxGeodesicSources)
-    e << "robots: at most " << kMaxGeodesicSources << " robots (got "
-      << (c.starts.empty() ? c.robot_count : static_cast<long long>(c.starts.size()))
+  else if (teamSize(c) > kMaxGeodesicSources)
+    e << "robots: at most " << kMaxGeodesicSources << " robots (got " << teamSize(c)
       << "): the partition stores robot indices in 16 bits";
   else if (!(c.sensor_range > 0.0 && std::isfinite(c.sensor_range)))
     e << "range: sensing range must be a positive number of metres (got " << c.sensor_range << ")";
@@ -56,9 +55,9 @@ Status validateConfig(const SimConfig& c) {
   else if (c.comm.forget_after < 0)
     e << "comm.forget_after: must be >= 0 iterations (0 = auto; got " << c.comm.forget_after << ")";
   else if (c.decision_periods.size() > 1 &&
-           c.decision_periods.size() != static_cast<std::size_t>(c.starts.empty() ? c.robot_count : static_cast<int>(c.starts.size())))
-    e << "robots.period: " << c.decision_periods.size() << " periods given for "
-      << (c.starts.empty() ? c.robot_count : static_cast<int>(c.starts.size())) << " robots (give one, or one per robot)";
+           c.decision_periods.size() != static_cast<std::size_t>(teamSize(c)))
+    e << "robots.period: " << c.decision_periods.size() << " periods given for " << teamSize(c)
+      << " robots (give one, or one per robot)";
   else if (std::any_of(c.decision_periods.begin(), c.decision_periods.end(), [](int p) { return p < 1; }))
     e << "robots.period: every period must be >= 1 iteration";
   if (e.str().empty()) return {};

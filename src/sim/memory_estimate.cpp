@@ -19,7 +19,7 @@ std::uint64_t grownCapacity(std::uint64_t size) { return size == 0 ? 0 : std::bi
 MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& config,
                                  const Strategy& strategy) {
   const auto n = static_cast<std::uint64_t>(geometry.cellCount());
-  const int robots = config.starts.empty() ? config.robot_count : static_cast<int>(config.starts.size());
+  const int robots = static_cast<int>(teamSize(config));
   const auto team = static_cast<std::uint64_t>(std::max(robots, 1));
   // A round changes at most what the robots' sensing disks cover.
   const double reach = config.sensor_range / geometry.resolution + 1.0;

@@ -51,6 +51,11 @@ std::vector<int> decisionPhases(const SimConfig& config, int robots);
 /// Checks ranges; the error (Error::where "configuration") names the setting and the value.
 Status validateConfig(const SimConfig& config);
 
+/// The number of robots a configuration runs: one per given start, else `robot_count`.
+inline long long teamSize(const SimConfig& config) {
+  return config.starts.empty() ? config.robot_count : static_cast<long long>(config.starts.size());
+}
+
 /// The controller settings that decide as a simulation of `config` does (strategy, range, speed,
 /// radius, geodesic mode, dynamics, unicycle rule and min_frontier_size; the ROS occupancy
 /// thresholds are defaults).
