@@ -70,6 +70,7 @@ dc_add_test(control_tests
   SOURCES
     control/controller_test.cpp
     control/look_ahead_test.cpp
+    control/team_planner_test.cpp
     control/route_test.cpp
   LIBS discoverage::control discoverage::sim)
 

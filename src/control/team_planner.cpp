@@ -95,7 +95,9 @@ TeamView TeamPlanner::view(DecideTimes* times) const {
                   headings_,           settings_.speed, settings_.sensor_range, times};
 }
 
-void TeamPlanner::decide(Strategy& strategy, std::span<Decision> decisions, DecideTimes* times) {
+void TeamPlanner::decide(Strategy& strategy, std::span<Decision> decisions, DecideTimes* times,
+                         std::span<const int> identities) {
+  assert(identities.empty() || identities.size() == decisions.size());
   assert(belief_ && decisions.size() == positions_.size());
   strategy.decide(view(times), decisions);
   if (!field_.complete &&
@@ -105,14 +107,18 @@ void TeamPlanner::decide(Strategy& strategy, std::span<Decision> decisions, Deci
     computeFields(*belief_, positions_, headings_, strategy, false);
     strategy.decide(view(times), decisions);
   }
-  if (settings_.break_oscillations) breakOscillations(decisions);
+  if (settings_.break_oscillations) breakOscillations(decisions, identities);
 }
 
-void TeamPlanner::breakOscillations(std::span<Decision> decisions) {
-  // Any change of the belief is progress: forget the cycle and hand back to the strategy.
-  if (belief_->knownCount() != recent_known_ || recent_.size() != positions_.size()) {
+void TeamPlanner::breakOscillations(std::span<Decision> decisions,
+                                    std::span<const int> identities) {
+  // Any change of the belief is progress: forget the cycle and hand back to the strategy. Other
+  // robots at the same positions of the round would compare one robot's past with another's.
+  if (belief_->knownCount() != recent_known_ || recent_.size() != positions_.size() ||
+      !std::equal(identities.begin(), identities.end(), recent_ids_.begin(), recent_ids_.end())) {
     recent_.assign(positions_.size(), RecentPositions{});
     recent_known_ = belief_->knownCount();
+    recent_ids_.assign(identities.begin(), identities.end());
   }
   // Cycles of the integrator repeat positions to rounding; a hundredth of a cell is far below any
   // step that makes progress.

@@ -234,7 +234,7 @@ void TeamKnowledge::decide(std::span<const RobotState> robots, std::span<const s
       TeamPlanner& planner = planners_[ru];
       planner.computeFields(maps_[ru], positions, headings, strategy, true);
       view_decisions_[ru].assign(ids.size(), Decision{});
-      planner.decide(strategy, view_decisions_[ru]);
+      planner.decide(strategy, view_decisions_[ru], nullptr, ids);
       // The planner has taken the changes into its masks; the next round starts a new list.
       maps_[ru].clearChanges();
       computed_[ru] = 1;

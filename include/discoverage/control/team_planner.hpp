@@ -82,8 +82,13 @@ class TeamPlanner {
                      std::span<const double> headings, const Strategy& strategy, bool bounded);
   /// The strategy's decisions on the current fields (decisions.size() == robot count), with the
   /// complete-field retry and the oscillation recovery described above. Call it once per round
-  /// (the recovery counts rounds by its calls).
-  void decide(Strategy& strategy, std::span<Decision> decisions, DecideTimes* times = nullptr);
+  /// (the recovery counts rounds by its calls). `identities`, when given (same size), names the
+  /// robot at each position of this round (e.g. its team index): the planner of one robot under
+  /// limited communication sees the robots it has heard of, a set that can change from round to
+  /// round. When it differs from the last round's, the recovery forgets the positions it holds, so
+  /// that one robot's positions are never taken for another's. Empty: the same robots every round.
+  void decide(Strategy& strategy, std::span<Decision> decisions, DecideTimes* times = nullptr,
+              std::span<const int> identities = {});
   /// Forget the masks: the next round copies them from the belief in full (after the belief was
   /// replaced rather than extended).
   void resetMasks() { masks_valid_ = false; }
@@ -121,7 +126,7 @@ class TeamPlanner {
 
  private:
   void updateMasks(const BeliefMap& belief);
-  void breakOscillations(std::span<Decision> decisions);
+  void breakOscillations(std::span<Decision> decisions, std::span<const int> identities);
 
   // The positions of a robot's last rounds since the belief last changed, in a ring.
   struct RecentPositions {
@@ -147,6 +152,7 @@ class TeamPlanner {
   FrontierPartition partition_;
   std::vector<RecentPositions> recent_;
   int recent_known_ = -1;  // belief.knownCount() when recent_ was last cleared
+  std::vector<int> recent_ids_;  // the identities recent_ belongs to (empty: none given)
   std::vector<int> kept_frontier_, ignored_frontier_;
   FrontierClusterScratch cluster_scratch_;
   bool timing_ = false;
