@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 #include "discoverage/explore/frontier_targets.hpp"
 #include "discoverage/explore/mindist_strategy.hpp"
@@ -42,6 +43,7 @@ DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
       collect_range_(v.at(6)),
       handover_(v.at(7) != 0.0),
       wall_gap_(v.at(8)),
+      collect_behind_(v.at(9)),
       values_(v) {}
 
 void DisCoverageEndgameStrategy::clusterTerms(const GridGeometry& geometry) {
@@ -104,6 +106,7 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   largest_cluster = 0.0;
   sigma_ = paper_.objectiveTerms(view, robot, terms_, &terms_cells_);
   if (terms_.empty()) return Rule::None;
+  choice_ = paper_.chooseHeading(terms_, view.headings[static_cast<std::size_t>(robot)]);
   clusterTerms(view.geometry);
   if (wall_gap_ > 0.0) countWallGaps(view.belief);
   const double res = view.geometry.resolution;
@@ -120,11 +123,15 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
   if (it == terms_cells_.end() || *it != nearest) return Rule::Objective;
   const int root = findRoot(parent_, static_cast<int>(it - terms_cells_.begin()));
+  const bool collect = isRemnant(root, remnant_length, res) &&
+                       view.field.distance[nearest] <= collect_range_ * view.sensor_range;
+  if (!(handover_ && all_remnants) && !collect) return Rule::Objective;
+  // Steering fails only when the first path segment has no direction; the objective then has.
+  if (!steerToward(view, robot, nearest, steer_)) return Rule::Objective;
   if (handover_ && all_remnants) return Rule::Handover;
-  if (isRemnant(root, remnant_length, res) &&
-      view.field.distance[nearest] <= collect_range_ * view.sensor_range)
-    return Rule::Collect;
-  return Rule::Objective;
+  // A remnant the objective heads past is seen on the way, often without a detour.
+  if (std::abs(wrapAngle(steer_.heading - choice_.heading)) < collect_behind_) return Rule::Objective;
+  return Rule::Collect;
 }
 
 void DisCoverageEndgameStrategy::decide(const TeamView& view, std::span<Decision> decisions) {
@@ -139,10 +146,8 @@ void DisCoverageEndgameStrategy::decide(const TeamView& view, std::span<Decision
       needs_coverage_[i] = 1;
       continue;
     }
-    // Steering fails only when the first path segment has no direction; the objective then has.
-    if (rule != Rule::Objective && steerToward(view, i, nearest, decisions[i])) continue;
-    const HeadingChoice c = paper_.chooseHeading(terms_, view.headings[i]);
-    decisions[i] = {RobotMode::Explore, c.heading, sigma_};
+    decisions[i] = rule == Rule::Objective ? Decision{RobotMode::Explore, choice_.heading, sigma_}
+                                           : steer_;
   }
   coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);
 }

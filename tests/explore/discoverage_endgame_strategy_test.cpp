@@ -87,7 +87,9 @@ TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
       "#?????#######",
       "#?????#######",
   });
-  const ParameterOverrides wide{{"remnant_length", 3.0}, {"collect_range", 3.0}, {"handover", 0.0}};
+  // The gap lies less than a quarter turn off the objective's heading: collected in any direction.
+  const ParameterOverrides wide{{"remnant_length", 3.0}, {"collect_range", 3.0}, {"handover", 0.0},
+                                {"collect_behind", 0.0}};
   int nearest = -1;
   double largest = 0.0;
   auto s = makeEndgame(wide);
@@ -102,6 +104,35 @@ TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
   auto by_length = makeEndgame(length_alone);
   EXPECT_EQ(by_length.classify(gap.view(), 0, nearest, largest), Rule::Collect);
   EXPECT_EQ(by_length.classify(opening.view(), 0, nearest, largest), Rule::Collect);
+}
+
+// A remnant that lies ahead, less than collect_behind (a quarter turn) off the objective's heading,
+// is passed on the way and seen from there: the objective decides. A remnant behind is collected
+// (CollectsANearRemnantOnTheWay); with collect_behind 0 this one is too.
+TEST(DisCoverageEndgame, CollectsOnlyWhatItWouldLeaveBehind) {
+  // A wall gap (a one-cell pocket beside the corridor) 2 m ahead, the open unknown area beyond.
+  const Scene scene({
+      "############",
+      "#####...????",
+      "#####...????",
+      "#R......????",
+      "###?#...????",
+      "#####...????",
+      "############",
+  });
+  const auto paper = decide(*make("discoverage"), scene);
+  ASSERT_LT(angleGap(paper[0].heading, 0.0), 0.5);  // the premise: DisCoverage heads east
+  int nearest = -1;
+  double largest = 0.0;
+  auto s = makeEndgame({});
+  EXPECT_EQ(s.classify(scene.view(), 0, nearest, largest), Rule::Objective);
+  const auto d = decide(s, scene);
+  EXPECT_EQ(d[0].heading, paper[0].heading);
+  EXPECT_EQ(d[0].goal_distance, paper[0].goal_distance);
+  auto any_direction = makeEndgame({{"collect_behind", 0.0}});
+  EXPECT_EQ(any_direction.classify(scene.view(), 0, nearest, largest), Rule::Collect);
+  EXPECT_EQ(scene.geo.cellOf(nearest).x, 2);  // beside the pocket, next to the robot
+  EXPECT_TRUE(decide(any_direction, scene)[0].stop_at_goal);
 }
 
 // Only remnants are left: one frontier cell 3 m west, clusters of three cells 4-6 m and 9-11 m

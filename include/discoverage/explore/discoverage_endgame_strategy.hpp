@@ -27,9 +27,13 @@
 //    unknown cells touch both sides); openings that narrow admit no robot wider than a cell.
 //  * Hand-over: when every cluster is a remnant, the robot steers to its nearest frontier cell as
 //    MinDist does (include/discoverage/explore/frontier_targets.hpp, steerToward).
-//  * Collection on the way: when the cluster of the nearest frontier cell is a remnant within
-//    geodesic distance collect_range * r, the robot takes it first: the
-//    detour is at most that distance now, against a return trip later.
+//  * Collection of what would be left behind: when the cluster of the nearest frontier cell is a
+//    remnant within geodesic distance collect_range * r and the first segment of the path to it
+//    turns at least collect_behind (a quarter turn) away from the objective's heading, the robot
+//    takes it first: the detour is at most that distance now, against a return trip later. A
+//    remnant ahead is left to the objective: the robot passes it and most such remnants (gaps in
+//    dashed walls along a drift) are seen from the way without a stop; collected, they cost a
+//    stop each, later to 99 % than DisCoverage in the mine of docs/endgame.md.
 //  * Otherwise it follows the DisCoverage heading (paper eqs. 2-8, same tunables and defaults).
 // remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
 // decides exactly as `discoverage`; wall_gap = 0 judges remnants by length alone.
@@ -43,6 +47,7 @@
 
 #include <array>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "discoverage/explore/coverage_fallback.hpp"
@@ -53,7 +58,7 @@ namespace dc {
 
 class DisCoverageEndgameStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 9> kParameters{{
+  static constexpr std::array<ParameterSpec, 10> kParameters{{
       DisCoverageStrategy::kParameters[0],  // theta
       DisCoverageStrategy::kParameters[1],  // sigma
       DisCoverageStrategy::kParameters[2],  // follow_local_optimum
@@ -70,6 +75,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
       {"wall_gap", 1.0, 0.0, 1.0, "-",
        "a short cluster is a remnant only when at least this fraction of the unknown cells beside "
        "it touch a known obstacle (a gap in a seen wall, not an opening); 0 = length alone"},
+      {"collect_behind", std::numbers::pi / 2.0, 0.0, std::numbers::pi, "rad",
+       "collect a remnant only when the path to it turns at least this far from the objective's "
+       "heading (left behind, not passed on the way); 0 = in any direction"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);
@@ -102,7 +110,10 @@ class DisCoverageEndgameStrategy final : public Strategy {
   double collect_range_;
   bool handover_;
   double wall_gap_;
-  double sigma_ = 0.0;  // of the last classify() [m]
+  double collect_behind_;
+  double sigma_ = 0.0;     // of the last classify() [m]
+  HeadingChoice choice_;  // the objective's, of the last classify()
+  Decision steer_;        // toward `nearest`, of the last classify() (Collect, Handover)
   std::vector<HeadingTerm> terms_;
   std::vector<int> terms_cells_;
   std::vector<int> parent_;        // union-find over terms_cells_ positions
