@@ -63,12 +63,8 @@ std::unique_ptr<TeamKnowledge> replayKnowledge(const TruthMap& truth, const SimC
   const int iterations = static_cast<int>(trajectory.size() / n);
   const int last = iteration < 0 || iteration >= iterations ? iterations - 1 : iteration;
   // The settings Simulation gives its planner: they fix forgetAfter().
-  const PlannerSettings settings{.speed = config.speed,
-                                 .sensor_range = config.sensor_range,
-                                 .distance_mode = config.distance_mode,
-                                 .min_frontier_size = config.min_frontier_size};
   auto knowledge = std::make_unique<TeamKnowledge>(truth.geometry, config.robot_radius, config.comm, robot_count,
-                                                   config.seed, settings);
+                                                   config.seed, plannerSettings(config));
   SensorScratch scratch;
   for (int k = 0; k <= last; ++k)
     knowledge->exchange(truth, truth.cells, trajectory.subspan(static_cast<std::size_t>(k) * n, n), config.sensor_range,

@@ -137,10 +137,7 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
       strategy_(std::move(strategy)),
       belief_(truth_.geometry, config_.robot_radius),
       rng_(config_.seed),
-      planner_(PlannerSettings{.speed = config_.speed,
-                               .sensor_range = config_.sensor_range,
-                               .distance_mode = config_.distance_mode,
-                               .min_frontier_size = config_.min_frontier_size}) {
+      planner_(plannerSettings(config_)) {
   assert(strategy_ && !starts.empty());
   assert(validateConfig(config_).ok());
   assert(config_.start_headings.empty() || config_.start_headings.size() == starts.size());

@@ -56,6 +56,15 @@ inline long long teamSize(const SimConfig& config) {
   return config.starts.empty() ? config.robot_count : static_cast<long long>(config.starts.size());
 }
 
+/// The planner settings of a simulation of `config` (its planner, and under limited communication
+/// every robot's own): speed, range, geodesic mode and min_frontier_size.
+inline PlannerSettings plannerSettings(const SimConfig& config) {
+  return {.speed = config.speed,
+          .sensor_range = config.sensor_range,
+          .distance_mode = config.distance_mode,
+          .min_frontier_size = config.min_frontier_size};
+}
+
 /// The controller settings that decide as a simulation of `config` does (strategy, range, speed,
 /// radius, geodesic mode, dynamics, unicycle rule and min_frontier_size; the ROS occupancy
 /// thresholds are defaults).
