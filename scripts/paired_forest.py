@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Forest plot of paired differences of one strategy variant against others, per map and team size.
 
-Usage: scripts/paired_forest.py --candidate A --panel METRIC:BASELINE [--panel ...] [--team N]
+Usage: scripts/paired_forest.py --candidate A [--name TEXT] --panel METRIC:BASELINE [--panel ...] [--team N]
                                --out F.png DIR...
 
 One panel per --panel: for every group (map x team size, from the runs.csv of the batch
@@ -31,6 +31,7 @@ def main():
                     help="e.g. it99:discoverage; repeat for more panels")
     ap.add_argument("--team", type=int, help="only the groups of this team size")
     ap.add_argument("--title", default="")
+    ap.add_argument("--name", help="how the panels name the candidate (default: its label)")
     ap.add_argument("--out", required=True, help="PNG file to write")
     a = ap.parse_args()
     panels = []
@@ -59,7 +60,7 @@ def main():
             colour = "tab:red" if m - h > 0 else ("tab:green" if m + h < 0 else "0.45")
             ax.errorbar([m], [y], xerr=[[h], [h]], fmt="o", color=colour, capsize=3, markersize=4)
         ax.axvline(0.0, color="black", linewidth=0.8)
-        ax.set_title(f"{metric}\n{a.candidate} − {baseline}", fontsize=9)
+        ax.set_title(f"{metric}\n{a.name or a.candidate} − {baseline}", fontsize=9)
         ax.set_xlabel("paired difference (lower is better)" if metric != "path_length_m"
                       else "paired difference [m] (lower is better)", fontsize=8)
         ax.tick_params(labelsize=8)

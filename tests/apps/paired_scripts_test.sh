@@ -39,7 +39,7 @@ if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   check "the forest plot is a PNG" bash -c "/usr/bin/python3 '$scripts/paired_forest.py' '$tmp/a' '$tmp/b' --candidate B \
     --panel it99:A --panel path_length_m:A --out '$tmp/f.png' && head -c 8 '$tmp/f.png' | od -An -tx1 | grep -q '89 50 4e 47'"
   check "one team size" /usr/bin/python3 "$scripts/paired_forest.py" "$tmp/a" "$tmp/b" --candidate B --panel it99:A \
-    --team 2 --out "$tmp/t.png"
+    --team 2 --name "variant B" --out "$tmp/t.png"
   check "a team size without groups is refused" bash -c "! /usr/bin/python3 '$scripts/paired_forest.py' '$tmp/a' --candidate B \
     --panel it99:A --team 7 --out '$tmp/u.png' 2>/dev/null"
   check "no temporary picture left" bash -c "! ls '$tmp' | grep -q tmp"

@@ -28,7 +28,7 @@ double angleGap(double a, double b) { return std::abs(std::remainder(a - b, 2.0 
 // remnants are clusters up to 3 m long). The paper
 // objective heads for the mass east and would come back for the remnant later; the variant takes
 // the remnant first (within collect_range * r = 3 m).
-TEST(DisCoverageEndgame, CollectsANearRemnantOnTheWay) {
+TEST(DisCoverageEndgame, CollectsANearRemnantItWouldLeaveBehind) {
   const Scene scene({
       "############",
       "#####...????",
@@ -108,7 +108,7 @@ TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
 
 // A remnant that lies ahead, less than collect_behind (a quarter turn) off the objective's heading,
 // is passed on the way and seen from there: the objective decides. A remnant behind is collected
-// (CollectsANearRemnantOnTheWay); with collect_behind 0 this one is too.
+// (CollectsANearRemnantItWouldLeaveBehind); with collect_behind 0 this one is too.
 TEST(DisCoverageEndgame, CollectsOnlyWhatItWouldLeaveBehind) {
   // A wall gap (a one-cell pocket beside the corridor) 2 m ahead, the open unknown area beyond.
   const Scene scene({
