@@ -13,11 +13,9 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "report_plots.hpp"
-#include "discoverage/explore/registry.hpp"
 #include "discoverage/io/batch_output.hpp"
 #include "discoverage/io/batch_report.hpp"
 #include "discoverage/io/errors.hpp"
-#include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/memory_budget.hpp"
 #include "discoverage/io/read_file.hpp"
 #include "discoverage/io/sweep.hpp"
@@ -95,25 +93,8 @@ int executeBatch(const BatchOptions& o) {
   const std::uint64_t budget = o.memory_limit.empty() ? io::defaultMemoryBudget()
                                                       : io::parseMemorySize(o.memory_limit, "--memory-limit");
   const int at_once = std::max(1, std::min(jobs, static_cast<int>(mine.size())));
-  auto checkMap = [&](std::size_t map, const GridGeometry& geometry, const std::string& name) {
-    for (const RunSpec& r : mine) {
-      if (static_cast<std::size_t>(r.map) != map) continue;
-      const SimConfig config = runConfig(sweep.spec, r);
-      Result<std::unique_ptr<Strategy>> strategy =
-          makeStrategy(config.strategy, config.strategy_parameters);
-      if (!strategy) continue;  // reported as the run's outcome
-      io::checkRunMemory(geometry, config, *strategy.value(), budget, at_once, name,
-                         "--memory-limit");
-    }
-  };
-  std::vector<TruthMap> maps;
-  for (std::size_t i = 0; i < sweep.map_paths.size(); ++i) {
-    const std::string name = sweep.map_paths[i].string();
-    maps.push_back(io::loadMap(sweep.map_paths[i], [&](std::int64_t w, std::int64_t h) {
-      checkMap(i, io::declaredGeometry(w, h), name);
-    }));
-    checkMap(i, maps.back().geometry, name);
-  }
+  const std::vector<TruthMap> maps =
+      io::loadSweepMapsWithinBudget(sweep, mine, budget, at_once, "--memory-limit");
 
   const io::BatchLock lock(o.out);  // held until the batch and its report are written
   if (!lock.held())

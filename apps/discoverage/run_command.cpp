@@ -87,12 +87,8 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   // and the loaded map (with its resolution) once more before the run allocates anything.
   const std::uint64_t budget = o.memory_limit.empty() ? io::defaultMemoryBudget()
                                                       : io::parseMemorySize(o.memory_limit, "--memory-limit");
-  const std::string map_name = scenario.map_path.string();
-  const Strategy& deciding = *strategy.value();
-  TruthMap truth = io::loadMap(scenario.map_path, [&](std::int64_t w, std::int64_t h) {
-    io::checkRunMemory(io::declaredGeometry(w, h), c, deciding, budget, 1, map_name, "--memory-limit");
-  });
-  io::checkRunMemory(truth.geometry, c, deciding, budget, 1, map_name, "--memory-limit");
+  TruthMap truth =
+      io::loadMapWithinBudget(scenario.map_path, c, *strategy.value(), budget, "--memory-limit");
   Result<std::unique_ptr<Simulation>> made =
       makeSimulation(std::move(truth), c, std::move(strategy).value());
   if (!made) {

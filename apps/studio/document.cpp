@@ -9,6 +9,7 @@
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/map_writer.hpp"
+#include "discoverage/io/memory_budget.hpp"
 #include "discoverage/io/read_file.hpp"
 #include "discoverage/io/run_output.hpp"
 #include "discoverage/io/run_reader.hpp"
@@ -122,10 +123,19 @@ void Document::open(const fs::path& path) {
   }
   if (scenario.map_path.empty())
     throw io::InputError(path.string(), "no map given (add 'map:' to the scenario or pass --map)");
-  TruthMap truth = io::loadMap(scenario.map_path);
+  // Checked against the memory budget before its cells are decoded; a configuration that cannot
+  // run is loaded as it is and reported by reset(), with the CLI's message.
+  Result<std::unique_ptr<Strategy>> strategy =
+      makeStrategy(scenario.config.strategy, scenario.config.strategy_parameters);
+  TruthMap truth = strategy && validateConfig(scenario.config)
+                       ? io::loadMapWithinBudget(scenario.map_path, scenario.config,
+                                                 *strategy.value(), memory_budget_,
+                                                 "--memory-limit")
+                       : io::loadMap(scenario.map_path);
 
   // Only a complete, runnable document replaces the current one.
   Document next;
+  next.memory_budget_ = memory_budget_;
   next.setMap(std::move(truth), std::move(scenario), kind, path, false);
   next.reset();
   *this = std::move(next);
@@ -240,12 +250,13 @@ void Document::reset() {
       throw io::InputError("configuration", s.error().message);
     Result<std::unique_ptr<Strategy>> strategy = makeStrategy(c.strategy, c.strategy_parameters);
     if (!strategy) throw io::InputError("strategy", strategy.error().message);
+    const std::string map =
+        scenario_.map_path.empty() ? std::string("map") : scenario_.map_path.string();
+    io::checkLoadedMapMemory(truth_, c, *strategy.value(), memory_budget_, map, "--memory-limit");
     Result<std::unique_ptr<Simulation>> made =
         makeSimulation(truth_, c, std::move(strategy).value());
     if (!made) {
       const Error& e = made.error();
-      const std::string map =
-          scenario_.map_path.empty() ? std::string("map") : scenario_.map_path.string();
       throw io::InputError(e.where == "starts" ? map : e.where, e.message);
     }
     sim_ = std::move(made).value();

@@ -18,6 +18,7 @@
 
 #include "discoverage/core/belief_map.hpp"
 #include "discoverage/core/cell_state.hpp"
+#include "discoverage/io/memory_budget.hpp"
 #include "discoverage/io/scenario.hpp"
 #include "discoverage/sim/simulation.hpp"
 
@@ -54,6 +55,12 @@ class Document {
   /// An empty (all free) map of width x height cells of `resolution` [m], origin (0, 0), with one
   /// robot in its centre. Contract: width, height >= 1 and resolution > 0.
   void newMap(int width, int height, double resolution);
+
+  /// The memory a simulation may need [bytes] (0 = no limit; by default a share of physical
+  /// memory, as `discoverage run`): open() checks a map's declared size and reset() the loaded map
+  /// against it, refusing with the CLI's message. Kept by open().
+  void setMemoryBudget(std::uint64_t bytes) { memory_budget_ = bytes; }
+  std::uint64_t memoryBudget() const { return memory_budget_; }
 
   SourceKind source() const { return source_; }
   /// The file or directory the document was opened from (empty for a new map).
@@ -139,6 +146,7 @@ class Document {
   std::unique_ptr<Simulation> sim_;
   mutable std::unique_ptr<BeliefMap> truth_belief_;  // truthAsBelief(); null = stale
   std::string sim_error_;
+  std::uint64_t memory_budget_ = io::defaultMemoryBudget();
   bool pending_ = false;
   std::uint64_t revision_ = 0;
 };

@@ -54,7 +54,12 @@ int main(int argc, char** argv) {
                                "set a scenario key before running, as `discoverage run --set` "
                                "(repeatable), e.g. robots.count=3",
                                "KEY=VALUE");
-  parser.addOptions({steps, shot, layers, robot, size, time_frames, set});
+  const QCommandLineOption memory_limit(
+      "memory-limit",
+      "refuse a simulation whose estimated memory exceeds SIZE, e.g. 4G or 512M (default: 75 % "
+      "of physical memory), as `discoverage run --memory-limit`",
+      "SIZE");
+  parser.addOptions({steps, shot, layers, robot, size, time_frames, set, memory_limit});
   parser.process(app);
 
   dc::studio::MainWindow window;
@@ -65,6 +70,15 @@ int main(int argc, char** argv) {
       QRegularExpression("^(\\d+)x(\\d+)$").match(parser.value(size));
   if (!wh.hasMatch()) return fail("--size: expected WxH, got '" + parser.value(size) + "'");
   window.resize(wh.captured(1).toInt(), wh.captured(2).toInt());
+
+  if (parser.isSet(memory_limit)) {
+    try {
+      window.document().setMemoryBudget(
+          dc::io::parseMemorySize(parser.value(memory_limit).toStdString(), "--memory-limit"));
+    } catch (const std::exception& e) {
+      return fail(QString::fromStdString(dc::studio::cliMessage(e)));
+    }
+  }
 
   QStringList inputs = parser.positionalArguments();
   if (inputs.size() > 1)

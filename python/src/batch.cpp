@@ -11,7 +11,7 @@
 #include "discoverage/io/batch_output.hpp"
 #include "discoverage/io/batch_report.hpp"
 #include "discoverage/io/errors.hpp"
-#include "discoverage/io/map_loader.hpp"
+#include "discoverage/io/memory_budget.hpp"
 #include "discoverage/io/read_file.hpp"
 #include "discoverage/io/sweep.hpp"
 #include "discoverage/study/statistics.hpp"
@@ -21,7 +21,8 @@ namespace {
 
 // As executeBatch in apps/discoverage/batch_command.cpp; returns the runs done by this call.
 std::size_t runSweep(const std::filesystem::path& sweep_path, const std::filesystem::path& out,
-                     int jobs, bool resume, const std::optional<std::string>& shard_text) {
+                     int jobs, bool resume, const std::optional<std::string>& shard_text,
+                     const std::optional<std::string>& memory_limit) {
   const std::string sweep_text = dc::io::readFileText(sweep_path);
   const dc::io::Sweep sweep =
       dc::io::parseSweep(sweep_text, sweep_path.string(), sweep_path.parent_path());
@@ -34,9 +35,13 @@ std::size_t runSweep(const std::filesystem::path& sweep_path, const std::filesys
     shard = *s;
   }
   if (jobs <= 0) jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  std::vector<dc::TruthMap> maps;
-  for (const auto& path : sweep.map_paths) maps.push_back(dc::io::loadMap(path));
   const std::vector<dc::RunSpec> mine = dc::shardRuns(dc::expandSweep(sweep.spec), shard);
+  const std::uint64_t budget = memory_limit
+                                   ? dc::io::parseMemorySize(*memory_limit, "memory_limit")
+                                   : dc::io::defaultMemoryBudget();
+  const int at_once = std::max(1, std::min(jobs, static_cast<int>(mine.size())));
+  const std::vector<dc::TruthMap> maps =
+      dc::io::loadSweepMapsWithinBudget(sweep, mine, budget, at_once, "memory_limit=");
 
   const dc::io::BatchLock lock(out);
   const std::vector<dc::RunRecord> done = dc::io::openBatchDirectory(out, sweep_text, resume);
@@ -125,18 +130,21 @@ void bindBatch(py::module_& m) {
   m.def(
       "batch",
       [](const py::object& sweep, const py::object& out, int jobs, bool resume,
-         const std::optional<std::string>& shard) {
-        return runSweep(toPath(sweep), toPath(out), jobs, resume, shard);
+         const std::optional<std::string>& shard, const std::optional<std::string>& memory_limit) {
+        return runSweep(toPath(sweep), toPath(out), jobs, resume, shard, memory_limit);
       },
       py::arg("sweep"), py::arg("out"), py::kw_only(), py::arg("jobs") = 0,
       py::arg("resume") = false, py::arg("shard") = py::none(),
-      R"doc(batch(sweep, out, *, jobs=0, resume=False, shard=None) -> int
+      py::arg("memory_limit") = py::none(),
+      R"doc(batch(sweep, out, *, jobs=0, resume=False, shard=None, memory_limit=None) -> int
 
 Runs the sweep file `sweep` (docs/batch.md) into directory `out` as `discoverage batch` does:
 sweep.yaml, runs.csv, curves/, report.md and report.csv (no plots). jobs: worker threads (0 = one
-per core); resume: continue an interrupted batch; shard: "K/N". Runs on threads with the GIL
-released; Python strategies take it while they decide. Returns the number of runs done by this
-call. ValueError/FileNotFoundError carry the CLI's messages.)doc");
+per core); resume: continue an interrupted batch; shard: "K/N"; memory_limit: "4G", "512M", ...
+(default 75 % of physical memory): `jobs` runs of the largest kind on each map must fit it
+together, or ValueError names the estimate before anything large is allocated. Runs on threads
+with the GIL released; Python strategies take it while they decide. Returns the number of runs
+done by this call. ValueError/FileNotFoundError carry the CLI's messages.)doc");
   m.def("read_runs", &readRuns, py::arg("path"),
         "read_runs(path) -> dict: runs.csv (or a batch directory's) as columns: NumPy arrays for "
         "numbers "

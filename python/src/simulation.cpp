@@ -11,6 +11,7 @@
 #include "discoverage/explore/registry.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/map_loader.hpp"
+#include "discoverage/io/memory_budget.hpp"
 #include "discoverage/io/run_output.hpp"
 #include "discoverage/sim/experiment.hpp"
 #include "maps.hpp"
@@ -46,7 +47,21 @@ bool stepOnce(PySimulation& s) {
   return more;
 }
 
-PySimulation makeSim(const py::object& scenario, const py::object& map, const py::kwargs& options) {
+// The memory budget of `memory_limit` (None: the CLI's default, a share of physical memory).
+std::uint64_t budgetOf(const py::object& memory_limit) {
+  if (memory_limit.is_none()) return dc::io::defaultMemoryBudget();
+  return dc::io::parseMemorySize(py::str(memory_limit).cast<std::string>(), "memory_limit");
+}
+
+PySimulation makeSim(const py::object& scenario, const py::object& map, const py::kwargs& given_options) {
+  py::dict options;  // the run options; memory_limit is this constructor's own
+  py::object memory_limit = py::none();
+  for (const auto& [name, value] : given_options) {
+    if (py::str(name).cast<std::string>() == "memory_limit")
+      memory_limit = py::reinterpret_borrow<py::object>(value);
+    else
+      options[name] = value;
+  }
   dc::io::Scenario s = baseScenario(scenario, !map.is_none());
   const Map* given = nullptr;
   if (py::isinstance<Map>(map)) {
@@ -67,8 +82,15 @@ PySimulation makeSim(const py::object& scenario, const py::object& map, const py
   dc::Result<std::unique_ptr<dc::Strategy>> strategy =
       dc::makeStrategy(c.strategy, c.strategy_parameters);
   if (!strategy) throw dc::io::InputError("strategy", strategy.error().message);
-  auto made = dc::makeSimulation(given ? given->map : dc::io::loadMap(s.map_path), c,
-                                 std::move(strategy).value());
+  // Checked against the memory budget as `discoverage run --memory-limit` checks.
+  const std::uint64_t budget = budgetOf(memory_limit);
+  if (given)
+    dc::io::checkLoadedMapMemory(given->map, c, *strategy.value(), budget, s.map_path.string(),
+                                 "memory_limit=");
+  dc::TruthMap truth =
+      given ? given->map
+            : dc::io::loadMapWithinBudget(s.map_path, c, *strategy.value(), budget, "memory_limit=");
+  auto made = dc::makeSimulation(std::move(truth), c, std::move(strategy).value());
   if (!made) {
     const dc::Error& e = made.error();
     throw dc::io::InputError(e.where == "starts" ? s.map_path.string() : e.where, e.message);
@@ -256,7 +278,9 @@ scenario: a Scenario, a scenario file (YAML or a run's summary.json) or None (th
 when no map is given). map: a map file or a Map. options: the keywords of discoverage.Scenario
 (the options of `discoverage run`: strategy, robots, start, range [m], speed [m/iteration],
 robot_radius [m], dynamics, theta [rad], sigma [m]|"auto", geodesic, seed, max_iterations,
-stall_iterations, coverage_iterations, params={...}, set={...}). Returns the run at iteration 0,
+stall_iterations, coverage_iterations, params={...}, set={...}) and memory_limit ("4G", "512M",
+...; default 75 % of physical memory, as `discoverage run --memory-limit`: a run estimated to need
+more raises ValueError before anything large is allocated). Returns the run at iteration 0,
 after every robot has sensed once. ValueError/FileNotFoundError carry the CLI's messages.)doc")
       .def(
           "step", [](const py::object& self) { return stepOnce(simOf(self)); },

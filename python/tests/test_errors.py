@@ -105,3 +105,28 @@ def test_every_scenario_flag_of_run_is_a_keyword(cli, tmp_path):
         assert str(raised.value).startswith(f"--{flag}:"), (flag, str(raised.value))
         if "(available: " not in expected:
             assert str(raised.value) == expected
+
+
+def test_a_run_over_the_memory_limit_is_refused_before_it_starts(cli, tmp_path):
+    expected = cli_error(cli("run", OFFICE, "--memory-limit", "1K", "--out", tmp_path, check=False))
+    with pytest.raises(ValueError) as raised:
+        dc.Simulation(str(OFFICE), memory_limit="1K")
+    message = str(raised.value)
+    # The same refusal as the CLI's, with the keyword in place of the flag.
+    assert message.startswith(expected.split("; raise the limit")[0]), (message, expected)
+    assert "more than the memory limit 1.00 KiB; raise the limit with memory_limit='SIZE'" in message
+    with pytest.raises(ValueError) as raised:  # a loaded Map is checked too
+        dc.Simulation(map=dc.load_map(OFFICE_MAP), memory_limit="1K")
+    assert "more than the memory limit 1.00 KiB" in str(raised.value)
+    with pytest.raises(ValueError, match="memory_limit: expected a size such as 4G"):
+        dc.Simulation(str(OFFICE), memory_limit="lots")
+    assert dc.Simulation(str(OFFICE), memory_limit="1G").step()  # within the limit it runs
+
+
+def test_a_batch_over_the_memory_limit_is_refused_before_it_runs(tmp_path):
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text(f"maps: [{OFFICE_MAP}]\nstrategies: [mindist]\nteam_sizes: [1]\nstarts: 1\n")
+    with pytest.raises(ValueError, match=r"office.txt: .*more than the memory limit 1.00 KiB; raise "
+                                         r"the limit with memory_limit='SIZE'"):
+        dc.batch(sweep, tmp_path / "out", memory_limit="1K", jobs=1)
+    assert not (tmp_path / "out" / "runs.csv").exists()

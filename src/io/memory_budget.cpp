@@ -9,6 +9,8 @@
 #include <cstdio>
 
 #include "discoverage/io/errors.hpp"
+#include "discoverage/io/map_loader.hpp"
+#include "discoverage/explore/registry.hpp"
 
 namespace dc::io {
 
@@ -77,21 +79,65 @@ void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const
   if (estimate <= budget) return;
   const int robots = static_cast<int>(teamSize(config));
   const std::string runs = runs_at_once > 1 ? std::to_string(runs_at_once) + " parallel runs" : "a run";
+  // A command-line flag ("--memory-limit SIZE") or a keyword argument ("memory_limit='SIZE'").
+  const std::string f(flag);
+  const std::string suggested = std::to_string(estimate / 1073741824 + 1) + "G";
+  const bool keyword = f.ends_with('=');
+  const std::string raise = keyword ? f + "'SIZE' (e.g. " + f + "'" + suggested + "')"
+                                    : f + " SIZE (e.g. " + f + " " + suggested + ")";
+  const std::string jobs = keyword ? "jobs=" : "--jobs";
   throw InputError(what, runs + " on " + std::to_string(geometry.width) + " x " +
                              std::to_string(geometry.height) + " cells with " +
                              std::to_string(robots) + (robots == 1 ? " robot" : " robots") +
                              " need" + (runs_at_once > 1 ? "" : "s") + " about " +
                              formatBytes(estimate) + " (estimate), more than the memory limit " +
-                             formatBytes(budget) + "; raise the limit with " + std::string(flag) +
-                             " SIZE (e.g. " + std::string(flag) + " " +
-                             std::to_string(estimate / 1073741824 + 1) + "G)" +
-                             (runs_at_once > 1 ? ", run fewer jobs at once (--jobs)" : "") +
+                             formatBytes(budget) + "; raise the limit with " + raise +
+                             (runs_at_once > 1 ? ", run fewer jobs at once (" + jobs + ")" : "") +
                              " or use a smaller map");
 }
 
 GridGeometry declaredGeometry(std::int64_t width, std::int64_t height) {
   // Resolution 1 km: every sensing disk is a few cells, the smallest change list there is.
   return GridGeometry{static_cast<int>(width), static_cast<int>(height), 1000.0, {0.0, 0.0}};
+}
+
+TruthMap loadMapWithinBudget(const std::filesystem::path& path, const SimConfig& config,
+                             const Strategy& strategy, std::uint64_t budget, std::string_view flag) {
+  const std::string name = path.string();
+  TruthMap map = loadMap(path, [&](std::int64_t w, std::int64_t h) {
+    checkRunMemory(declaredGeometry(w, h), config, strategy, budget, 1, name, flag);
+  });
+  checkRunMemory(map.geometry, config, strategy, budget, 1, name, flag);
+  return map;
+}
+
+void checkLoadedMapMemory(const TruthMap& map, const SimConfig& config, const Strategy& strategy,
+                          std::uint64_t budget, const std::string& what, std::string_view flag) {
+  checkRunMemory(map.geometry, config, strategy, budget, 1, what, flag);
+}
+
+std::vector<TruthMap> loadSweepMapsWithinBudget(const Sweep& sweep, std::span<const RunSpec> runs,
+                                                std::uint64_t budget, int runs_at_once,
+                                                std::string_view flag) {
+  auto check = [&](std::size_t map, const GridGeometry& geometry, const std::string& name) {
+    for (const RunSpec& r : runs) {
+      if (static_cast<std::size_t>(r.map) != map) continue;
+      const SimConfig config = runConfig(sweep.spec, r);
+      Result<std::unique_ptr<Strategy>> strategy =
+          makeStrategy(config.strategy, config.strategy_parameters);
+      if (!strategy) continue;
+      checkRunMemory(geometry, config, *strategy.value(), budget, runs_at_once, name, flag);
+    }
+  };
+  std::vector<TruthMap> maps;
+  for (std::size_t i = 0; i < sweep.map_paths.size(); ++i) {
+    const std::string name = sweep.map_paths[i].string();
+    maps.push_back(loadMap(sweep.map_paths[i], [&](std::int64_t w, std::int64_t h) {
+      check(i, declaredGeometry(w, h), name);
+    }));
+    check(i, maps.back().geometry, name);
+  }
+  return maps;
 }
 
 }  // namespace dc::io

@@ -187,6 +187,25 @@ class StudioTest : public QObject {
     QVERIFY(!renderFrame(doc, all, 0).image.isNull());
   }
 
+  // A map or a run over the memory budget is refused with the CLI's message, before anything
+  // large is allocated; the budget is the document's and kept when it opens another file.
+  void aSimulationOverTheMemoryBudgetIsRefused() {
+    Document doc;
+    doc.setMemoryBudget(1024);
+    QVERIFY_THROWS_EXCEPTION(io::InputError, doc.open(kOffice));
+    const std::uint64_t gib = std::uint64_t{1} << 30;
+    doc.setMemoryBudget(gib);
+    doc.open(kOffice);
+    QCOMPARE(doc.memoryBudget(), gib);
+    QVERIFY(doc.simulation() != nullptr);
+    doc.setMemoryBudget(1024);
+    QVERIFY_THROWS_EXCEPTION(io::InputError, doc.reset());
+    QVERIFY(doc.simulation() == nullptr);
+    QVERIFY2(doc.simulationError().find("more than the memory limit 1.00 KiB; raise the limit "
+                                        "with --memory-limit SIZE") != std::string::npos,
+             doc.simulationError().c_str());
+  }
+
   // After steps, an edit waits for reset; reset runs the edited scenario from iteration 0.
   void editsWhileRunningTakeEffectOnReset() {
     Document doc;

@@ -4,10 +4,14 @@
 // refusal message that names the estimate, the limit and the flag that raises it.
 
 #include <cstdint>
+#include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "discoverage/core/grid.hpp"
+#include "discoverage/io/sweep.hpp"
 #include "discoverage/sim/memory_estimate.hpp"
 
 namespace dc::io {
@@ -33,7 +37,8 @@ std::string formatBytes(std::uint64_t bytes);
 /// Throws InputError(`what`, ...) when `runs_at_once` runs of `config`, deciding with `strategy`, on
 /// a map of `geometry` would together need more than `budget` [bytes] (0 = no limit) by
 /// estimateRunMemory. The message names the map size and team, the estimate, the limit and that
-/// `flag` raises it, e.g. "a run on 16384 x 16384 cells with 4 robots needs about 13.4 GiB
+/// `flag` raises it (a flag such as "--memory-limit", or a keyword ending in '=' such as
+/// "memory_limit="), e.g. "a run on 16384 x 16384 cells with 4 robots needs about 13.4 GiB
 /// (estimate), more than the memory limit 4.00 GiB; raise the limit with --memory-limit SIZE".
 void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const Strategy& strategy,
                     std::uint64_t budget, int runs_at_once, const std::string& what,
@@ -43,5 +48,21 @@ void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const
 /// resolution is not known yet (an image's YAML gives it), so a coarse one is taken, under which
 /// the estimate is lowest; the check on the loaded map then never accepts less.
 GridGeometry declaredGeometry(std::int64_t width, std::int64_t height);
+
+/// The map at `path` for one run of `config` deciding with `strategy`, checked by checkRunMemory
+/// against `budget` [bytes] (0 = no limit) on its declared size before its cells are decoded and
+/// again once loaded. Throws InputError (naming the map and `flag`) or what loadMap throws.
+TruthMap loadMapWithinBudget(const std::filesystem::path& path, const SimConfig& config,
+                             const Strategy& strategy, std::uint64_t budget, std::string_view flag);
+/// checkRunMemory for an already loaded map, `what` naming it.
+void checkLoadedMapMemory(const TruthMap& map, const SimConfig& config, const Strategy& strategy,
+                          std::uint64_t budget, const std::string& what, std::string_view flag);
+
+/// The maps of `sweep`, each checked as loadMapWithinBudget does for every run of `runs` on it,
+/// `runs_at_once` of them together (a batch's workers hold one run each). Runs whose strategy
+/// cannot be made are skipped here (the batch reports them as their outcome).
+std::vector<TruthMap> loadSweepMapsWithinBudget(const Sweep& sweep, std::span<const RunSpec> runs,
+                                                std::uint64_t budget, int runs_at_once,
+                                                std::string_view flag);
 
 }  // namespace dc::io
