@@ -84,7 +84,9 @@ class Simulation:
     """One run, stepped exactly as `discoverage run`. Grid properties are read-only zero-copy views
     that keep the simulation alive while they exist and change with every step()."""
     def __init__(self, scenario: Union[None, PathLike, Scenario] = None, *,
-                 map: Union[None, PathLike, Map] = None, **options: Option) -> None: ...
+                 map: Union[None, PathLike, Map] = None, memory_limit: Optional[str] = None,
+                 **options: Option) -> None:
+        """memory_limit: "4G", "512M", ... (default 75 % of physical memory); over it, ValueError."""
     def step(self) -> bool:
         """One iteration (GIL released); False once the run has ended."""
     def run(self, max_iterations: Optional[int] = None,
@@ -200,5 +202,5 @@ class Controller:
     def belief(self) -> npt.NDArray[np.uint8]: ...
 
 def batch(sweep: PathLike, out: PathLike, *, jobs: int = 0, resume: bool = False,
-          shard: Optional[str] = None) -> int: ...
+          shard: Optional[str] = None, memory_limit: Optional[str] = None) -> int: ...
 def read_runs(path: PathLike) -> dict[str, Any]: ...
