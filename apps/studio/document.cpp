@@ -252,7 +252,8 @@ void Document::reset() {
     if (!strategy) throw io::InputError("strategy", strategy.error().message);
     const std::string map =
         scenario_.map_path.empty() ? std::string("map") : scenario_.map_path.string();
-    io::checkLoadedMapMemory(truth_, c, *strategy.value(), memory_budget_, map, "--memory-limit");
+    io::checkRunMemory(truth_.geometry, c, *strategy.value(), memory_budget_, 1, map,
+                       "--memory-limit");
     Result<std::unique_ptr<Simulation>> made =
         makeSimulation(truth_, c, std::move(strategy).value());
     if (!made) {

@@ -22,7 +22,7 @@ namespace {
 // As executeBatch in apps/discoverage/batch_command.cpp; returns the runs done by this call.
 std::size_t runSweep(const std::filesystem::path& sweep_path, const std::filesystem::path& out,
                      int jobs, bool resume, const std::optional<std::string>& shard_text,
-                     const std::optional<std::string>& memory_limit) {
+                     const py::object& memory_limit) {
   const std::string sweep_text = dc::io::readFileText(sweep_path);
   const dc::io::Sweep sweep =
       dc::io::parseSweep(sweep_text, sweep_path.string(), sweep_path.parent_path());
@@ -36,9 +36,7 @@ std::size_t runSweep(const std::filesystem::path& sweep_path, const std::filesys
   }
   if (jobs <= 0) jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const std::vector<dc::RunSpec> mine = dc::shardRuns(dc::expandSweep(sweep.spec), shard);
-  const std::uint64_t budget = memory_limit
-                                   ? dc::io::parseMemorySize(*memory_limit, "memory_limit")
-                                   : dc::io::defaultMemoryBudget();
+  const std::uint64_t budget = memoryBudget(memory_limit);
   const int at_once = std::max(1, std::min(jobs, static_cast<int>(mine.size())));
   const std::vector<dc::TruthMap> maps =
       dc::io::loadSweepMapsWithinBudget(sweep, mine, budget, at_once, "memory_limit=");
@@ -130,7 +128,7 @@ void bindBatch(py::module_& m) {
   m.def(
       "batch",
       [](const py::object& sweep, const py::object& out, int jobs, bool resume,
-         const std::optional<std::string>& shard, const std::optional<std::string>& memory_limit) {
+         const std::optional<std::string>& shard, const py::object& memory_limit) {
         return runSweep(toPath(sweep), toPath(out), jobs, resume, shard, memory_limit);
       },
       py::arg("sweep"), py::arg("out"), py::kw_only(), py::arg("jobs") = 0,

@@ -60,6 +60,9 @@ std::filesystem::path toPath(const py::handle& value);
 std::string yamlText(const py::handle& value);
 /// The directory of the bundled data (DISCOVERAGE_DATA_DIR, else the source tree's data/).
 std::filesystem::path dataDirectory();
+/// The memory budget [bytes] of a `memory_limit` keyword ("4G", "512M"; None: the CLI's default,
+/// a share of physical memory); ValueError with the CLI's message for a bad size.
+std::uint64_t memoryBudget(const py::handle& memory_limit);
 
 /// Applies the keyword options of `discoverage run` (strategy, robots, start, range, speed,
 /// robot_radius, dynamics, theta, sigma, geodesic, seed, max_iterations, stall_iterations,

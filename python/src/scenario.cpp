@@ -9,6 +9,7 @@
 
 #include "common.hpp"
 #include "discoverage/io/errors.hpp"
+#include "discoverage/io/memory_budget.hpp"
 #include "discoverage/io/run_options.hpp"
 
 namespace dcpy {
@@ -79,6 +80,11 @@ void applyRunOptions(dc::io::Scenario& scenario, const py::dict& options) {
     for (const auto& [key, value] : options["set"].cast<py::dict>())
       dc::io::setScenarioKey(scenario, py::str(key).cast<std::string>(), yamlText(value), "--set",
                              std::filesystem::current_path());
+}
+
+std::uint64_t memoryBudget(const py::handle& memory_limit) {
+  if (memory_limit.is_none()) return dc::io::defaultMemoryBudget();
+  return dc::io::parseMemorySize(py::str(memory_limit).cast<std::string>(), "memory_limit");
 }
 
 dc::io::Scenario baseScenario(const py::object& scenario, bool map_given) {

@@ -47,12 +47,6 @@ bool stepOnce(PySimulation& s) {
   return more;
 }
 
-// The memory budget of `memory_limit` (None: the CLI's default, a share of physical memory).
-std::uint64_t budgetOf(const py::object& memory_limit) {
-  if (memory_limit.is_none()) return dc::io::defaultMemoryBudget();
-  return dc::io::parseMemorySize(py::str(memory_limit).cast<std::string>(), "memory_limit");
-}
-
 PySimulation makeSim(const py::object& scenario, const py::object& map, const py::kwargs& given_options) {
   py::dict options;  // the run options; memory_limit is this constructor's own
   py::object memory_limit = py::none();
@@ -83,13 +77,15 @@ PySimulation makeSim(const py::object& scenario, const py::object& map, const py
       dc::makeStrategy(c.strategy, c.strategy_parameters);
   if (!strategy) throw dc::io::InputError("strategy", strategy.error().message);
   // Checked against the memory budget as `discoverage run --memory-limit` checks.
-  const std::uint64_t budget = budgetOf(memory_limit);
-  if (given)
-    dc::io::checkLoadedMapMemory(given->map, c, *strategy.value(), budget, s.map_path.string(),
-                                 "memory_limit=");
-  dc::TruthMap truth =
-      given ? given->map
-            : dc::io::loadMapWithinBudget(s.map_path, c, *strategy.value(), budget, "memory_limit=");
+  const std::uint64_t budget = memoryBudget(memory_limit);
+  dc::TruthMap truth;
+  if (given) {
+    dc::io::checkRunMemory(given->map.geometry, c, *strategy.value(), budget, 1,
+                           s.map_path.string(), "memory_limit=");
+    truth = given->map;
+  } else {
+    truth = dc::io::loadMapWithinBudget(s.map_path, c, *strategy.value(), budget, "memory_limit=");
+  }
   auto made = dc::makeSimulation(std::move(truth), c, std::move(strategy).value());
   if (!made) {
     const dc::Error& e = made.error();

@@ -123,12 +123,13 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
   if (it == terms_cells_.end() || *it != nearest) return Rule::Objective;
   const int root = findRoot(parent_, static_cast<int>(it - terms_cells_.begin()));
+  const bool handover = handover_ && all_remnants;
   const bool collect = isRemnant(root, remnant_length, res) &&
                        view.field.distance[nearest] <= collect_range_ * view.sensor_range;
-  if (!(handover_ && all_remnants) && !collect) return Rule::Objective;
+  if (!handover && !collect) return Rule::Objective;
   // Steering fails only when the first path segment has no direction; the objective then has.
   if (!steerToward(view, robot, nearest, steer_)) return Rule::Objective;
-  if (handover_ && all_remnants) return Rule::Handover;
+  if (handover) return Rule::Handover;
   // A remnant the objective heads past is seen on the way, often without a detour.
   if (std::abs(wrapAngle(steer_.heading - choice_.heading)) < collect_behind_) return Rule::Objective;
   return Rule::Collect;

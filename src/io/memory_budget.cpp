@@ -111,11 +111,6 @@ TruthMap loadMapWithinBudget(const std::filesystem::path& path, const SimConfig&
   return map;
 }
 
-void checkLoadedMapMemory(const TruthMap& map, const SimConfig& config, const Strategy& strategy,
-                          std::uint64_t budget, const std::string& what, std::string_view flag) {
-  checkRunMemory(map.geometry, config, strategy, budget, 1, what, flag);
-}
-
 std::vector<TruthMap> loadSweepMapsWithinBudget(const Sweep& sweep, std::span<const RunSpec> runs,
                                                 std::uint64_t budget, int runs_at_once,
                                                 std::string_view flag) {

@@ -97,7 +97,7 @@ class DisCoverageEndgameStrategy final : public Strategy {
   Rule classify(const TeamView& view, int robot, int& nearest, double& largest_cluster);
 
  private:
-  // Cells per 8-connected cluster of terms_cells_ (ascending): fills cluster_of_ and cluster_size_.
+  // Cells per 8-connected cluster of terms_cells_ (ascending): fills parent_ and cluster_size_.
   void clusterTerms(const GridGeometry& geometry);
   // Per cluster root: the unknown 8-neighbours of its cells (counted once per cell beside them)
   // and how many of those have a known obstacle among their own 8-neighbours.

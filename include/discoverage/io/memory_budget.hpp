@@ -54,9 +54,6 @@ GridGeometry declaredGeometry(std::int64_t width, std::int64_t height);
 /// again once loaded. Throws InputError (naming the map and `flag`) or what loadMap throws.
 TruthMap loadMapWithinBudget(const std::filesystem::path& path, const SimConfig& config,
                              const Strategy& strategy, std::uint64_t budget, std::string_view flag);
-/// checkRunMemory for an already loaded map, `what` naming it.
-void checkLoadedMapMemory(const TruthMap& map, const SimConfig& config, const Strategy& strategy,
-                          std::uint64_t budget, const std::string& what, std::string_view flag);
 
 /// The maps of `sweep`, each checked as loadMapWithinBudget does for every run of `runs` on it,
 /// `runs_at_once` of them together (a batch's workers hold one run each). Runs whose strategy
