@@ -44,6 +44,7 @@ DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
       handover_(v.at(7) != 0.0),
       wall_gap_(v.at(8)),
       collect_behind_(v.at(9)),
+      collect_alone_(v.at(10)),
       values_(v) {}
 
 void DisCoverageEndgameStrategy::clusterTerms(const GridGeometry& geometry) {
@@ -99,6 +100,18 @@ bool DisCoverageEndgameStrategy::isRemnant(int root, double remnant_length, doub
   return gap_touching_[root] >= wall_gap_ * gap_unknown_[root];
 }
 
+bool DisCoverageEndgameStrategy::frontierBeyond(const TeamView& view, int root, int nearest) {
+  const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
+  const double direction = terms_[static_cast<std::size_t>(it - terms_cells_.begin())].angle;
+  const double reach = view.field.distance[nearest];
+  for (std::size_t k = 0; k < terms_cells_.size(); ++k) {
+    if (findRoot(parent_, static_cast<int>(k)) == root) continue;
+    if (view.field.distance[terms_cells_[k]] <= reach) continue;
+    if (std::abs(wrapAngle(terms_[k].angle - direction)) <= collect_alone_) return true;
+  }
+  return false;
+}
+
 DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const TeamView& view,
                                                                       int robot, int& nearest,
                                                                       double& largest_cluster) {
@@ -132,6 +145,7 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   if (handover) return Rule::Handover;
   // A remnant the objective heads past is seen on the way, often without a detour.
   if (std::abs(wrapAngle(steer_.heading - choice_.heading)) < collect_behind_) return Rule::Objective;
+  if (collect_alone_ > 0.0 && frontierBeyond(view, root, nearest)) return Rule::Objective;
   return Rule::Collect;
 }
 

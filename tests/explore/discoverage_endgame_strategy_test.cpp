@@ -108,7 +108,8 @@ TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
 
 // A remnant that lies ahead, less than collect_behind (a quarter turn) off the objective's heading,
 // is passed on the way and seen from there: the objective decides. A remnant behind is collected
-// (CollectsANearRemnantItWouldLeaveBehind); with collect_behind 0 this one is too.
+// (CollectsANearRemnantItWouldLeaveBehind); with collect_behind 0 this one is too, once the open
+// area beyond it, along the same way, is no reason to leave it (collect_alone 0).
 TEST(DisCoverageEndgame, CollectsOnlyWhatItWouldLeaveBehind) {
   // A wall gap (a one-cell pocket beside the corridor) 2 m ahead, the open unknown area beyond.
   const Scene scene({
@@ -129,10 +130,45 @@ TEST(DisCoverageEndgame, CollectsOnlyWhatItWouldLeaveBehind) {
   const auto d = decide(s, scene);
   EXPECT_EQ(d[0].heading, paper[0].heading);
   EXPECT_EQ(d[0].goal_distance, paper[0].goal_distance);
-  auto any_direction = makeEndgame({{"collect_behind", 0.0}});
+  auto any_direction = makeEndgame({{"collect_behind", 0.0}, {"collect_alone", 0.0}});
   EXPECT_EQ(any_direction.classify(scene.view(), 0, nearest, largest), Rule::Collect);
   EXPECT_EQ(scene.geo.cellOf(nearest).x, 2);  // beside the pocket, next to the robot
   EXPECT_TRUE(decide(any_direction, scene)[0].stop_at_goal);
+}
+
+// A remnant behind the robot on the way to more frontier is passed again when the robot goes
+// back for that frontier: with another weighted frontier cell beyond it, along a path leaving
+// within collect_alone (pi/8) of the remnant's, the objective decides. With collect_alone 0 the
+// remnant is collected, as in CollectsANearRemnantItWouldLeaveBehind.
+TEST(DisCoverageEndgame, LeavesARemnantItPassesOnTheWayBack) {
+  // A wall gap 2 m west of the robot in the corridor's south wall; the corridor's dead end 7 m
+  // west holds a one-cell pocket, the open unknown area lies 3 m east.
+  std::vector<std::string_view> rows{
+      "################",
+      "##########...???",
+      "##########...???",
+      "#?.......R...???",
+      "######?###...???",
+      "##########...???",
+      "################",
+  };
+  const Scene scene(rows);
+  const auto paper = decide(*make("discoverage"), scene);
+  ASSERT_LT(angleGap(paper[0].heading, 0.0), 1.0);  // the premise: DisCoverage heads east
+  int nearest = -1;
+  double largest = 0.0;
+  auto s = makeEndgame({});
+  EXPECT_EQ(s.classify(scene.view(), 0, nearest, largest), Rule::Objective);
+  EXPECT_EQ(nearest, scene.geo.index({7, 3}));  // beside the wall gap, 2 m west
+  EXPECT_EQ(decide(s, scene)[0].heading, paper[0].heading);
+  auto alone_off = makeEndgame({{"collect_alone", 0.0}});
+  EXPECT_EQ(alone_off.classify(scene.view(), 0, nearest, largest), Rule::Collect);
+  EXPECT_NEAR(angleGap(decide(alone_off, scene)[0].heading, std::numbers::pi), 0.0, 1e-9);
+
+  // Without the pocket in the dead end nothing lies beyond: the remnant is collected.
+  rows[3] = "##.......R...???";
+  const Scene alone(rows);
+  EXPECT_EQ(s.classify(alone.view(), 0, nearest, largest), Rule::Collect);
 }
 
 // Only remnants are left: one frontier cell 3 m west, clusters of three cells 4-6 m and 9-11 m

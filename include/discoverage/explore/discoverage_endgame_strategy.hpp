@@ -33,7 +33,11 @@
 //    takes it first: the detour is at most that distance now, against a return trip later. A
 //    remnant ahead is left to the objective: the robot passes it and most such remnants (gaps in
 //    dashed walls along a drift) are seen from the way without a stop; collected, they cost a
-//    stop each, later to 99 % than DisCoverage in the mine of docs/endgame.md.
+//    stop each, later to 99 % than DisCoverage in the mine of docs/endgame.md. Nor is a remnant
+//    collected when another weighted frontier cell lies beyond it, farther along a path whose
+//    first segment leaves within collect_alone (pi/8) of the remnant's: the robot goes that way
+//    again for that cell and passes the remnant then (the way out of a dead-end drift of a mine);
+//    a trip back is saved only for a remnant that would need a trip of its own.
 //  * Otherwise it follows the DisCoverage heading (paper eqs. 2-8, same tunables and defaults).
 // remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
 // decides exactly as `discoverage`; wall_gap = 0 judges remnants by length alone.
@@ -58,7 +62,7 @@ namespace dc {
 
 class DisCoverageEndgameStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 10> kParameters{{
+  static constexpr std::array<ParameterSpec, 11> kParameters{{
       DisCoverageStrategy::kParameters[0],  // theta
       DisCoverageStrategy::kParameters[1],  // sigma
       DisCoverageStrategy::kParameters[2],  // follow_local_optimum
@@ -78,6 +82,10 @@ class DisCoverageEndgameStrategy final : public Strategy {
       {"collect_behind", std::numbers::pi / 2.0, 0.0, std::numbers::pi, "rad",
        "collect a remnant only when the path to it turns at least this far from the objective's "
        "heading (left behind, not passed on the way); 0 = in any direction"},
+      {"collect_alone", std::numbers::pi / 8.0, 0.0, std::numbers::pi, "rad",
+       "collect a remnant only when no other weighted frontier cell lies beyond it within this "
+       "angle of its path's first segment (a trip back for it would be a trip for it alone); "
+       "0 = whatever lies beyond"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);
@@ -104,6 +112,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
   void countWallGaps(const BeliefMap& belief);
   // Short enough, and (with wall_gap) beside a gap in a seen wall.
   bool isRemnant(int root, double remnant_length, double res) const;
+  // A weighted frontier cell outside cluster `root`, farther than `nearest` and within
+  // collect_alone of the direction of the path to `nearest`: the robot passes the remnant again.
+  bool frontierBeyond(const TeamView& view, int root, int nearest);
 
   DisCoverageStrategy paper_;
   double remnant_length_;
@@ -111,6 +122,7 @@ class DisCoverageEndgameStrategy final : public Strategy {
   bool handover_;
   double wall_gap_;
   double collect_behind_;
+  double collect_alone_;
   double sigma_ = 0.0;     // of the last classify() [m]
   HeadingChoice choice_;  // the objective's, of the last classify()
   Decision steer_;        // toward `nearest`, of the last classify() (Collect, Handover)
