@@ -102,6 +102,7 @@ bool DisCoverageEndgameStrategy::isRemnant(int root, double remnant_length, doub
 
 bool DisCoverageEndgameStrategy::frontierBeyond(const TeamView& view, int root, int nearest) {
   const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
+  assert(it != terms_cells_.end() && *it == nearest);  // classify() found it among the terms
   const double direction = terms_[static_cast<std::size_t>(it - terms_cells_.begin())].angle;
   const double reach = view.field.distance[nearest];
   for (std::size_t k = 0; k < terms_cells_.size(); ++k) {
