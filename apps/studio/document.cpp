@@ -54,11 +54,18 @@ void Document::newMap(int width, int height, double resolution) {
   assert(width >= 1 && height >= 1 && resolution > 0.0);
   TruthMap truth;
   truth.geometry = GridGeometry{width, height, resolution, Vec2{0.0, 0.0}};
-  truth.cells = Grid<Truth>(width, height, Truth::Free);
   io::Scenario scenario;
   scenario.config.starts = {truth.geometry.cellCentre(Cell{width / 2, height / 2})};
   scenario.config.start_headings = {0.0};
   scenario.config.robot_count = 1;
+  // Checked before its cells are allocated, as a file's declared size is: over the budget, the
+  // current document stays.
+  const Result<std::unique_ptr<Strategy>> strategy =
+      makeStrategy(scenario.config.strategy, scenario.config.strategy_parameters);
+  assert(strategy.ok());  // the default strategy
+  io::checkRunMemory(truth.geometry, scenario.config, *strategy.value(), memory_budget_, 1,
+                     "new map", "--memory-limit");
+  truth.cells = Grid<Truth>(width, height, Truth::Free);
   setMap(std::move(truth), std::move(scenario), SourceKind::New, {}, true);
   try {
     reset();

@@ -53,7 +53,9 @@ class Document {
   /// with the CLI's message ("file:line: key: what"); the document is then unchanged.
   void open(const std::filesystem::path& path);
   /// An empty (all free) map of width x height cells of `resolution` [m], origin (0, 0), with one
-  /// robot in its centre. Contract: width, height >= 1 and resolution > 0.
+  /// robot in its centre. Throws io::InputError, before anything is allocated, when a run on it
+  /// would exceed memoryBudget(); the document is then unchanged. Contract: width, height >= 1
+  /// and resolution > 0.
   void newMap(int width, int height, double resolution);
 
   /// The memory a simulation may need [bytes] (0 = no limit; by default a share of physical

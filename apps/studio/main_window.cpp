@@ -712,7 +712,12 @@ void MainWindow::newMap() {
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
   if (dialog.exec() != QDialog::Accepted) return;
   setPlaying(false);
-  doc_.newMap(w->value(), h->value(), res->value());
+  try {
+    doc_.newMap(w->value(), h->value(), res->value());
+  } catch (const io::InputError& e) {
+    reportError(QString::fromStdString(cliMessage(e)));
+    return;
+  }
   documentReplaced();
 }
 

@@ -206,6 +206,33 @@ class StudioTest : public QObject {
              doc.simulationError().c_str());
   }
 
+  // File > New is checked before the map is allocated: over the budget the document stays as it
+  // was, with the CLI's message; within it the new map replaces it.
+  void aNewMapOverTheMemoryBudgetIsRefusedBeforeItIsMade() {
+    Document doc;
+    doc.open(kOffice);
+    const int width = doc.truth().geometry.width;
+    const std::uint64_t revision = doc.revision();
+    doc.setMemoryBudget(std::uint64_t{64} << 20);
+    try {
+      doc.newMap(20000, 20000, 0.05);  // 4e8 cells: gigabytes
+      QFAIL("a new map over the memory budget was made");
+    } catch (const io::InputError& e) {
+      const std::string m = e.what();
+      QVERIFY2(m.find("new map") != std::string::npos &&
+                   m.find("20000 x 20000 cells") != std::string::npos &&
+                   m.find("more than the memory limit 64") != std::string::npos &&
+                   m.find("raise the limit with --memory-limit SIZE") != std::string::npos,
+               m.c_str());
+    }
+    QCOMPARE(doc.truth().geometry.width, width);
+    QCOMPARE(doc.revision(), revision);
+    QVERIFY(doc.simulation() != nullptr);
+    doc.newMap(100, 50, 0.1);
+    QCOMPARE(doc.truth().geometry.width, 100);
+    QVERIFY(doc.simulation() != nullptr);
+  }
+
   // After steps, an edit waits for reset; reset runs the edited scenario from iteration 0.
   void editsWhileRunningTakeEffectOnReset() {
     Document doc;
