@@ -15,6 +15,7 @@ dc_add_test(core_tests
   SOURCES
     core/grid_test.cpp
     core/enum_names_test.cpp
+    core/closest_name_test.cpp
     core/line_of_sight_test.cpp
     core/belief_map_test.cpp
     core/cell_bits_test.cpp

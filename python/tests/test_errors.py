@@ -29,7 +29,8 @@ def test_bad_options_raise_the_clis_message(cli, keywords, flags, tmp_path):
     builtin = {"discoverage", "mindist", "coordinated", "discoverage-endgame"}
     registered = [s["name"] for s in dc.strategies() if s["name"] not in builtin]
     if "(available: " in expected and registered:
-        expected = expected[:-1] + ", " + ", ".join(registered) + ")"
+        end = expected.index(")", expected.index("(available: "))
+        expected = expected[:end] + ", " + ", ".join(registered) + expected[end:]
     with pytest.raises(ValueError) as raised:
         dc.Simulation(str(OFFICE), **keywords)
     assert str(raised.value) == expected

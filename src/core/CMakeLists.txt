@@ -10,6 +10,7 @@ discoverage_layer(core
   sweep_cells.cpp
   frontier_partition.cpp
   frontier_clusters.cpp
+  closest_name.cpp
 )
 # The geodesic search's AVX-512 and AVX2 kernels are compiled for those instruction sets, where
 # the compiler would otherwise fuse a * b + c into one FMA (Clang's -mavx512f enables FMA); they

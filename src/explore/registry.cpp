@@ -7,7 +7,10 @@
 #include <mutex>
 #include <shared_mutex>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "discoverage/core/closest_name.hpp"
 #include "discoverage/explore/coordinated_strategy.hpp"
 #include "discoverage/explore/discoverage_endgame_strategy.hpp"
 #include "discoverage/explore/discoverage_strategy.hpp"
@@ -78,6 +81,13 @@ class Registry {
     std::string s;
     for (const auto& e : entries_) s += (s.empty() ? "" : ", ") + e->name;
     return s;
+  }
+
+  std::vector<std::string> nameList() const {
+    std::shared_lock lock(mutex_);
+    std::vector<std::string> out;
+    for (const auto& e : entries_) out.push_back(e->name);
+    return out;
   }
 
  private:
@@ -164,7 +174,8 @@ Result<std::unique_ptr<Strategy>> makeStrategy(std::string_view name,
   const Entry* entry = registry().find(name);
   if (!entry) {
     return Error{"strategy", "unknown strategy '" + std::string(name) + "' (available: " +
-                                 registry().names() + ")"};
+                                 registry().names() + ")" +
+                                 didYouMean(name, registry().nameList())};
   }
   const std::vector<ParameterSpec>& params = entry->parameters;
   for (const ParameterSpec& p : params) values.push_back(p.default_value);
@@ -185,8 +196,11 @@ Result<std::unique_ptr<Strategy>> makeStrategy(std::string_view name,
     if (!found) {
       std::string known;
       for (const ParameterSpec& p : params) known += (known.empty() ? "" : ", ") + std::string(p.name);
+      std::vector<std::string_view> names;
+      for (const ParameterSpec& p : params) names.push_back(p.name);
       return Error{"strategy", "strategy '" + std::string(name) + "' has no parameter '" + key + "'" +
-                                   (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")")};
+                                   (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")") +
+                                   didYouMean(key, names)};
     }
   }
   std::unique_ptr<Strategy> strategy = entry->factory(values);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <optional>
 
+#include "discoverage/core/closest_name.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/read_file.hpp"
 #include "discoverage/io/ros_map.hpp"
@@ -25,21 +26,6 @@ constexpr std::array<std::string_view, 6> kRequired = {
 int lineOf(const YAML::Node& node) { return node.Mark().is_null() ? 0 : node.Mark().line + 1; }
 int columnOf(const YAML::Node& node) {
   return node.Mark().is_null() ? 0 : node.Mark().column + 1;
-}
-
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 std::string keyList() {
@@ -128,13 +114,8 @@ RosMapMetadata parseRosMapYaml(std::string_view yaml_text, const std::string& na
     if (!key_node.IsScalar()) r.fail(key_node, "keys must be plain names");
     const std::string key = key_node.Scalar();
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
-      std::string message = "unknown key '" + key + "'";
-      for (std::string_view k : kKeys)
-        if (editDistance(key, k) <= 2) {
-          message += " (did you mean '" + std::string(k) + "'?)";
-          break;
-        }
-      r.fail(key_node, message + "; expected keys: " + keyList());
+      r.fail(key_node, "unknown key '" + key + "'; expected keys: " + keyList() +
+                           didYouMean(key, kKeys));
     }
     if (std::find(seen.begin(), seen.end(), key) != seen.end())
       r.fail(key_node, "duplicate key '" + key + "'");

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "discoverage/core/closest_name.hpp"
 #include "discoverage/io/errors.hpp"
 
 namespace dc::io::yaml {
@@ -38,7 +39,7 @@ inline void checkKeys(std::string_view file, const YAML::Node& map, std::string_
     }
     if (!ok)
       fail(file, kv.first, what.empty() ? name : std::string(what) + "." + name,
-           "unknown key (expected one of: " + list + ")");
+           "unknown key (expected one of: " + list + ")" + didYouMean(name, allowed));
   }
 }
 

@@ -337,5 +337,22 @@ TEST(Registry, RejectsUnknownNamesAndOutOfRangeValues) {
   EXPECT_DOUBLE_EQ(ok.value()->parameterValues()[0], 0.3);
 }
 
+// A likely typo is answered with the nearest name; a name that is no near miss is not.
+TEST(Registry, SuggestsTheNameAMisspeltOneMeant) {
+  const auto ends = [](const std::string& m, std::string_view tail) {
+    return m.size() >= tail.size() && m.compare(m.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  const std::string strategy = makeStrategy("discoverge", {}).error().message;
+  EXPECT_TRUE(ends(strategy, "); did you mean 'discoverage'?")) << strategy;
+  const std::string parameter =
+      makeStrategy("discoverage-endgame", {{"collect_alon", 0.1}}).error().message;
+  EXPECT_TRUE(ends(parameter, "; did you mean 'collect_alone'?")) << parameter;
+  EXPECT_TRUE(ends(makeStrategy("discoverage", {{"thetta", 1.0}}).error().message,
+                   "; did you mean 'theta'?"));
+  EXPECT_EQ(makeStrategy("nope", {}).error().message.find("did you mean"), std::string::npos);
+  EXPECT_EQ(makeStrategy("mindist", {{"speed", 1.0}}).error().message.find("did you mean"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace dc

@@ -184,7 +184,8 @@ TEST(Scenario, KeySetErrorsNameTheSourceAndTheKeyWithoutALine) {
             "--flag: seed: expected a whole number from 0 to 18446744073709551615");
   EXPECT_EQ(setErrorOf(s, "robots.dynamics", "car"), "--flag: robots.dynamics: expected integrator or unicycle, got 'car'");
   EXPECT_EQ(setErrorOf(s, "robots.rnage", "1"),
-            "--flag: robots.rnage: unknown key (expected one of: count, starts, dynamics, range, speed, radius, unicycle, period, random_phase)");
+            "--flag: robots.rnage: unknown key (expected one of: count, starts, dynamics, range, speed, radius, unicycle, period, random_phase); "
+            "did you mean 'range'?");
   EXPECT_NE(setErrorOf(s, "strategy.thetta", "1").find("--flag: strategy.thetta: "), std::string::npos);
   EXPECT_NE(setErrorOf(s, "strategy", "wander").find("unknown strategy"), std::string::npos);
   EXPECT_EQ(setErrorOf(s, "robots..range", "1"), "--flag: 'robots..range' is not a key (e.g. robots.range)");

@@ -82,7 +82,8 @@ TEST(Sweep, ErrorsNameFileLineAndKey) {
   const std::string base = "maps: [m.txt]\nstrategies: [mindist]\nteam_sizes: [1]\n";
   EXPECT_EQ(errorOf(base + "speed: 0.1\n"),
             "sweep.yaml:4: speed: unknown key (expected one of: maps, strategies, "
-            "team_sizes, ranges, speeds, starts, seed, robots, geodesic, limits, comm)");
+            "team_sizes, ranges, speeds, starts, seed, robots, geodesic, limits, comm); did you mean "
+            "'speeds'?");
   EXPECT_EQ(errorOf(base + "ranges: [1, -2]\n"), "sweep.yaml:4: ranges: must be > 0");
   EXPECT_EQ(errorOf(base + "ranges: [1, 1]\n"), "sweep.yaml:4: ranges: value listed twice");
   EXPECT_EQ(errorOf(base + "ranges: [1, 0.3]\nspeeds: [0.5]\n"),
