@@ -18,14 +18,16 @@ std::string qualified(std::string_view prefix, std::string_view key) {
 DynamicsKind readDynamics(std::string_view file, const YAML::Node& n, std::string_view key) {
   const std::string v = scalar<std::string>(file, n, key, kDynamicsKindNames.alternatives());
   const std::optional<DynamicsKind> d = parseDynamicsKind(v);
-  if (!d) fail(file, n, key, "expected " + kDynamicsKindNames.alternatives() + ", got '" + v + "'");
+  if (!d) fail(file, n, key, "expected " + kDynamicsKindNames.alternatives() + ", got '" + v + "'" +
+                           didYouMean(v, kDynamicsKindNames.names()));
   return *d;
 }
 
 DistanceMode readDistanceMode(std::string_view file, const YAML::Node& n, std::string_view key) {
   const std::string v = scalar<std::string>(file, n, key, kDistanceModeNames.alternatives());
   const std::optional<DistanceMode> m = parseDistanceMode(v);
-  if (!m) fail(file, n, key, "expected " + kDistanceModeNames.alternatives() + ", got '" + v + "'");
+  if (!m) fail(file, n, key, "expected " + kDistanceModeNames.alternatives() + ", got '" + v + "'" +
+                           didYouMean(v, kDistanceModeNames.names()));
   return *m;
 }
 
@@ -62,7 +64,8 @@ void readComm(std::string_view file, const YAML::Node& n, std::string_view key, 
     const std::string k = qualified(key, "model");
     const std::string text = scalar<std::string>(file, v, k, kCommModelNames.alternatives());
     const std::optional<CommModel> m = parseCommModel(text);
-    if (!m) fail(file, v, k, "expected " + kCommModelNames.alternatives() + ", got '" + text + "'");
+    if (!m) fail(file, v, k, "expected " + kCommModelNames.alternatives() + ", got '" + text + "'" +
+                             didYouMean(text, kCommModelNames.names()));
     c.model = *m;
   }
   if (const YAML::Node v = n["range"]) {

@@ -183,6 +183,10 @@ TEST(Scenario, KeySetErrorsNameTheSourceAndTheKeyWithoutALine) {
   EXPECT_EQ(setErrorOf(s, "seed", "18446744073709551616"),
             "--flag: seed: expected a whole number from 0 to 18446744073709551615");
   EXPECT_EQ(setErrorOf(s, "robots.dynamics", "car"), "--flag: robots.dynamics: expected integrator or unicycle, got 'car'");
+  EXPECT_EQ(setErrorOf(s, "robots.dynamics", "unicyle"),
+            "--flag: robots.dynamics: expected integrator or unicycle, got 'unicyle'; did you mean 'unicycle'?");
+  EXPECT_EQ(setErrorOf(s, "geodesic", "anyangle"),
+            "--flag: geodesic: expected octile or any-angle, got 'anyangle'; did you mean 'any-angle'?");
   EXPECT_EQ(setErrorOf(s, "robots.rnage", "1"),
             "--flag: robots.rnage: unknown key (expected one of: count, starts, dynamics, range, speed, radius, unicycle, period, random_phase); "
             "did you mean 'range'?");
