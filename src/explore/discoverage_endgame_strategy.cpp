@@ -100,11 +100,10 @@ bool DisCoverageEndgameStrategy::isRemnant(int root, double remnant_length, doub
   return gap_touching_[root] >= wall_gap_ * gap_unknown_[root];
 }
 
-bool DisCoverageEndgameStrategy::frontierBeyond(const TeamView& view, int root, int nearest) {
-  const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
-  assert(it != terms_cells_.end() && *it == nearest);  // classify() found it among the terms
-  const double direction = terms_[static_cast<std::size_t>(it - terms_cells_.begin())].angle;
-  const double reach = view.field.distance[nearest];
+bool DisCoverageEndgameStrategy::frontierBeyond(const TeamView& view, int root,
+                                                int nearest_term) {
+  const double direction = terms_[static_cast<std::size_t>(nearest_term)].angle;
+  const double reach = view.field.distance[terms_cells_[static_cast<std::size_t>(nearest_term)]];
   for (std::size_t k = 0; k < terms_cells_.size(); ++k) {
     if (findRoot(parent_, static_cast<int>(k)) == root) continue;
     if (view.field.distance[terms_cells_[k]] <= reach) continue;
@@ -136,7 +135,8 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   // the paper objective decides, as it does not see it either.
   const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
   if (it == terms_cells_.end() || *it != nearest) return Rule::Objective;
-  const int root = findRoot(parent_, static_cast<int>(it - terms_cells_.begin()));
+  const int nearest_term = static_cast<int>(it - terms_cells_.begin());
+  const int root = findRoot(parent_, nearest_term);
   const bool handover = handover_ && all_remnants;
   const bool collect = isRemnant(root, remnant_length, res) &&
                        view.field.distance[nearest] <= collect_range_ * view.sensor_range;
@@ -146,7 +146,7 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   if (handover) return Rule::Handover;
   // A remnant the objective heads past is seen on the way, often without a detour.
   if (std::abs(wrapAngle(steer_.heading - choice_.heading)) < collect_behind_) return Rule::Objective;
-  if (collect_alone_ > 0.0 && frontierBeyond(view, root, nearest)) return Rule::Objective;
+  if (collect_alone_ > 0.0 && frontierBeyond(view, root, nearest_term)) return Rule::Objective;
   return Rule::Collect;
 }
 

@@ -76,14 +76,7 @@ class Registry {
     return findLocked(name);
   }
 
-  std::string names() const {
-    std::shared_lock lock(mutex_);
-    std::string s;
-    for (const auto& e : entries_) s += (s.empty() ? "" : ", ") + e->name;
-    return s;
-  }
-
-  std::vector<std::string> nameList() const {
+  std::vector<std::string> names() const {
     std::shared_lock lock(mutex_);
     std::vector<std::string> out;
     for (const auto& e : entries_) out.push_back(e->name);
@@ -173,9 +166,11 @@ Result<std::unique_ptr<Strategy>> makeStrategy(std::string_view name,
   ParameterValues values;
   const Entry* entry = registry().find(name);
   if (!entry) {
-    return Error{"strategy", "unknown strategy '" + std::string(name) + "' (available: " +
-                                 registry().names() + ")" +
-                                 didYouMean(name, registry().nameList())};
+    const std::vector<std::string> known = registry().names();
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    return Error{"strategy", "unknown strategy '" + std::string(name) + "' (available: " + list +
+                                 ")" + didYouMean(name, known)};
   }
   const std::vector<ParameterSpec>& params = entry->parameters;
   for (const ParameterSpec& p : params) values.push_back(p.default_value);
@@ -195,9 +190,11 @@ Result<std::unique_ptr<Strategy>> makeStrategy(std::string_view name,
     }
     if (!found) {
       std::string known;
-      for (const ParameterSpec& p : params) known += (known.empty() ? "" : ", ") + std::string(p.name);
       std::vector<std::string_view> names;
-      for (const ParameterSpec& p : params) names.push_back(p.name);
+      for (const ParameterSpec& p : params) {
+        known += (known.empty() ? "" : ", ") + std::string(p.name);
+        names.push_back(p.name);
+      }
       return Error{"strategy", "strategy '" + std::string(name) + "' has no parameter '" + key + "'" +
                                    (known.empty() ? std::string(" (it has none)") : " (it has: " + known + ")") +
                                    didYouMean(key, names)};

@@ -114,15 +114,23 @@ TruthMap loadMapWithinBudget(const std::filesystem::path& path, const SimConfig&
 std::vector<TruthMap> loadSweepMapsWithinBudget(const Sweep& sweep, std::span<const RunSpec> runs,
                                                 std::uint64_t budget, int runs_at_once,
                                                 std::string_view flag) {
+  // Each run's configuration and strategy, made once for both checks of its map.
+  struct Checked {
+    std::size_t map;
+    SimConfig config;
+    std::unique_ptr<Strategy> strategy;
+  };
+  std::vector<Checked> checked;
+  for (const RunSpec& r : runs) {
+    SimConfig config = runConfig(sweep.spec, r);
+    Result<std::unique_ptr<Strategy>> strategy =
+        makeStrategy(config.strategy, config.strategy_parameters);
+    if (strategy)
+      checked.push_back({static_cast<std::size_t>(r.map), std::move(config), std::move(strategy).value()});
+  }
   auto check = [&](std::size_t map, const GridGeometry& geometry, const std::string& name) {
-    for (const RunSpec& r : runs) {
-      if (static_cast<std::size_t>(r.map) != map) continue;
-      const SimConfig config = runConfig(sweep.spec, r);
-      Result<std::unique_ptr<Strategy>> strategy =
-          makeStrategy(config.strategy, config.strategy_parameters);
-      if (!strategy) continue;
-      checkRunMemory(geometry, config, *strategy.value(), budget, runs_at_once, name, flag);
-    }
+    for (const Checked& c : checked)
+      if (c.map == map) checkRunMemory(geometry, c.config, *c.strategy, budget, runs_at_once, name, flag);
   };
   std::vector<TruthMap> maps;
   for (std::size_t i = 0; i < sweep.map_paths.size(); ++i) {

@@ -112,9 +112,10 @@ class DisCoverageEndgameStrategy final : public Strategy {
   void countWallGaps(const BeliefMap& belief);
   // Short enough, and (with wall_gap) beside a gap in a seen wall.
   bool isRemnant(int root, double remnant_length, double res) const;
-  // A weighted frontier cell outside cluster `root`, farther than `nearest` and within
-  // collect_alone of the direction of the path to `nearest`: the robot passes the remnant again.
-  bool frontierBeyond(const TeamView& view, int root, int nearest);
+  // A weighted frontier cell outside cluster `root`, farther than the term at position
+  // `nearest_term` of terms_cells_ and within collect_alone of the direction of the path to it:
+  // the robot passes the remnant again.
+  bool frontierBeyond(const TeamView& view, int root, int nearest_term);
 
   DisCoverageStrategy paper_;
   double remnant_length_;
