@@ -13,7 +13,7 @@ namespace {
 // The paper strategy's values (its kParameters order) from the variant's.
 ParameterValues paperValues(const ParameterValues& v) {
   assert(v.size() == DisCoverageEndgameStrategy::kParameters.size());
-  return {v[0], v[1], v[2], 0.0, v[3], v[4]};
+  return {v[0], v[1], v[2], 0.0, v[3], v[4], v[11]};
 }
 
 // True when one of the 8 neighbours of `u` is a known obstacle.

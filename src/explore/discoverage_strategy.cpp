@@ -14,6 +14,7 @@ DisCoverageStrategy::DisCoverageStrategy(const ParameterValues& v)
       nearest_only_(v.at(3) != 0.0),
       bins_(static_cast<int>(v.at(4))),
       cutoff_(v.at(5)),
+      sigma_scale_(v.at(6)),
       values_(v) {
   assert(v.size() == kParameters.size());
 }
@@ -32,8 +33,9 @@ FieldDemand DisCoverageStrategy::fieldDemand(const GridGeometry& geometry, int /
   const double k = std::sqrt(2.0 * std::log(1.0 / cutoff_));
   const double res = geometry.resolution;
   if (sigma_ > 0.0) return {1.0, kOctileOverestimate * k * sigma_ + kSeedSlack * res};
-  // Adaptive sigma = max(d_nearest, res) <= d_nearest + res.
-  return {kOctileOverestimate * k, (kOctileOverestimate * k + kSeedSlack) * res};
+  // Adaptive sigma = s max(d_nearest, res) <= s (d_nearest + res), s = sigma_scale.
+  const double reach = kOctileOverestimate * k * sigma_scale_;
+  return {reach, (reach + kSeedSlack) * res};
 }
 
 double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
@@ -55,9 +57,9 @@ double DisCoverageStrategy::objectiveTerms(const TeamView& view, int robot,
     }
   }
   if (nearest_cell < 0) return 0.0;
-  // Adaptive sigma (paper V-A) with a floor of one cell so that a robot standing on a frontier
-  // cell does not divide by zero (the reference simulator produced NaN there).
-  const double sigma = sigma_ > 0.0 ? sigma_ : std::max(nearest, geo.resolution);
+  // Adaptive sigma (paper V-A, scaled) with a floor of one cell so that a robot standing on a
+  // frontier cell does not divide by zero (the reference simulator produced NaN there).
+  const double sigma = sigma_ > 0.0 ? sigma_ : sigma_scale_ * std::max(nearest, geo.resolution);
   const double inv = 1.0 / (2.0 * sigma * sigma);
   // Terms below the cutoff are left out whether or not the field reached them, so the result does
   // not depend on how far the field went.

@@ -51,7 +51,8 @@ class Registry {
         "coordinated", "Burgard, Moors, Stachniss, Schneider, IEEE T-RO 2005 (cost-utility assignment)"));
     (void)add(builtIn<DisCoverageEndgameStrategy>(
         "discoverage-endgame",
-        "Haumann et al., ICRA 2011 objective; nearest frontier for remnants after Yamauchi, CIRA 1997 "
+        "Haumann et al., ICRA 2011 objective on half its distance scale; nearest frontier for remnants "
+        "after Yamauchi, CIRA 1997 "
         "(a variant beyond the paper)"));
   }
 

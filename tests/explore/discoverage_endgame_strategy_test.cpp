@@ -17,7 +17,11 @@ using test::decide;
 using test::make;
 using Rule = DisCoverageEndgameStrategy::Rule;
 
-DisCoverageEndgameStrategy makeEndgame(const ParameterOverrides& o) {
+// The rules' tests compare against the paper objective (`discoverage`), so they use its distance
+// scale, sigma_scale 1, unless they set their own; the variant's default scale has its own test.
+DisCoverageEndgameStrategy makeEndgame(ParameterOverrides o) {
+  if (std::none_of(o.begin(), o.end(), [](const auto& p) { return p.first == "sigma_scale"; }))
+    o.emplace_back("sigma_scale", 1.0);
   auto s = make("discoverage-endgame", o);
   return *dynamic_cast<DisCoverageEndgameStrategy*>(s.get());
 }
@@ -198,20 +202,25 @@ TEST(DisCoverageEndgame, HandsOverToTheNearestFrontierWhenOnlyRemnantsAreLeft) {
   EXPECT_EQ(off.classify(scene.view(), 0, nearest, largest), Rule::Objective);
 }
 
-// remnant_length = 0 is the paper method, decision for decision.
+// remnant_length = 0 is the paper method with the same sigma_scale, decision for decision: the
+// paper's 1, and the variant's default 0.5.
 TEST(DisCoverageEndgame, ZeroRemnantLengthDecidesAsDisCoverage) {
-  std::mt19937 rng(31);
-  auto paper = make("discoverage");
-  auto variant = make("discoverage-endgame", {{"remnant_length", 0.0}});
-  for (int trial = 0; trial < 40; ++trial) {
-    const Scene scene =
-        test::randomSensedScene(900u + static_cast<unsigned>(trial), rng, 1 + trial % 4, 60, 45, 0.8, 6);
-    const auto a = decide(*paper, scene);
-    const auto b = decide(*variant, scene);
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      ASSERT_EQ(a[i].mode, b[i].mode) << trial;
-      ASSERT_EQ(a[i].heading, b[i].heading) << trial;
-      ASSERT_EQ(a[i].goal_distance, b[i].goal_distance) << trial;
+  for (const double scale : {1.0, 0.5}) {
+    std::mt19937 rng(31);
+    auto paper = make("discoverage", {{"sigma_scale", scale}});
+    ParameterOverrides o{{"remnant_length", 0.0}};
+    if (scale == 1.0) o.emplace_back("sigma_scale", 1.0);
+    auto variant = make("discoverage-endgame", o);
+    for (int trial = 0; trial < 40; ++trial) {
+      const Scene scene = test::randomSensedScene(900u + static_cast<unsigned>(trial), rng,
+                                                  1 + trial % 4, 60, 45, 0.8, 6);
+      const auto a = decide(*paper, scene);
+      const auto b = decide(*variant, scene);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].mode, b[i].mode) << scale << " " << trial;
+        ASSERT_EQ(a[i].heading, b[i].heading) << scale << " " << trial;
+        ASSERT_EQ(a[i].goal_distance, b[i].goal_distance) << scale << " " << trial;
+      }
     }
   }
 }

@@ -82,6 +82,36 @@ TEST(MinDist, FollowsTheFirstSegmentAroundAWall) {
   EXPECT_GT(e.x, 0.5);
 }
 
+// sigma_scale scales the adaptive sigma: a small pocket 6 cells west of the robot against a long
+// frontier 8 cells east. With the paper's sigma = d_0 the long frontier's mass wins; with
+// half of it the frontier beyond about 2 d_0 weighs too little and the robot clears the pocket.
+TEST(DisCoverage, SigmaScaleWeighsTheFrontierNearTheNearestCell) {
+  const Scene scene({
+      "##################",
+      "#...............?#",
+      "#...............?#",
+      "#...............?#",
+      "?......R........?#",
+      "#...............?#",
+      "#...............?#",
+      "#...............?#",
+      "##################",
+  });
+  // The global argmax: the local climb (eq. 8) would stay at the peak nearest to its start.
+  auto paper = make("discoverage", {{"follow_local_optimum", 0.0}});
+  auto half = make("discoverage", {{"follow_local_optimum", 0.0}, {"sigma_scale", 0.5}});
+  std::vector<HeadingTerm> terms;
+  const double sigma = dynamic_cast<DisCoverageStrategy*>(paper.get())->objectiveTerms(scene.view(), 0, terms);
+  const double sigma_half = dynamic_cast<DisCoverageStrategy*>(half.get())->objectiveTerms(scene.view(), 0, terms);
+  EXPECT_DOUBLE_EQ(sigma_half, 0.5 * sigma);
+  const auto a = decide(*paper, scene);
+  const auto b = decide(*half, scene);
+  ASSERT_EQ(a[0].mode, RobotMode::Explore);
+  ASSERT_EQ(b[0].mode, RobotMode::Explore);
+  EXPECT_GT(std::cos(a[0].heading), 0.5) << a[0].heading;   // east, the long frontier
+  EXPECT_LT(std::cos(b[0].heading), -0.5) << b[0].heading;  // west, the pocket
+}
+
 TEST(DisCoverage, NearestOnlyEqualsMinDistOnRandomBeliefs) {
   std::mt19937 rng(11);
   auto nearest = make("discoverage", {{"nearest_only", 1.0}});
@@ -110,7 +140,10 @@ TEST(FieldDemand, BoundedFieldsGiveTheSameDecisionsAsCompleteOnes) {
       {"discoverage", {{"follow_local_optimum", 0.0}}},
       {"discoverage", {{"sigma", 0.3}}},
       {"discoverage", {{"weight_cutoff", 1e-3}}},
+      {"discoverage", {{"sigma_scale", 0.5}}},
+      {"discoverage", {{"sigma_scale", 1.5}, {"weight_cutoff", 1e-3}}},
       {"discoverage-endgame", {}},
+      {"discoverage-endgame", {{"sigma_scale", 1.0}}},
       {"discoverage-endgame", {{"remnant_length", 0.5}, {"collect_range", 3.0}}},
       {"mindist", {}},
       {"coordinated", {}},

@@ -38,9 +38,19 @@
 //    first segment leaves within collect_alone (pi/8) of the remnant's: the robot goes that way
 //    again for that cell and passes the remnant then (the way out of a dead-end drift of a mine);
 //    a trip back is saved only for a remnant that would need a trip of its own.
-//  * Otherwise it follows the DisCoverage heading (paper eqs. 2-8, same tunables and defaults).
+//  * Otherwise it follows the DisCoverage heading (paper eqs. 2-8, same tunables and defaults but
+//    one): the adaptive sigma is sigma_scale = 0.5 times the distance d_0 to the nearest frontier,
+//    not d_0. With the paper's d_0 a robot heads for the angular mass of frontier up to several d_0
+//    away and leaves pieces of the open area behind for later trips: the tail is not only remnants.
+//    With half of it, frontier beyond about 2 d_0 weighs little, the robot clears the frontier
+//    around it before it moves on (toward the nearest-first order of MinDist, which DisCoverage
+//    with nearest_only reduces to, paper IV-C), and the objective still aggregates what is near.
+//    On the survey of docs/endgame.md this, not the two rules, took most groups to MinDist's 100 %;
+//    the price is 99 % later than DisCoverage in some houses, whose large rooms DisCoverage's
+//    mass-first order sees sooner.
 // remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
-// decides exactly as `discoverage`; wall_gap = 0 judges remnants by length alone.
+// decides exactly as `discoverage` with the same sigma_scale; wall_gap = 0 judges remnants by
+// length alone.
 //
 // Bounded computation: it asks for the same field as DisCoverage (fieldDemand) and reads only cells
 // with weight >= weight_cutoff, which that field always reaches, so its decisions on the bounded
@@ -62,7 +72,7 @@ namespace dc {
 
 class DisCoverageEndgameStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 11> kParameters{{
+  static constexpr std::array<ParameterSpec, 12> kParameters{{
       DisCoverageStrategy::kParameters[0],  // theta
       DisCoverageStrategy::kParameters[1],  // sigma
       DisCoverageStrategy::kParameters[2],  // follow_local_optimum
@@ -86,6 +96,10 @@ class DisCoverageEndgameStrategy final : public Strategy {
        "collect a remnant only when no other weighted frontier cell lies beyond it within this "
        "angle of its path's first segment (a trip back for it would be a trip for it alone); "
        "0 = whatever lies beyond"},
+      {"sigma_scale", 0.5, 0.01, 100.0, "-",
+       "the adaptive sigma is this times the geodesic distance to the nearest frontier cell "
+       "(discoverage: 1, the paper's); 0.5 = the frontier around the nearest cell outweighs mass "
+       "farther away, so less is left behind"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);

@@ -10,6 +10,10 @@
 //   exp(-alpha^2 / 2 theta^2) * exp(-|q* - p_i|^2 / 2 sigma^2),   q* = T_p(q) (star transform),
 // with alpha = wrap(delta - angle(q* - p_i)) and phi = 1. Since |q* - p| = d_g(p, q), the distance
 // weight is the geodesic one. Robots without frontier cells fall back to geodesic coverage.
+// The adaptive sigma (sigma = auto) is sigma_scale times the geodesic distance d_0 to the nearest
+// frontier cell. The paper sets it to d_0 (sigma_scale 1, the default here) to avoid numerical issues
+// when the nearest frontier is far (V-A); below 1 the weight has mostly fallen off at twice d_0, so
+// the frontier around the nearest cell outweighs mass farther away (toward MinDist, IV-C).
 //
 // Bounded computation (tunable weight_cutoff = eps > 0): frontier cells whose distance weight
 // exp(-|q* - p|^2 / 2 sigma^2) is below eps are left out, and the shared field is only computed
@@ -17,7 +21,8 @@
 // when d_g(p, q) > 1.0825 k sigma + 4 res; for a hidden cell |q* - p| = d_g, and for a visible one
 // d_g <= 1.0825 |q - p| + 4 res (octile paths along the segment, geodesic.hpp), so every cell left
 // out has weight <= eps. H*(delta) therefore drops by at most eps per cell left out, everywhere;
-// the nearest frontier alone contributes >= exp(-1/2) at its own heading. Because cells below the
+// the nearest frontier alone contributes >= exp(-1/(2 s^2)) at its own heading (adaptive sigma,
+// s = sigma_scale; exp(-1/2) at the paper's s = 1). Because cells below the
 // cutoff are left out whether or not the field reached them, decisions on the bounded field equal
 // those on the complete field bit for bit (FieldDemand.BoundedFieldsGiveTheSameDecisionsAsCompleteOnes
 // in tests/explore/strategy_test.cpp). The cutoff itself moved the chosen heading by at most
@@ -36,12 +41,12 @@ namespace dc {
 
 class DisCoverageStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 6> kParameters{{
+  static constexpr std::array<ParameterSpec, 7> kParameters{{
       {"theta", 0.5, 1e-3, 3.14159265358979, "rad",
        "standard deviation of the angular component exp(-alpha^2/2theta^2)"},
       {"sigma", 0.0, 0.0, 1e6, "m",
-       "standard deviation of the distance component; 0 = adaptive: the geodesic distance to the "
-       "nearest frontier cell (paper V-A), at least one cell",
+       "standard deviation of the distance component; 0 = adaptive: sigma_scale times the geodesic "
+       "distance to the nearest frontier cell (paper V-A), at least one cell",
        "auto"},
       {"follow_local_optimum", 1.0, 0.0, 1.0, "bool",
        "1 = climb to the local optimum from the previous heading (paper eq. 8, the default: it "
@@ -53,6 +58,9 @@ class DisCoverageStrategy final : public Strategy {
       {"weight_cutoff", 1e-9, 0.0, 1e-3, "-",
        "frontier cells with distance weight below this are left out and the geodesic field is "
        "computed only out to where they begin (bounded computation); 0 = every cell, complete field"},
+      {"sigma_scale", 1.0, 0.01, 100.0, "-",
+       "the adaptive sigma (sigma = auto) is this times the geodesic distance to the nearest "
+       "frontier cell; 1 = paper V-A; below 1 the nearest frontier weighs more (toward MinDist)"},
   }};
 
   explicit DisCoverageStrategy(const ParameterValues& values);
@@ -81,6 +89,7 @@ class DisCoverageStrategy final : public Strategy {
   bool nearest_only_;
   int bins_;
   double cutoff_;  // 0 = no cutoff
+  double sigma_scale_;  // of the adaptive sigma
   std::vector<HeadingTerm> terms_;
   HeadingSearchScratch search_;
   CoverageScratch coverage_;
