@@ -1,9 +1,12 @@
 #include "config_yaml.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 
+#include "discoverage/core/enum_names.hpp"
 #include "yaml_strict.hpp"
 
 namespace dc::io::yaml {
@@ -13,22 +16,24 @@ std::string qualified(std::string_view prefix, std::string_view key) {
   return prefix.empty() ? std::string(key) : std::string(prefix) + "." + std::string(key);
 }
 
+// One of the names of an enum's table; anything else fails with the names and, for a likely typo,
+// the one it meant.
+template <class E, std::size_t N>
+E readEnum(std::string_view file, const YAML::Node& n, std::string_view key, const EnumNames<E, N>& names) {
+  const std::string v = scalar<std::string>(file, n, key, names.alternatives());
+  const std::optional<E> e = names.parse(v);
+  if (!e) fail(file, n, key, "expected " + names.alternatives() + ", got '" + v + "'" + didYouMean(v, names.names()));
+  return *e;
+}
+
 }  // namespace
 
 DynamicsKind readDynamics(std::string_view file, const YAML::Node& n, std::string_view key) {
-  const std::string v = scalar<std::string>(file, n, key, kDynamicsKindNames.alternatives());
-  const std::optional<DynamicsKind> d = parseDynamicsKind(v);
-  if (!d) fail(file, n, key, "expected " + kDynamicsKindNames.alternatives() + ", got '" + v + "'" +
-                           didYouMean(v, kDynamicsKindNames.names()));
-  return *d;
+  return readEnum(file, n, key, kDynamicsKindNames);
 }
 
 DistanceMode readDistanceMode(std::string_view file, const YAML::Node& n, std::string_view key) {
-  const std::string v = scalar<std::string>(file, n, key, kDistanceModeNames.alternatives());
-  const std::optional<DistanceMode> m = parseDistanceMode(v);
-  if (!m) fail(file, n, key, "expected " + kDistanceModeNames.alternatives() + ", got '" + v + "'" +
-                           didYouMean(v, kDistanceModeNames.names()));
-  return *m;
+  return readEnum(file, n, key, kDistanceModeNames);
 }
 
 void readUnicycle(std::string_view file, const YAML::Node& n, std::string_view key, UnicycleParams& u) {
@@ -60,14 +65,7 @@ double parameterValue(std::string_view file, const YAML::Node& n, std::string_vi
 void readComm(std::string_view file, const YAML::Node& n, std::string_view key, CommConfig& c) {
   checkKeys(file, n, key,
             {"model", "range", "line_of_sight", "relay", "latency", "loss", "bandwidth", "forget_after"});
-  if (const YAML::Node v = n["model"]) {
-    const std::string k = qualified(key, "model");
-    const std::string text = scalar<std::string>(file, v, k, kCommModelNames.alternatives());
-    const std::optional<CommModel> m = parseCommModel(text);
-    if (!m) fail(file, v, k, "expected " + kCommModelNames.alternatives() + ", got '" + text + "'" +
-                             didYouMean(text, kCommModelNames.names()));
-    c.model = *m;
-  }
+  if (const YAML::Node v = n["model"]) c.model = readEnum(file, v, qualified(key, "model"), kCommModelNames);
   if (const YAML::Node v = n["range"]) {
     const std::string k = qualified(key, "range");
     if (v.IsScalar() && (v.Scalar() == "inf" || v.Scalar() == ".inf" || v.Scalar() == "infinite")) {

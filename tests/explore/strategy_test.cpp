@@ -101,9 +101,10 @@ TEST(DisCoverage, SigmaScaleWeighsTheFrontierNearTheNearestCell) {
   auto paper = make("discoverage", {{"follow_local_optimum", 0.0}});
   auto half = make("discoverage", {{"follow_local_optimum", 0.0}, {"sigma_scale", 0.5}});
   std::vector<HeadingTerm> terms;
-  const double sigma = dynamic_cast<DisCoverageStrategy*>(paper.get())->objectiveTerms(scene.view(), 0, terms);
-  const double sigma_half = dynamic_cast<DisCoverageStrategy*>(half.get())->objectiveTerms(scene.view(), 0, terms);
-  EXPECT_DOUBLE_EQ(sigma_half, 0.5 * sigma);
+  const auto sigmaOf = [&](Strategy& s) {
+    return dynamic_cast<DisCoverageStrategy&>(s).objectiveTerms(scene.view(), 0, terms);
+  };
+  EXPECT_DOUBLE_EQ(sigmaOf(*half), 0.5 * sigmaOf(*paper));
   const auto a = decide(*paper, scene);
   const auto b = decide(*half, scene);
   ASSERT_EQ(a[0].mode, RobotMode::Explore);
