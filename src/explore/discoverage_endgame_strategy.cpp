@@ -45,6 +45,7 @@ DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
       wall_gap_(v.at(8)),
       collect_behind_(v.at(9)),
       collect_alone_(v.at(10)),
+      collect_wall_gap_(v.at(12)),
       values_(v) {}
 
 void DisCoverageEndgameStrategy::clusterTerms(const GridGeometry& geometry) {
@@ -94,10 +95,11 @@ void DisCoverageEndgameStrategy::countWallGaps(const BeliefMap& belief) {
   }
 }
 
-bool DisCoverageEndgameStrategy::isRemnant(int root, double remnant_length, double res) const {
+bool DisCoverageEndgameStrategy::isRemnant(int root, double remnant_length, double res,
+                                           double wall_gap) const {
   if (cluster_size_[root] * res > remnant_length) return false;
-  if (wall_gap_ <= 0.0 || gap_unknown_[root] == 0) return true;
-  return gap_touching_[root] >= wall_gap_ * gap_unknown_[root];
+  if (wall_gap <= 0.0 || gap_unknown_[root] == 0) return true;
+  return gap_touching_[root] >= wall_gap * gap_unknown_[root];
 }
 
 bool DisCoverageEndgameStrategy::frontierBeyond(const TeamView& view, int root,
@@ -121,14 +123,14 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   if (terms_.empty()) return Rule::None;
   choice_ = paper_.chooseHeading(terms_, view.headings[static_cast<std::size_t>(robot)]);
   clusterTerms(view.geometry);
-  if (wall_gap_ > 0.0) countWallGaps(view.belief);
+  if (wall_gap_ > 0.0 || collect_wall_gap_ > 0.0) countWallGaps(view.belief);
   const double res = view.geometry.resolution;
   const double remnant_length = remnant_length_ * view.sensor_range;
   bool all_remnants = true;
   for (int k = 0; k < static_cast<int>(cluster_size_.size()); ++k) {
     if (cluster_size_[k] == 0) continue;  // not a root
     largest_cluster = std::max(largest_cluster, cluster_size_[k] * res);
-    all_remnants = all_remnants && isRemnant(k, remnant_length, res);
+    all_remnants = all_remnants && isRemnant(k, remnant_length, res, wall_gap_);
   }
   if (nearest < 0) return Rule::Objective;
   // The nearest cell may weigh below the cutoff (fixed sigma): it then has no cluster here and
@@ -138,7 +140,7 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   const int nearest_term = static_cast<int>(it - terms_cells_.begin());
   const int root = findRoot(parent_, nearest_term);
   const bool handover = handover_ && all_remnants;
-  const bool collect = isRemnant(root, remnant_length, res) &&
+  const bool collect = isRemnant(root, remnant_length, res, collect_wall_gap_) &&
                        view.field.distance[nearest] <= collect_range_ * view.sensor_range;
   if (!handover && !collect) return Rule::Objective;
   // Steering fails only when the first path segment has no direction; the objective then has.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include "discoverage/explore/discoverage_endgame_strategy.hpp"
@@ -67,21 +68,22 @@ TEST(DisCoverageEndgame, CollectsANearRemnantItWouldLeaveBehind) {
   }
 }
 
-// A short frontier beside a gap in a seen wall is a remnant and collected; one as short across an
-// opening with unknown space beyond, between the opening's sides, is not (wall_gap, default 1):
-// the objective decides, as DisCoverage. With length alone (wall_gap 0) both are collected.
+// A short frontier beside a gap in a seen wall is a remnant; one as short across an opening with
+// unknown space beyond, between the opening's sides, is not (wall_gap for the hand-over and
+// collect_wall_gap for the collection, both 1 by default). With collect_wall_gap 0 the collection
+// takes both; with wall_gap 0 the hand-over does.
 TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
   // The open unknown area east draws the objective; the gap (one cell) and the opening (three
   // cells, its middle cell away from the sides) lie south of the robot, nearer.
-  const Scene gap({
+  std::vector<std::string_view> gap_rows{
       "#############",
       "#.......?????",
       "#...R...?????",
       "#.......?????",
       "#.......?????",
       "###?#########",
-  });
-  const Scene opening({
+  };
+  std::vector<std::string_view> opening_rows{
       "#############",
       "#.......?????",
       "#...R...?????",
@@ -90,7 +92,9 @@ TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
       "##???########",
       "#?????#######",
       "#?????#######",
-  });
+  };
+  const Scene gap(gap_rows);
+  const Scene opening(opening_rows);
   // The gap lies less than a quarter turn off the objective's heading: collected in any direction.
   const ParameterOverrides wide{{"remnant_length", 3.0}, {"collect_range", 3.0}, {"handover", 0.0},
                                 {"collect_behind", 0.0}};
@@ -101,13 +105,34 @@ TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
   EXPECT_EQ(gap.geo.cellOf(nearest).y, 1);  // beside the gap, in the row above the wall
   EXPECT_EQ(s.classify(opening.view(), 0, nearest, largest), Rule::Objective);
   const auto paper = decide(*make("discoverage"), opening);
-  const auto d = decide(s, opening);
-  EXPECT_EQ(d[0].heading, paper[0].heading);
-  ParameterOverrides length_alone = wide;
-  length_alone.push_back({"wall_gap", 0.0});
-  auto by_length = makeEndgame(length_alone);
-  EXPECT_EQ(by_length.classify(gap.view(), 0, nearest, largest), Rule::Collect);
-  EXPECT_EQ(by_length.classify(opening.view(), 0, nearest, largest), Rule::Collect);
+  EXPECT_EQ(decide(s, opening)[0].heading, paper[0].heading);
+  for (const char* name : {"collect_wall_gap", "wall_gap"}) {
+    ParameterOverrides o = wide;
+    o.push_back({name, 0.0});
+    auto by_length = makeEndgame(o);
+    const Rule expected = std::string_view(name) == "wall_gap" ? Rule::Objective : Rule::Collect;
+    EXPECT_EQ(by_length.classify(gap.view(), 0, nearest, largest), Rule::Collect) << name;
+    EXPECT_EQ(by_length.classify(opening.view(), 0, nearest, largest), expected) << name;
+  }
+
+  // Without the open area only the gap, or the opening, is left. The hand-over (no collection)
+  // takes the gap for a remnant and steers to it, not the opening: the objective decides there.
+  // With wall_gap 0 it hands over for both.
+  for (auto* rows : {&gap_rows, &opening_rows})
+    for (std::size_t y = 1; y <= 4; ++y) (*rows)[y] = y == 2 ? "#...R.......#" : "#...........#";
+  const Scene gap_only(gap_rows);
+  const Scene opening_only(opening_rows);
+  const ParameterOverrides handover_only{{"remnant_length", 3.0}, {"collect_range", 0.0}};
+  auto h = makeEndgame(handover_only);
+  EXPECT_EQ(h.classify(gap_only.view(), 0, nearest, largest), Rule::Handover);
+  EXPECT_EQ(gap_only.geo.cellOf(nearest).y, 1);
+  EXPECT_EQ(h.classify(opening_only.view(), 0, nearest, largest), Rule::Objective);
+  EXPECT_EQ(decide(h, opening_only)[0].heading,
+            decide(*make("discoverage"), opening_only)[0].heading);
+  ParameterOverrides handover_by_length = handover_only;
+  handover_by_length.push_back({"wall_gap", 0.0});
+  auto hl = makeEndgame(handover_by_length);
+  EXPECT_EQ(hl.classify(opening_only.view(), 0, nearest, largest), Rule::Handover);
 }
 
 // A remnant that lies ahead, less than collect_behind (a quarter turn) off the objective's heading,

@@ -28,7 +28,11 @@
 //  * Hand-over: when every cluster is a remnant, the robot steers to its nearest frontier cell as
 //    MinDist does (include/discoverage/explore/frontier_targets.hpp, steerToward).
 //  * Collection of what would be left behind: when the cluster of the nearest frontier cell is a
-//    remnant within geodesic distance collect_range * r and the first segment of the path to it
+//    remnant (judged with collect_wall_gap in place of wall_gap, default the same 1; with 0 by
+//    length alone, which also takes the short frontier of a closet or of a sliver along a wall not
+//    yet seen: one robot finishes sooner, but mazes and hospital wards are later to 99 %, as their
+//    side openings are then explored nearest first; docs/endgame.md)
+//    within geodesic distance collect_range * r and the first segment of the path to it
 //    turns at least collect_behind (a quarter turn) away from the objective's heading, the robot
 //    takes it first: the detour is at most that distance now, against a return trip later. A
 //    remnant ahead is left to the objective: the robot passes it and most such remnants (gaps in
@@ -72,7 +76,7 @@ namespace dc {
 
 class DisCoverageEndgameStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 12> kParameters{{
+  static constexpr std::array<ParameterSpec, 13> kParameters{{
       DisCoverageStrategy::kParameters[0],  // theta
       DisCoverageStrategy::kParameters[1],  // sigma
       DisCoverageStrategy::kParameters[2],  // follow_local_optimum
@@ -87,8 +91,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
       {"handover", 1.0, 0.0, 1.0, "bool",
        "1 = steer to the nearest frontier cell (MinDist) when every cluster is a remnant"},
       {"wall_gap", 1.0, 0.0, 1.0, "-",
-       "a short cluster is a remnant only when at least this fraction of the unknown cells beside "
-       "it touch a known obstacle (a gap in a seen wall, not an opening); 0 = length alone"},
+       "for the hand-over, a short cluster is a remnant only when at least this fraction of the "
+       "unknown cells beside it touch a known obstacle (a gap in a seen wall, not an opening); "
+       "0 = length alone"},
       {"collect_behind", std::numbers::pi / 2.0, 0.0, std::numbers::pi, "rad",
        "collect a remnant only when the path to it turns at least this far from the objective's "
        "heading (left behind, not passed on the way); 0 = in any direction"},
@@ -100,6 +105,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
        "the adaptive sigma is this times the geodesic distance to the nearest frontier cell "
        "(discoverage: 1, the paper's); 0.5 = the frontier around the nearest cell outweighs mass "
        "farther away, so less is left behind"},
+      {"collect_wall_gap", 1.0, 0.0, 1.0, "-",
+       "wall_gap's test for the collection of what would be left behind (wall_gap itself is the "
+       "hand-over's); 0 = length alone there: one robot finishes sooner, later to 99 %"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);
@@ -124,8 +132,8 @@ class DisCoverageEndgameStrategy final : public Strategy {
   // Per cluster root: the unknown 8-neighbours of its cells (counted once per cell beside them)
   // and how many of those have a known obstacle among their own 8-neighbours.
   void countWallGaps(const BeliefMap& belief);
-  // Short enough, and (with wall_gap) beside a gap in a seen wall.
-  bool isRemnant(int root, double remnant_length, double res) const;
+  // Short enough, and (with a wall-gap fraction above 0) beside a gap in a seen wall.
+  bool isRemnant(int root, double remnant_length, double res, double wall_gap) const;
   // A weighted frontier cell outside cluster `root`, farther than the term at position
   // `nearest_term` of terms_cells_ and within collect_alone of the direction of the path to it:
   // the robot passes the remnant again.
@@ -138,6 +146,7 @@ class DisCoverageEndgameStrategy final : public Strategy {
   double wall_gap_;
   double collect_behind_;
   double collect_alone_;
+  double collect_wall_gap_;
   double sigma_ = 0.0;     // of the last classify() [m]
   HeadingChoice choice_;  // the objective's, of the last classify()
   Decision steer_;        // toward `nearest`, of the last classify() (Collect, Handover)
