@@ -19,20 +19,17 @@
 //    piece that short is cleared by one look from near it, while the frontier of an open unknown
 //    area is an arc of about pi r or longer; and when it lies beside a gap in a seen wall: of the
 //    unknown cells beside its cells (8-neighbours, counted once per frontier cell beside them) at
-//    least the fraction wall_gap have a known obstacle among their own 8-neighbours. The frontier
-//    across a corridor or a room opening is as short, but the unknown cells beyond it lie in the
-//    open between the opening's sides, away from known obstacles: with length alone the robot
-//    took openings for remnants and explored them nearest-first, later to 99 % than DisCoverage in
-//    mazes and houses (docs/endgame.md). An opening of one or two cells passes the test (its
+//    least a fraction (wall_gap for the hand-over, collect_wall_gap for the collection, both 1 by
+//    default) have a known obstacle among their own 8-neighbours. The frontier across a corridor
+//    or a room opening is as short, but the unknown cells beyond it lie in the open between the
+//    opening's sides, away from known obstacles: with length alone the robot took openings for
+//    remnants and explored them nearest-first, later to 99 % than DisCoverage in mazes and houses
+//    (docs/endgame.md). An opening of one or two cells passes the test (its
 //    unknown cells touch both sides); openings that narrow admit no robot wider than a cell.
 //  * Hand-over: when every cluster is a remnant, the robot steers to its nearest frontier cell as
 //    MinDist does (include/discoverage/explore/frontier_targets.hpp, steerToward).
 //  * Collection of what would be left behind: when the cluster of the nearest frontier cell is a
-//    remnant (judged with collect_wall_gap in place of wall_gap, default the same 1; with 0 by
-//    length alone, which also takes the short frontier of a closet or of a sliver along a wall not
-//    yet seen: one robot finishes sooner, but mazes and hospital wards are later to 99 %, as their
-//    side openings are then explored nearest first; docs/endgame.md)
-//    within geodesic distance collect_range * r and the first segment of the path to it
+//    remnant within geodesic distance collect_range * r and the first segment of the path to it
 //    turns at least collect_behind (a quarter turn) away from the objective's heading, the robot
 //    takes it first: the detour is at most that distance now, against a return trip later. A
 //    remnant ahead is left to the objective: the robot passes it and most such remnants (gaps in
@@ -41,7 +38,11 @@
 //    collected when another weighted frontier cell lies beyond it, farther along a path whose
 //    first segment leaves within collect_alone (pi/8) of the remnant's: the robot goes that way
 //    again for that cell and passes the remnant then (the way out of a dead-end drift of a mine);
-//    a trip back is saved only for a remnant that would need a trip of its own.
+//    a trip back is saved only for a remnant that would need a trip of its own. With
+//    collect_wall_gap 0 the collection judges by length alone and also takes the short frontier
+//    of a closet, or of a strip along a wall not yet seen: one robot finishes sooner, but mazes
+//    and hospital wards are later to 99 %, as their side openings are then explored nearest first
+//    (docs/endgame.md).
 //  * Otherwise it follows the DisCoverage heading (paper eqs. 2-8, same tunables and defaults but
 //    one): the adaptive sigma is sigma_scale = 0.5 times the distance d_0 to the nearest frontier,
 //    not d_0. With the paper's d_0 a robot heads for the angular mass of frontier up to several d_0
