@@ -45,7 +45,7 @@ DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
       wall_gap_(v.at(8)),
       collect_behind_(v.at(9)),
       collect_alone_(v.at(10)),
-      collect_wall_gap_(v.at(12)),
+      collect_length_(v.at(12)),
       values_(v) {}
 
 void DisCoverageEndgameStrategy::clusterTerms(const GridGeometry& geometry) {
@@ -123,7 +123,7 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   if (terms_.empty()) return Rule::None;
   choice_ = paper_.chooseHeading(terms_, view.headings[static_cast<std::size_t>(robot)]);
   clusterTerms(view.geometry);
-  if (wall_gap_ > 0.0 || collect_wall_gap_ > 0.0) countWallGaps(view.belief);
+  if (wall_gap_ > 0.0) countWallGaps(view.belief);
   const double res = view.geometry.resolution;
   const double remnant_length = remnant_length_ * view.sensor_range;
   bool all_remnants = true;
@@ -140,7 +140,8 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   const int nearest_term = static_cast<int>(it - terms_cells_.begin());
   const int root = findRoot(parent_, nearest_term);
   const bool handover = handover_ && all_remnants;
-  const bool collect = isRemnant(root, remnant_length, res, collect_wall_gap_) &&
+  const bool by_length = cluster_size_[root] * res <= collect_length_ * view.sensor_range;
+  const bool collect = isRemnant(root, remnant_length, res, by_length ? 0.0 : wall_gap_) &&
                        view.field.distance[nearest] <= collect_range_ * view.sensor_range;
   if (!handover && !collect) return Rule::Objective;
   // Steering fails only when the first path segment has no direction; the objective then has.

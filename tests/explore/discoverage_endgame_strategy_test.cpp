@@ -69,9 +69,9 @@ TEST(DisCoverageEndgame, CollectsANearRemnantItWouldLeaveBehind) {
 }
 
 // A short frontier beside a gap in a seen wall is a remnant; one as short across an opening with
-// unknown space beyond, between the opening's sides, is not (wall_gap for the hand-over and
-// collect_wall_gap for the collection, both 1 by default). With collect_wall_gap 0 the collection
-// takes both; with wall_gap 0 the hand-over does.
+// unknown space beyond, between the opening's sides, is not (wall_gap, default 1). The collection
+// waives the test for pieces up to collect_length sensing radii (default 0.5): with 2 (6 m) it
+// takes the opening (5 m) too, by length alone. With wall_gap 0 the hand-over takes it.
 TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
   // The open unknown area east draws the objective; the gap (one cell) and the opening (three
   // cells, its middle cell away from the sides) lie south of the robot, nearer.
@@ -106,14 +106,16 @@ TEST(DisCoverageEndgame, TakesWallGapsForRemnantsButNotOpenings) {
   EXPECT_EQ(s.classify(opening.view(), 0, nearest, largest), Rule::Objective);
   const auto paper = decide(*make("discoverage"), opening);
   EXPECT_EQ(decide(s, opening)[0].heading, paper[0].heading);
-  for (const char* name : {"collect_wall_gap", "wall_gap"}) {
-    ParameterOverrides o = wide;
-    o.push_back({name, 0.0});
-    auto by_length = makeEndgame(o);
-    const Rule expected = std::string_view(name) == "wall_gap" ? Rule::Objective : Rule::Collect;
-    EXPECT_EQ(by_length.classify(gap.view(), 0, nearest, largest), Rule::Collect) << name;
-    EXPECT_EQ(by_length.classify(opening.view(), 0, nearest, largest), expected) << name;
-  }
+  ParameterOverrides by_length = wide;
+  by_length.push_back({"collect_length", 2.0});
+  auto l = makeEndgame(by_length);
+  EXPECT_EQ(l.classify(gap.view(), 0, nearest, largest), Rule::Collect);
+  EXPECT_EQ(l.classify(opening.view(), 0, nearest, largest), Rule::Collect);
+  EXPECT_EQ(opening.geo.cellOf(nearest).y, 3);  // beside the opening, in the row above it
+  // Still no piece longer than a remnant: with remnant_length 1 (3 m) the opening is not one.
+  auto longer = makeEndgame({{"remnant_length", 1.0}, {"collect_range", 3.0}, {"handover", 0.0},
+                             {"collect_behind", 0.0}, {"collect_length", 2.0}});
+  EXPECT_EQ(longer.classify(opening.view(), 0, nearest, largest), Rule::Objective);
 
   // Without the open area only the gap, or the opening, is left. The hand-over (no collection)
   // takes the gap for a remnant and steers to it, not the opening: the objective decides there.

@@ -19,12 +19,12 @@
 //    piece that short is cleared by one look from near it, while the frontier of an open unknown
 //    area is an arc of about pi r or longer; and when it lies beside a gap in a seen wall: of the
 //    unknown cells beside its cells (8-neighbours, counted once per frontier cell beside them) at
-//    least a fraction (wall_gap for the hand-over, collect_wall_gap for the collection, both 1 by
-//    default) have a known obstacle among their own 8-neighbours. The frontier across a corridor
-//    or a room opening is as short, but the unknown cells beyond it lie in the open between the
-//    opening's sides, away from known obstacles: with length alone the robot took openings for
-//    remnants and explored them nearest-first, later to 99 % than DisCoverage in mazes and houses
-//    (docs/endgame.md). An opening of one or two cells passes the test (its
+//    least the fraction wall_gap have a known obstacle among their own 8-neighbours (the
+//    collection waives this test for pieces up to collect_length * r). The frontier across a
+//    corridor or a room opening is as short, but the unknown cells beyond it lie in the open
+//    between the opening's sides, away from known obstacles: with length alone the robot took
+//    openings for remnants and explored them nearest-first, later to 99 % than DisCoverage in
+//    mazes and houses (docs/endgame.md). An opening of one or two cells passes the test (its
 //    unknown cells touch both sides); openings that narrow admit no robot wider than a cell.
 //  * Hand-over: when every cluster is a remnant, the robot steers to its nearest frontier cell as
 //    MinDist does (include/discoverage/explore/frontier_targets.hpp, steerToward).
@@ -38,11 +38,13 @@
 //    collected when another weighted frontier cell lies beyond it, farther along a path whose
 //    first segment leaves within collect_alone (pi/8) of the remnant's: the robot goes that way
 //    again for that cell and passes the remnant then (the way out of a dead-end drift of a mine);
-//    a trip back is saved only for a remnant that would need a trip of its own. With
-//    collect_wall_gap 0 the collection judges by length alone and also takes the short frontier
-//    of a closet, or of a strip along a wall not yet seen: one robot finishes sooner, but mazes
-//    and hospital wards are later to 99 %, as their side openings are then explored nearest first
-//    (docs/endgame.md).
+//    a trip back is saved only for a remnant that would need a trip of its own. A piece up to
+//    collect_length * r (default 0.5 r) is collected by its length alone, beside a wall gap or
+//    not: the frontier of a closet, of a strip along a wall not yet seen or of a cell where walls
+//    meet, which the wall-gap test misses and which otherwise costs a trip of its own at the end.
+//    Up to the whole remnant length one robot finishes sooner still, but mazes and hospital wards
+//    are then later to 99 %: their side openings, 1-2 m wide, are collected and explored nearest
+//    first (docs/endgame.md).
 //  * Otherwise it follows the DisCoverage heading (paper eqs. 2-8, same tunables and defaults but
 //    one): the adaptive sigma is sigma_scale = 0.5 times the distance d_0 to the nearest frontier,
 //    not d_0. With the paper's d_0 a robot heads for the angular mass of frontier up to several d_0
@@ -106,9 +108,10 @@ class DisCoverageEndgameStrategy final : public Strategy {
        "the adaptive sigma is this times the geodesic distance to the nearest frontier cell "
        "(discoverage: 1, the paper's); 0.5 = the frontier around the nearest cell outweighs mass "
        "farther away, so less is left behind"},
-      {"collect_wall_gap", 1.0, 0.0, 1.0, "-",
-       "wall_gap's test for the collection of what would be left behind (wall_gap itself is the "
-       "hand-over's); 0 = length alone there: one robot finishes sooner, later to 99 %"},
+      {"collect_length", 0.5, 0.0, 100.0, "-",
+       "the collection takes a remnant at most this many sensing radii long by its length alone, "
+       "a longer one only beside a wall gap (wall_gap); 0 = always with the wall gap, "
+       "remnant_length = by length alone"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);
@@ -147,7 +150,7 @@ class DisCoverageEndgameStrategy final : public Strategy {
   double wall_gap_;
   double collect_behind_;
   double collect_alone_;
-  double collect_wall_gap_;
+  double collect_length_;
   double sigma_ = 0.0;     // of the last classify() [m]
   HeadingChoice choice_;  // the objective's, of the last classify()
   Decision steer_;        // toward `nearest`, of the last classify() (Collect, Handover)
