@@ -94,9 +94,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
       {"handover", 1.0, 0.0, 1.0, "bool",
        "1 = steer to the nearest frontier cell (MinDist) when every cluster is a remnant"},
       {"wall_gap", 1.0, 0.0, 1.0, "-",
-       "for the hand-over, a short cluster is a remnant only when at least this fraction of the "
-       "unknown cells beside it touch a known obstacle (a gap in a seen wall, not an opening); "
-       "0 = length alone"},
+       "a short cluster is a remnant only when at least this fraction of the unknown cells "
+       "beside it touch a known obstacle (a gap in a seen wall, not an opening; the collection "
+       "waives it up to collect_length); 0 = length alone"},
       {"collect_behind", std::numbers::pi / 2.0, 0.0, std::numbers::pi, "rad",
        "collect a remnant only when the path to it turns at least this far from the objective's "
        "heading (left behind, not passed on the way); 0 = in any direction"},
