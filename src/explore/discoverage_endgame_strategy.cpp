@@ -140,8 +140,9 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   const int nearest_term = static_cast<int>(it - terms_cells_.begin());
   const int root = findRoot(parent_, nearest_term);
   const bool handover = handover_ && all_remnants;
-  const bool by_length = cluster_size_[root] * res <= collect_length_ * view.sensor_range;
-  const bool collect = isRemnant(root, remnant_length, res, by_length ? 0.0 : wall_gap_) &&
+  // Pieces up to collect_length are collected by length alone: no wall-gap fraction for them.
+  const bool short_piece = cluster_size_[root] * res <= collect_length_ * view.sensor_range;
+  const bool collect = isRemnant(root, remnant_length, res, short_piece ? 0.0 : wall_gap_) &&
                        view.field.distance[nearest] <= collect_range_ * view.sensor_range;
   if (!handover && !collect) return Rule::Objective;
   // Steering fails only when the first path segment has no direction; the objective then has.

@@ -22,10 +22,10 @@
 // d_g <= 1.0825 |q - p| + 4 res (octile paths along the segment, geodesic.hpp), so every cell left
 // out has weight <= eps. H*(delta) therefore drops by at most eps per cell left out, everywhere;
 // the nearest frontier alone contributes >= exp(-1/(2 s^2)) at its own heading (adaptive sigma,
-// s = sigma_scale; exp(-1/2) at the paper's s = 1). Because cells below the
-// cutoff are left out whether or not the field reached them, decisions on the bounded field equal
-// those on the complete field bit for bit (FieldDemand.BoundedFieldsGiveTheSameDecisionsAsCompleteOnes
-// in tests/explore/strategy_test.cpp). The cutoff itself moved the chosen heading by at most
+// s = sigma_scale; exp(-1/2) at the paper's s = 1). Because cells below the cutoff are left out
+// whether or not the field reached them, decisions on the bounded field equal those on the
+// complete field bit for bit (FieldDemand.BoundedFieldsGiveTheSameDecisionsAsCompleteOnes in
+// tests/explore/strategy_test.cpp). The cutoff itself moved the chosen heading by at most
 // 1.0e-6 rad against weight_cutoff = 0 on 80 random explored scenes, asserted below 1e-5 rad
 // (DisCoverage.WeightCutoffKeepsTheHeading); over a long run such differences can still grow into
 // a different path, as any perturbation of a chaotic system does.
