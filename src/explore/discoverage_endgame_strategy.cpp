@@ -10,10 +10,19 @@
 namespace dc {
 namespace {
 
-// The paper strategy's values (its kParameters order) from the variant's.
+// The paper strategy's values (its kParameters order) from the variant's, matched by name: a
+// tunable the variant does not declare (nearest_only) keeps the paper strategy's default.
 ParameterValues paperValues(const ParameterValues& v) {
-  assert(v.size() == DisCoverageEndgameStrategy::kParameters.size());
-  return {v[0], v[1], v[2], 0.0, v[3], v[4], v[11]};
+  const auto& own = DisCoverageEndgameStrategy::kParameters;
+  assert(v.size() == own.size());
+  ParameterValues out;
+  for (const ParameterSpec& paper : DisCoverageStrategy::kParameters) {
+    double value = paper.default_value;
+    for (std::size_t k = 0; k < own.size(); ++k)
+      if (own[k].name == paper.name) value = v[k];
+    out.push_back(value);
+  }
+  return out;
 }
 
 // True when one of the 8 neighbours of `u` is a known obstacle.
