@@ -8,9 +8,10 @@
 #   # defaults: results/hard_maps, 4 seeds per kind and resolution, 100 x 100 cells
 #   DISCOVERAGE=path/to/discoverage examples/hard_maps_sweep.sh   # another build
 #
-# 5 kinds x 3 resolutions x SEEDS maps; each sweep (one per dynamics and radius) runs 3 strategies
-# x 2 team sizes x 2 starts on every map. With the defaults: 60 maps, 2880 runs. Resume an
-# interrupted sweep by running the script again (batch --resume).
+# 5 kinds x 3 resolutions x SEEDS maps; each sweep (one per dynamics and radius) runs every
+# strategy of `discoverage strategies` (4) x 2 team sizes x 2 starts on every map. With the
+# defaults: 60 maps, 3840 runs. Resume an interrupted sweep by running the script again
+# (batch --resume).
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -19,6 +20,8 @@ seeds="${2:-4}"
 size="${3:-100}"
 bin="${DISCOVERAGE:-$here/../build/release/apps/discoverage}"
 mkdir -p "$out/maps"
+# Every registered strategy: the unindented lines of `discoverage strategies` start with its name.
+strategies=$("$bin" strategies | awk '/^[^ ]/ {printf "%s%s", sep, $1; sep = ", "}')
 
 maps=""
 for kind in dashed_walls shelving pinholes comb diagonal_slits; do
@@ -39,7 +42,7 @@ for dynamics in integrator unicycle; do
     cat > "$sweep" <<YAML
 # Written by examples/hard_maps_sweep.sh.
 maps:
-${maps}strategies: [discoverage, mindist, coordinated]
+${maps}strategies: [${strategies}]
 team_sizes: [1, 3]
 ranges: [1.0]
 speeds: [0.1]

@@ -120,21 +120,22 @@ void TeamPlanner::breakOscillations(std::span<Decision> decisions,
     recent_known_ = belief_->knownCount();
     recent_ids_.assign(identities.begin(), identities.end());
   }
-  // Cycles of the integrator repeat positions to rounding; a hundredth of a cell is far below any
-  // step that makes progress.
-  const double tolerance = 0.01 * belief_->geometry().resolution;
+  // Cycles of the integrator repeat positions to rounding, those of the unicycle creep (see
+  // kOscillationTolerance); either is far below a step that makes progress.
+  const double tolerance =
+      std::max(0.01 * belief_->geometry().resolution, kOscillationTolerance * settings_.speed);
   const TeamView v = view();
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     RecentPositions& r = recent_[i];
     const Vec2 p = positions_[i];
     auto ago = [&r](int k) { return r.position[static_cast<std::size_t>((r.next + kOscillationWindow - k) % kOscillationWindow)]; };
-    // A robot standing still (turning in place, or idle) is not cycling.
-    if (!r.recovering && r.filled >= 2 && distance(p, ago(1)) > tolerance) {
+    // A robot standing still (turning in place, or idle) is not cycling, and no move to remember.
+    if (r.filled == 0 || distance(p, ago(1)) > tolerance) {
       for (int k = 2; k <= r.filled && !r.recovering; ++k) r.recovering = distance(p, ago(k)) <= tolerance;
+      r.position[static_cast<std::size_t>(r.next)] = p;
+      r.next = (r.next + 1) % kOscillationWindow;
+      r.filled = std::min(r.filled + 1, kOscillationWindow);
     }
-    r.position[static_cast<std::size_t>(r.next)] = p;
-    r.next = (r.next + 1) % kOscillationWindow;
-    r.filled = std::min(r.filled + 1, kOscillationWindow);
     if (!r.recovering || decisions[i].mode != RobotMode::Explore) continue;
     const int robot = static_cast<int>(i);
     const int q = MinDistStrategy::nearestFrontier(v, robot);

@@ -43,6 +43,23 @@ TEST(TeamPlannerOscillations, ARobotBackWhereItWasTwoRoundsAgoIsCycling) {
   EXPECT_FALSE(secondInRecovery({{1.05, 0.15}, {1.15, 0.15}, {1.25, 0.15}}, {1, 1, 1}));
 }
 
+// A unicycle turns in place between its drives: rounds without a move do not push the position it
+// comes back to out of the remembered moves.
+TEST(TeamPlannerOscillations, TurnsInPlaceBetweenTheMovesStillMakeACycle) {
+  std::vector<Vec2> rounds;
+  for (const Vec2 p : {Vec2{1.05, 0.15}, Vec2{1.15, 0.15}, Vec2{1.05, 0.15}})
+    for (int turn = 0; turn < kOscillationWindow; ++turn) rounds.push_back(p);
+  EXPECT_TRUE(secondInRecovery(rounds, {}));
+}
+
+// Drives that are not exactly opposite make a cycle creep; within kOscillationTolerance steps it
+// is one, a step farther on it is progress.
+TEST(TeamPlannerOscillations, ACycleThatCreepsByLessThanTheToleranceIsOne) {
+  const double creep = 0.5 * kOscillationTolerance * 0.1;
+  EXPECT_TRUE(secondInRecovery({{1.05, 0.15}, {1.15, 0.15}, {1.05 + creep, 0.15}}, {}));
+  EXPECT_FALSE(secondInRecovery({{1.05, 0.15}, {1.15, 0.15}, {1.05 + 4 * creep, 0.15}}, {}));
+}
+
 // Under limited communication the second view position holds whichever robot was heard: robot 3
 // now standing where robot 1 stood two rounds ago is no cycle.
 TEST(TeamPlannerOscillations, AnotherRobotWhereOneStoodIsNoCycle) {

@@ -143,6 +143,33 @@ TEST(HardMaps, TheEndgameVariantCompletesWithEveryDynamicsRadiusAndTeam) {
                          << report.str();
 }
 
+// Two runs of examples/hard_maps_sweep.sh that stalled when the recovery counted rounds, not
+// moves, and wanted a cycle to return to a hundredth of a cell: a unicycle in front of a pinhole
+// that turns half a circle between two poses 0.1 m apart and creeps by 0.9 mm per cycle (12 rounds
+// a cycle), and one that visits four poses by turns (22 rounds a cycle).
+TEST(HardMaps, UnicycleCyclesWithTurnsAreBroken) {
+  struct Case {
+    HardMapKind kind;
+    std::uint64_t seed;
+    Vec2 start;
+  };
+  for (const Case& k : {Case{HardMapKind::Pinholes, 3, {2.4375, 2.3125}},
+                        Case{HardMapKind::Shelving, 4, {1.5875, 0.6875}}}) {
+    SimConfig c;
+    c.strategy = "discoverage-endgame";
+    c.dynamics = DynamicsKind::Unicycle;
+    c.sensor_range = 1.0;
+    c.speed = 0.1;
+    c.starts = {k.start};
+    auto made = makeSimulation(generateHardMap({k.kind, 100, 100, 0.025, k.seed}), c);
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    Simulation& sim = *made.value();
+    sim.run();
+    EXPECT_EQ(sim.status(), RunStatus::Complete) << toString(k.kind) << " seed " << k.seed;
+    EXPECT_EQ(sim.history().back().explored_fraction, 1.0) << toString(k.kind);
+  }
+}
+
 // Heads right left of x = 0.5 m and left elsewhere: from x = 0.45 m with v = 0.1 m it flips
 // between 0.45 and 0.55 for ever, seeing nothing new.
 class FlipStrategy : public Strategy {

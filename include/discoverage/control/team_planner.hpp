@@ -17,11 +17,15 @@
 //     bounded field, the complete field is computed and the strategy asked again (the coverage
 //     fallback needs whole Voronoi cells);
 //  4. oscillation recovery (PlannerSettings::break_oscillations): a robot that comes back to a
-//     position it held 2 to kOscillationWindow rounds ago, while the belief has not changed, is in
-//     a cycle that cannot reveal anything. Until the belief changes it follows the geodesic path
-//     to its nearest frontier cell instead (MinDist's decision with Decision::stop_at_goal: each
-//     round moves it to, or toward, the path's first corner along a clear segment, so its geodesic
-//     distance to that frontier shrinks every round and the belief must change).
+//     position it held 2 to kOscillationWindow moves ago, while the belief has not changed, is in
+//     a cycle that cannot reveal anything. Rounds in which it does not move (a unicycle turning in
+//     place, an idle robot) are no moves, so a cycle with turns in it is seen as soon as one
+//     without; "back" is within kOscillationTolerance steps v (or a hundredth of a cell, if more),
+//     so a cycle that creeps by less than that per cycle is one too. Until the belief changes it
+//     follows the geodesic path to its nearest frontier cell instead (MinDist's decision with
+//     Decision::stop_at_goal: each round moves it to, or toward, the path's first corner along a
+//     clear segment, so its geodesic distance to that frontier shrinks every round and the belief
+//     must change).
 // Buffers are reused: no allocation per round once they have grown.
 
 #include <array>
@@ -53,8 +57,12 @@ struct PlannerSettings {
   double min_frontier_size = 0.0;
 };
 
-/// Rounds of positions the oscillation recovery remembers per robot.
+/// Moves (positions) the oscillation recovery remembers per robot.
 inline constexpr int kOscillationWindow = 8;
+/// [steps v] How near a robot must come back to a remembered position to be cycling: a unicycle
+/// cycle between two poses creeps by about 1 % of v per cycle where its drives are not exactly
+/// opposite (a pinhole map of `discoverage generate`); a move that makes progress is a step.
+inline constexpr double kOscillationTolerance = 0.05;
 
 /// The stages of computeFields().
 enum class PlannerStage : std::uint8_t { Masks, Geodesic, Directions, Partition };
@@ -128,7 +136,7 @@ class TeamPlanner {
   void updateMasks(const BeliefMap& belief);
   void breakOscillations(std::span<Decision> decisions, std::span<const int> identities);
 
-  // The positions of a robot's last rounds since the belief last changed, in a ring.
+  // The positions of a robot's last moves since the belief last changed, in a ring.
   struct RecentPositions {
     std::array<Vec2, kOscillationWindow> position{};
     int filled = 0;  // records held, <= kOscillationWindow
