@@ -10,8 +10,8 @@
 #
 # 5 kinds x 3 resolutions x SEEDS maps; each sweep (one per dynamics and radius) runs every
 # strategy of `discoverage strategies` (4) x 2 team sizes x 2 starts on every map. With the
-# defaults: 60 maps, 3840 runs. Resume an interrupted sweep by running the script again
-# (batch --resume).
+# defaults: 60 maps, 3840 runs (examples/dynamics_sweep.sh runs them). Resume an interrupted
+# sweep by running the script again with the same arguments (batch --resume).
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -20,48 +20,18 @@ seeds="${2:-4}"
 size="${3:-100}"
 bin="${DISCOVERAGE:-$here/../build/release/apps/discoverage}"
 mkdir -p "$out/maps"
-# Every registered strategy: the unindented lines of `discoverage strategies` start with its name.
-strategies=$("$bin" strategies | awk '/^[^ ]/ {printf "%s%s", sep, $1; sep = ", "}')
-
-maps=""
+maps=()
 for kind in dashed_walls shelving pinholes comb diagonal_slits; do
   for res in 0.025 0.05 0.1; do
     for seed in $(seq 1 "$seeds"); do
       name="${kind}-${res}-s${seed}"
       "$bin" generate "$kind" --seed "$seed" --width "$size" --height "$size" --resolution "$res" \
         --out "$out/maps/$name.yaml" --quiet
-      maps="$maps  - maps/$name.yaml"$'\n'
+      maps+=("$out/maps/$name.yaml")
     done
   done
 done
 
-status=0
-for dynamics in integrator unicycle; do
-  for radius in 0.0 0.05; do
-    sweep="$out/sweep-$dynamics-r$radius.yaml"
-    cat > "$sweep" <<YAML
-# Written by examples/hard_maps_sweep.sh.
-maps:
-${maps}strategies: [${strategies}]
-team_sizes: [1, 3]
-ranges: [1.0]
-speeds: [0.1]
-starts: 2
-seed: 1
-robots: {radius: $radius, dynamics: $dynamics}
-YAML
-    dir="$out/$dynamics-r$radius"
-    if [ -d "$dir" ]; then resume=--resume; else resume=; fi
-    "$bin" batch "$sweep" --out "$dir" $resume --quiet
-    # runs.csv: the status is the 14th column; variant labels here hold no commas.
-    failed=$(awk -F, 'NR > 1 && $14 != "complete"' "$dir/runs.csv")
-    if [ -n "$failed" ]; then
-      echo "$dynamics, radius $radius: runs that did not complete:"
-      echo "$failed"
-      status=1
-    else
-      echo "$dynamics, radius $radius: all $(($(wc -l < "$dir/runs.csv") - 1)) runs complete"
-    fi
-  done
-done
-exit $status
+# The runs: examples/dynamics_sweep.sh, one sweep per dynamics and radius in OUT_DIR.
+RADII="0.0 0.05" TEAM_SIZES="1, 3" RANGE=1.0 STARTS=2 SEED=1 MAX_ITERATIONS=20000 DISCOVERAGE="$bin" \
+  exec "$here/dynamics_sweep.sh" "$out" "${maps[@]}"

@@ -145,6 +145,10 @@ add_test(NAME cli_plot_end_to_end
 add_test(NAME paired_scripts
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/paired_scripts_test.sh ${PROJECT_SOURCE_DIR}/scripts)
 set_tests_properties(paired_scripts PROPERTIES TIMEOUT 120)
+add_test(NAME dynamics_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/dynamics_sweep_test.sh $<TARGET_FILE:discoverage>
+                 ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(dynamics_sweep PROPERTIES TIMEOUT 120)
 if(DISCOVERAGE_TEST_SLURM)
   # A private munged + slurmctld + slurmd runs examples/slurm_array.sh (exit 77: no Slurm here).
   add_test(NAME slurm_array
