@@ -31,6 +31,7 @@ out="$(sweep "$tmp/bad" "$tmp/none.yaml" 2>&1)"; rc=$?
 check "a missing map: exit 2" test "$rc" -eq 2
 check "named" grep -qF "map file not found: $tmp/none.yaml" <<<"$out"
 out="$(sweep 2>&1)"; rc=$?
-check "no arguments: usage, exit 2" bash -c "[ $rc -eq 2 ] && grep -q usage <<<'$out'"
+check "no arguments: exit 2" test "$rc" -eq 2
+check "with the usage" grep -q usage <<<"$out"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
