@@ -32,7 +32,9 @@ for map in "$@"; do
     echo "$0: map file not found: $map" >&2
     exit 2
   fi
-  maps="$maps  - $(realpath "$map")"$'\n'
+  # A single-quoted YAML scalar holds any path (': ', ' #', a leading '-'); a quote is doubled.
+  path="$(realpath "$map")"
+  maps="$maps  - '${path//\'/\'\'}'"$'\n'
 done
 # Every registered strategy: the unindented lines of `discoverage strategies` start with its name.
 strategies=$("$bin" strategies | awk '/^[^ ]/ {printf "%s%s", sep, $1; sep = ", "}')

@@ -27,6 +27,14 @@ check "a run that does not complete: exit 1" test "$rc" -eq 1
 check "and it is listed" grep -q 'runs that did not complete' <<<"$out"
 check "with its status" grep -q ',max_iterations,' <<<"$out"
 
+# A path that YAML would misread unquoted: ': ' starts a mapping, ' #' a comment, and a quote.
+odd="$tmp/it's: odd #1"
+mkdir -p "$odd"
+"$bin" generate pinholes --seed 2 --width 40 --height 30 --resolution 0.1 --out "$odd/pin.yaml" --quiet
+out="$(RADII=0.0 sweep "$tmp/odd" "$odd/pin.yaml" 2>&1)"; rc=$?
+check "a map path with ': ', ' #' and a quote: exit 0" test "$rc" -eq 0
+check "and its runs" test "$(($(wc -l < "$tmp/odd/unicycle-r0.0/runs.csv") - 1))" -eq $((strategies * 2))
+
 out="$(sweep "$tmp/bad" "$tmp/none.yaml" 2>&1)"; rc=$?
 check "a missing map: exit 2" test "$rc" -eq 2
 check "named" grep -qF "map file not found: $tmp/none.yaml" <<<"$out"
