@@ -48,6 +48,7 @@ int findRoot(std::vector<int>& parent, int k) {
 
 DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
     : paper_(paperValues(v)),
+      whole_frontier_(v.at(13) != 0.0),
       remnant_length_(v.at(5)),
       collect_range_(v.at(6)),
       handover_(v.at(7) != 0.0),
@@ -57,8 +58,8 @@ DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
       collect_length_(v.at(12)),
       values_(v) {}
 
-void DisCoverageEndgameStrategy::clusterTerms(const GridGeometry& geometry) {
-  const std::vector<int>& cells = terms_cells_;
+void DisCoverageEndgameStrategy::clusterCells(const GridGeometry& geometry) {
+  const std::vector<int>& cells = cluster_cells_;
   const int n = static_cast<int>(cells.size());
   assert(std::is_sorted(cells.begin(), cells.end()));
   parent_.resize(n);
@@ -88,12 +89,12 @@ void DisCoverageEndgameStrategy::clusterTerms(const GridGeometry& geometry) {
 
 void DisCoverageEndgameStrategy::countWallGaps(const BeliefMap& belief) {
   const GridGeometry& g = belief.geometry();
-  const int n = static_cast<int>(terms_cells_.size());
+  const int n = static_cast<int>(cluster_cells_.size());
   gap_unknown_.assign(n, 0);
   gap_touching_.assign(n, 0);
   for (int k = 0; k < n; ++k) {
     const int root = findRoot(parent_, k);
-    const Cell c = g.cellOf(terms_cells_[k]);
+    const Cell c = g.cellOf(cluster_cells_[k]);
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const Cell u{c.x + dx, c.y + dy};
@@ -116,7 +117,7 @@ bool DisCoverageEndgameStrategy::frontierBeyond(const TeamView& view, int root,
   const double direction = terms_[static_cast<std::size_t>(nearest_term)].angle;
   const double reach = view.field.distance[terms_cells_[static_cast<std::size_t>(nearest_term)]];
   for (std::size_t k = 0; k < terms_cells_.size(); ++k) {
-    if (findRoot(parent_, static_cast<int>(k)) == root) continue;
+    if (findRoot(parent_, term_pos_[k]) == root) continue;
     if (view.field.distance[terms_cells_[k]] <= reach) continue;
     if (std::abs(wrapAngle(terms_[k].angle - direction)) <= collect_alone_) return true;
   }
@@ -131,7 +132,21 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   sigma_ = paper_.objectiveTerms(view, robot, terms_, &terms_cells_);
   if (terms_.empty()) return Rule::None;
   choice_ = paper_.chooseHeading(terms_, view.headings[static_cast<std::size_t>(robot)]);
-  clusterTerms(view.geometry);
+  if (whole_frontier_) {
+    cluster_cells_.clear();
+    for (int q : view.frontiers.of(robot))
+      if (!view.isOwnCell(robot, q)) cluster_cells_.push_back(q);
+    std::sort(cluster_cells_.begin(), cluster_cells_.end());
+  } else {
+    cluster_cells_ = terms_cells_;
+  }
+  // The terms are a subset of the robot's frontier cells, both ascending.
+  term_pos_.resize(terms_cells_.size());
+  for (std::size_t k = 0, j = 0; k < terms_cells_.size(); ++k) {
+    while (cluster_cells_[j] != terms_cells_[k]) ++j;
+    term_pos_[k] = static_cast<int>(j);
+  }
+  clusterCells(view.geometry);
   if (wall_gap_ > 0.0) countWallGaps(view.belief);
   const double res = view.geometry.resolution;
   const double remnant_length = remnant_length_ * view.sensor_range;
@@ -147,7 +162,7 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
   if (it == terms_cells_.end() || *it != nearest) return Rule::Objective;
   const int nearest_term = static_cast<int>(it - terms_cells_.begin());
-  const int root = findRoot(parent_, nearest_term);
+  const int root = findRoot(parent_, term_pos_[static_cast<std::size_t>(nearest_term)]);
   const bool handover = handover_ && all_remnants;
   // Pieces up to collect_length are collected by length alone: no wall-gap fraction for them.
   const bool short_piece = cluster_size_[root] * res <= collect_length_ * view.sensor_range;

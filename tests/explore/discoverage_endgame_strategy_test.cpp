@@ -229,6 +229,37 @@ TEST(DisCoverageEndgame, HandsOverToTheNearestFrontierWhenOnlyRemnantsAreLeft) {
   EXPECT_EQ(off.classify(scene.view(), 0, nearest, largest), Rule::Objective);
 }
 
+// A wall gap 3 m east of the robot in a corridor, and a room 14 m east whose frontier (5 m) is not a
+// remnant. On the variant's scale (sigma 1.5 m) the objective weighs nothing beyond about 10 m, so
+// every cluster it sees is a remnant and it hands over; with whole_frontier the room's frontier
+// counts too, and the objective decides (the gap lies ahead, on the way: no collection).
+TEST(DisCoverageEndgame, TheWholeFrontierKeepsTheHandoverForTheEnd) {
+  const Scene scene({
+      "#####################",
+      "##############.....??",
+      "#####?########.....??",
+      "#R.................??",
+      "##############.....??",
+      "##############.....??",
+      "#####################",
+  });
+  int nearest = -1;
+  double largest = 0.0;
+  auto local = makeEndgame({{"sigma_scale", 0.5}});
+  EXPECT_EQ(local.classify(scene.view(), 0, nearest, largest), Rule::Handover);
+  EXPECT_EQ(nearest, scene.geo.index({4, 3}));
+  EXPECT_DOUBLE_EQ(largest, 3.0);  // the gap's three corridor cells
+  auto whole = makeEndgame({{"sigma_scale", 0.5}, {"whole_frontier", 1.0}});
+  EXPECT_EQ(whole.classify(scene.view(), 0, nearest, largest), Rule::Objective);
+  EXPECT_EQ(nearest, scene.geo.index({4, 3}));
+  EXPECT_DOUBLE_EQ(largest, 5.0);  // the room's frontier column
+  auto paper = make("discoverage", {{"sigma_scale", 0.5}});
+  EXPECT_EQ(decide(whole, scene)[0].heading, decide(*paper, scene)[0].heading);
+  // It reads cells beyond the objective's reach, so it asks for the complete field.
+  EXPECT_GT(local.fieldDemand(scene.geo, 1).factor, 0.0);
+  EXPECT_EQ(whole.fieldDemand(scene.geo, 1).factor, 0.0);
+}
+
 // remnant_length = 0 is the paper method with the same sigma_scale, decision for decision: the
 // paper's 1, and the variant's default 0.5.
 TEST(DisCoverageEndgame, ZeroRemnantLengthDecidesAsDisCoverage) {
@@ -252,11 +283,10 @@ TEST(DisCoverageEndgame, ZeroRemnantLengthDecidesAsDisCoverage) {
   }
 }
 
-// The clusters against a naive flood fill over the robot's frontier cells (cutoff 0: every cell
-// but its own is a term).
-TEST(DisCoverageEndgame, LargestClusterMatchesAFloodFill) {
+// The clusters against a naive flood fill over all of the robot's frontier cells but its own.
+void expectLargestClusterMatchesAFloodFill(const ParameterOverrides& o) {
   std::mt19937 rng(37);
-  auto s = makeEndgame({{"weight_cutoff", 0.0}});
+  auto s = makeEndgame(o);
   int checked = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const Scene scene =
@@ -295,6 +325,16 @@ TEST(DisCoverageEndgame, LargestClusterMatchesAFloodFill) {
     }
   }
   EXPECT_GT(checked, 20);  // clusters of several cells were really compared
+}
+
+// With cutoff 0 every frontier cell but the robot's own is a term.
+TEST(DisCoverageEndgame, LargestClusterMatchesAFloodFill) {
+  expectLargestClusterMatchesAFloodFill({{"weight_cutoff", 0.0}});
+}
+
+// With whole_frontier every frontier cell is clustered, whatever it weighs.
+TEST(DisCoverageEndgame, TheWholeFrontiersLargestClusterMatchesAFloodFill) {
+  expectLargestClusterMatchesAFloodFill({{"whole_frontier", 1.0}, {"sigma_scale", 0.5}});
 }
 
 }  // namespace

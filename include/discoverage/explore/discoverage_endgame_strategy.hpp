@@ -55,16 +55,27 @@
 //    On the survey of docs/endgame.md this, not the two rules, took most groups to MinDist's 100 %;
 //    the price is 99 % later than DisCoverage in some houses, whose large rooms DisCoverage's
 //    mass-first order sees sooner.
+//  * Which clusters: by default those of the terms, the cells the objective weighs. On the shorter
+//    scale these reach about 3 d_0 (weight_cutoff), so "every cluster is a remnant" can hold while
+//    the robot stands among the gaps of a mine drift with the open frontier beyond that reach; the
+//    hand-over then takes the nearest-first order in the middle of the run. With whole_frontier 1
+//    both rules judge the clusters of all of the robot's frontier cells (its Voronoi cell; a piece
+//    is then its whole length, not the part within reach): the hand-over waits until what the
+//    robot has left is remnants. That needs the complete field every iteration. On the survey of
+//    docs/endgame.md it is faster with one robot in the building-scale willow_garage and in the
+//    mine, slower in some houses; it is not the default (docs/endgame.md, Design iterations).
 // remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
 // decides exactly as `discoverage` with the same sigma_scale; wall_gap = 0 judges remnants by
 // length alone.
 //
-// Bounded computation: it asks for the same field as DisCoverage (fieldDemand) and reads only cells
-// with weight >= weight_cutoff, which that field always reaches, so its decisions on the bounded
-// field equal those on the complete one. With a cutoff, clusters are those of the weighted cells:
-// a cluster so far away that its cells weigh below the cutoff is not seen, as it is not by the
-// objective. Cost per robot and iteration: O(n log n) for its n weighted frontier cells on top of
-// DisCoverage's (the wall-gap count reads 81 belief cells per frontier cell); no per-cell buffers.
+// Bounded computation: it asks for the same field as DisCoverage (fieldDemand; the complete field
+// with whole_frontier) and reads only cells with weight >= weight_cutoff, which that field always
+// reaches, so its decisions on the bounded field equal those on the complete one. With a cutoff
+// (and whole_frontier 0), clusters are those of the weighted cells: a cluster so far away that its
+// cells weigh below the cutoff is not seen, as it is not by the objective. Cost per robot and
+// iteration: O(n log n) for its n weighted frontier cells (all of its frontier cells with
+// whole_frontier) on top of DisCoverage's (the wall-gap count reads 81 belief cells per frontier
+// cell); no per-cell buffers.
 
 #include <array>
 #include <cstdint>
@@ -79,7 +90,7 @@ namespace dc {
 
 class DisCoverageEndgameStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 13> kParameters{{
+  static constexpr std::array<ParameterSpec, 14> kParameters{{
       DisCoverageStrategy::kParameters[0],  // theta
       DisCoverageStrategy::kParameters[1],  // sigma
       DisCoverageStrategy::kParameters[2],  // follow_local_optimum
@@ -112,6 +123,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
        "the collection takes a remnant at most this many sensing radii long by its length alone, "
        "a longer one only beside a wall gap (wall_gap); 0 = always with the wall gap, "
        "remnant_length = by length alone"},
+      {"whole_frontier", 0.0, 0.0, 1.0, "bool",
+       "1 = both rules judge the clusters of all of the robot's frontier cells (a complete field "
+       "every iteration), 0 = only of those its objective weighs"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);
@@ -120,6 +134,7 @@ class DisCoverageEndgameStrategy final : public Strategy {
   ParameterValues parameterValues() const override { return values_; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
   FieldDemand fieldDemand(const GridGeometry& geometry, int robot_count) const override {
+    if (whole_frontier_) return {};
     return paper_.fieldDemand(geometry, robot_count);
   }
 
@@ -127,12 +142,13 @@ class DisCoverageEndgameStrategy final : public Strategy {
   enum class Rule : std::uint8_t { None, Objective, Collect, Handover };
   /// The rule that decides robot i in this view (None: no terms, the coverage fallback decides).
   /// `nearest` receives its nearest frontier cell (-1 when none) and `largest_cluster` the length
-  /// [m] of its largest cluster of weighted frontier cells (0 when none).
+  /// [m] of its largest cluster of weighted frontier cells, or of all its frontier cells with
+  /// whole_frontier (0 when none).
   Rule classify(const TeamView& view, int robot, int& nearest, double& largest_cluster);
 
  private:
-  // Cells per 8-connected cluster of terms_cells_ (ascending): fills parent_ and cluster_size_.
-  void clusterTerms(const GridGeometry& geometry);
+  // Cells per 8-connected cluster of cluster_cells_: fills parent_ and cluster_size_.
+  void clusterCells(const GridGeometry& geometry);
   // Per cluster root: the unknown 8-neighbours of its cells (counted once per cell beside them)
   // and how many of those have a known obstacle among their own 8-neighbours.
   void countWallGaps(const BeliefMap& belief);
@@ -144,6 +160,7 @@ class DisCoverageEndgameStrategy final : public Strategy {
   bool frontierBeyond(const TeamView& view, int root, int nearest_term);
 
   DisCoverageStrategy paper_;
+  bool whole_frontier_;
   double remnant_length_;
   double collect_range_;
   bool handover_;
@@ -156,7 +173,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
   Decision steer_;        // toward `nearest`, of the last classify() (Collect, Handover)
   std::vector<HeadingTerm> terms_;
   std::vector<int> terms_cells_;
-  std::vector<int> parent_;        // union-find over terms_cells_ positions
+  std::vector<int> cluster_cells_;  // the cells clustered, ascending: terms_cells_ or the robot's
+  std::vector<int> term_pos_;       // position of each terms_cells_ entry in cluster_cells_
+  std::vector<int> parent_;        // union-find over cluster_cells_ positions
   std::vector<int> cluster_size_;  // by root position
   std::vector<int> gap_unknown_;   // by root position (countWallGaps)
   std::vector<int> gap_touching_;  // by root position
