@@ -229,10 +229,10 @@ TEST(DisCoverageEndgame, HandsOverToTheNearestFrontierWhenOnlyRemnantsAreLeft) {
   EXPECT_EQ(off.classify(scene.view(), 0, nearest, largest), Rule::Objective);
 }
 
-// A wall gap 3 m east of the robot in a corridor, and a room 14 m east whose frontier (5 m) is not a
-// remnant. On the variant's scale (sigma 1.5 m) the objective weighs nothing beyond about 10 m, so
-// every cluster it sees is a remnant and it hands over; with whole_frontier the room's frontier
-// counts too, and the objective decides (the gap lies ahead, on the way: no collection).
+// A wall gap 3 m east of the robot in a corridor, and a room whose frontier, 17 m east and 5 m long,
+// is not a remnant. On the variant's scale (sigma 1.5 m) the objective weighs nothing beyond about
+// 10 m, so every cluster it sees is a remnant and it hands over; with whole_frontier the room's
+// frontier counts too, and the objective decides (the gap lies ahead, on the way: no collection).
 TEST(DisCoverageEndgame, TheWholeFrontierKeepsTheHandoverForTheEnd) {
   const Scene scene({
       "#####################",
