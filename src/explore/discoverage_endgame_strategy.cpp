@@ -59,7 +59,7 @@ DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
       values_(v) {}
 
 void DisCoverageEndgameStrategy::clusterCells(const GridGeometry& geometry) {
-  const std::vector<int>& cells = cluster_cells_;
+  const std::vector<int>& cells = clustered();
   const int n = static_cast<int>(cells.size());
   assert(std::is_sorted(cells.begin(), cells.end()));
   parent_.resize(n);
@@ -89,12 +89,13 @@ void DisCoverageEndgameStrategy::clusterCells(const GridGeometry& geometry) {
 
 void DisCoverageEndgameStrategy::countWallGaps(const BeliefMap& belief) {
   const GridGeometry& g = belief.geometry();
-  const int n = static_cast<int>(cluster_cells_.size());
+  const std::vector<int>& cells = clustered();
+  const int n = static_cast<int>(cells.size());
   gap_unknown_.assign(n, 0);
   gap_touching_.assign(n, 0);
   for (int k = 0; k < n; ++k) {
     const int root = findRoot(parent_, k);
-    const Cell c = g.cellOf(cluster_cells_[k]);
+    const Cell c = g.cellOf(cells[k]);
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const Cell u{c.x + dx, c.y + dy};
@@ -117,7 +118,7 @@ bool DisCoverageEndgameStrategy::frontierBeyond(const TeamView& view, int root,
   const double direction = terms_[static_cast<std::size_t>(nearest_term)].angle;
   const double reach = view.field.distance[terms_cells_[static_cast<std::size_t>(nearest_term)]];
   for (std::size_t k = 0; k < terms_cells_.size(); ++k) {
-    if (findRoot(parent_, term_pos_[k]) == root) continue;
+    if (findRoot(parent_, clusterPosition(k)) == root) continue;
     if (view.field.distance[terms_cells_[k]] <= reach) continue;
     if (std::abs(wrapAngle(terms_[k].angle - direction)) <= collect_alone_) return true;
   }
@@ -133,18 +134,16 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   if (terms_.empty()) return Rule::None;
   choice_ = paper_.chooseHeading(terms_, view.headings[static_cast<std::size_t>(robot)]);
   if (whole_frontier_) {
+    // The partition keeps each robot's cells ascending, so this list is too, and the terms are a
+    // subset of it.
     cluster_cells_.clear();
     for (int q : view.frontiers.of(robot))
       if (!view.isOwnCell(robot, q)) cluster_cells_.push_back(q);
-    std::sort(cluster_cells_.begin(), cluster_cells_.end());
-  } else {
-    cluster_cells_ = terms_cells_;
-  }
-  // The terms are a subset of the robot's frontier cells, both ascending.
-  term_pos_.resize(terms_cells_.size());
-  for (std::size_t k = 0, j = 0; k < terms_cells_.size(); ++k) {
-    while (cluster_cells_[j] != terms_cells_[k]) ++j;
-    term_pos_[k] = static_cast<int>(j);
+    term_pos_.resize(terms_cells_.size());
+    for (std::size_t k = 0, j = 0; k < terms_cells_.size(); ++k) {
+      while (cluster_cells_[j] != terms_cells_[k]) ++j;
+      term_pos_[k] = static_cast<int>(j);
+    }
   }
   clusterCells(view.geometry);
   if (wall_gap_ > 0.0) countWallGaps(view.belief);
@@ -162,7 +161,7 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   const auto it = std::lower_bound(terms_cells_.begin(), terms_cells_.end(), nearest);
   if (it == terms_cells_.end() || *it != nearest) return Rule::Objective;
   const int nearest_term = static_cast<int>(it - terms_cells_.begin());
-  const int root = findRoot(parent_, term_pos_[static_cast<std::size_t>(nearest_term)]);
+  const int root = findRoot(parent_, clusterPosition(static_cast<std::size_t>(nearest_term)));
   const bool handover = handover_ && all_remnants;
   // Pieces up to collect_length are collected by length alone: no wall-gap fraction for them.
   const bool short_piece = cluster_size_[root] * res <= collect_length_ * view.sensor_range;

@@ -147,7 +147,15 @@ class DisCoverageEndgameStrategy final : public Strategy {
   Rule classify(const TeamView& view, int robot, int& nearest, double& largest_cluster);
 
  private:
-  // Cells per 8-connected cluster of cluster_cells_: fills parent_ and cluster_size_.
+  // The cells clustered, ascending: the terms' cells, or all of the robot's with whole_frontier.
+  const std::vector<int>& clustered() const {
+    return whole_frontier_ ? cluster_cells_ : terms_cells_;
+  }
+  // Position in clustered() of the term at position k of terms_cells_.
+  int clusterPosition(std::size_t k) const {
+    return whole_frontier_ ? term_pos_[k] : static_cast<int>(k);
+  }
+  // Cells per 8-connected cluster of clustered(): fills parent_ and cluster_size_.
   void clusterCells(const GridGeometry& geometry);
   // Per cluster root: the unknown 8-neighbours of its cells (counted once per cell beside them)
   // and how many of those have a known obstacle among their own 8-neighbours.
@@ -173,9 +181,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
   Decision steer_;        // toward `nearest`, of the last classify() (Collect, Handover)
   std::vector<HeadingTerm> terms_;
   std::vector<int> terms_cells_;
-  std::vector<int> cluster_cells_;  // the cells clustered, ascending: terms_cells_ or the robot's
-  std::vector<int> term_pos_;       // position of each terms_cells_ entry in cluster_cells_
-  std::vector<int> parent_;        // union-find over cluster_cells_ positions
+  std::vector<int> cluster_cells_;  // whole_frontier: the robot's frontier cells but its own
+  std::vector<int> term_pos_;       // whole_frontier: each terms_cells_ entry's position there
+  std::vector<int> parent_;        // union-find over clustered() positions
   std::vector<int> cluster_size_;  // by root position
   std::vector<int> gap_unknown_;   // by root position (countWallGaps)
   std::vector<int> gap_touching_;  // by root position
