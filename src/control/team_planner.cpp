@@ -101,9 +101,10 @@ void TeamPlanner::decide(Strategy& strategy, std::span<Decision> decisions, Deci
   assert(belief_ && decisions.size() == positions_.size());
   strategy.decide(view(times), decisions);
   if (!field_.complete &&
-      std::any_of(decisions.begin(), decisions.end(),
-                  [](const Decision& d) { return d.mode != RobotMode::Explore; })) {
-    // The coverage fallback needs whole Voronoi cells.
+      (!strategy.boundedFieldSufficed() ||
+       std::any_of(decisions.begin(), decisions.end(),
+                   [](const Decision& d) { return d.mode != RobotMode::Explore; }))) {
+    // The coverage fallback needs whole Voronoi cells; a strategy may need cells beyond the bound.
     computeFields(*belief_, positions_, headings_, strategy, false);
     strategy.decide(view(times), decisions);
   }

@@ -106,6 +106,23 @@ void DisCoverageEndgameStrategy::countWallGaps(const BeliefMap& belief) {
   }
 }
 
+void DisCoverageEndgameStrategy::markOpenClusters(const TeamView& view) {
+  const GridGeometry& g = view.geometry;
+  const std::vector<int>& cells = clustered();
+  open_.assign(cells.size(), 0);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const Cell c = g.cellOf(cells[k]);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell u{c.x + dx, c.y + dy};
+        if (!g.contains(u)) continue;
+        const int q = g.index(u);
+        if (view.belief.isFrontier(q) && view.field.owner[q] < 0)
+          open_[static_cast<std::size_t>(findRoot(parent_, static_cast<int>(k)))] = 1;
+      }
+  }
+}
+
 bool DisCoverageEndgameStrategy::isRemnant(int root, double remnant_length, double res,
                                            double wall_gap) const {
   if (cluster_size_[root] * res > remnant_length) return false;
@@ -147,13 +164,22 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   }
   clusterCells(view.geometry);
   if (wall_gap_ > 0.0) countWallGaps(view.belief);
+  // The whole frontier on a bounded field: a cluster that reaches past the field may be longer,
+  // and clusters may lie wholly beyond it. What such a part settles is still settled: a cluster
+  // longer than a remnant here is longer in the whole, and one that ends inside the field is whole.
+  const bool partial = whole_frontier_ && !view.field.complete;
+  if (partial) markOpenClusters(view);
   const double res = view.geometry.resolution;
   const double remnant_length = remnant_length_ * view.sensor_range;
   bool all_remnants = true;
+  bool surely_not_all = false;  // some cluster of the whole frontier is not a remnant
   for (int k = 0; k < static_cast<int>(cluster_size_.size()); ++k) {
     if (cluster_size_[k] == 0) continue;  // not a root
     largest_cluster = std::max(largest_cluster, cluster_size_[k] * res);
-    all_remnants = all_remnants && isRemnant(k, remnant_length, res, wall_gap_);
+    const bool remnant = isRemnant(k, remnant_length, res, wall_gap_);
+    all_remnants = all_remnants && remnant;
+    const bool whole = !partial || !open_[static_cast<std::size_t>(k)];
+    if (!remnant && (whole || cluster_size_[k] * res > remnant_length)) surely_not_all = true;
   }
   if (nearest < 0) return Rule::Objective;
   // The nearest cell may weigh below the cutoff (fixed sigma): it then has no cluster here and
@@ -162,11 +188,18 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   if (it == terms_cells_.end() || *it != nearest) return Rule::Objective;
   const int nearest_term = static_cast<int>(it - terms_cells_.begin());
   const int root = findRoot(parent_, clusterPosition(static_cast<std::size_t>(nearest_term)));
+  const bool in_range = view.field.distance[nearest] <= collect_range_ * view.sensor_range;
+  if (partial) {
+    const bool handover_open = handover_ && !surely_not_all;
+    const bool collect_open = in_range && open_[static_cast<std::size_t>(root)] &&
+                              cluster_size_[root] * res <= remnant_length;
+    if (handover_open || collect_open) return Rule::Undecided;
+  }
   const bool handover = handover_ && all_remnants;
   // Pieces up to collect_length are collected by length alone: no wall-gap fraction for them.
   const bool short_piece = cluster_size_[root] * res <= collect_length_ * view.sensor_range;
-  const bool collect = isRemnant(root, remnant_length, res, short_piece ? 0.0 : wall_gap_) &&
-                       view.field.distance[nearest] <= collect_range_ * view.sensor_range;
+  const bool collect =
+      isRemnant(root, remnant_length, res, short_piece ? 0.0 : wall_gap_) && in_range;
   if (!handover && !collect) return Rule::Objective;
   // Steering fails only when the first path segment has no direction; the objective then has.
   if (!steerToward(view, robot, nearest, steer_)) return Rule::Objective;
@@ -181,10 +214,15 @@ void DisCoverageEndgameStrategy::decide(const TeamView& view, std::span<Decision
   const int n = view.robotCount();
   assert(static_cast<int>(decisions.size()) == n);
   needs_coverage_.assign(n, 0);
+  undecided_ = false;
   for (int i = 0; i < n; ++i) {
     int nearest = -1;
     double largest = 0.0;
     const Rule rule = classify(view, i, nearest, largest);
+    if (rule == Rule::Undecided) {
+      undecided_ = true;  // the caller asks again on the complete field
+      return;
+    }
     if (rule == Rule::None) {
       needs_coverage_[i] = 1;
       continue;

@@ -229,19 +229,19 @@ TEST(DisCoverageEndgame, HandsOverToTheNearestFrontierWhenOnlyRemnantsAreLeft) {
   EXPECT_EQ(off.classify(scene.view(), 0, nearest, largest), Rule::Objective);
 }
 
-// A wall gap 3 m east of the robot in a corridor, and a room whose frontier, 17 m east and 5 m long,
+// A wall gap 3 m east of the robot in a corridor, and a room whose frontier, 47 m east and 5 m long,
 // is not a remnant. On the variant's scale (sigma 1.5 m) the objective weighs nothing beyond about
 // 10 m, so every cluster it sees is a remnant and it hands over; with whole_frontier the room's
 // frontier counts too, and the objective decides (the gap lies ahead, on the way: no collection).
 TEST(DisCoverageEndgame, TheWholeFrontierKeepsTheHandoverForTheEnd) {
   const Scene scene({
-      "#####################",
-      "##############.....??",
-      "#####?########.....??",
-      "#R.................??",
-      "##############.....??",
-      "##############.....??",
-      "#####################",
+      "###################################################",
+      "############################################.....??",
+      "#####?######################################.....??",
+      "#R...............................................??",
+      "############################################.....??",
+      "############################################.....??",
+      "###################################################",
   });
   int nearest = -1;
   double largest = 0.0;
@@ -255,9 +255,50 @@ TEST(DisCoverageEndgame, TheWholeFrontierKeepsTheHandoverForTheEnd) {
   EXPECT_DOUBLE_EQ(largest, 5.0);  // the room's frontier column
   auto paper = make("discoverage", {{"sigma_scale", 0.5}});
   EXPECT_EQ(decide(whole, scene)[0].heading, decide(*paper, scene)[0].heading);
-  // It reads cells beyond the objective's reach, so it asks for the complete field.
-  EXPECT_GT(local.fieldDemand(scene.geo, 1).factor, 0.0);
-  EXPECT_EQ(whole.fieldDemand(scene.geo, 1).factor, 0.0);
+  EXPECT_TRUE(whole.boundedFieldSufficed());
+  // The field the objective needs ends before the room: there the gap is all of the frontier
+  // the default sees, and it hands over as before; the whole frontier is not settled by it, and
+  // the strategy says so until it has the complete field.
+  const FieldDemand demand = whole.fieldDemand(scene.geo, 1);
+  ASSERT_GT(demand.factor, 0.0);
+  Scene bounded = scene;
+  bounded.compute({scene.belief.frontierCells(), demand.factor, demand.margin});
+  ASSERT_FALSE(bounded.field.complete);
+  EXPECT_EQ(local.classify(bounded.view(), 0, nearest, largest), Rule::Handover);
+  EXPECT_EQ(whole.classify(bounded.view(), 0, nearest, largest), Rule::Undecided);
+  decide(whole, bounded);
+  EXPECT_FALSE(whole.boundedFieldSufficed());
+  EXPECT_EQ(decide(whole, scene)[0].heading, decide(*paper, scene)[0].heading);
+  EXPECT_TRUE(whole.boundedFieldSufficed());
+}
+
+// With whole_frontier a bounded field settles a rule only when its part of the frontier does:
+// a cluster longer than a remnant (a long arc near the robot) settles that there is no hand-over.
+// The frontier across the room's east side is 7 cells long (its column and two corridor cells),
+// beyond a remnant of 0.5 r = 1.5 m, and the second room farther east is left out of the field.
+TEST(DisCoverageEndgame, ALongClusterNearTheRobotSettlesTheWholeFrontier) {
+  const Scene scene({
+      "########################################################",
+      "#.....?#############################################..??",
+      "#.....?#############################################..??",
+      "#..R...................................................?",
+      "#.....?#############################################..??",
+      "#.....?#############################################..??",
+      "########################################################",
+  });
+  auto whole = makeEndgame({{"whole_frontier", 1.0}, {"remnant_length", 0.5}});
+  const FieldDemand demand = whole.fieldDemand(scene.geo, 1);
+  Scene bounded = scene;
+  bounded.compute({scene.belief.frontierCells(), demand.factor, demand.margin});
+  ASSERT_FALSE(bounded.field.complete);
+  int nearest = -1;
+  double largest = 0.0;
+  EXPECT_EQ(whole.classify(bounded.view(), 0, nearest, largest), Rule::Objective);
+  EXPECT_DOUBLE_EQ(largest, 7.0);
+  const auto on_bounded = decide(whole, bounded);
+  EXPECT_TRUE(whole.boundedFieldSufficed());
+  const auto on_complete = decide(whole, scene);
+  EXPECT_EQ(on_bounded[0].heading, on_complete[0].heading);
 }
 
 // remnant_length = 0 is the paper method with the same sigma_scale, decision for decision: the

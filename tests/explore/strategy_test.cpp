@@ -146,6 +146,8 @@ TEST(FieldDemand, BoundedFieldsGiveTheSameDecisionsAsCompleteOnes) {
       {"discoverage-endgame", {}},
       {"discoverage-endgame", {{"sigma_scale", 1.0}}},
       {"discoverage-endgame", {{"remnant_length", 0.5}, {"collect_range", 3.0}}},
+      {"discoverage-endgame", {{"whole_frontier", 1.0}}},
+      {"discoverage-endgame", {{"whole_frontier", 1.0}, {"remnant_length", 3.0}}},
       {"mindist", {}},
       {"coordinated", {}},
       {"coordinated", {{"beta", 3.0}}}};
@@ -154,6 +156,7 @@ TEST(FieldDemand, BoundedFieldsGiveTheSameDecisionsAsCompleteOnes) {
     auto strategy = make(name, overrides);
     const bool coordinated = std::string_view(name) == "coordinated";
     int bounded = 0;
+    int undecided = 0;  // the strategy asked for the complete field
     for (int trial = 0; trial < 60; ++trial) {
       const int robots = 1 + trial % 3;
       Scene scene =
@@ -170,6 +173,10 @@ TEST(FieldDemand, BoundedFieldsGiveTheSameDecisionsAsCompleteOnes) {
       scene.compute({scene.belief.frontierCells(), demand.factor, demand.margin});
       if (scene.field.complete) continue;
       const auto partial = decide(*strategy, scene);
+      if (!strategy->boundedFieldSufficed()) {
+        ++undecided;
+        continue;
+      }
       if (std::any_of(partial.begin(), partial.end(),
                       [](const Decision& d) { return d.mode != RobotMode::Explore; }))
         continue;
@@ -182,6 +189,16 @@ TEST(FieldDemand, BoundedFieldsGiveTheSameDecisionsAsCompleteOnes) {
     }
     // The comparison is about fields that really were bounded (coordinated: its 20 lone-robot trials).
     EXPECT_GT(bounded, coordinated ? 8 : 15) << name;
+    const bool whole = std::any_of(overrides.begin(), overrides.end(),
+                                   [](const auto& o) { return o.first == "whole_frontier"; });
+    // Only the whole frontier reads past the bounded field; it must take both paths here.
+    if (whole) {
+      EXPECT_GT(undecided, 5) << name;
+    } else {
+      EXPECT_EQ(undecided, 0) << name;
+    }
+    std::printf("%s: %d bounded fields compared, %d left to the complete field\n", name, bounded,
+                undecided);
   }
 }
 

@@ -102,6 +102,7 @@ class CountBounded final : public Strategy {
   FieldDemand fieldDemand(const GridGeometry& geometry, int robot_count) const override {
     return inner_->fieldDemand(geometry, robot_count);
   }
+  bool boundedFieldSufficed() const override { return inner_->boundedFieldSufficed(); }
   void decide(const TeamView& view, std::span<Decision> decisions) override {
     if (!view.field.complete) ++count_;
     inner_->decide(view, decisions);
@@ -410,6 +411,18 @@ TEST(Golden, BoundedFieldsChangeNoRun) {
   g_bounded_decisions = 0;
   EXPECT_EQ(runCase(bundledMap("office.txt"), office).trajectory_hash,
             runCase(bundledMap("office.txt"), office, true).trajectory_hash);
+  EXPECT_GT(g_bounded_decisions, 20);
+  // The variant judging the whole frontier decides on a bounded field only when that field
+  // settles its rules, and asks for the complete one otherwise: the run is the same.
+  SimConfig whole = officeConfig("discoverage-endgame", 1);
+  whole.strategy_parameters = {{"whole_frontier", 1.0}};
+  whole.sensor_range = 0.6;
+  whole.max_iterations = 3000;
+  g_bounded_decisions = 0;
+  const Outcome on_bounded = runCase(bundledMap("office.txt"), whole);
+  const Outcome on_complete = runCase(bundledMap("office.txt"), whole, true);
+  EXPECT_EQ(on_bounded.trajectory_hash, on_complete.trajectory_hash);
+  EXPECT_EQ(on_bounded.iterations, on_complete.iterations);
   EXPECT_GT(g_bounded_decisions, 20);
 }
 

@@ -14,8 +14,9 @@
 //     directions, the reachable frontier cells of each robot's cell; bounded by the strategy's
 //     FieldDemand when asked;
 //  3. decide(): the strategy's decisions; when some robot is not exploring after a decision on a
-//     bounded field, the complete field is computed and the strategy asked again (the coverage
-//     fallback needs whole Voronoi cells);
+//     bounded field (the coverage fallback needs whole Voronoi cells), or the strategy says the
+//     bounded field did not suffice (Strategy::boundedFieldSufficed), the complete field is
+//     computed and the strategy asked again;
 //  4. oscillation recovery (PlannerSettings::break_oscillations): a robot that comes back to a
 //     position it held 2 to kOscillationWindow moves ago, while the belief has not changed, is in
 //     a cycle that cannot reveal anything. Rounds in which it does not move (a unicycle turning in

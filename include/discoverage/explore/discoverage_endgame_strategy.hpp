@@ -61,21 +61,27 @@
 //    hand-over then takes the nearest-first order in the middle of the run. With whole_frontier 1
 //    both rules judge the clusters of all of the robot's frontier cells (its Voronoi cell; a piece
 //    is then its whole length, not the part within reach): the hand-over waits until what the
-//    robot has left is remnants. That needs the complete field every iteration. On the survey of
-//    docs/endgame.md it is faster with one robot in the building-scale willow_garage and in the
-//    mine, slower in some houses; it is not the default (docs/endgame.md, Design iterations).
+//    robot has left is remnants. On the survey of docs/endgame.md it is faster with one robot in
+//    the building-scale willow_garage and in the mine, slower in some houses; it is not the
+//    default (docs/endgame.md, Design iterations).
 // remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
 // decides exactly as `discoverage` with the same sigma_scale; wall_gap = 0 judges remnants by
 // length alone.
 //
-// Bounded computation: it asks for the same field as DisCoverage (fieldDemand; the complete field
-// with whole_frontier) and reads only cells with weight >= weight_cutoff, which that field always
-// reaches, so its decisions on the bounded field equal those on the complete one. With a cutoff
-// (and whole_frontier 0), clusters are those of the weighted cells: a cluster so far away that its
-// cells weigh below the cutoff is not seen, as it is not by the objective. Cost per robot and
-// iteration: O(n log n) for its n weighted frontier cells (all of its frontier cells with
-// whole_frontier) on top of DisCoverage's (the wall-gap count reads 81 belief cells per frontier
-// cell); no per-cell buffers.
+// Bounded computation: it asks for the same field as DisCoverage (fieldDemand) and reads only cells
+// with weight >= weight_cutoff, which that field always reaches, so its decisions on the bounded
+// field equal those on the complete one. With a cutoff (and whole_frontier 0), clusters are those
+// of the weighted cells: a cluster so far away that its cells weigh below the cutoff is not seen,
+// as it is not by the objective. With whole_frontier the bounded field holds only part of the
+// robot's frontier. That part often settles both rules: a cluster in it longer than a remnant is
+// longer in the whole frontier, and a cluster none of whose cells borders an unreached frontier
+// cell is whole. When it does not (every cluster in it may be a remnant, or the nearest cell's
+// cluster may be one and runs on beyond the field), classify() says Rule::Undecided and
+// boundedFieldSufficed() is false: the simulator computes the complete field and asks again, so
+// the decisions are those on the complete field. Cost per robot and iteration: O(n log n) for its
+// n weighted frontier cells (all of its frontier cells in the field with whole_frontier) on top
+// of DisCoverage's (the wall-gap count reads 81 belief cells per frontier cell); no per-cell
+// buffers.
 
 #include <array>
 #include <cstdint>
@@ -125,7 +131,7 @@ class DisCoverageEndgameStrategy final : public Strategy {
        "remnant_length = by length alone"},
       {"whole_frontier", 0.0, 0.0, 1.0, "bool",
        "1 = both rules judge the clusters of all of the robot's frontier cells (a complete field "
-       "every iteration), 0 = only of those its objective weighs"},
+       "whenever a bounded one does not settle them), 0 = only of those its objective weighs"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);
@@ -134,16 +140,18 @@ class DisCoverageEndgameStrategy final : public Strategy {
   ParameterValues parameterValues() const override { return values_; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
   FieldDemand fieldDemand(const GridGeometry& geometry, int robot_count) const override {
-    if (whole_frontier_) return {};
     return paper_.fieldDemand(geometry, robot_count);
   }
+  bool boundedFieldSufficed() const override { return !undecided_; }
 
-  /// What decides robot i this iteration (for tests and inspection).
-  enum class Rule : std::uint8_t { None, Objective, Collect, Handover };
+  /// What decides robot i this iteration (for tests and inspection). Undecided: with
+  /// whole_frontier on a bounded field, the part of the robot's frontier that field holds does
+  /// not settle a rule; the complete field does.
+  enum class Rule : std::uint8_t { None, Objective, Collect, Handover, Undecided };
   /// The rule that decides robot i in this view (None: no terms, the coverage fallback decides).
   /// `nearest` receives its nearest frontier cell (-1 when none) and `largest_cluster` the length
-  /// [m] of its largest cluster of weighted frontier cells, or of all its frontier cells with
-  /// whole_frontier (0 when none).
+  /// [m] of its largest cluster of weighted frontier cells, or of all its frontier cells in the
+  /// field with whole_frontier (0 when none).
   Rule classify(const TeamView& view, int robot, int& nearest, double& largest_cluster);
 
  private:
@@ -160,6 +168,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
   // Per cluster root: the unknown 8-neighbours of its cells (counted once per cell beside them)
   // and how many of those have a known obstacle among their own 8-neighbours.
   void countWallGaps(const BeliefMap& belief);
+  // whole_frontier on a bounded field: per cluster root, 1 when one of its cells has an unreached
+  // frontier cell among its 8-neighbours (the cluster may go on beyond the field).
+  void markOpenClusters(const TeamView& view);
   // Short enough, and (with a wall-gap fraction above 0) beside a gap in a seen wall.
   bool isRemnant(int root, double remnant_length, double res, double wall_gap) const;
   // A weighted frontier cell outside cluster `root`, farther than the term at position
@@ -187,6 +198,8 @@ class DisCoverageEndgameStrategy final : public Strategy {
   std::vector<int> cluster_size_;  // by root position
   std::vector<int> gap_unknown_;   // by root position (countWallGaps)
   std::vector<int> gap_touching_;  // by root position
+  std::vector<std::uint8_t> open_;  // by root position (markOpenClusters)
+  bool undecided_ = false;          // some robot of the last decide() was Rule::Undecided
   CoverageScratch coverage_;
   std::vector<std::uint8_t> needs_coverage_;
   ParameterValues values_;

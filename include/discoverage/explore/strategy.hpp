@@ -122,14 +122,19 @@ class Strategy {
   /// The part of the shared field decide() reads; by default all of it. A strategy asking for less
   /// must decide as it would on the complete field, exactly or within a tolerance it documents.
   /// Whenever some robot is not exploring (coverage fallback, idle) after a decision on a bounded
-  /// field, the simulator recomputes the complete field and asks again. `robot_count` is the
-  /// number of robots (field sources) the field is computed for: the whole team, or under limited
-  /// communication the robots a robot's own planner knows of.
+  /// field, or boundedFieldSufficed() is false, the simulator recomputes the complete field and
+  /// asks again. `robot_count` is the number of robots (field sources) the field is computed for:
+  /// the whole team, or under limited communication the robots a robot's own planner knows of.
   virtual FieldDemand fieldDemand(const GridGeometry& geometry, int robot_count) const {
     (void)geometry;
     (void)robot_count;
     return {};
   }
+  /// Asked after decide() on a bounded field (TeamView::field.complete false): false when that
+  /// field did not decide some robot as the complete one would, and the decisions of that call
+  /// are then unspecified. The simulator then recomputes the complete field and asks again. A
+  /// strategy whose FieldDemand always suffices keeps the default.
+  virtual bool boundedFieldSufficed() const { return true; }
   /// Registry name, e.g. "discoverage".
   virtual std::string_view name() const = 0;
   /// The tunables this strategy declares, in a fixed order (empty: none). The simulation reports
