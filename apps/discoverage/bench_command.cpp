@@ -19,6 +19,7 @@ struct BenchCliOptions {
   std::string scenario, map, strategy;
   int robots = 0, iterations = 0, repeat = 1;
   std::uint64_t seed = 0;
+  std::vector<std::string> params, sets;
   bool json = false;
 };
 
@@ -30,9 +31,6 @@ int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
   if (!scenario_path.empty()) scenario = io::loadScenario(scenario_path);
   SimConfig& c = scenario.config;
   if (!o.map.empty()) scenario.map_path = o.map;
-  if (scenario.map_path.empty())
-    throw io::InputError(scenario_path.string(),
-                         "no map given (add 'map:' to the scenario or pass --map)");
   if (cmd->count("--strategy")) {
     if (o.strategy != c.strategy) c.strategy_parameters.clear();
     c.strategy = o.strategy;
@@ -44,6 +42,10 @@ int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
     c.start_headings.clear();
   }
   if (cmd->count("--seed")) c.seed = o.seed;
+  applyParamsAndSets(scenario, o.params, o.sets);
+  if (scenario.map_path.empty())
+    throw io::InputError(scenario_path.string(),
+                         "no map given (add 'map:' to the scenario or pass --map)");
   if (const Status s = validateConfig(c); !s) throw io::InputError("configuration", s.error().message);
   if (const auto strategy = makeStrategy(c.strategy, c.strategy_parameters); !strategy)
     throw io::InputError("strategy", strategy.error().message);
@@ -85,6 +87,8 @@ std::function<int()> addBenchCommand(CLI::App& app) {
   cmd->add_option("--repeat", opts->repeat, "Complete runs (default 1)")
       ->check(positiveWhole());
   cmd->add_option("--seed", opts->seed, "Seed for random starts and noise");
+  cmd->add_option("--param", opts->params, kParamHelp)->type_name("NAME=VALUE");
+  cmd->add_option("--set", opts->sets, kSetHelp)->type_name("KEY=VALUE");
   cmd->add_flag("--json", opts->json, "Print one JSON object instead of the table");
   return [cmd, opts] { return executeBench(cmd, *opts); };
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "render_command.hpp"
 #include "discoverage/explore/registry.hpp"
 #include "discoverage/io/errors.hpp"
@@ -44,14 +45,6 @@ bool holdsRunOutputs(const std::filesystem::path& dir) {
   return false;
 }
 
-// "KEY=VALUE" of --param and --set.
-std::pair<std::string, std::string> keyValue(const std::string& text, const char* flag, const char* example) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw io::InputError(flag, std::string("expected ") + example + ", got '" + text + "'");
-  return {text.substr(0, eq), text.substr(eq + 1)};
-}
-
 int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
   io::Scenario scenario;
   std::filesystem::path scenario_path = o.scenario;
@@ -67,14 +60,7 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
     const std::string value = f.flag == "--start" ? io::startListYaml(o.values[i]) : o.values[i];
     io::setScenarioKey(scenario, f.key, value, f.flag);
   }
-  for (const std::string& kv : o.params) {
-    const auto [name, value] = keyValue(kv, "--param", "NAME=NUMBER");
-    io::setScenarioKey(scenario, "strategy." + name, value, "--param");
-  }
-  for (const std::string& kv : o.sets) {
-    const auto [key, value] = keyValue(kv, "--set", "KEY=VALUE, e.g. robots.unicycle.turn_rate=0.8");
-    io::setScenarioKey(scenario, key, value, "--set", std::filesystem::current_path());
-  }
+  applyParamsAndSets(scenario, o.params, o.sets);
   if (scenario.map_path.empty())
     throw io::InputError(scenario_path.string(), "no map given (add 'map:' to the scenario or pass --map)");
   if (o.out_given && o.out.empty()) throw io::InputError("--out", "the output directory is empty");
@@ -162,13 +148,8 @@ std::function<int()> addRunCommand(CLI::App& app) {
                     std::string(f.help) + "  [scenario key " + std::string(f.key) + "]")
         ->type_name(std::string(f.type));
   }
-  cmd->add_option("--param", opts->params, "Any strategy tunable as NAME=VALUE (see `discoverage strategies`)")
-      ->type_name("NAME=VALUE");
-  cmd->add_option("--set", opts->sets,
-                  "Any scenario key as KEY=VALUE, e.g. robots.unicycle.turn_rate=0.8 (the keys of a scenario file, "
-                  "see README); "
-                  "applied after the other flags, in order")
-      ->type_name("KEY=VALUE");
+  cmd->add_option("--param", opts->params, kParamHelp)->type_name("NAME=VALUE");
+  cmd->add_option("--set", opts->sets, kSetHelp)->type_name("KEY=VALUE");
   cmd->add_option("--out", opts->out,
                   "Output directory (default runs/<map>-<strategy>-seed<seed>, or the next free "
                   "runs/<map>-<strategy>-seed<seed>-N when that holds an earlier run)")

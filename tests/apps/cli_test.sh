@@ -94,6 +94,9 @@ check "render bad format" expect_exit 2 "format" render "$tmp/r" --format bmp
 check "render help" expect_exit 0 "--objective" render --help
 check "run help lists picture options" expect_exit 0 "--animate-every" run --help
 check "bench names the search kernel" bash -c "'$bin' bench --map '$map' --repeat 1 | grep -Eq 'search kernel (avx512|avx2|portable)$'"
+check "bench --param reaches the strategy" expect_exit 2 "^discoverage: error: --param: strategy.theta: strategy 'discoverage': parameter 'theta' = -1 is outside" bench --map "$map" --param theta=-1
+check "bench --param needs a value" expect_exit 2 "^discoverage: error: --param: expected NAME=NUMBER, got 'theta'$" bench --map "$map" --param theta
+check "bench --set reaches any key" bash -c "'$bin' bench --map '$map' --set robots.count=3 --set limits.max_iterations=5 --json | grep -q '\"robots\": 3' && '$bin' bench --map '$map' --set limits.max_iterations=5 --json | grep -q '\"iterations\": 5,'"
 check "bench json names the search kernel" bash -c "'$bin' bench --map '$map' --repeat 1 --json | grep -Eq '\"search_kernel\": \"(avx512|avx2|portable)\"'"
 check "memory limit refuses a run" expect_exit 2 "two_rooms.txt: a run on .* cells with 1 robot needs about .* (estimate), more than the memory limit 1.00 KiB; raise the limit with --memory-limit SIZE" run --map "$map" --memory-limit 1K --out "$tmp/e"
 check "memory limit in words" expect_exit 2 "^discoverage: error: --memory-limit: expected a size such as 4G" run --map "$map" --memory-limit lots --out "$tmp/e"
