@@ -99,6 +99,7 @@ dc_add_test(study_tests
     study/statistics_test.cpp
     study/plot_statistics_test.cpp
     study/stages_test.cpp
+    study/profile_test.cpp
   LIBS discoverage::study)
 
 dc_add_test(golden_tests SOURCES sim/golden_test.cpp LIBS discoverage::io discoverage::sim)  # pinned seeded runs

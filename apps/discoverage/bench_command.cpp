@@ -1,5 +1,8 @@
 // `discoverage bench`: per-phase timing of complete runs without output files.
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -11,6 +14,7 @@
 #include "discoverage/io/scenario.hpp"
 #include "discoverage/study/profile.hpp"
 #include "discoverage/sim/experiment.hpp"
+#include "discoverage/sim/simulation.hpp"
 
 namespace dc::app {
 namespace {
@@ -55,7 +59,20 @@ int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
   if (!starts_or) throw io::InputError(scenario.map_path.string(), starts_or.error().message);
   const std::vector<Vec2>& starts = starts_or.value();
 
-  const BenchReport report = benchmarkRuns(truth, c, starts, {o.repeat, o.iterations});
+  BenchOptions options{o.repeat, o.iterations, {}};
+  const bool progress = isatty(STDERR_FILENO);
+  auto last_print = std::chrono::steady_clock::now();
+  if (progress) {
+    options.after_step = [&](int run, const Simulation& sim) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_print < std::chrono::milliseconds(200)) return;
+      last_print = now;
+      std::fprintf(stderr, "\rrun %d of %d  iteration %6d  explored %6.2f %%", run + 1, o.repeat,
+                   sim.iteration(), 100.0 * sim.history().back().explored_fraction);
+    };
+  }
+  const BenchReport report = benchmarkRuns(truth, c, starts, options);
+  if (progress) std::fprintf(stderr, "\r%70s\r", "");
   if (o.json) {
     std::fputs(formatBenchJson(report).c_str(), stdout);
   } else {

@@ -60,6 +60,7 @@ BenchReport benchmarkRuns(const TruthMap& truth, SimConfig config, const std::ve
       if (!more) break;  // the final call only detects the end
       iteration_samples.push_back(step_s);
       for (std::size_t p = 0; p < kPhaseCount; ++p) phase_samples[p].push_back(times.seconds[p]);
+      if (options.after_step) options.after_step(r, sim);
     }
     run_samples.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     report.iterations += sim.iteration();

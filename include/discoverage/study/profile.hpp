@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,9 +25,14 @@ struct TimeStats {
 TimeStats timeStats(std::vector<double>& samples);
 
 /// What `discoverage bench` measures.
+class Simulation;
+
 struct BenchOptions {
   int repeat = 1;      ///< complete runs, > 0
   int iterations = 0;  ///< iteration cap per run; 0 = the configuration's max_iterations
+  /// Called after every timed step with the 0-based run index and the simulation, outside the
+  /// step's timing (not outside the run's), e.g. for a progress line. Empty: not called.
+  std::function<void(int run, const Simulation& sim)> after_step;
 };
 
 struct BenchReport {
