@@ -528,6 +528,22 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
   }
 }
 
+int firstCornerOf(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry, Vec2 p,
+                  const GeodesicField& field, int q_index) {
+  if (field.owner[q_index] < 0) return -1;
+  const Vec2 source = geometry.toGridUnits(p);
+  const BlockingView view(blocking);
+  const int w = geometry.width;
+  int c = q_index;
+  while (true) {
+    const int parent = field.parent(c);
+    if (parent < 0) return c;  // a seed is its own first corner
+    const Vec2 centre{static_cast<double>(c % w) + 0.5, static_cast<double>(c / w) + 0.5};
+    if (segmentClear(view, source, centre)) return c;
+    c = parent;
+  }
+}
+
 Vec2 firstSegmentDirection(const GridGeometry& geometry, Vec2 p, const DirectionField& directions,
                            int q_index) {
   const std::int32_t c = directions.first_corner[q_index];

@@ -8,6 +8,25 @@
 namespace dc {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Whether e(p, t) can be (0, 0) for a reached target t other than p's own cell o on the
+// single-source field of p: e is zero only where the first corner's centre is p, so only when p is
+// o's centre and t's first corner is o. o is a seed (its own first corner), and so are its free
+// neighbours, so t's first corner is o only through a chain that steps from o itself: in Octile
+// only one of o's 8 neighbours can have o as its parent, which seeding rules out but for float
+// ties; in AnyAngle any cell may have o as its pivot.
+bool zeroDirectionPossible(const GeodesicField& field, const GridGeometry& geo, Vec2 p) {
+  const int o = geo.index(geo.cellAt(p));
+  if (geo.cellCentre(o) != p) return false;
+  if (field.mode == DistanceMode::AnyAngle) return true;
+  const Cell c = geo.cellOf(o);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const Cell u{c.x + dx, c.y + dy};
+      if ((dx != 0 || dy != 0) && geo.contains(u) && field.parent(geo.index(u)) == o) return true;
+    }
+  return false;
+}
 }  // namespace
 
 CoordinatedStrategy::CoordinatedStrategy(const ParameterValues& v)
@@ -36,10 +55,16 @@ void CoordinatedStrategy::computeRobotFields(const TeamView& view) {
     // Same metric as the shared field, so that a lone robot's costs equal MinDist's distances.
     computeGeodesicField(view.traversable, view.geometry, source, view.field.mode, fields_[i],
                          geodesic_scratch_);
-    computeDirectionField(view.blocking, view.geometry, source, fields_[i], directions_[i],
-                          direction_scratch_);
     field_of_[i] = &fields_[i];
-    directions_of_[i] = &directions_[i];
+    // The assignment needs from the directions only which targets have e(p, t) != 0, and that is
+    // every reached one unless zeroDirectionPossible(); the first corner of the one target a robot
+    // gets is then found by its parent chain (firstCornerOf, equal to the field's).
+    directions_of_[i] = nullptr;
+    if (zeroDirectionPossible(fields_[i], view.geometry, source[0])) {
+      computeDirectionField(view.blocking, view.geometry, source, fields_[i], directions_[i],
+                            direction_scratch_);
+      directions_of_[i] = &directions_[i];
+    }
   }
 }
 
@@ -57,11 +82,14 @@ double CoordinatedStrategy::computeCosts(const TeamView& view) {
   double longest = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 p = view.positions[i];
+    const DirectionField* directions = directions_of_[i];
     for (std::size_t k = 0; k < count; ++k) {
       const int t = targets_[k];
-      // Unreached cells give a zero direction; the robot's own cell is left out as in MinDist.
+      // A target has a direction to leave in: reached, and not the robot's own cell (left out as
+      // in MinDist). Without a direction field every reached target has one.
       if (view.isOwnCell(static_cast<int>(i), t)) continue;
-      if (squaredNorm(firstSegmentDirection(geo, p, *directions_of_[i], t)) == 0.0) continue;
+      if (field_of_[i]->owner[t] < 0) continue;
+      if (directions && squaredNorm(firstSegmentDirection(geo, p, *directions, t)) == 0.0) continue;
       const double d = field_of_[i]->distance[t];
       cost_[i * count + k] = d;
       longest = std::max(longest, d);
@@ -145,9 +173,14 @@ void CoordinatedStrategy::decide(const TeamView& view, std::span<Decision> decis
   for (const Assignment& a : assignments_) {
     const std::size_t i = static_cast<std::size_t>(a.robot);
     const Vec2 p = view.positions[i];
-    const Vec2 e = firstSegmentDirection(geo, p, *directions_of_[i], a.target);
-    assert(squaredNorm(e) > 0.0);
-    const int corner = directions_of_[i]->first_corner[a.target];
+    const int corner = directions_of_[i]
+                           ? directions_of_[i]->first_corner[a.target]
+                           : firstCornerOf(view.blocking, geo, p, *field_of_[i], a.target);
+    // As firstSegmentDirection computes it, so that both ways give the same heading bit for bit.
+    const Vec2 v = geo.cellCentre(corner) - p;
+    const double length = norm(v);
+    assert(length > 0.0);
+    const Vec2 e{v.x / length, v.y / length};
     // The first corner is a place to reach: stepping past it leaves the path (stop_at_goal).
     decisions[i] = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner)), true};
     needs_coverage_[i] = 0;

@@ -235,6 +235,30 @@ TEST(DirectionField, FirstCornersFollowTheSettleOrderRecursionAndBuffersAreReusa
   }
 }
 
+// One cell's first corner by its parent chain equals the direction field's, for every reached
+// cell of single-source fields: generic points, cell centres, grid vertices and grid lines, on
+// random maps from open to dense, both distance modes.
+TEST(DirectionField, OneCellsFirstCornerEqualsTheFieldsForASingleSource) {
+  std::mt19937 rng(47);
+  for (DistanceMode mode : {DistanceMode::Octile, DistanceMode::AnyAngle}) {
+    std::size_t hidden = 0;
+    for (int map = 0; map < 24; ++map) {
+      Scene s;
+      const int w = 25 + map, h = 40 - map;
+      s.blocking = test::randomMask(w, h, 0.02 * (map % 12), 500u + map);
+      s.geo = GridGeometry{w, h, 0.1, {1.0, -2.0}};
+      s.src.push_back(s.geo.origin + s.geo.resolution * randomFreePoint(s.blocking, rng, map % 4));
+      compute(s, mode);
+      for (int q = 0; q < w * h; ++q) {
+        ASSERT_EQ(firstCornerOf(s.blocking, s.geo, s.src[0], s.field, q), s.dir.first_corner[q])
+            << "mode " << int(mode) << " map " << map << " cell " << q;
+        hidden += s.dir.first_corner[q] >= 0 && s.dir.first_corner[q] != q;
+      }
+    }
+    EXPECT_GT(hidden, 500u) << "the parent chains went untested";
+  }
+}
+
 TEST(DirectionField, HiddenCellsPointAtTheCornerOfAnLShapedCorridor) {
   // 60x60 at 0.1 m with the top-right quadrant blocked: the reflex vertex is (3, 3) m.
   Scene s;

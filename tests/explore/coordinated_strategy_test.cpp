@@ -240,6 +240,17 @@ TEST(Coordinated, GreedyAssignmentUsesEachRobotOnceAndIsDeterministic) {
         }
       }
       EXPECT_NEAR(x.score, best, 1e-9) << "seed " << seed;
+      // It heads along the first segment that robot's own direction field gives, bit for bit.
+      const std::size_t r = static_cast<std::size_t>(x.robot);
+      DirectionField dir;
+      DirectionScratch ds;
+      computeDirectionField(scene.blocking, scene.geo, std::span(&scene.robots[r], 1), f[r], dir,
+                            ds);
+      const Vec2 e = firstSegmentDirection(scene.geo, scene.robots[r], dir, x.target);
+      EXPECT_EQ(d1[r].heading, angleOf(e)) << "seed " << seed << " robot " << r;
+      EXPECT_EQ(d1[r].goal_distance,
+                distance(scene.robots[r], scene.geo.cellCentre(dir.first_corner[x.target])))
+          << "seed " << seed << " robot " << r;
       chosen.push_back(x.target);
       done[static_cast<std::size_t>(x.robot)] = 1;
     }

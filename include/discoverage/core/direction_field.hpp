@@ -113,6 +113,15 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
                            DirectionField& out, DirectionScratch& scratch,
                            const DirectionOptions& options = {});
 
+/// First corner of one cell q, as computeDirectionField would give it, without computing the
+/// direction field: walking q's parent chain toward the source, the first cell visible from p [m]
+/// (segmentClear on `blocking`, from p in grid units to the cell's centre) or seeded from p. For a
+/// `field` of the one source p (on a field of several sources the direction field's ownership
+/// pruning can differ; see DirectionOptions). -1 when q is unreached. Cost: one segmentClear per
+/// cell walked, each O(cells the segment crosses): for a few cells far cheaper than the field.
+int firstCornerOf(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry, Vec2 p,
+                  const GeodesicField& field, int q_index);
+
 /// e(p, q): unit vector [-] from p [m] toward the centre of q's first corner (toward q when q is
 /// visible); (0, 0) when that centre coincides with p, or when q is unreachable.
 Vec2 firstSegmentDirection(const GridGeometry& geometry, Vec2 p, const DirectionField& directions,

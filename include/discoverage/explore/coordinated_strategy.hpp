@@ -22,8 +22,12 @@
 // the robot's own point is not a target for that robot. Robots that get no target (nothing
 // reachable) fall back to geodesic Voronoi coverage.
 //
-// Cost per iteration: one geodesic field and one direction field per robot, O(N * cells), plus
-// the assignment, O(N^2 * T) for N robots and T frontier cells. A lone robot's fields are the
+// Cost per iteration: one geodesic field per robot, O(N * cells), plus the assignment,
+// O(N^2 * T) for N robots and T frontier cells. No direction field per robot: the assignment needs
+// only which targets have a first segment (every reached one, unless the robot stands exactly on
+// a cell centre that some path steps out of, when its direction field is computed to tell), and
+// the one target a robot gets has its first corner found along its parent chain
+// (firstCornerOf), the direction field's own value. A lone robot's fields are the
 // view's own (the shared field of one source is its single-source field), so one robot costs no
 // field of its own; with beta > 0 every utility is 1 for it, the largest U - beta V is at its
 // nearest target whatever D is, so it takes that target by comparing distances and asks for the
@@ -74,8 +78,9 @@ class CoordinatedStrategy final : public Strategy {
   }
   /// The per-robot fields, their scratch and the cost table.
   std::size_t memoryBytes() const override;
-  /// A geodesic and a direction field per robot (none for a lone robot, which uses the view's),
-  /// one scratch of each, and a cost table for up to a sixteenth of the cells as targets.
+  /// A geodesic and a direction field per robot (none for a lone robot, which uses the view's;
+  /// the direction fields are rarely computed, but may be), one scratch of each, and a cost table
+  /// for up to a sixteenth of the cells as targets.
   std::size_t estimateMemoryBytes(const GridGeometry& geometry, int robot_count,
                                   DistanceMode mode) const override;
 
@@ -101,7 +106,7 @@ class CoordinatedStrategy final : public Strategy {
   std::vector<GeodesicField> fields_;
   std::vector<DirectionField> directions_;
   std::vector<const GeodesicField*> field_of_;         // robot i's field: fields_[i] or the view's
-  std::vector<const DirectionField*> directions_of_;   // likewise
+  std::vector<const DirectionField*> directions_of_;   // likewise; null: none computed
   GeodesicScratch geodesic_scratch_;
   DirectionScratch direction_scratch_;
   std::vector<int> targets_;       // frontier cells, ascending index
