@@ -242,6 +242,23 @@ void BM_DirectionField(benchmark::State& state) {
   setCounters(state, s);
 }
 
+// One cell's first corner by its parent chain (firstCornerOf), what a coordinated robot needs for
+// its assigned target instead of a direction field: 16 reached cells spread over the settle order,
+// the last one the farthest; items are those calls. Compare with BM_DirectionField/.../sources:1.
+void BM_FirstCornerOf(benchmark::State& state) {
+  const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 1);
+  dc::GeodesicField field;
+  dc::GeodesicScratch gs;
+  dc::computeGeodesicField(s.trav, s.geo, s.sources, dc::DistanceMode::Octile, field, gs);
+  std::vector<int> cells;
+  const std::size_t reached = field.order.size();
+  for (std::size_t k = 1; k <= 16; ++k) cells.push_back(field.order[k * (reached - 1) / 16]);
+  for (auto _ : state)
+    for (int q : cells) benchmark::DoNotOptimize(dc::firstCornerOf(s.blocking, s.geo, s.sources[0], field, q));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 16);
+  state.counters["cells"] = static_cast<double>(s.geo.cellCount());
+}
+
 // The goal metric: Octile Dijkstra + direction field, to compare with BM_Bfs.
 void BM_DijkstraPlusDirection(benchmark::State& state) {
   const Scene s = makeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
@@ -357,6 +374,12 @@ BENCHMARK(BM_Partition)->Apply([](auto* b) {
 });
 BENCHMARK(BM_DirectionField)->Apply([](auto* b) { sizesAndMaps(b, true); });
 BENCHMARK(BM_DijkstraPlusDirection)->Apply([](auto* b) { sizesAndMaps(b, true); });
+BENCHMARK(BM_FirstCornerOf)->Apply([](auto* b) {
+  for (int n : {64, 256, 1024, 2048})
+    for (int kind : {0, 1, 2}) b->Args({n, kind});
+  b->ArgNames({"n", "map"});
+  b->Unit(benchmark::kMicrosecond);
+});
 BENCHMARK(BM_GoalRatio)->Apply([](auto* b) { sizesAndMaps(b, true); });
 BENCHMARK(BM_GoalRatioKernel)->Apply([](auto* b) {
   for (int kind : {0, 1, 2})
