@@ -11,10 +11,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Whether e(p, t) can be (0, 0) for a reached target t other than p's own cell o on the
 // single-source field of p: e is zero only where the first corner's centre is p, so only when p is
-// o's centre and t's first corner is o. o is a seed (its own first corner), and so are its free
-// neighbours, so t's first corner is o only through a chain that steps from o itself: in Octile
-// only one of o's 8 neighbours can have o as its parent, which seeding rules out but for float
-// ties; in AnyAngle any cell may have o as its pivot.
+// o's centre and t's first corner is o. o is a seed (its own first corner), and so are the
+// neighbours a robot can step to, so t's first corner is o only through a chain that steps from o
+// itself: in Octile only o's 8 neighbours can have o as their parent, which seeding rules out but
+// for float ties; in AnyAngle any cell may have o as its pivot.
 bool zeroDirectionPossible(const GeodesicField& field, const GridGeometry& geo, Vec2 p) {
   const int o = geo.index(geo.cellAt(p));
   if (geo.cellCentre(o) != p) return false;
