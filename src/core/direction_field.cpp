@@ -544,14 +544,18 @@ int firstCornerOf(const Grid<std::uint8_t>& blocking, const GridGeometry& geomet
   }
 }
 
+Vec2 directionToCorner(const GridGeometry& geometry, Vec2 p, int corner) {
+  const Vec2 v = geometry.cellCentre(corner) - p;
+  const double n = norm(v);
+  if (n == 0.0) return {0.0, 0.0};
+  return {v.x / n, v.y / n};
+}
+
 Vec2 firstSegmentDirection(const GridGeometry& geometry, Vec2 p, const DirectionField& directions,
                            int q_index) {
   const std::int32_t c = directions.first_corner[q_index];
   if (c < 0) return {0.0, 0.0};
-  const Vec2 v = geometry.cellCentre(c) - p;
-  const double n = norm(v);
-  if (n == 0.0) return {0.0, 0.0};
-  return {v.x / n, v.y / n};
+  return directionToCorner(geometry, p, c);
 }
 
 Vec2 starTransform(const GridGeometry& geometry, Vec2 p, const GeodesicField& field,

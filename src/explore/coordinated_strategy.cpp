@@ -176,11 +176,8 @@ void CoordinatedStrategy::decide(const TeamView& view, std::span<Decision> decis
     const int corner = directions_of_[i]
                            ? directions_of_[i]->first_corner[a.target]
                            : firstCornerOf(view.blocking, geo, p, *field_of_[i], a.target);
-    // As firstSegmentDirection computes it, so that both ways give the same heading bit for bit.
-    const Vec2 v = geo.cellCentre(corner) - p;
-    const double length = norm(v);
-    assert(length > 0.0);
-    const Vec2 e{v.x / length, v.y / length};
+    const Vec2 e = directionToCorner(geo, p, corner);
+    assert(squaredNorm(e) > 0.0);
     // The first corner is a place to reach: stepping past it leaves the path (stop_at_goal).
     decisions[i] = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner)), true};
     needs_coverage_[i] = 0;

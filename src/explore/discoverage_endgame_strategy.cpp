@@ -87,38 +87,29 @@ void DisCoverageEndgameStrategy::clusterCells(const GridGeometry& geometry) {
   for (int k = 0; k < n; ++k) ++cluster_size_[findRoot(parent_, k)];
 }
 
-void DisCoverageEndgameStrategy::countWallGaps(const BeliefMap& belief) {
-  const GridGeometry& g = belief.geometry();
+void DisCoverageEndgameStrategy::scanNeighbours(const TeamView& view, bool wall_gaps, bool open) {
+  const GridGeometry& g = view.geometry;
+  const BeliefMap& belief = view.belief;
   const std::vector<int>& cells = clustered();
   const int n = static_cast<int>(cells.size());
   gap_unknown_.assign(n, 0);
   gap_touching_.assign(n, 0);
+  open_.assign(n, 0);
   for (int k = 0; k < n; ++k) {
     const int root = findRoot(parent_, k);
     const Cell c = g.cellOf(cells[k]);
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const Cell u{c.x + dx, c.y + dy};
-        if (!g.contains(u) || belief.isKnown(g.index(u))) continue;
-        ++gap_unknown_[root];
-        gap_touching_[root] += besideKnownObstacle(belief, u) ? 1 : 0;
-      }
-  }
-}
-
-void DisCoverageEndgameStrategy::markOpenClusters(const TeamView& view) {
-  const GridGeometry& g = view.geometry;
-  const std::vector<int>& cells = clustered();
-  open_.assign(cells.size(), 0);
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    const Cell c = g.cellOf(cells[k]);
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const Cell u{c.x + dx, c.y + dy};
         if (!g.contains(u)) continue;
         const int q = g.index(u);
-        if (view.belief.isFrontier(q) && view.field.owner[q] < 0)
-          open_[static_cast<std::size_t>(findRoot(parent_, static_cast<int>(k)))] = 1;
+        if (!belief.isKnown(q)) {
+          if (!wall_gaps) continue;
+          ++gap_unknown_[root];
+          gap_touching_[root] += besideKnownObstacle(belief, u) ? 1 : 0;
+        } else if (open && belief.isFrontier(q) && view.field.owner[q] < 0) {
+          open_[static_cast<std::size_t>(root)] = 1;
+        }
       }
   }
 }
@@ -163,23 +154,20 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
     }
   }
   clusterCells(view.geometry);
-  if (wall_gap_ > 0.0) countWallGaps(view.belief);
   // The whole frontier on a bounded field: a cluster that reaches past the field may be longer,
   // and clusters may lie wholly beyond it. What such a part settles is still settled: a cluster
   // longer than a remnant here is longer in the whole, and one that ends inside the field is whole.
   const bool partial = whole_frontier_ && !view.field.complete;
-  if (partial) markOpenClusters(view);
+  if (wall_gap_ > 0.0 || partial) scanNeighbours(view, wall_gap_ > 0.0, partial);
   const double res = view.geometry.resolution;
   const double remnant_length = remnant_length_ * view.sensor_range;
-  bool all_remnants = true;
-  bool surely_not_all = false;  // some cluster of the whole frontier is not a remnant
+  bool not_all_remnants = false;  // some cluster of the robot's frontier is surely no remnant
   for (int k = 0; k < static_cast<int>(cluster_size_.size()); ++k) {
     if (cluster_size_[k] == 0) continue;  // not a root
     largest_cluster = std::max(largest_cluster, cluster_size_[k] * res);
-    const bool remnant = isRemnant(k, remnant_length, res, wall_gap_);
-    all_remnants = all_remnants && remnant;
+    if (isRemnant(k, remnant_length, res, wall_gap_)) continue;
     const bool whole = !partial || !open_[static_cast<std::size_t>(k)];
-    if (!remnant && (whole || cluster_size_[k] * res > remnant_length)) surely_not_all = true;
+    if (whole || cluster_size_[k] * res > remnant_length) not_all_remnants = true;
   }
   if (nearest < 0) return Rule::Objective;
   // The nearest cell may weigh below the cutoff (fixed sigma): it then has no cluster here and
@@ -189,13 +177,12 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   const int nearest_term = static_cast<int>(it - terms_cells_.begin());
   const int root = findRoot(parent_, clusterPosition(static_cast<std::size_t>(nearest_term)));
   const bool in_range = view.field.distance[nearest] <= collect_range_ * view.sensor_range;
-  if (partial) {
-    const bool handover_open = handover_ && !surely_not_all;
-    const bool collect_open = in_range && open_[static_cast<std::size_t>(root)] &&
-                              cluster_size_[root] * res <= remnant_length;
-    if (handover_open || collect_open) return Rule::Undecided;
-  }
-  const bool handover = handover_ && all_remnants;
+  const bool handover = handover_ && !not_all_remnants;
+  // On part of the frontier a hand-over is never settled (more may lie beyond the field), nor the
+  // collection of a cluster that may go on beyond it.
+  if (partial && (handover || (in_range && open_[static_cast<std::size_t>(root)] &&
+                               cluster_size_[root] * res <= remnant_length)))
+    return Rule::Undecided;
   // Pieces up to collect_length are collected by length alone: no wall-gap fraction for them.
   const bool short_piece = cluster_size_[root] * res <= collect_length_ * view.sensor_range;
   const bool collect =

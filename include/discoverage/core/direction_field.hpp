@@ -122,6 +122,9 @@ void computeDirectionField(const Grid<std::uint8_t>& blocking, const GridGeometr
 int firstCornerOf(const Grid<std::uint8_t>& blocking, const GridGeometry& geometry, Vec2 p,
                   const GeodesicField& field, int q_index);
 
+/// Unit vector [-] from p [m] toward the centre of cell `corner`; (0, 0) when that centre is p.
+Vec2 directionToCorner(const GridGeometry& geometry, Vec2 p, int corner);
+
 /// e(p, q): unit vector [-] from p [m] toward the centre of q's first corner (toward q when q is
 /// visible); (0, 0) when that centre coincides with p, or when q is unreachable.
 Vec2 firstSegmentDirection(const GridGeometry& geometry, Vec2 p, const DirectionField& directions,

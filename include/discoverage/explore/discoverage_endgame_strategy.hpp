@@ -165,12 +165,11 @@ class DisCoverageEndgameStrategy final : public Strategy {
   }
   // Cells per 8-connected cluster of clustered(): fills parent_ and cluster_size_.
   void clusterCells(const GridGeometry& geometry);
-  // Per cluster root: the unknown 8-neighbours of its cells (counted once per cell beside them)
-  // and how many of those have a known obstacle among their own 8-neighbours.
-  void countWallGaps(const BeliefMap& belief);
-  // whole_frontier on a bounded field: per cluster root, 1 when one of its cells has an unreached
-  // frontier cell among its 8-neighbours (the cluster may go on beyond the field).
-  void markOpenClusters(const TeamView& view);
+  // Per cluster root, from the 8-neighbours of its cells: with `wall_gaps`, the unknown ones
+  // (counted once per cell beside them) and how many of those have a known obstacle among their
+  // own 8-neighbours; with `open` (whole_frontier on a bounded field), whether one is an unreached
+  // frontier cell, so that the cluster may go on beyond the field.
+  void scanNeighbours(const TeamView& view, bool wall_gaps, bool open);
   // Short enough, and (with a wall-gap fraction above 0) beside a gap in a seen wall.
   bool isRemnant(int root, double remnant_length, double res, double wall_gap) const;
   // A weighted frontier cell outside cluster `root`, farther than the term at position
@@ -196,9 +195,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
   std::vector<int> term_pos_;       // whole_frontier: each terms_cells_ entry's position there
   std::vector<int> parent_;        // union-find over clustered() positions
   std::vector<int> cluster_size_;  // by root position
-  std::vector<int> gap_unknown_;   // by root position (countWallGaps)
+  std::vector<int> gap_unknown_;   // by root position (scanNeighbours)
   std::vector<int> gap_touching_;  // by root position
-  std::vector<std::uint8_t> open_;  // by root position (markOpenClusters)
+  std::vector<std::uint8_t> open_;  // by root position (scanNeighbours)
   bool undecided_ = false;          // some robot of the last decide() was Rule::Undecided
   CoverageScratch coverage_;
   std::vector<std::uint8_t> needs_coverage_;

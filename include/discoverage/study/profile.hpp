@@ -24,9 +24,9 @@ struct TimeStats {
 /// Mean and median of `samples` (all zero when empty). Reorders `samples`.
 TimeStats timeStats(std::vector<double>& samples);
 
-/// What `discoverage bench` measures.
 class Simulation;
 
+/// What `discoverage bench` measures.
 struct BenchOptions {
   int repeat = 1;      ///< complete runs, > 0
   int iterations = 0;  ///< iteration cap per run; 0 = the configuration's max_iterations
