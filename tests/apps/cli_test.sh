@@ -19,6 +19,7 @@ check "repeat from summary" bash -c "'$bin' run '$tmp/a/summary.json' --out '$tm
 check "coordinated strategy completes" bash -c "'$bin' run --map '$map' --strategy coordinated --param beta=0.5 --robots 3 --seed 2 --range 0.4 --out '$tmp/g' -q && grep -q '\"status\": \"complete\"' '$tmp/g/summary.json'"
 check "bundled office scenario" "$bin" run --max-iterations 20 --out "$tmp/office" -q
 check "bundled office summary" grep -q '"status": "max_iterations"' "$tmp/office/summary.json"
+check "a capped run says how to raise the cap" bash -c "'$bin' run --max-iterations 5 --out '$tmp/office-cap' | grep -q 'raise it with --max-iterations N'"
 check "bundled e-puck scenario" "$bin" run "$data/../../data/scenarios/epuck.yaml" --max-iterations 30 --out "$tmp/epuck" -q
 check "generate writes a map pair" "$bin" generate shelving --seed 4 --width 40 --height 30 --out "$tmp/gen/shelf.yaml" -q
 check "generated map loads and runs" bash -c "test -f '$tmp/gen/shelf.pgm' && '$bin' run --map '$tmp/gen/shelf.yaml' --range 1 --robots 2 --out '$tmp/gen/run' -q && grep -q '\"status\": \"complete\"' '$tmp/gen/run/summary.json'"
