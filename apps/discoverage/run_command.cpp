@@ -125,7 +125,7 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
       std::printf("the iteration cap stopped it before exploration completed; raise it with --max-iterations N "
                   "(scenario key limits.max_iterations)\n");
     else if (sim.status() == RunStatus::Stalled)
-      std::printf("the explored area did not grow for %d iterations : the stall limit, which --stall-iterations N sets\n",
+      std::printf("the explored area did not grow for %d iterations, the stall limit, which --stall-iterations N sets\n",
                   sim.stallLimit());
     std::printf("wrote %s/{metrics.csv,trajectories.csv,summary.json}\n", out_dir.string().c_str());
     if (!pictures.empty()) std::printf("wrote %s/{%s}\n", out_dir.string().c_str(), pictures.c_str());
