@@ -110,9 +110,11 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   connect(geodesic_, &QComboBox::currentTextChanged, this,
           [this](const QString& v) { emit keyChanged("geodesic", v); });
   max_iterations_ = new QSpinBox(robots);
-  max_iterations_->setRange(1, std::numeric_limits<int>::max());
+  max_iterations_->setRange(0, std::numeric_limits<int>::max());
+  max_iterations_->setSpecialValueText(tr("auto"));
   max_iterations_->setKeyboardTracking(false);
-  max_iterations_->setToolTip(tr("hard cap on iterations"));
+  max_iterations_->setToolTip(
+      tr("hard cap on iterations; auto: 50 times the optimum bound's iterations for the map, at least 20000"));
   form->addRow(tr("max iterations"), max_iterations_);
   connect(max_iterations_, &QSpinBox::valueChanged, this,
           [this](int v) { emit keyChanged("limits.max_iterations", QString::number(v)); });

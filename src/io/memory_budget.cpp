@@ -96,6 +96,12 @@ void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const
                              " or use a smaller map");
 }
 
+SimConfig declaredCheckConfig(const SimConfig& config) {
+  SimConfig lower = config;
+  if (lower.max_iterations == 0) lower.max_iterations = kAutoCapMinimum;
+  return lower;
+}
+
 GridGeometry declaredGeometry(std::int64_t width, std::int64_t height) {
   // Resolution 1 km: every sensing disk is a few cells, the smallest change list there is.
   return GridGeometry{static_cast<int>(width), static_cast<int>(height), 1000.0, {0.0, 0.0}};
@@ -105,7 +111,7 @@ TruthMap loadMapWithinBudget(const std::filesystem::path& path, const SimConfig&
                              const Strategy& strategy, std::uint64_t budget, std::string_view flag) {
   const std::string name = path.string();
   TruthMap map = loadMap(path, [&](std::int64_t w, std::int64_t h) {
-    checkRunMemory(declaredGeometry(w, h), config, strategy, budget, 1, name, flag);
+    checkRunMemory(declaredGeometry(w, h), declaredCheckConfig(config), strategy, budget, 1, name, flag);
   });
   checkRunMemory(map.geometry, config, strategy, budget, 1, name, flag);
   return map;
@@ -128,17 +134,19 @@ std::vector<TruthMap> loadSweepMapsWithinBudget(const Sweep& sweep, std::span<co
     if (strategy)
       checked.push_back({static_cast<std::size_t>(r.map), std::move(config), std::move(strategy).value()});
   }
-  auto check = [&](std::size_t map, const GridGeometry& geometry, const std::string& name) {
+  auto check = [&](std::size_t map, const GridGeometry& geometry, const std::string& name, bool declared) {
     for (const Checked& c : checked)
-      if (c.map == map) checkRunMemory(geometry, c.config, *c.strategy, budget, runs_at_once, name, flag);
+      if (c.map == map)
+        checkRunMemory(geometry, declared ? declaredCheckConfig(c.config) : c.config, *c.strategy, budget,
+                       runs_at_once, name, flag);
   };
   std::vector<TruthMap> maps;
   for (std::size_t i = 0; i < sweep.map_paths.size(); ++i) {
     const std::string name = sweep.map_paths[i].string();
     maps.push_back(loadMap(sweep.map_paths[i], [&](std::int64_t w, std::int64_t h) {
-      check(i, declaredGeometry(w, h), name);
+      check(i, declaredGeometry(w, h), name, true);
     }));
-    check(i, maps.back().geometry, name);
+    check(i, maps.back().geometry, name, false);
   }
   return maps;
 }

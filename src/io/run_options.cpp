@@ -17,7 +17,7 @@ constexpr RunOption kRunOptions[] = {
     {"--sigma", "strategy.sigma", "METRES|auto", "DisCoverage distance standard deviation sigma [m] or 'auto' (default auto)"},
     {"--geodesic", "geodesic", "MODE", "Geodesic distances: octile (default) or any-angle"},
     {"--seed", "seed", "SEED", "Seed for random starts and noise, 0 to 2^64-1 (default 1)"},
-    {"--max-iterations", "limits.max_iterations", "N", "Iteration cap (default 20000)"},
+    {"--max-iterations", "limits.max_iterations", "N", "Iteration cap; 0 = auto, 50 times the optimum bound's iterations for the map's explorable area, at least 20000 (default 0)"},
     {"--stall-iterations", "limits.stall_iterations", "N",
      "Stop as stalled when the explored area has not grown this long; 0 = auto (default)"},
     {"--coverage-iterations", "limits.coverage_iterations", "N",

@@ -165,6 +165,7 @@ std::string summaryJson(const Simulation& sim, const RunInfo& info) {
   j["path_length_m"] = last.path_length_m;
   j["exploration_completed_at"] = sim.completedAt() < 0 ? nlohmann::json(nullptr) : nlohmann::json(sim.completedAt());
   j["stall_limit_iterations"] = sim.stallLimit();
+  j["iteration_cap"] = sim.iterationCap();
   if (sim.knowledge()) j["communication"] = communicationJson(sim);
   j["config"] = configJson(sim, info);
   j["wall_time_s"] = info.wall_time_s;

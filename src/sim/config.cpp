@@ -27,7 +27,7 @@ Status validateConfig(const SimConfig& c) {
   else if (!(c.min_frontier_size >= 0.0 && std::isfinite(c.min_frontier_size)))
     e << "min_frontier_size: must be >= 0 m (got " << c.min_frontier_size << ")";
   else if (c.max_iterations < 0)
-    e << "max_iterations: must be >= 0 (got " << c.max_iterations << ")";
+    e << "max_iterations: must be >= 0 (0 = auto; got " << c.max_iterations << ")";
   else if (c.stall_iterations < 0)
     e << "stall_iterations: must be >= 0 (got " << c.stall_iterations << ")";
   else if (c.coverage_iterations < 0)
@@ -100,6 +100,14 @@ int effectiveStallLimit(const SimConfig& c, double w, double h) {
   // In floating point first: a tiny speed on a large map needs more iterations than an int holds.
   const double crossing = std::ceil(2.0 * (w + h) / c.speed);
   return crossing >= 1e9 ? 1'000'000'000 : std::max(200, static_cast<int>(crossing));
+}
+
+int effectiveIterationCap(const SimConfig& c, double explorable_m2) {
+  assert(explorable_m2 >= 0.0);
+  if (c.max_iterations > 0) return c.max_iterations;
+  const double per_iteration = 2.0 * c.speed * c.sensor_range * static_cast<double>(teamSize(c));
+  const double cap = std::ceil(kAutoCapOptimumMultiple * explorable_m2 / per_iteration);
+  return cap >= 1e9 ? 1'000'000'000 : std::max(kAutoCapMinimum, static_cast<int>(cap));
 }
 
 }  // namespace dc

@@ -157,6 +157,7 @@ Simulation::Simulation(TruthMap truth, SimConfig config, std::vector<Vec2> start
   explorable_ = CellBits(dc::explorableCells(truth_, starts, config_.robot_radius));
   explorable_cells_ = explorable_.count();
   stall_limit_ = effectiveStallLimit(config_, truth_.geometry.widthMetres(), truth_.geometry.heightMetres());
+  iteration_cap_ = effectiveIterationCap(config_, explorableArea());
   decisions_.resize(robots_.size());
   for (const RobotState& r : robots_) positions_.push_back(r.position);
   periods_ = decisionPeriods(config_, robotCount());
@@ -263,7 +264,7 @@ bool Simulation::step() {
   } else if (iteration_ - last_growth_iteration_ >= stall_limit_) {
     return finish(RunStatus::Stalled);
   }
-  if (iteration_ >= config_.max_iterations) return finish(RunStatus::MaxIterations);
+  if (iteration_ >= iteration_cap_) return finish(RunStatus::MaxIterations);
   decideAll();
   if (profile_) {
     // decide() as a whole lands in Heading; its timed parts are moved to their own phases.

@@ -10,6 +10,7 @@ check "run writes outputs" "$bin" run --map "$map" --range 0.4 --start "0.55,0.2
 check "metrics header" grep -qx "iteration,explored_m2,explored_fraction,optimum_m2,frontier_cells,unemployed_robots,path_length_m" "$tmp/a/metrics.csv"
 check "trajectories header" grep -qx "iteration,robot,x,y,heading,mode" "$tmp/a/trajectories.csv"
 check "summary status" grep -q '"status": "complete"' "$tmp/a/summary.json"
+check "summary records the automatic iteration cap" grep -q '"iteration_cap": 20000' "$tmp/a/summary.json"
 check "no temporary files left" bash -c "! ls -a '$tmp/a' | grep -q tmp"
 check "rerun" "$bin" run --map "$map" --range 0.4 --start "0.55,0.25" --out "$tmp/b" -q
 check "deterministic metrics" cmp -s "$tmp/a/metrics.csv" "$tmp/b/metrics.csv"

@@ -58,13 +58,17 @@ TEST(MemoryBudget, RefusesARunAboveTheLimitNamingEstimateLimitAndFlag) {
 }
 
 TEST(MemoryBudget, DeclaredGeometryNeverEstimatesMoreThanTheLoadedMap) {
-  SimConfig config;
   auto strategy = makeStrategy("discoverage", {});
   ASSERT_TRUE(strategy.ok());
-  for (const double res : {0.01, 0.05, 1.0, 30.0}) {
-    const GridGeometry loaded{3000, 2000, res, {0.0, 0.0}};
-    EXPECT_LE(estimateRunMemory(declaredGeometry(3000, 2000), config, *strategy.value()).total(),
-              estimateRunMemory(loaded, config, *strategy.value()).total());
+  for (const int cap : {0, 5000, 300000}) {  // 0: the automatic cap, which grows with the map's area
+    SimConfig config;
+    config.max_iterations = cap;
+    for (const double res : {0.01, 0.05, 1.0, 30.0}) {
+      const GridGeometry loaded{3000, 2000, res, {0.0, 0.0}};
+      EXPECT_LE(estimateRunMemory(declaredGeometry(3000, 2000), declaredCheckConfig(config), *strategy.value()).total(),
+                estimateRunMemory(loaded, config, *strategy.value()).total())
+          << "cap " << cap << ", resolution " << res;
+    }
   }
 }
 

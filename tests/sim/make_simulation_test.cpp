@@ -104,6 +104,37 @@ TEST(MakeSimulation, TheAutomaticStallLimitIsBoundedNotWrapped) {
   EXPECT_EQ(effectiveStallLimit(slow, 20.0, 10.0), 200);
 }
 
+TEST(MakeSimulation, TheAutomaticIterationCapGrowsWithTheExplorableAreaPerRobot) {
+  SimConfig c;  // max_iterations 0: auto; r = 2 m, v = 0.1 m/iteration, one robot: 0.4 m² per iteration
+  ASSERT_EQ(c.max_iterations, 0);
+  EXPECT_EQ(effectiveIterationCap(c, 0.0), kAutoCapMinimum);
+  EXPECT_EQ(effectiveIterationCap(c, 100.0), kAutoCapMinimum);  // 50 · 250 iterations is below the minimum
+  EXPECT_EQ(effectiveIterationCap(c, 1000.0), 125000);          // 50 · 1000 / 0.4
+  c.robot_count = 4;
+  EXPECT_EQ(effectiveIterationCap(c, 1000.0), 31250);
+  c.speed = 1e-9;
+  EXPECT_EQ(effectiveIterationCap(c, 1000.0), 1'000'000'000);
+  c.max_iterations = 7;  // given: used as it is
+  EXPECT_EQ(effectiveIterationCap(c, 1000.0), 7);
+}
+
+TEST(MakeSimulation, ARunStopsAtItsIterationCap) {
+  SimConfig c = threeRobots();
+  auto made = makeSimulation(room(), c);
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  EXPECT_EQ(made.value()->iterationCap(), effectiveIterationCap(c, made.value()->explorableArea()));
+  c.max_iterations = 3;
+  c.sensor_range = 0.1;  // far from complete after 3 iterations
+  made = makeSimulation(room(), c);
+  ASSERT_TRUE(made.ok()) << made.error().message;
+  Simulation& sim = *made.value();
+  EXPECT_EQ(sim.iterationCap(), 3);
+  while (sim.step()) {
+  }
+  EXPECT_EQ(sim.status(), RunStatus::MaxIterations);
+  EXPECT_EQ(sim.iteration(), 3);
+}
+
 TEST(MakeSimulation, TheRunNamesTheStrategyObjectNotTheConfig) {
   SimConfig c = threeRobots();
   c.strategy = "mindist";  // ignored: the object below decides

@@ -49,6 +49,11 @@ void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const
 /// the estimate is lowest; the check on the loaded map then never accepts less.
 GridGeometry declaredGeometry(std::int64_t width, std::int64_t height);
 
+/// The configuration checkRunMemory is given with declaredGeometry: `config` with an automatic
+/// iteration cap (max_iterations 0) replaced by its minimum, kAutoCapMinimum, since the cap grows
+/// with the map's area [m²], which the declared size does not give.
+SimConfig declaredCheckConfig(const SimConfig& config);
+
 /// The map at `path` for one run of `config` deciding with `strategy`, checked by checkRunMemory
 /// against `budget` [bytes] (0 = no limit) on its declared size before its cells are decoded and
 /// again once loaded. Throws InputError (naming the map and `flag`) or what loadMap throws.

@@ -19,7 +19,7 @@
 //   geodesic: octile               # octile | any-angle
 //   min_frontier_size: 0.0         # [m] frontier clusters smaller than this are ignored
 //   seed: 1
-//   limits: {max_iterations: 20000, stall_iterations: 0, coverage_iterations: 0}
+//   limits: {max_iterations: 0, stall_iterations: 0, coverage_iterations: 0}   # 0 = auto
 //   output: {dir: runs/office}     # relative to the working directory
 //
 // A run's summary.json is accepted too: its "config" object has exactly this form, so

@@ -31,7 +31,9 @@ struct SimConfig {
   std::string strategy = "discoverage";
   ParameterOverrides strategy_parameters;
   std::uint64_t seed = 1;
-  int max_iterations = 20000;  ///< hard cap
+  /// Iteration cap [iterations]: the run ends as max_iterations after this many; 0 = auto
+  /// (effectiveIterationCap: large enough for maps of any size).
+  int max_iterations = 0;
   int stall_iterations = 0;    ///< stop when explored area has not grown this long; 0 = auto
   int coverage_iterations = 0; ///< after exploration completes, keep covering this many iterations
   CommConfig comm;             ///< communication between the robots (sim/communication.hpp)
@@ -73,5 +75,15 @@ ControllerConfig controllerConfig(const SimConfig& config);
 /// The stall limit actually used: `stall_iterations`, or when 0 twice the iterations needed to
 /// cross the map's width plus height at `speed`, at least 200 and at most 1e9.
 int effectiveStallLimit(const SimConfig& config, double map_width_m, double map_height_m);
+
+/// The iteration cap of a run whose explorable area is `explorable_m2` [m²] (>= 0): when
+/// `max_iterations` is 0, kAutoCapOptimumMultiple times the iterations in which the team could
+/// explore that area at the optimum bound (paper V-A, 2·v·r per robot and iteration), and at
+/// least kAutoCapMinimum; else `max_iterations`. At most 1e9. The survey of the shared maps needed
+/// up to 14 times that bound (docs/model.md, "Termination"), so auto stops only runs that are stuck
+/// without the stall limit noticing, not slow ones.
+int effectiveIterationCap(const SimConfig& config, double explorable_m2);
+inline constexpr int kAutoCapMinimum = 20000;
+inline constexpr double kAutoCapOptimumMultiple = 50.0;
 
 }  // namespace dc

@@ -37,8 +37,9 @@ struct MemoryEstimate {
 /// ground truth and its blocking mask, the belief map, the team planner (masks, geodesic and
 /// direction fields with their scratch, partition), the strategy's own buffers, under limited
 /// communication (config.comm) each robot's own map, log, messages and planner
-/// (TeamKnowledge::estimateMemoryBytes), and the recorded history for `config.max_iterations`
-/// iterations. Frontier-sized lists are counted for up to a
+/// (TeamKnowledge::estimateMemoryBytes), and the recorded history up to the iteration cap
+/// (effectiveIterationCap; with the automatic cap, of the whole map's area, which bounds the
+/// explorable area). Frontier-sized lists are counted for up to a
 /// sixteenth of the cells being frontier at once. The robot count is config.starts.size(), or
 /// config.robot_count when no starts are given. Not counted: the map file and decoded image while
 /// loading (freed before the run starts), and what apps add (pictures, output buffers).

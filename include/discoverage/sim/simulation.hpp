@@ -144,6 +144,8 @@ class Simulation {
   /// The explorable cells (include/discoverage/sim/explorable.hpp), one bit per cell.
   const CellBits& explorableCells() const { return explorable_; }
   int stallLimit() const { return stall_limit_; }
+  /// The iteration cap in use [iterations] (effectiveIterationCap of the config and explorableArea()).
+  int iterationCap() const { return iteration_cap_; }
 
   /// Metrics of every iteration so far (index = iteration).
   /// Bytes of heap storage the run holds now (capacities of its grids, fields, scratch, strategy
@@ -223,6 +225,7 @@ class Simulation {
   int last_growth_iteration_ = 0;
   int last_known_free_ = 0;
   int stall_limit_ = 0;
+  int iteration_cap_ = 0;
   std::vector<IterationMetrics> history_;
   std::vector<RobotState> trajectory_;
 };
