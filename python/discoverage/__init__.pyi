@@ -112,6 +112,9 @@ class Simulation:
     def explorable_area(self) -> float:
         """[m^2]"""
     @property
+    def iteration_cap(self) -> int:
+        """limits.max_iterations, or the automatic cap when that is 0"""
+    @property
     def wall_time_s(self) -> float: ...
     @property
     def scenario(self) -> Scenario:

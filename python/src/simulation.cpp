@@ -343,6 +343,10 @@ end the run; returning False stops. Returns status.)doc")
           [](const py::object& self) { return simOf(self).sim->explorableArea(); },
           "area this team of its radius can explore [m^2]: what explored_fraction is of")
       .def_property_readonly(
+          "iteration_cap", [](const py::object& self) { return simOf(self).sim->iterationCap(); },
+          "the iteration cap in use: limits.max_iterations, or when that is 0 the automatic one "
+          "(50 times the optimum bound's iterations for explorable_area, at least 20000)")
+      .def_property_readonly(
           "wall_time_s", [](const py::object& self) { return simOf(self).wall_time_s; },
           "time spent stepping so far [s] (written to summary.json)")
       .def_property_readonly(

@@ -1,6 +1,7 @@
 """A Python run equals `discoverage run` of the same scenario and seed, file for file."""
 
 import json
+import math
 
 import discoverage as dc
 import numpy as np
@@ -44,7 +45,18 @@ def test_stepped_team_with_options_equals_the_cli(cli, tmp_path):
         _ = sim.belief, sim.decisions  # looking does not change the run
     sim.write_outputs(tmp_path / "py")
     compare_runs(tmp_path / "cli", tmp_path / "py")
-    assert sim.status == "max_iterations" and steps == 60
+    assert sim.status == "max_iterations" and steps == 60 and sim.iteration_cap == 60
+
+
+def test_the_automatic_iteration_cap_is_the_summarys():
+    # The office with a short range: 50 times the optimum bound's iterations is above the minimum.
+    sim = dc.Simulation(str(OFFICE), range=0.25, max_iterations=0)
+    assert sim.scenario.max_iterations == 0
+    area_per_iteration = 2 * 0.1 * 0.25
+    expected = math.ceil(50 * sim.explorable_area / area_per_iteration)
+    assert expected > 20000 and sim.iteration_cap == expected
+    small = dc.Simulation(map=str(ROOMS_MAP), range=1.5)  # auto by default; a small map gets the minimum
+    assert small.scenario.max_iterations == 0 and small.iteration_cap == 20000
 
 
 def test_run_with_callback_and_cap_matches_step_by_step():
