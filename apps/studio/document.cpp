@@ -63,6 +63,7 @@ void Document::newMap(int width, int height, double resolution) {
   const Result<std::unique_ptr<Strategy>> strategy =
       makeStrategy(scenario.config.strategy, scenario.config.strategy_parameters);
   assert(strategy.ok());  // the default strategy
+  // A new map is all free: its whole area is the bound (the default).
   io::checkRunMemory(truth.geometry, scenario.config, *strategy.value(), memory_budget_, 1,
                      "new map", "--memory-limit");
   truth.cells = Grid<Truth>(width, height, Truth::Free);

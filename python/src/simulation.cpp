@@ -80,8 +80,8 @@ PySimulation makeSim(const py::object& scenario, const py::object& map, const py
   const std::uint64_t budget = memoryBudget(memory_limit);
   dc::TruthMap truth;
   if (given) {
-    dc::io::checkRunMemory(given->map.geometry, c, *strategy.value(), budget, 1,
-                           s.map_path.string(), "memory_limit=");
+    dc::io::checkRunMemory(given->map.geometry, c, *strategy.value(), budget, 1, s.map_path.string(),
+                           "memory_limit=", given->map.freeCellCount() * given->map.geometry.cellArea());
     truth = given->map;
   } else {
     truth = dc::io::loadMapWithinBudget(s.map_path, c, *strategy.value(), budget, "memory_limit=");

@@ -72,9 +72,9 @@ std::string formatBytes(std::uint64_t bytes) {
 
 void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const Strategy& strategy,
                     std::uint64_t budget, int runs_at_once, const std::string& what,
-                    std::string_view flag) {
+                    std::string_view flag, double explorable_bound_m2) {
   if (budget == 0) return;
-  const std::uint64_t one = estimateRunMemory(geometry, config, strategy).total();
+  const std::uint64_t one = estimateRunMemory(geometry, config, strategy, explorable_bound_m2).total();
   const std::uint64_t estimate = one * static_cast<std::uint64_t>(std::max(runs_at_once, 1));
   if (estimate <= budget) return;
   const int robots = static_cast<int>(teamSize(config));
@@ -96,11 +96,11 @@ void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const
                              " or use a smaller map");
 }
 
-SimConfig declaredCheckConfig(const SimConfig& config) {
-  SimConfig lower = config;
-  if (lower.max_iterations == 0) lower.max_iterations = kAutoCapMinimum;
-  return lower;
-}
+namespace {
+
+double freeArea(const TruthMap& map) { return map.freeCellCount() * map.geometry.cellArea(); }
+
+}  // namespace
 
 GridGeometry declaredGeometry(std::int64_t width, std::int64_t height) {
   // Resolution 1 km: every sensing disk is a few cells, the smallest change list there is.
@@ -111,9 +111,9 @@ TruthMap loadMapWithinBudget(const std::filesystem::path& path, const SimConfig&
                              const Strategy& strategy, std::uint64_t budget, std::string_view flag) {
   const std::string name = path.string();
   TruthMap map = loadMap(path, [&](std::int64_t w, std::int64_t h) {
-    checkRunMemory(declaredGeometry(w, h), declaredCheckConfig(config), strategy, budget, 1, name, flag);
+    checkRunMemory(declaredGeometry(w, h), config, strategy, budget, 1, name, flag, 0.0);
   });
-  checkRunMemory(map.geometry, config, strategy, budget, 1, name, flag);
+  checkRunMemory(map.geometry, config, strategy, budget, 1, name, flag, freeArea(map));
   return map;
 }
 
@@ -134,19 +134,18 @@ std::vector<TruthMap> loadSweepMapsWithinBudget(const Sweep& sweep, std::span<co
     if (strategy)
       checked.push_back({static_cast<std::size_t>(r.map), std::move(config), std::move(strategy).value()});
   }
-  auto check = [&](std::size_t map, const GridGeometry& geometry, const std::string& name, bool declared) {
+  auto check = [&](std::size_t map, const GridGeometry& geometry, const std::string& name, double free_m2) {
     for (const Checked& c : checked)
       if (c.map == map)
-        checkRunMemory(geometry, declared ? declaredCheckConfig(c.config) : c.config, *c.strategy, budget,
-                       runs_at_once, name, flag);
+        checkRunMemory(geometry, c.config, *c.strategy, budget, runs_at_once, name, flag, free_m2);
   };
   std::vector<TruthMap> maps;
   for (std::size_t i = 0; i < sweep.map_paths.size(); ++i) {
     const std::string name = sweep.map_paths[i].string();
     maps.push_back(loadMap(sweep.map_paths[i], [&](std::int64_t w, std::int64_t h) {
-      check(i, declaredGeometry(w, h), name, true);
+      check(i, declaredGeometry(w, h), name, 0.0);
     }));
-    check(i, maps.back().geometry, name, false);
+    check(i, maps.back().geometry, name, freeArea(maps.back()));
   }
   return maps;
 }

@@ -17,7 +17,7 @@ std::uint64_t grownCapacity(std::uint64_t size) { return size == 0 ? 0 : std::bi
 }  // namespace
 
 MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& config,
-                                 const Strategy& strategy) {
+                                 const Strategy& strategy, double explorable_bound_m2) {
   const auto n = static_cast<std::uint64_t>(geometry.cellCount());
   const int robots = static_cast<int>(teamSize(config));
   const auto team = static_cast<std::uint64_t>(std::max(robots, 1));
@@ -25,9 +25,9 @@ MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& 
   const double reach = config.sensor_range / geometry.resolution + 1.0;
   const double disk = std::min(static_cast<double>(n), 4.0 * reach * reach);
   const auto changes = static_cast<std::size_t>(std::min(static_cast<double>(n), disk * static_cast<double>(team)));
-  // The explorable area is not known before the map is analysed; the whole map bounds it.
-  const double map_area = static_cast<double>(n) * geometry.cellArea();
-  const auto rounds = static_cast<std::uint64_t>(effectiveIterationCap(config, map_area)) + 1;
+  const double explorable = explorable_bound_m2 >= 0.0 ? explorable_bound_m2
+                                                     : static_cast<double>(n) * geometry.cellArea();
+  const auto rounds = static_cast<std::uint64_t>(effectiveIterationCap(config, explorable)) + 1;
   MemoryEstimate e;
   e.terms.push_back({"ground truth and the explorable cells", n + (n + 63) / 64 * sizeof(std::uint64_t)});
   e.terms.push_back({"belief map", BeliefMap::estimateMemoryBytes(geometry, changes)});

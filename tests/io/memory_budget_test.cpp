@@ -65,9 +65,13 @@ TEST(MemoryBudget, DeclaredGeometryNeverEstimatesMoreThanTheLoadedMap) {
     config.max_iterations = cap;
     for (const double res : {0.01, 0.05, 1.0, 30.0}) {
       const GridGeometry loaded{3000, 2000, res, {0.0, 0.0}};
-      EXPECT_LE(estimateRunMemory(declaredGeometry(3000, 2000), declaredCheckConfig(config), *strategy.value()).total(),
-                estimateRunMemory(loaded, config, *strategy.value()).total())
-          << "cap " << cap << ", resolution " << res;
+      // As the loaders check: the declared size with no explorable area, the loaded map with its free area.
+      for (const double free_fraction : {0.0, 0.3, 1.0}) {
+        const double free_m2 = free_fraction * 3000.0 * 2000.0 * res * res;
+        EXPECT_LE(estimateRunMemory(declaredGeometry(3000, 2000), config, *strategy.value(), 0.0).total(),
+                  estimateRunMemory(loaded, config, *strategy.value(), free_m2).total())
+            << "cap " << cap << ", resolution " << res << ", free fraction " << free_fraction;
+      }
     }
   }
 }

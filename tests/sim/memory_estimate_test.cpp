@@ -103,5 +103,21 @@ TEST(MemoryEstimate, GrowsWithTheMapAndForCoordinatedWithTheTeam) {
   EXPECT_GT(limited, shared + 4 * (BeliefMap::estimateMemoryBytes(large, 0) + estimateFieldBytes(large)));
 }
 
+TEST(MemoryEstimate, TheHistoryOfTheAutomaticCapGrowsWithTheExplorableBound) {
+  SimConfig config;  // max_iterations 0: the cap grows with the explorable area
+  auto strategy = makeStrategy("discoverage", {});
+  ASSERT_TRUE(strategy.ok());
+  const GridGeometry map{2000, 2000, 0.1, {0.0, 0.0}};  // 40 000 m²
+  const auto whole = estimateRunMemory(map, config, *strategy.value()).total();
+  EXPECT_EQ(estimateRunMemory(map, config, *strategy.value(), 40000.0).total(), whole);
+  const auto tenth = estimateRunMemory(map, config, *strategy.value(), 4000.0).total();
+  const auto none = estimateRunMemory(map, config, *strategy.value(), 0.0).total();
+  EXPECT_LT(tenth, whole);
+  EXPECT_LT(none, tenth);
+  // The history of the automatic cap at its minimum is the history of that cap given.
+  config.max_iterations = kAutoCapMinimum;
+  EXPECT_EQ(estimateRunMemory(map, config, *strategy.value(), 40000.0).total(), none);
+}
+
 }  // namespace
 }  // namespace dc

@@ -40,19 +40,17 @@ std::string formatBytes(std::uint64_t bytes);
 /// `flag` raises it (a flag such as "--memory-limit", or a keyword ending in '=' such as
 /// "memory_limit="), e.g. "a run on 16384 x 16384 cells with 4 robots needs about 13.4 GiB
 /// (estimate), more than the memory limit 4.00 GiB; raise the limit with --memory-limit SIZE".
+/// `explorable_bound_m2` is estimateRunMemory's: an upper bound of the explorable area [m²] (the
+/// map's free area), < 0 for the whole map's.
 void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const Strategy& strategy,
                     std::uint64_t budget, int runs_at_once, const std::string& what,
-                    std::string_view flag);
+                    std::string_view flag, double explorable_bound_m2 = -1.0);
 
 /// The geometry checkRunMemory is given for a map of a declared size before it is loaded: the
 /// resolution is not known yet (an image's YAML gives it), so a coarse one is taken, under which
-/// the estimate is lowest; the check on the loaded map then never accepts less.
+/// the estimate is lowest, and with explorable_bound_m2 0 (the automatic iteration cap at its
+/// minimum); the check on the loaded map then never accepts less.
 GridGeometry declaredGeometry(std::int64_t width, std::int64_t height);
-
-/// The configuration checkRunMemory is given with declaredGeometry: `config` with an automatic
-/// iteration cap (max_iterations 0) replaced by its minimum, kAutoCapMinimum, since the cap grows
-/// with the map's area [m²], which the declared size does not give.
-SimConfig declaredCheckConfig(const SimConfig& config);
 
 /// The map at `path` for one run of `config` deciding with `strategy`, checked by checkRunMemory
 /// against `budget` [bytes] (0 = no limit) on its declared size before its cells are decoded and

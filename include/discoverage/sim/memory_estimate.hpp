@@ -38,13 +38,15 @@ struct MemoryEstimate {
 /// direction fields with their scratch, partition), the strategy's own buffers, under limited
 /// communication (config.comm) each robot's own map, log, messages and planner
 /// (TeamKnowledge::estimateMemoryBytes), and the recorded history up to the iteration cap
-/// (effectiveIterationCap; with the automatic cap, of the whole map's area, which bounds the
-/// explorable area). Frontier-sized lists are counted for up to a
+/// (effectiveIterationCap). The automatic cap grows with the explorable area, which is known
+/// only once the run is made: `explorable_bound_m2` [m²] bounds it from above, e.g. the map's free
+/// area (TruthMap::freeCellCount() · cellArea()); < 0 (the default) takes the whole map's area.
+/// Frontier-sized lists are counted for up to a
 /// sixteenth of the cells being frontier at once. The robot count is config.starts.size(), or
 /// config.robot_count when no starts are given. Not counted: the map file and decoded image while
 /// loading (freed before the run starts), and what apps add (pictures, output buffers).
 /// Simulation::memoryBytes() reports the same structures of a constructed run.
 MemoryEstimate estimateRunMemory(const GridGeometry& geometry, const SimConfig& config,
-                                 const Strategy& strategy);
+                                 const Strategy& strategy, double explorable_bound_m2 = -1.0);
 
 }  // namespace dc
