@@ -1,7 +1,5 @@
 // `discoverage batch`, `discoverage merge` and `discoverage report` (docs/batch.md).
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +10,7 @@
 
 #include "commands.hpp"
 #include "option_checks.hpp"
+#include "progress_line.hpp"
 #include "report_plots.hpp"
 #include "discoverage/io/batch_output.hpp"
 #include "discoverage/io/batch_report.hpp"
@@ -114,26 +113,23 @@ int executeBatch(const BatchOptions& o) {
     std::fprintf(stderr, "discoverage: dropped %d incomplete row(s) of %s; those runs are redone\n",
                  repaired, io::runsCsvPath(o.out).string().c_str());
 
-  const bool progress = !o.quiet && isatty(STDERR_FILENO);
+  ProgressLine progress(!o.quiet);
   const auto t0 = std::chrono::steady_clock::now();
-  auto last_print = t0 - std::chrono::seconds(1);
   std::size_t finished = 0, invalid = 0;
   runBatch(sweep.spec, todo, maps, jobs, [&](RunResult&& result) {
     io::appendRun(o.out, result);
     ++finished;
     if (result.record.outcome == RunOutcome::InvalidStart) ++invalid;
-    const auto now = std::chrono::steady_clock::now();
-    if (progress &&
-        (now - last_print > std::chrono::milliseconds(200) || finished == todo.size())) {
-      last_print = now;
-      const double elapsed = std::chrono::duration<double>(now - t0).count();
+    // The first and the last run always show.
+    if (progress.due(finished == 1 || finished == todo.size())) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double rate = elapsed > 0.0 ? static_cast<double>(finished) / elapsed : 0.0;
       const double eta = rate > 0.0 ? static_cast<double>(todo.size() - finished) / rate : 0.0;
       std::fprintf(stderr, "\r%zu/%zu runs  %.2f runs/s  ETA %s   ", skipped + finished,
                    mine.size(), rate, duration(eta).c_str());
     }
   });
-  if (progress && !todo.empty()) std::fprintf(stderr, "\n");
+  if (progress.on() && !todo.empty()) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::size_t reported = writeDirectoryReport(o.out).runs;
   if (!o.quiet) {

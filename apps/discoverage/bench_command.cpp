@@ -1,14 +1,12 @@
 // `discoverage bench`: per-phase timing of complete runs without output files.
 
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <sstream>
 
 #include "commands.hpp"
 #include "option_checks.hpp"
+#include "progress_line.hpp"
 #include "discoverage/io/errors.hpp"
 #include "discoverage/io/map_loader.hpp"
 #include "discoverage/io/scenario.hpp"
@@ -60,19 +58,16 @@ int executeBench(CLI::App* cmd, const BenchCliOptions& o) {
   const std::vector<Vec2>& starts = starts_or.value();
 
   BenchOptions options{o.repeat, o.iterations, {}};
-  const bool progress = isatty(STDERR_FILENO);
-  auto last_print = std::chrono::steady_clock::now();
-  if (progress) {
+  ProgressLine progress;
+  if (progress.on()) {
     options.after_step = [&](int run, const Simulation& sim) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_print < std::chrono::milliseconds(200)) return;
-      last_print = now;
+      if (!progress.due()) return;
       std::fprintf(stderr, "\rrun %d of %d  iteration %6d  explored %6.2f %%", run + 1, o.repeat,
                    sim.iteration(), 100.0 * sim.history().back().explored_fraction);
     };
   }
   const BenchReport report = benchmarkRuns(truth, c, starts, options);
-  if (progress) std::fprintf(stderr, "\r%70s\r", "");
+  progress.clear();
   if (o.json) {
     std::fputs(formatBenchJson(report).c_str(), stdout);
   } else {

@@ -1,7 +1,5 @@
 // `discoverage run` and `discoverage strategies`.
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -11,6 +9,7 @@
 
 #include "commands.hpp"
 #include "option_checks.hpp"
+#include "progress_line.hpp"
 #include "render_command.hpp"
 #include "discoverage/explore/registry.hpp"
 #include "discoverage/io/errors.hpp"
@@ -97,22 +96,19 @@ int execute(CLI::App* cmd, const RunOptions& o, RunRenderHooks& render) {
                                             "another directory");
   }
 
-  const bool progress = !o.quiet && isatty(STDERR_FILENO);
+  ProgressLine progress(!o.quiet);
   const auto t0 = std::chrono::steady_clock::now();
-  auto last_print = t0;
   render.begin(sim, out_dir);
   while (sim.step()) {
     render.afterStep(sim);
-    const auto now = std::chrono::steady_clock::now();
-    if (progress && now - last_print > std::chrono::milliseconds(200)) {
-      last_print = now;
+    if (progress.due()) {
       const IterationMetrics& m = sim.history().back();
       std::fprintf(stderr, "\riteration %6d  explored %6.2f %%  frontier cells %6d", m.iteration,
                    100.0 * m.explored_fraction, m.frontier_cells);
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (progress) std::fprintf(stderr, "\r%70s\r", "");
+  progress.clear();
   io::writeRunOutputs(out_dir, sim, {scenario.map_path, wall});
   const std::string pictures = render.finish(sim);
   if (!o.quiet) {

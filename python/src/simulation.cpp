@@ -81,7 +81,7 @@ PySimulation makeSim(const py::object& scenario, const py::object& map, const py
   dc::TruthMap truth;
   if (given) {
     dc::io::checkRunMemory(given->map.geometry, c, *strategy.value(), budget, 1, s.map_path.string(),
-                           "memory_limit=", given->map.freeCellCount() * given->map.geometry.cellArea());
+                           "memory_limit=", given->map.freeArea());
     truth = given->map;
   } else {
     truth = dc::io::loadMapWithinBudget(s.map_path, c, *strategy.value(), budget, "memory_limit=");

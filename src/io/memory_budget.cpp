@@ -96,12 +96,6 @@ void checkRunMemory(const GridGeometry& geometry, const SimConfig& config, const
                              " or use a smaller map");
 }
 
-namespace {
-
-double freeArea(const TruthMap& map) { return map.freeCellCount() * map.geometry.cellArea(); }
-
-}  // namespace
-
 GridGeometry declaredGeometry(std::int64_t width, std::int64_t height) {
   // Resolution 1 km: every sensing disk is a few cells, the smallest change list there is.
   return GridGeometry{static_cast<int>(width), static_cast<int>(height), 1000.0, {0.0, 0.0}};
@@ -113,7 +107,7 @@ TruthMap loadMapWithinBudget(const std::filesystem::path& path, const SimConfig&
   TruthMap map = loadMap(path, [&](std::int64_t w, std::int64_t h) {
     checkRunMemory(declaredGeometry(w, h), config, strategy, budget, 1, name, flag, 0.0);
   });
-  checkRunMemory(map.geometry, config, strategy, budget, 1, name, flag, freeArea(map));
+  checkRunMemory(map.geometry, config, strategy, budget, 1, name, flag, map.freeArea());
   return map;
 }
 
@@ -145,7 +139,7 @@ std::vector<TruthMap> loadSweepMapsWithinBudget(const Sweep& sweep, std::span<co
     maps.push_back(loadMap(sweep.map_paths[i], [&](std::int64_t w, std::int64_t h) {
       check(i, declaredGeometry(w, h), name, 0.0);
     }));
-    check(i, maps.back().geometry, name, freeArea(maps.back()));
+    check(i, maps.back().geometry, name, maps.back().freeArea());
   }
   return maps;
 }

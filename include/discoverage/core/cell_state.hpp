@@ -33,6 +33,8 @@ struct TruthMap {
     for (Truth t : cells) n += (t == Truth::Free);
     return n;
   }
+  /// Area of the free cells [m²].
+  double freeArea() const { return freeCellCount() * geometry.cellArea(); }
 };
 
 }  // namespace dc

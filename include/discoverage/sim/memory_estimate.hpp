@@ -40,7 +40,7 @@ struct MemoryEstimate {
 /// (TeamKnowledge::estimateMemoryBytes), and the recorded history up to the iteration cap
 /// (effectiveIterationCap). The automatic cap grows with the explorable area, which is known
 /// only once the run is made: `explorable_bound_m2` [m²] bounds it from above, e.g. the map's free
-/// area (TruthMap::freeCellCount() · cellArea()); < 0 (the default) takes the whole map's area.
+/// area (TruthMap::freeArea()); < 0 (the default) takes the whole map's area.
 /// Frontier-sized lists are counted for up to a
 /// sixteenth of the cells being frontier at once. The robot count is config.starts.size(), or
 /// config.robot_count when no starts are given. Not counted: the map file and decoded image while

@@ -29,7 +29,7 @@ class Simulation;
 /// What `discoverage bench` measures.
 struct BenchOptions {
   int repeat = 1;      ///< complete runs, > 0
-  int iterations = 0;  ///< iteration cap per run; 0 = the configuration's max_iterations
+  int iterations = 0;  ///< iteration cap per run; 0 = the configuration's (effectiveIterationCap)
   /// Called after every timed step with the 0-based run index and the simulation, outside the
   /// step's timing (not outside the run's), e.g. for a progress line. Empty: not called.
   std::function<void(int run, const Simulation& sim)> after_step;
