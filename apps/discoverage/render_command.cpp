@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "discoverage/explore/discoverage_endgame_strategy.hpp"
 #include "discoverage/explore/discoverage_strategy.hpp"
 #include "discoverage/explore/registry.hpp"
 #include "discoverage/io/atomic_file.hpp"
@@ -26,6 +27,21 @@ namespace dc::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// "the objective decides" and so on: what steered the variant's robot in this view.
+std::string endgameRuleText(DisCoverageEndgameStrategy& strategy, const TeamView& view, int robot) {
+  using Rule = DisCoverageEndgameStrategy::Rule;
+  int nearest = -1;
+  double largest = 0.0;
+  switch (strategy.classify(view, robot, nearest, largest)) {
+    case Rule::Objective: return "the objective decides";
+    case Rule::Collect: return "it collects the remnant of its nearest frontier cell";
+    case Rule::Handover: return "it hands over to its nearest frontier cell";
+    case Rule::None:
+    case Rule::Undecided: break;  // not with frontier cells on the complete field
+  }
+  return "";
+}
 
 constexpr int kMaxAutoFrames = 300;
 // Frames of at most 800 px, at least 1 px per cell.
@@ -261,20 +277,34 @@ int executeRender(const RenderOptions& o) {
   if (o.objective) {
     Result<std::unique_ptr<Strategy>> built = makeStrategy(run.config.strategy, run.config.strategy_parameters);
     if (!built) throw io::InputError("--objective", built.error().message);
-    auto* dis = dynamic_cast<DisCoverageStrategy*>(built.value().get());
-    if (!dis) throw io::InputError("--objective", "the run's strategy '" + run.config.strategy + "' is not discoverage");
+    Strategy& strategy = *built.value();
+    auto* endgame = dynamic_cast<DisCoverageEndgameStrategy*>(&strategy);
+    const auto* paper = endgame ? &endgame->objective() : dynamic_cast<const DisCoverageStrategy*>(&strategy);
+    if (!paper)
+      throw io::InputError("--objective", "the run's strategy '" + run.config.strategy +
+                                              "' has no heading objective; it is drawn for discoverage and "
+                                              "discoverage-endgame runs");
     std::vector<HeadingTerm> terms;
     const TeamView view = state.view();
-    dis->objectiveTerms(view, o.robot, terms);
+    const double sigma = paper->objectiveTerms(view, o.robot, terms);
     if (terms.empty()) throw io::InputError("--objective", "robot " + std::to_string(o.robot) +
                                                                " has no frontier cells at iteration " +
                                                                std::to_string(state.iteration));
     std::vector<Decision> decisions(n);
-    dis->decide(view, decisions);
-    const std::string title = "DisCoverage objective, robot " + std::to_string(o.robot) + ", iteration " +
-                              std::to_string(state.iteration);
+    strategy.decide(view, decisions);
+    char sigma_text[32];
+    std::snprintf(sigma_text, sizeof sigma_text, "σ = %.3g m", sigma);
+    std::string title = std::string(endgame ? "discoverage-endgame" : "DisCoverage") + " objective, robot " +
+                        std::to_string(o.robot) + ", iteration " + std::to_string(state.iteration) + ", " +
+                        sigma_text;
+    // The variant steers by the objective or by one of its rules; the marker is where it steered.
+    const std::string rule = endgame ? endgameRuleText(*endgame, view, o.robot) : "";
+    if (!rule.empty()) title += ": " + rule;
+    if (!o.quiet)
+      std::printf("robot %d after iteration %d: %s%s%s, heading %.4f rad\n", o.robot, state.iteration, sigma_text,
+                  rule.empty() ? "" : ", ", rule.c_str(), decisions[o.robot].heading);
     writeImage(out / ("objective" + tag + "." + ext),
-               render::renderLinePlot(render::objectivePlot(terms, dis->theta(), decisions[o.robot].heading, title), format));
+               render::renderLinePlot(render::objectivePlot(terms, paper->theta(), decisions[o.robot].heading, title), format));
     wrote += ", objective" + tag + "." + ext;
   }
   if (o.star) {
@@ -315,7 +345,8 @@ std::function<int()> addRenderCommand(CLI::App& app) {
       ->check(nonNegativeWhole());
   cmd->add_flag("--objective", o->objective,
                 "Also write objective_iterNNNNNN_robotR.<format>: DisCoverage's H*(delta) of --robot at that "
-                "iteration, with the heading it chose (discoverage runs only)");
+                "iteration, with the heading it chose (discoverage runs; for discoverage-endgame runs the objective on its "
+                "distance scale, the heading it steered and which rule chose it)");
   cmd->add_flag("--star", o->star,
                 "Also write star_iterNNNNNN_robotR.<format>: --robot's frontier cells, their geodesic paths and "
                 "their star-shaped transforms q* = T_p(q)");

@@ -27,6 +27,7 @@
 #include <span>
 
 #include "commands.hpp"
+#include "discoverage/explore/discoverage_endgame_strategy.hpp"
 #include "discoverage/explore/discoverage_strategy.hpp"
 #include "discoverage/io/atomic_file.hpp"
 #include "discoverage/io/errors.hpp"
@@ -261,6 +262,7 @@ void MainWindow::buildDocks() {
   auto* layout = new QVBoxLayout(charts);
   progress_chart_ = new QLabel(charts);
   objective_chart_ = new QLabel(charts);
+  objective_chart_->setObjectName("objective");
   robot_info_ = new QLabel(charts);
   robot_info_->setWordWrap(true);
   layout->addWidget(progress_chart_);
@@ -528,13 +530,16 @@ void MainWindow::updateCharts() {
                         "current position)")
                          .arg(sim->decisions()[sel].heading, 0, 'f', 3)
                    : QString()));
-  const auto* dis = dynamic_cast<const DisCoverageStrategy*>(&sim->strategy());
+  // discoverage-endgame steers by the same objective on its own distance scale (or by a rule).
+  const auto* endgame = dynamic_cast<const DisCoverageEndgameStrategy*>(&sim->strategy());
+  const auto* dis = endgame ? &endgame->objective() : dynamic_cast<const DisCoverageStrategy*>(&sim->strategy());
   std::vector<HeadingTerm> terms;
   if (dis) dis->objectiveTerms(view, selected_, terms);
   if (terms.empty()) {
     objective_chart_->setText(
         dis ? tr("No frontier cells: no objective.")
-            : tr("The objective H(δ) is DisCoverage's; this strategy has none."));
+            : tr("The objective H(δ) is that of discoverage and discoverage-endgame; this strategy has "
+                 "none."));
     return;
   }
   const double chosen = sim->decisions()[sel].heading;

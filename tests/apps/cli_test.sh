@@ -83,6 +83,18 @@ check "render redraws the same progress" cmp -s "$tmp/r/progress.png" "$tmp/rr/p
 check "render svg" bash -c "'$bin' render '$tmp/r' --format svg --out '$tmp/rs' -q && grep -q '<svg' '$tmp/rs/map.svg' && grep -q '<svg' '$tmp/rs/progress.svg'"
 check "render pdf" bash -c "'$bin' render '$tmp/r' --format pdf --out '$tmp/rp' -q && head -c 4 '$tmp/rp/map.pdf' | grep -q '%PDF'"
 check "render objective and star" bash -c "'$bin' render '$tmp/r' --iteration 5 --objective --star --robot 1 --out '$tmp/ro' -q && test -s '$tmp/ro/objective_iter000005_robot1.png' && test -s '$tmp/ro/star_iter000005_robot1.png'"
+check "discoverage-endgame run" "$bin" run --map "$map" --strategy discoverage-endgame --range 0.4 --start "0.55,0.25;2.55,0.95" --out "$tmp/eg" -q
+# The replayed decision is the run's: the heading printed after iteration K is the one recorded at K + 1.
+for k in 10 20; do
+  check "render --objective of discoverage-endgame after iteration $k names its rule and the run's heading" bash -c "
+    line=\$('$bin' render '$tmp/eg' --iteration $k --objective --robot 1 --out '$tmp/ego' | head -1)
+    echo \"\$line\" | grep -Eq '^robot 1 after iteration $k: σ = [0-9.e-]+ m, (the objective decides|it collects the remnant of its nearest frontier cell|it hands over to its nearest frontier cell), heading -?[0-9.]+ rad$' &&
+    test -s '$tmp/ego/objective_iter0000${k}_robot1.png' &&
+    want=\$(awk -F, '\$1 == $((k + 1)) && \$2 == 1 { printf \"%.4f\", \$5 }' '$tmp/eg/trajectories.csv') &&
+    test \"\${line##*heading }\" = \"\$want rad\""
+done
+check "mindist run" "$bin" run --map "$map" --strategy mindist --range 0.4 --start "0.55,0.25" --max-iterations 5 --out "$tmp/md" -q
+check "render --objective refuses a run without a heading objective" expect_exit 2 "^discoverage: error: --objective: the run's strategy 'mindist' has no heading objective; it is drawn for discoverage and discoverage-endgame runs$" render "$tmp/md" --objective --out "$tmp/e"
 check "render a limited run's own map, links and heard positions" bash -c "'$bin' render '$tmp/comm' --iteration 10 --own-map 1 --links --heard --out '$tmp/rc' -q && test -s '$tmp/rc/map.png' && '$bin' render '$tmp/comm' --iteration 10 --out '$tmp/rcu' -q && ! cmp -s '$tmp/rc/map.png' '$tmp/rcu/map.png'"
 check "render --links alone draws on the union" bash -c "'$bin' render '$tmp/comm' --iteration 10 --links --out '$tmp/rcl' -q && test -s '$tmp/rcl/map.png'"
 for flag in "--own-map 0" --links --heard; do

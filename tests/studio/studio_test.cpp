@@ -2,6 +2,7 @@
 // equality of the studio's runs with the library's and with `discoverage run`, bad input, every
 // layer on a stepped state, and the headless screenshot. Run off screen (QT_QPA_PLATFORM=offscreen,
 // set by ctest).
+#include <QLabel>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "commands.hpp"
@@ -461,6 +463,28 @@ class StudioTest : public QObject {
     window.setLayer(Layer::StarTransform, true);
     QVERIFY(countPixels(window.currentFrame().image, render::toHex(render::robotColour(1))) >
             plain);
+  }
+
+  // The chart of the selected robot's objective H(δ): discoverage and discoverage-endgame (on its
+  // own distance scale) have one, MinDist has none and the chart says so.
+  void objectiveChartOfTheSelectedRobot() {
+    MainWindow window;
+    window.setErrorHandler([](const QString& m) { QFAIL(qPrintable(m)); });
+    QVERIFY(window.openPath(q(kOffice)));
+    Document& doc = window.document();
+    auto* chart = window.findChild<QLabel*>("objective");
+    QVERIFY(chart != nullptr);
+    for (const char* name : {"discoverage", "discoverage-endgame", "mindist"}) {
+      doc.setKey("strategy", name);
+      doc.reset();  // an edit after steps waits for a reset
+      QCOMPARE(doc.step(5), 5);
+      window.selectRobot(-1);
+      QVERIFY(chart->pixmap().isNull());
+      window.selectRobot(0);
+      const bool has_objective = std::string_view(name) != "mindist";
+      QCOMPARE(!chart->pixmap().isNull(), has_objective);
+      QCOMPARE(chart->text().contains("this strategy has none"), !has_objective);
+    }
   }
 
   // The mouse tools of the window: a brush stroke and a placed robot are undoable commands, a

@@ -153,6 +153,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
   /// [m] of its largest cluster of weighted frontier cells, or of all its frontier cells in the
   /// field with whole_frontier (0 when none).
   Rule classify(const TeamView& view, int robot, int& nearest, double& largest_cluster);
+  /// The DisCoverage objective on the variant's distance scale (sigma_scale and the paper's
+  /// tunables as given): its objectiveTerms() are the terms the Objective rule maximises.
+  const DisCoverageStrategy& objective() const { return paper_; }
 
  private:
   // The cells clustered, ascending: the terms' cells, or all of the robot's with whole_frontier.
