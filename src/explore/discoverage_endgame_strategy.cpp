@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 #include "discoverage/explore/frontier_targets.hpp"
 #include "discoverage/explore/mindist_strategy.hpp"
@@ -49,6 +50,7 @@ int findRoot(std::vector<int>& parent, int k) {
 DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
     : paper_(paperValues(v)),
       whole_frontier_(v.at(13) != 0.0),
+      judge_range_(v.at(14)),
       remnant_length_(v.at(5)),
       collect_range_(v.at(6)),
       handover_(v.at(7) != 0.0),
@@ -141,12 +143,16 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   sigma_ = paper_.objectiveTerms(view, robot, terms_, &terms_cells_);
   if (terms_.empty()) return Rule::None;
   choice_ = paper_.chooseHeading(terms_, view.headings[static_cast<std::size_t>(robot)]);
-  if (whole_frontier_) {
+  if (whole_frontier_ || judge_range_ > 0.0) {
     // The partition keeps each robot's cells ascending, so this list is too, and the terms are a
     // subset of it.
     cluster_cells_.clear();
-    for (int q : view.frontiers.of(robot))
-      if (!view.isOwnCell(robot, q)) cluster_cells_.push_back(q);
+    const double within = whole_frontier_ ? std::numeric_limits<double>::infinity() : judge_range_ * view.sensor_range;
+    for (int q : view.frontiers.of(robot)) {
+      if (view.isOwnCell(robot, q)) continue;
+      if (view.field.distance[q] <= within || std::binary_search(terms_cells_.begin(), terms_cells_.end(), q))
+        cluster_cells_.push_back(q);
+    }
     term_pos_.resize(terms_cells_.size());
     for (std::size_t k = 0, j = 0; k < terms_cells_.size(); ++k) {
       while (cluster_cells_[j] != terms_cells_[k]) ++j;

@@ -262,7 +262,7 @@ TEST(DisCoverageEndgame, TheWholeFrontierKeepsTheHandoverForTheEnd) {
   const FieldDemand demand = whole.fieldDemand(scene.geo, 1);
   ASSERT_GT(demand.factor, 0.0);
   Scene bounded = scene;
-  bounded.compute({scene.belief.frontierCells(), demand.factor, demand.margin});
+  bounded.computeBounded(demand);
   ASSERT_FALSE(bounded.field.complete);
   EXPECT_EQ(local.classify(bounded.view(), 0, nearest, largest), Rule::Handover);
   EXPECT_EQ(whole.classify(bounded.view(), 0, nearest, largest), Rule::Undecided);
@@ -270,6 +270,52 @@ TEST(DisCoverageEndgame, TheWholeFrontierKeepsTheHandoverForTheEnd) {
   EXPECT_FALSE(whole.boundedFieldSufficed());
   EXPECT_EQ(decide(whole, scene)[0].heading, decide(*paper, scene)[0].heading);
   EXPECT_TRUE(whole.boundedFieldSufficed());
+}
+
+// The hand-over's view does not shrink with the nearest frontier distance: a wall gap one cell
+// north of the robot puts d_0 at 1 m, so on the variant's scale (sigma 0.5 m) the objective weighs
+// nothing beyond about 3 m, and the room's frontier 5-6 m east, not a remnant (its unknown cells
+// lie in the open), is not among the weighed cells. judge_range 1 (r = 6 m) judges it too: no
+// hand-over; judge_range 0 sees only the gap and hands over. The bounded field, which ends in the
+// corridor west, decides the same.
+TEST(DisCoverageEndgame, JudgesTheFrontierWithinASensingRadiusNotOnlyWhatTheObjectiveWeighs) {
+  Scene scene({
+      "################################",
+      "#########################....???",
+      "#######################?#....???",
+      "#......................R.....???",
+      "#########################....???",
+      "#########################....???",
+      "################################",
+  });
+  scene.sensor_range = 6.0;
+  const ParameterOverrides handover_only{{"sigma_scale", 0.5}, {"collect_range", 0.0}};
+  ParameterOverrides weighed_only = handover_only;
+  weighed_only.push_back({"judge_range", 0.0});
+  auto judged = makeEndgame(handover_only);  // judge_range 1, the default
+  auto weighed = makeEndgame(weighed_only);
+  int nearest = -1;
+  double largest = 0.0;
+  EXPECT_EQ(weighed.classify(scene.view(), 0, nearest, largest), Rule::Handover);
+  EXPECT_EQ(scene.geo.cellOf(nearest).y, 3);  // beside the gap, in the robot's row
+  EXPECT_DOUBLE_EQ(largest, 1.0);
+  EXPECT_EQ(judged.classify(scene.view(), 0, nearest, largest), Rule::Objective);
+  EXPECT_DOUBLE_EQ(largest, 5.0);  // the room's frontier column
+  auto paper = make("discoverage", {{"sigma_scale", 0.5}});
+  EXPECT_EQ(decide(judged, scene)[0].heading, decide(*paper, scene)[0].heading);
+  // Within 3 m (judge_range 0.5) the room is out of reach again.
+  ParameterOverrides half = handover_only;
+  half.push_back({"judge_range", 0.5});
+  EXPECT_EQ(makeEndgame(half).classify(scene.view(), 0, nearest, largest), Rule::Handover);
+
+  const FieldDemand demand = judged.fieldDemand(scene.geo, 1);
+  EXPECT_DOUBLE_EQ(demand.margin_ranges, 1.0);
+  Scene bounded = scene;
+  bounded.computeBounded(demand);
+  ASSERT_FALSE(bounded.field.complete);
+  EXPECT_EQ(judged.classify(bounded.view(), 0, nearest, largest), Rule::Objective);
+  EXPECT_EQ(decide(judged, bounded)[0].heading, decide(judged, scene)[0].heading);
+  EXPECT_TRUE(judged.boundedFieldSufficed());
 }
 
 // With whole_frontier a bounded field settles a rule only when its part of the frontier does:
@@ -289,7 +335,7 @@ TEST(DisCoverageEndgame, ALongClusterNearTheRobotSettlesTheWholeFrontier) {
   auto whole = makeEndgame({{"whole_frontier", 1.0}, {"remnant_length", 0.5}});
   const FieldDemand demand = whole.fieldDemand(scene.geo, 1);
   Scene bounded = scene;
-  bounded.compute({scene.belief.frontierCells(), demand.factor, demand.margin});
+  bounded.computeBounded(demand);
   ASSERT_FALSE(bounded.field.complete);
   int nearest = -1;
   double largest = 0.0;

@@ -37,6 +37,13 @@ struct Scene {
     const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows[0].size());
     geo = GridGeometry{w, h, 1.0, {0.0, 0.0}};
     belief = BeliefMap(geo, 0.0);
+    for (int r = 0; r < h; ++r) {
+      if (static_cast<int>(rows[static_cast<std::size_t>(r)].size()) != w) {
+        ADD_FAILURE() << "scene row " << r << " has " << rows[static_cast<std::size_t>(r)].size()
+                      << " cells, the first row " << w;
+        return;
+      }
+    }
     for (int r = 0; r < h; ++r)
       for (int x = 0; x < w; ++x) {
         const int i = geo.index({x, h - 1 - r});
@@ -56,6 +63,10 @@ struct Scene {
     computeGeodesicField(traversable, geo, robots, DistanceMode::Octile, field, gs, stop);
     computeDirectionField(blocking, geo, robots, field, dirs, ds);
     partitionFrontiers(belief.frontierCells(), field.owner, static_cast<int>(robots.size()), part);
+  }
+  /// The bounded fields a strategy's demand gives, as the simulator's team planner bounds them.
+  void computeBounded(const FieldDemand& demand) {
+    compute({belief.frontierCells(), demand.factor, demand.margin + demand.margin_ranges * sensor_range});
   }
   TeamView view() const {
     return TeamView{geo, belief, traversable, blocking, field, dirs, part, robots, headings, 0.5,
@@ -85,6 +96,7 @@ inline Scene randomSensedScene(unsigned map_seed, std::mt19937& rng, int robots,
   for (int i = 0; i < mask.size(); ++i) truth.cells[i] = mask[i] ? Truth::Obstacle : Truth::Free;
   const Grid<std::uint8_t> truth_blocking = blockingMask(truth);
   Scene scene;
+  scene.sensor_range = range;
   scene.geo = truth.geometry;
   scene.belief = BeliefMap(truth.geometry, 0.0);
   SensorScratch ss;

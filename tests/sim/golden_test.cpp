@@ -381,7 +381,7 @@ TEST(Golden, WrapAngleFastPathsMatchFmod) {
 // Bounded computation is exact given the strategy's tunables: whole runs (exploration, the
 // fallback once frontiers run out, noise) are the same bit for bit with complete fields.
 TEST(Golden, BoundedFieldsChangeNoRun) {
-  for (const char* strategy : {"discoverage", "mindist"}) {
+  for (const char* strategy : {"discoverage", "mindist", "discoverage-endgame"}) {
     SimConfig c;
     c.strategy = strategy;
     c.sensor_range = 0.4;

@@ -13,8 +13,9 @@
 // Burgard, Moors, Stachniss, Schneider (IEEE T-RO 2005); here it only decides when to hand over.
 //
 // Rule, per robot i, over its DisCoverage terms (its frontier cells but its own cell, with distance
-// weight >= weight_cutoff, exactly the set the paper objective sums):
-//  * The terms' cells are grouped into clusters (8-connected frontier cells). A cluster is a remnant
+// weight >= weight_cutoff, exactly the set the paper objective sums) and its frontier cells within
+// geodesic distance judge_range * r (below):
+//  * These cells are grouped into clusters (8-connected frontier cells). A cluster is a remnant
 //    when its length, cells x resolution, is at most remnant_length * r (r the sensing radius): a
 //    piece that short is cleared by one look from near it, while the frontier of an open unknown
 //    area is an arc of about pi r or longer; and when it lies beside a gap in a seen wall: of the
@@ -55,31 +56,34 @@
 //    On the survey of docs/endgame.md this, not the two rules, took most groups to MinDist's 100 %;
 //    the price is 99 % later than DisCoverage in some houses, whose large rooms DisCoverage's
 //    mass-first order sees sooner.
-//  * Which clusters: by default those of the terms, the cells the objective weighs. On the shorter
-//    scale these reach about 3 d_0 (weight_cutoff), so "every cluster is a remnant" can hold while
-//    the robot stands among the gaps of a mine drift with the open frontier beyond that reach; the
-//    hand-over then takes the nearest-first order in the middle of the run. With whole_frontier 1
-//    both rules judge the clusters of all of the robot's frontier cells (its Voronoi cell; a piece
-//    is then its whole length, not the part within reach): the hand-over waits until what the
-//    robot has left is remnants. On the survey of docs/endgame.md it is faster with one robot in
-//    the building-scale willow_garage and in the mine, slower in some houses; it is not the
-//    default (docs/endgame.md, Design iterations).
+//  * Which clusters: those of the cells the objective weighs, and of the robot's frontier cells
+//    within geodesic distance judge_range * r (default 1 r: what one look around it covers). The
+//    weighed cells alone reach about 3 d_0 on the shorter scale (weight_cutoff), which shrinks
+//    with d_0: beside a stepped wall or among the gaps of a mine drift the nearest frontier cell
+//    is a cell or two away, "every cluster is a remnant" then holds for the few cells near the
+//    robot while the open frontier lies a few metres on, and the hand-over took the nearest-first
+//    order in the middle of the run (judge_range 0, the rule until 2026-12-25; docs/endgame.md).
+//    A cluster is judged by its part within that reach. With whole_frontier 1 both rules judge
+//    the clusters of all of the robot's frontier cells (its Voronoi cell; a piece is then its
+//    whole length): the hand-over waits until what the robot has left is remnants; on the survey
+//    it meets the goals about as judge_range 1 does and needs the complete field far more often
+//    (docs/endgame.md, Design iterations).
 // remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
 // decides exactly as `discoverage` with the same sigma_scale; wall_gap = 0 judges remnants by
 // length alone.
 //
-// Bounded computation: it asks for the same field as DisCoverage (fieldDemand) and reads only cells
-// with weight >= weight_cutoff, which that field always reaches, so its decisions on the bounded
-// field equal those on the complete one. With a cutoff (and whole_frontier 0), clusters are those
-// of the weighted cells: a cluster so far away that its cells weigh below the cutoff is not seen,
-// as it is not by the objective. With whole_frontier the bounded field holds only part of the
+// Bounded computation: it asks for DisCoverage's field plus judge_range * r (fieldDemand, margin
+// in sensing radii) and reads only cells with weight >= weight_cutoff or within that distance,
+// which that field always reaches, so its decisions on the bounded field equal those on the
+// complete one. With a cutoff (and whole_frontier 0), a cluster so far away that its cells weigh
+// below the cutoff and lie beyond judge_range is not seen, as it is not by the objective. With whole_frontier the bounded field holds only part of the
 // robot's frontier. That part often settles both rules: a cluster in it longer than a remnant is
 // longer in the whole frontier, and a cluster none of whose cells borders an unreached frontier
 // cell is whole. When it does not (every cluster in it may be a remnant, or the nearest cell's
 // cluster may be one and runs on beyond the field), classify() says Rule::Undecided and
 // boundedFieldSufficed() is false: the simulator computes the complete field and asks again, so
-// the decisions are those on the complete field. Cost per robot and iteration: O(n log n) for its
-// n weighted frontier cells (all of its frontier cells in the field with whole_frontier) on top
+// the decisions are those on the complete field. Cost per robot and iteration: O(n log n) for the
+// n frontier cells it judges and the robot's frontier cells in the field, on top
 // of DisCoverage's (the wall-gap count reads 81 belief cells per frontier cell); no per-cell
 // buffers.
 
@@ -96,7 +100,7 @@ namespace dc {
 
 class DisCoverageEndgameStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 14> kParameters{{
+  static constexpr std::array<ParameterSpec, 15> kParameters{{
       DisCoverageStrategy::kParameters[0],  // theta
       DisCoverageStrategy::kParameters[1],  // sigma
       DisCoverageStrategy::kParameters[2],  // follow_local_optimum
@@ -132,6 +136,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
       {"whole_frontier", 0.0, 0.0, 1.0, "bool",
        "1 = both rules judge the clusters of all of the robot's frontier cells (a complete field "
        "whenever a bounded one does not settle them), 0 = only of those its objective weighs"},
+      {"judge_range", 1.0, 0.0, 100.0, "-",
+       "both rules judge the clusters of the robot's frontier cells that its objective weighs and "
+       "of those within this geodesic distance, in sensing radii; 0 = only the weighed ones"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);
@@ -140,7 +147,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
   ParameterValues parameterValues() const override { return values_; }
   void decide(const TeamView& view, std::span<Decision> decisions) override;
   FieldDemand fieldDemand(const GridGeometry& geometry, int robot_count) const override {
-    return paper_.fieldDemand(geometry, robot_count);
+    FieldDemand demand = paper_.fieldDemand(geometry, robot_count);
+    if (demand.factor > 0.0) demand.margin_ranges = judge_range_;
+    return demand;
   }
   bool boundedFieldSufficed() const override { return !undecided_; }
 
@@ -150,21 +159,23 @@ class DisCoverageEndgameStrategy final : public Strategy {
   enum class Rule : std::uint8_t { None, Objective, Collect, Handover, Undecided };
   /// The rule that decides robot i in this view (None: no terms, the coverage fallback decides).
   /// `nearest` receives its nearest frontier cell (-1 when none) and `largest_cluster` the length
-  /// [m] of its largest cluster of weighted frontier cells, or of all its frontier cells in the
-  /// field with whole_frontier (0 when none).
+  /// [m] of its largest cluster of the cells the rules judge: its weighted frontier cells and
+  /// those within judge_range, or all its frontier cells in the field with whole_frontier (0 when
+  /// none).
   Rule classify(const TeamView& view, int robot, int& nearest, double& largest_cluster);
   /// The DisCoverage objective on the variant's distance scale (sigma_scale and the paper's
   /// tunables as given): its objectiveTerms() are the terms the Objective rule maximises.
   const DisCoverageStrategy& objective() const { return paper_; }
 
  private:
-  // The cells clustered, ascending: the terms' cells, or all of the robot's with whole_frontier.
+  // The cells clustered, ascending: the terms' cells and those within judge_range, or all of the
+  // robot's with whole_frontier (only the terms' with neither).
   const std::vector<int>& clustered() const {
-    return whole_frontier_ ? cluster_cells_ : terms_cells_;
+    return whole_frontier_ || judge_range_ > 0.0 ? cluster_cells_ : terms_cells_;
   }
   // Position in clustered() of the term at position k of terms_cells_.
   int clusterPosition(std::size_t k) const {
-    return whole_frontier_ ? term_pos_[k] : static_cast<int>(k);
+    return whole_frontier_ || judge_range_ > 0.0 ? term_pos_[k] : static_cast<int>(k);
   }
   // Cells per 8-connected cluster of clustered(): fills parent_ and cluster_size_.
   void clusterCells(const GridGeometry& geometry);
@@ -182,6 +193,7 @@ class DisCoverageEndgameStrategy final : public Strategy {
 
   DisCoverageStrategy paper_;
   bool whole_frontier_;
+  double judge_range_;
   double remnant_length_;
   double collect_range_;
   bool handover_;

@@ -111,9 +111,11 @@ using ParameterValues = std::vector<double>;
 struct FieldDemand {
   /// 0: the complete field. Otherwise the simulator may end the search once, for every robot i,
   /// its nearest frontier cell (not the cell it stands in) at distance d_i and every cell within
-  /// factor * d_i + margin are settled; cells beyond are then unreached (no owner) in the view.
-  double factor = 0.0;  ///< [-], 0 or >= 1
-  double margin = 0.0;  ///< [m], >= 0
+  /// factor * d_i + margin + margin_ranges * r (r the sensing radius, TeamView::sensor_range) are
+  /// settled; cells beyond are then unreached (no owner) in the view.
+  double factor = 0.0;         ///< [-], 0 or >= 1
+  double margin = 0.0;         ///< [m], >= 0
+  double margin_ranges = 0.0;  ///< [sensing radii], >= 0
 };
 
 class Strategy {
