@@ -147,11 +147,12 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
     // The partition keeps each robot's cells ascending, so this list is too, and the terms are a
     // subset of it.
     cluster_cells_.clear();
-    const double within = whole_frontier_ ? std::numeric_limits<double>::infinity() : judge_range_ * view.sensor_range;
+    const double within = whole_frontier_ ? std::numeric_limits<double>::infinity()
+                                          : judge_range_ * view.sensor_range;
     for (int q : view.frontiers.of(robot)) {
       if (view.isOwnCell(robot, q)) continue;
-      if (view.field.distance[q] <= within || std::binary_search(terms_cells_.begin(), terms_cells_.end(), q))
-        cluster_cells_.push_back(q);
+      const bool weighed = std::binary_search(terms_cells_.begin(), terms_cells_.end(), q);
+      if (weighed || view.field.distance[q] <= within) cluster_cells_.push_back(q);
     }
     term_pos_.resize(terms_cells_.size());
     for (std::size_t k = 0, j = 0; k < terms_cells_.size(); ++k) {

@@ -76,16 +76,16 @@
 // in sensing radii) and reads only cells with weight >= weight_cutoff or within that distance,
 // which that field always reaches, so its decisions on the bounded field equal those on the
 // complete one. With a cutoff (and whole_frontier 0), a cluster so far away that its cells weigh
-// below the cutoff and lie beyond judge_range is not seen, as it is not by the objective. With whole_frontier the bounded field holds only part of the
-// robot's frontier. That part often settles both rules: a cluster in it longer than a remnant is
-// longer in the whole frontier, and a cluster none of whose cells borders an unreached frontier
-// cell is whole. When it does not (every cluster in it may be a remnant, or the nearest cell's
-// cluster may be one and runs on beyond the field), classify() says Rule::Undecided and
-// boundedFieldSufficed() is false: the simulator computes the complete field and asks again, so
-// the decisions are those on the complete field. Cost per robot and iteration: O(n log n) for the
-// n frontier cells it judges and the robot's frontier cells in the field, on top
-// of DisCoverage's (the wall-gap count reads 81 belief cells per frontier cell); no per-cell
-// buffers.
+// below the cutoff and lie beyond judge_range is not seen, as it is not by the objective. With
+// whole_frontier the bounded field holds only part of the robot's frontier. That part often
+// settles both rules: a cluster in it longer than a remnant is longer in the whole frontier, and
+// a cluster none of whose cells borders an unreached frontier cell is whole. When it does not
+// (every cluster in it may be a remnant, or the nearest cell's cluster may be one and runs on
+// beyond the field), classify() says Rule::Undecided and boundedFieldSufficed() is false: the
+// simulator computes the complete field and asks again, so the decisions are those on the
+// complete field. Cost per robot and iteration: O(n log n) for the n frontier cells it judges
+// and the robot's frontier cells in the field, on top of DisCoverage's (the wall-gap count reads
+// 81 belief cells per frontier cell); no per-cell buffers.
 
 #include <array>
 #include <cstdint>
