@@ -29,6 +29,13 @@ DisCoverageEndgameStrategy makeEndgame(ParameterOverrides o) {
 
 double angleGap(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi)); }
 
+// The scene with the bounded fields that `s` asks for.
+Scene boundedBy(const Strategy& s, const Scene& scene) {
+  Scene bounded = scene;
+  bounded.computeBounded(s.fieldDemand(scene.geo, static_cast<int>(scene.robots.size())));
+  return bounded;
+}
+
 // A single-cell remnant 2 m west in a dead end; the open unknown area 3 m east (sensing radius 3 m:
 // remnants are clusters up to 3 m long). The paper
 // objective heads for the mass east and would come back for the remnant later; the variant takes
@@ -259,10 +266,8 @@ TEST(DisCoverageEndgame, TheWholeFrontierKeepsTheHandoverForTheEnd) {
   // The field the objective needs ends before the room: there the gap is all of the frontier
   // the default sees, and it hands over as before; the whole frontier is not settled by it, and
   // the strategy says so until it has the complete field.
-  const FieldDemand demand = whole.fieldDemand(scene.geo, 1);
-  ASSERT_GT(demand.factor, 0.0);
-  Scene bounded = scene;
-  bounded.computeBounded(demand);
+  ASSERT_GT(whole.fieldDemand(scene.geo, 1).factor, 0.0);
+  const Scene bounded = boundedBy(whole, scene);
   ASSERT_FALSE(bounded.field.complete);
   EXPECT_EQ(local.classify(bounded.view(), 0, nearest, largest), Rule::Handover);
   EXPECT_EQ(whole.classify(bounded.view(), 0, nearest, largest), Rule::Undecided);
@@ -308,10 +313,8 @@ TEST(DisCoverageEndgame, JudgesTheFrontierWithinASensingRadiusNotOnlyWhatTheObje
   half.push_back({"judge_range", 0.5});
   EXPECT_EQ(makeEndgame(half).classify(scene.view(), 0, nearest, largest), Rule::Handover);
 
-  const FieldDemand demand = judged.fieldDemand(scene.geo, 1);
-  EXPECT_DOUBLE_EQ(demand.margin_ranges, 1.0);
-  Scene bounded = scene;
-  bounded.computeBounded(demand);
+  EXPECT_DOUBLE_EQ(judged.fieldDemand(scene.geo, 1).margin_ranges, 1.0);
+  const Scene bounded = boundedBy(judged, scene);
   ASSERT_FALSE(bounded.field.complete);
   EXPECT_EQ(judged.classify(bounded.view(), 0, nearest, largest), Rule::Objective);
   EXPECT_EQ(decide(judged, bounded)[0].heading, decide(judged, scene)[0].heading);
@@ -333,9 +336,7 @@ TEST(DisCoverageEndgame, ALongClusterNearTheRobotSettlesTheWholeFrontier) {
       "########################################################",
   });
   auto whole = makeEndgame({{"whole_frontier", 1.0}, {"remnant_length", 0.5}});
-  const FieldDemand demand = whole.fieldDemand(scene.geo, 1);
-  Scene bounded = scene;
-  bounded.computeBounded(demand);
+  const Scene bounded = boundedBy(whole, scene);
   ASSERT_FALSE(bounded.field.complete);
   int nearest = -1;
   double largest = 0.0;
