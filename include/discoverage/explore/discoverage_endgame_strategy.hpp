@@ -66,7 +66,7 @@
 //    A cluster is judged by its part within that reach. With whole_frontier 1 both rules judge
 //    the clusters of all of the robot's frontier cells (its Voronoi cell; a piece is then its
 //    whole length): the hand-over waits until what the robot has left is remnants; on the survey
-//    it meets the goals about as judge_range 1 does and needs the complete field far more often
+//    it misses 17 goals to judge_range 1's 14 and needs the complete field far more often
 //    (docs/endgame.md, Design iterations).
 // remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
 // decides exactly as `discoverage` with the same sigma_scale; wall_gap = 0 judges remnants by
