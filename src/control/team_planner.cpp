@@ -76,8 +76,7 @@ void TeamPlanner::computeFields(const BeliefMap& belief, std::span<const Vec2> p
   GeodesicStop stop;
   if (bounded) {
     const FieldDemand demand = strategy.fieldDemand(geo, static_cast<int>(positions_.size()));
-    if (demand.factor > 0.0)
-      stop = {frontier, demand.factor, demand.margin + demand.margin_ranges * settings_.sensor_range};
+    if (demand.factor > 0.0) stop = {frontier, demand.factor, demand.marginFor(settings_.sensor_range)};
   }
   computeGeodesicField(traversable_, geo, positions_, settings_.distance_mode, field_,
                        geodesic_scratch_, stop);

@@ -143,22 +143,22 @@ DisCoverageEndgameStrategy::Rule DisCoverageEndgameStrategy::classify(const Team
   sigma_ = paper_.objectiveTerms(view, robot, terms_, &terms_cells_);
   if (terms_.empty()) return Rule::None;
   choice_ = paper_.chooseHeading(terms_, view.headings[static_cast<std::size_t>(robot)]);
-  if (whole_frontier_ || judge_range_ > 0.0) {
-    // The partition keeps each robot's cells ascending, so this list is too, and the terms are a
-    // subset of it.
+  if (ownClusterList()) {
+    // The partition keeps each robot's cells ascending, and the terms are a subset of them in the
+    // same order: one merged pass picks the judged cells and each term's position among them.
     cluster_cells_.clear();
+    term_pos_.resize(terms_cells_.size());
     const double within = whole_frontier_ ? std::numeric_limits<double>::infinity()
                                           : judge_range_ * view.sensor_range;
+    std::size_t k = 0;  // next term
     for (int q : view.frontiers.of(robot)) {
       if (view.isOwnCell(robot, q)) continue;
-      const bool weighed = std::binary_search(terms_cells_.begin(), terms_cells_.end(), q);
-      if (weighed || view.field.distance[q] <= within) cluster_cells_.push_back(q);
+      const bool weighed = k < terms_cells_.size() && terms_cells_[k] == q;
+      if (!weighed && view.field.distance[q] > within) continue;
+      if (weighed) term_pos_[k++] = static_cast<int>(cluster_cells_.size());
+      cluster_cells_.push_back(q);
     }
-    term_pos_.resize(terms_cells_.size());
-    for (std::size_t k = 0, j = 0; k < terms_cells_.size(); ++k) {
-      while (cluster_cells_[j] != terms_cells_[k]) ++j;
-      term_pos_[k] = static_cast<int>(j);
-    }
+    assert(k == terms_cells_.size());
   }
   clusterCells(view.geometry);
   // The whole frontier on a bounded field: a cluster that reaches past the field may be longer,

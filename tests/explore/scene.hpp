@@ -66,7 +66,7 @@ struct Scene {
   }
   /// The bounded fields a strategy's demand gives, as the simulator's team planner bounds them.
   void computeBounded(const FieldDemand& demand) {
-    compute({belief.frontierCells(), demand.factor, demand.margin + demand.margin_ranges * sensor_range});
+    compute({belief.frontierCells(), demand.factor, demand.marginFor(sensor_range)});
   }
   TeamView view() const {
     return TeamView{geo, belief, traversable, blocking, field, dirs, part, robots, headings, 0.5,

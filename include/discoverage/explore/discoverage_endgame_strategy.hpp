@@ -168,14 +168,15 @@ class DisCoverageEndgameStrategy final : public Strategy {
   const DisCoverageStrategy& objective() const { return paper_; }
 
  private:
+  // Whether the rules judge more than the terms' cells (whole_frontier, judge_range): then
+  // classify() gathers them in cluster_cells_.
+  bool ownClusterList() const { return whole_frontier_ || judge_range_ > 0.0; }
   // The cells clustered, ascending: the terms' cells and those within judge_range, or all of the
   // robot's with whole_frontier (only the terms' with neither).
-  const std::vector<int>& clustered() const {
-    return whole_frontier_ || judge_range_ > 0.0 ? cluster_cells_ : terms_cells_;
-  }
+  const std::vector<int>& clustered() const { return ownClusterList() ? cluster_cells_ : terms_cells_; }
   // Position in clustered() of the term at position k of terms_cells_.
   int clusterPosition(std::size_t k) const {
-    return whole_frontier_ || judge_range_ > 0.0 ? term_pos_[k] : static_cast<int>(k);
+    return ownClusterList() ? term_pos_[k] : static_cast<int>(k);
   }
   // Cells per 8-connected cluster of clustered(): fills parent_ and cluster_size_.
   void clusterCells(const GridGeometry& geometry);

@@ -116,6 +116,9 @@ struct FieldDemand {
   double factor = 0.0;         ///< [-], 0 or >= 1
   double margin = 0.0;         ///< [m], >= 0
   double margin_ranges = 0.0;  ///< [sensing radii], >= 0
+
+  /// The whole margin [m] for sensing radius `sensor_range` [m]: margin + margin_ranges * r.
+  double marginFor(double sensor_range) const { return margin + margin_ranges * sensor_range; }
 };
 
 class Strategy {
