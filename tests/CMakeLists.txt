@@ -64,6 +64,7 @@ dc_add_test(explore_tests
     explore/coordinated_strategy_test.cpp
     explore/registry_test.cpp
     explore/frontier_targets_test.cpp
+    explore/frontier_seek_test.cpp
     explore/discoverage_endgame_strategy_test.cpp
   LIBS discoverage::explore)
 

@@ -5,6 +5,7 @@ discoverage_layer(explore
   coverage_fallback.cpp
   discoverage_endgame_strategy.cpp
   discoverage_strategy.cpp
+  frontier_seek.cpp
   frontier_targets.cpp
   heading_objective.cpp
   mindist_strategy.cpp

@@ -58,6 +58,8 @@ DisCoverageEndgameStrategy::DisCoverageEndgameStrategy(const ParameterValues& v)
       collect_behind_(v.at(9)),
       collect_alone_(v.at(10)),
       collect_length_(v.at(12)),
+      seek_frontier_(v.at(15) != 0.0),
+      seek_{v.at(16), v.at(17)},
       values_(v) {}
 
 void DisCoverageEndgameStrategy::clusterCells(const GridGeometry& geometry) {
@@ -224,7 +226,17 @@ void DisCoverageEndgameStrategy::decide(const TeamView& view, std::span<Decision
     decisions[i] = rule == Rule::Objective ? Decision{RobotMode::Explore, choice_.heading, sigma_}
                                            : steer_;
   }
+  if (seek_frontier_) seekFrontierDecisions(view, seek_, needs_coverage_, decisions, seek_scratch_);
   coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);
+}
+
+std::size_t DisCoverageEndgameStrategy::memoryBytes() const { return seek_scratch_.memoryBytes(); }
+
+std::size_t DisCoverageEndgameStrategy::estimateMemoryBytes(const GridGeometry& geometry,
+                                                            int robot_count,
+                                                            DistanceMode mode) const {
+  // A lone robot seeks nothing (its frontier is all its own).
+  return seek_frontier_ && robot_count > 1 ? SeekScratch::estimateMemoryBytes(geometry, mode) : 0;
 }
 
 }  // namespace dc

@@ -236,6 +236,35 @@ TEST(DisCoverageEndgame, HandsOverToTheNearestFrontierWhenOnlyRemnantsAreLeft) {
   EXPECT_EQ(off.classify(scene.view(), 0, nearest, largest), Rule::Objective);
 }
 
+// Robot 0 has no frontier in its Voronoi cell; robot 1's one frontier cell lies 10 m east of it
+// and 12 m east of robot 0 (sensing radius 3 m). The variant sends robot 0 there
+// (include/discoverage/explore/frontier_seek.hpp); with seek_frontier 0 it covers its cell as the
+// paper's robots do.
+TEST(DisCoverageEndgame, ARobotWithoutFrontierSeeksAnotherRobotsFrontier) {
+  const Scene scene({
+      "##################",
+      "#..R.R..........?#",
+      "##################",
+  });
+  ASSERT_TRUE(scene.part.of(0).empty());
+  const auto seeking = decide(*make("discoverage-endgame"), scene);
+  EXPECT_EQ(seeking[0].mode, RobotMode::Cover);
+  EXPECT_DOUBLE_EQ(seeking[0].heading, 0.0);
+  EXPECT_DOUBLE_EQ(seeking[0].goal_distance, 12.0);
+  EXPECT_TRUE(seeking[0].stop_at_goal);
+  EXPECT_EQ(seeking[1].mode, RobotMode::Explore);
+
+  const auto paper = decide(*make("discoverage"), scene);
+  const auto covering = decide(*make("discoverage-endgame", {{"seek_frontier", 0.0}}), scene);
+  EXPECT_EQ(covering[0].mode, paper[0].mode);
+  EXPECT_EQ(covering[0].heading, paper[0].heading);
+  EXPECT_EQ(covering[0].goal_distance, paper[0].goal_distance);
+  EXPECT_DOUBLE_EQ(covering[0].goal_distance, 1.0);  // toward its cell's centroid, 1 m west
+  // 2 m farther than the owner: beyond a compete of 0.5 r.
+  const auto strict = decide(*make("discoverage-endgame", {{"seek_compete", 0.5}}), scene);
+  EXPECT_EQ(strict[0].goal_distance, paper[0].goal_distance);
+}
+
 // A wall gap 3 m east of the robot in a corridor, and a room whose frontier, 47 m east and 5 m long,
 // is not a remnant. On the variant's scale (sigma 1.5 m) the objective weighs nothing beyond about
 // 10 m, so every cluster it sees is a remnant and it hands over; with whole_frontier the room's
@@ -348,13 +377,13 @@ TEST(DisCoverageEndgame, ALongClusterNearTheRobotSettlesTheWholeFrontier) {
   EXPECT_EQ(on_bounded[0].heading, on_complete[0].heading);
 }
 
-// remnant_length = 0 is the paper method with the same sigma_scale, decision for decision: the
-// paper's 1, and the variant's default 0.5.
+// remnant_length = 0 with seek_frontier 0 (the paper's coverage fallback) is the paper method with
+// the same sigma_scale, decision for decision: the paper's 1, and the variant's default 0.5.
 TEST(DisCoverageEndgame, ZeroRemnantLengthDecidesAsDisCoverage) {
   for (const double scale : {1.0, 0.5}) {
     std::mt19937 rng(31);
     auto paper = make("discoverage", {{"sigma_scale", scale}});
-    ParameterOverrides o{{"remnant_length", 0.0}};
+    ParameterOverrides o{{"remnant_length", 0.0}, {"seek_frontier", 0.0}};
     if (scale == 1.0) o.emplace_back("sigma_scale", 1.0);
     auto variant = make("discoverage-endgame", o);
     for (int trial = 0; trial < 40; ++trial) {

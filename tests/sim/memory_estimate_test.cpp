@@ -74,6 +74,8 @@ TEST(MemoryEstimate, CoversWhatARunHoldsAndNotFarMore) {
   for (const Case& c : {Case{"discoverage", 1, DistanceMode::Octile, 300, 0.0},
                         Case{"discoverage", 4, DistanceMode::Octile, 300, 0.15},
                         Case{"mindist", 4, DistanceMode::Octile, 300, 0.0},
+                        // Eight robots in a room: some are left without a frontier and seek one.
+                        Case{"discoverage-endgame", 8, DistanceMode::Octile, 150, 0.0},
                         Case{"coordinated", 4, DistanceMode::Octile, 300, 0.1},
                         Case{"coordinated", 1, DistanceMode::Octile, 200, 0.0},
                         Case{"discoverage", 2, DistanceMode::AnyAngle, 100, 0.1},

@@ -68,9 +68,18 @@
 //    whole length): the hand-over waits until what the robot has left is remnants; on the survey
 //    it misses 17 goals to judge_range 1's 14 and needs the complete field far more often
 //    (docs/endgame.md, Design iterations).
-// remnant_length = 0 turns both rules off except for clusters of no cells, so the variant then
-// decides exactly as `discoverage` with the same sigma_scale; wall_gap = 0 judges remnants by
-// length alone.
+//  * A robot with no frontier in its Voronoi cell seeks one (seek_frontier, default on): it
+//    heads for another robot's frontier cell that lies beyond one sensing radius of that robot
+//    and at most one sensing radius farther from itself (seek_beyond, seek_compete), and takes
+//    that part of the frontier over when it gets there (include/discoverage/explore/
+//    frontier_seek.hpp, after Yamauchi, Agents 1998). The paper's robots cover their cells
+//    instead (paper V-B); with four robots a fifth to two fifths of the robot-iterations in
+//    the survey's mazes, mine and houses were spent so. Without the two limits idle robots drove
+//    across the map to the last frontier of others: the team's path grew in 12 of the 16 maps,
+//    by up to a quarter (docs/endgame.md).
+// remnant_length = 0 and seek_frontier = 0 turn the rules off except for clusters of no cells,
+// so the variant then decides exactly as `discoverage` with the same sigma_scale; wall_gap = 0
+// judges remnants by length alone.
 //
 // Bounded computation: it asks for DisCoverage's field plus judge_range * r (fieldDemand, margin
 // in sensing radii) and reads only cells with weight >= weight_cutoff or within that distance,
@@ -94,13 +103,14 @@
 
 #include "discoverage/explore/coverage_fallback.hpp"
 #include "discoverage/explore/discoverage_strategy.hpp"
+#include "discoverage/explore/frontier_seek.hpp"
 #include "discoverage/explore/strategy.hpp"
 
 namespace dc {
 
 class DisCoverageEndgameStrategy final : public Strategy {
  public:
-  static constexpr std::array<ParameterSpec, 15> kParameters{{
+  static constexpr std::array<ParameterSpec, 18> kParameters{{
       DisCoverageStrategy::kParameters[0],  // theta
       DisCoverageStrategy::kParameters[1],  // sigma
       DisCoverageStrategy::kParameters[2],  // follow_local_optimum
@@ -139,6 +149,16 @@ class DisCoverageEndgameStrategy final : public Strategy {
       {"judge_range", 1.0, 0.0, 100.0, "-",
        "both rules judge the clusters of the robot's frontier cells that its objective weighs and "
        "of those within this geodesic distance, in sensing radii; 0 = only the weighed ones"},
+      {"seek_frontier", 1.0, 0.0, 1.0, "bool",
+       "a robot with no frontier in its Voronoi cell: 1 = heads along its geodesic path for the "
+       "nearest frontier cell of another robot that it can share (seek_beyond, seek_compete), "
+       "else covers its cell; 0 = geodesic Voronoi coverage (the paper's fallback)"},
+      {"seek_beyond", 1.0, 0.0, 100.0, "-",
+       "seek_frontier heads only for frontier cells farther than this many sensing radii from "
+       "the robot whose Voronoi cell holds them (geodesic): nearer ones its owner sees soon"},
+      {"seek_compete", 1.0, 0.0, 100.0, "-",
+       "seek_frontier heads only for frontier cells at most this many sensing radii farther "
+       "from it than from their owner; 0 = any"},
   }};
 
   explicit DisCoverageEndgameStrategy(const ParameterValues& values);
@@ -152,6 +172,10 @@ class DisCoverageEndgameStrategy final : public Strategy {
     return demand;
   }
   bool boundedFieldSufficed() const override { return !undecided_; }
+  /// seek_frontier's field and scratch.
+  std::size_t memoryBytes() const override;
+  std::size_t estimateMemoryBytes(const GridGeometry& geometry, int robot_count,
+                                  DistanceMode mode) const override;
 
   /// What decides robot i this iteration (for tests and inspection). Undecided: with
   /// whole_frontier on a bounded field, the part of the robot's frontier that field holds does
@@ -217,6 +241,9 @@ class DisCoverageEndgameStrategy final : public Strategy {
   bool undecided_ = false;          // some robot of the last decide() was Rule::Undecided
   CoverageScratch coverage_;
   std::vector<std::uint8_t> needs_coverage_;
+  bool seek_frontier_;
+  SeekOptions seek_;
+  SeekScratch seek_scratch_;
   ParameterValues values_;
 };
 

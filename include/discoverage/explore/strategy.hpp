@@ -56,7 +56,9 @@ struct TeamView {
 
 enum class RobotMode : std::uint8_t {
   Explore,  ///< heading toward frontiers
-  Cover,    ///< no frontier in its cell: geodesic Voronoi coverage fallback ("unemployed")
+  /// No frontier in its cell ("unemployed"): the geodesic Voronoi coverage fallback, or on the
+  /// way to another robot's frontier (include/discoverage/explore/frontier_seek.hpp).
+  Cover,
   Idle,     ///< nothing to do: at its coverage centroid, or nothing reachable
 };
 inline constexpr EnumNames<RobotMode, 3> kRobotModeNames{
