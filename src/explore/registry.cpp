@@ -52,7 +52,8 @@ class Registry {
     (void)add(builtIn<DisCoverageEndgameStrategy>(
         "discoverage-endgame",
         "Haumann et al., ICRA 2011 objective on half its distance scale; nearest frontier for remnants "
-        "after Yamauchi, CIRA 1997 (a variant beyond the paper)"));
+        "after Yamauchi, CIRA 1997; robots without frontier seek another's after Yamauchi, Agents "
+        "1998 (a variant beyond the paper)"));
   }
 
   Status add(std::unique_ptr<Entry> e) {
