@@ -287,11 +287,18 @@ int executeRender(const RenderOptions& o) {
     std::vector<HeadingTerm> terms;
     const TeamView view = state.view();
     const double sigma = paper->objectiveTerms(view, o.robot, terms);
-    if (terms.empty()) throw io::InputError("--objective", "robot " + std::to_string(o.robot) +
-                                                               " has no frontier cells at iteration " +
-                                                               std::to_string(state.iteration));
     std::vector<Decision> decisions(n);
     strategy.decide(view, decisions);
+    if (terms.empty()) {
+      // Say what moved the robot instead, so that a user looking at a stretch of the run learns
+      // why there is no objective to draw.
+      const std::string instead =
+          !endgame ? "" : endgame->seeks(o.robot) ? ": it heads for another robot's frontier (seek_frontier)"
+                                                  : ": it covers its Voronoi cell";
+      throw io::InputError("--objective", "robot " + std::to_string(o.robot) +
+                                              " has no frontier cells at iteration " +
+                                              std::to_string(state.iteration) + instead);
+    }
     char sigma_text[32];
     std::snprintf(sigma_text, sizeof sigma_text, "σ = %.3g m", sigma);
     std::string title = std::string(endgame ? "discoverage-endgame" : "DisCoverage") + " objective, robot " +

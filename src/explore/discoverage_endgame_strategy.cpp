@@ -226,7 +226,9 @@ void DisCoverageEndgameStrategy::decide(const TeamView& view, std::span<Decision
     decisions[i] = rule == Rule::Objective ? Decision{RobotMode::Explore, choice_.heading, sigma_}
                                            : steer_;
   }
+  sought_.assign(needs_coverage_.begin(), needs_coverage_.end());
   if (seek_frontier_) seekFrontierDecisions(view, seek_, needs_coverage_, decisions, seek_scratch_);
+  for (int i = 0; i < n; ++i) sought_[i] = sought_[i] && !needs_coverage_[i];
   coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);
 }
 

@@ -93,6 +93,12 @@ for k in 10 20; do
     want=\$(awk -F, '\$1 == $((k + 1)) && \$2 == 1 { printf \"%.4f\", \$5 }' '$tmp/eg/trajectories.csv') &&
     test \"\${line##*heading }\" = \"\$want rad\""
 done
+# A robot without frontier cells has no objective to draw: the refusal says what moved it instead.
+check "discoverage-endgame team run" "$bin" run --map "$map" --strategy discoverage-endgame --range 0.4 --start "0.55,0.25;2.55,0.95;1.55,0.55" --out "$tmp/eg3" -q
+# The iteration before the first recorded cover decision, and its robot.
+read -r k r <<<"$(awk -F, '$6 == "cover" { print $1 - 1, $2; exit }' "$tmp/eg3/trajectories.csv")"
+check "the team run has a robot without frontier cells" test -n "$r"
+check "render --objective of a robot without frontier cells says what moved it" expect_exit 2 "^discoverage: error: --objective: robot $r has no frontier cells at iteration $k: it \(heads for another robot's frontier (seek_frontier)\|covers its Voronoi cell\)$" render "$tmp/eg3" --iteration "$k" --objective --robot "$r" --out "$tmp/e"
 check "mindist run" "$bin" run --map "$map" --strategy mindist --range 0.4 --start "0.55,0.25" --max-iterations 5 --out "$tmp/md" -q
 check "render --objective refuses a run without a heading objective" expect_exit 2 "^discoverage: error: --objective: the run's strategy 'mindist' has no heading objective; it is drawn for discoverage and discoverage-endgame runs$" render "$tmp/md" --objective --out "$tmp/e"
 check "render a limited run's own map, links and heard positions" bash -c "'$bin' render '$tmp/comm' --iteration 10 --own-map 1 --links --heard --out '$tmp/rc' -q && test -s '$tmp/rc/map.png' && '$bin' render '$tmp/comm' --iteration 10 --out '$tmp/rcu' -q && ! cmp -s '$tmp/rc/map.png' '$tmp/rcu/map.png'"

@@ -253,6 +253,10 @@ TEST(DisCoverageEndgame, ARobotWithoutFrontierSeeksAnotherRobotsFrontier) {
   EXPECT_DOUBLE_EQ(seeking[0].goal_distance, 12.0);
   EXPECT_TRUE(seeking[0].stop_at_goal);
   EXPECT_EQ(seeking[1].mode, RobotMode::Explore);
+  auto s = makeEndgame({});
+  (void)decide(s, scene);
+  EXPECT_TRUE(s.seeks(0));
+  EXPECT_FALSE(s.seeks(1));  // it has frontier cells
 
   const auto paper = decide(*make("discoverage"), scene);
   const auto covering = decide(*make("discoverage-endgame", {{"seek_frontier", 0.0}}), scene);
@@ -260,6 +264,9 @@ TEST(DisCoverageEndgame, ARobotWithoutFrontierSeeksAnotherRobotsFrontier) {
   EXPECT_EQ(covering[0].heading, paper[0].heading);
   EXPECT_EQ(covering[0].goal_distance, paper[0].goal_distance);
   EXPECT_DOUBLE_EQ(covering[0].goal_distance, 1.0);  // toward its cell's centroid, 1 m west
+  auto off = makeEndgame({{"seek_frontier", 0.0}});
+  (void)decide(off, scene);
+  EXPECT_FALSE(off.seeks(0));
   // 2 m farther than the owner: beyond a compete of 0.5 r.
   const auto strict = decide(*make("discoverage-endgame", {{"seek_compete", 0.5}}), scene);
   EXPECT_EQ(strict[0].goal_distance, paper[0].goal_distance);

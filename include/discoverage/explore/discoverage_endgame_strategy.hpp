@@ -187,6 +187,13 @@ class DisCoverageEndgameStrategy final : public Strategy {
   /// those within judge_range, or all its frontier cells in the field with whole_frontier (0 when
   /// none).
   Rule classify(const TeamView& view, int robot, int& nearest, double& largest_cluster);
+  /// Whether the last decide() sent robot i, which had no frontier cell, toward another robot's
+  /// frontier (seek_frontier); false for a robot it left to the coverage fallback, or that had
+  /// frontier cells.
+  bool seeks(int robot) const {
+    return robot >= 0 && static_cast<std::size_t>(robot) < sought_.size() &&
+           sought_[static_cast<std::size_t>(robot)] != 0;
+  }
   /// The DisCoverage objective on the variant's distance scale (sigma_scale and the paper's
   /// tunables as given): its objectiveTerms() are the terms the Objective rule maximises.
   const DisCoverageStrategy& objective() const { return paper_; }
@@ -244,6 +251,7 @@ class DisCoverageEndgameStrategy final : public Strategy {
   bool seek_frontier_;
   SeekOptions seek_;
   SeekScratch seek_scratch_;
+  std::vector<std::uint8_t> sought_;  // by robot, of the last decide() (seeks)
   ParameterValues values_;
 };
 
