@@ -35,8 +35,8 @@ namespace {
 // The target among `candidates` (other robots' frontier cells) on the seeking robot's own field
 // `field`: the nearest reached one within `compete` [m] of its owner's distance (any with
 // compete 0); -1 when none.
-int nearestTarget(const TeamView& view, const GeodesicField& field,
-                  std::span<const int> candidates, double compete) {
+int nearestTarget(const TeamView& view, const GeodesicField& field, std::span<const int> candidates,
+                  double compete) {
   int best = -1;
   float best_d = 0.0f;
   for (const int q : candidates) {
@@ -72,7 +72,8 @@ void seekFrontierDecisions(const TeamView& view, const SeekOptions& options,
   if (n < 2 || !view.field.complete ||
       std::none_of(wanted.begin(), wanted.end(), [](std::uint8_t w) { return w != 0; }))
     return;
-  const auto t0 = view.times ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = view.times ? Clock::now() : Clock::time_point{};
   const GridGeometry& geo = view.geometry;
   const double beyond = options.beyond * view.sensor_range;
   const double compete = options.compete * view.sensor_range;
@@ -91,9 +92,8 @@ void seekFrontierDecisions(const TeamView& view, const SeekOptions& options,
     near.clear();
     const double slack = 1e-3 * geo.resolution;
     for (const int q : candidates)
-      if (view.field.owner[q] != i &&
-          (compete == 0.0 ||
-           distance(p, geo.cellCentre(q)) - slack <= view.field.distance[q] + compete))
+      if (view.field.owner[q] != i && (compete == 0.0 || distance(p, geo.cellCentre(q)) - slack <=
+                                                             view.field.distance[q] + compete))
         near.push_back(q);
     if (near.empty()) continue;
     // The search first reaches compete past the nearest candidate (there the target usually
@@ -122,7 +122,7 @@ void seekFrontierDecisions(const TeamView& view, const SeekOptions& options,
     wanted[static_cast<std::size_t>(i)] = 0;
   }
   if (view.times)
-    view.times->fallback_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    view.times->fallback_s += std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 }  // namespace dc

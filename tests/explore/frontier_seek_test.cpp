@@ -82,9 +82,9 @@ TEST(FrontierSeek, MatchesTheChoiceOnCompleteFields) {
   for (unsigned map = 0; map < 30; ++map) {
     const Scene scene = test::randomSensedScene(300u + map, rng, 4, 40, 30, 0.6, 6);
     const TeamView view = scene.view();
-    for (const SeekOptions options : {SeekOptions{1.0, 1.0}, SeekOptions{0.0, 0.0},
-                                      SeekOptions{0.5, 3.0}, SeekOptions{2.0, 0.5},
-                                      SeekOptions{0.0, 0.2}, SeekOptions{0.5, 0.1}}) {
+    for (const SeekOptions options :
+         {SeekOptions{1.0, 1.0}, SeekOptions{0.0, 0.0}, SeekOptions{0.5, 3.0},
+          SeekOptions{2.0, 0.5}, SeekOptions{0.0, 0.2}, SeekOptions{0.5, 0.1}}) {
       const Seek got = seek(scene, options, std::vector<std::uint8_t>(scene.robots.size(), 1));
       for (int i = 0; i < view.robotCount(); ++i) {
         SCOPED_TRACE("map " + std::to_string(map) + " robot " + std::to_string(i));

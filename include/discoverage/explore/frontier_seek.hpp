@@ -57,12 +57,12 @@ class SeekScratch {
   std::vector<int> near_;        // those of them near enough to one robot (straight line)
 };
 
-/// For every robot i with wanted[i] != 0 that has a target (above; a lone robot has none): writes a Cover decision
-/// toward the first corner of its geodesic path to it (heading, goal distance to that corner's
-/// centre [m], stop_at_goal) and sets wanted[i] = 0. The others keep wanted[i] and their
-/// decision, for the coverage fallback. Reads the owners' distances from view.field; on a
-/// bounded one (complete false) it seeks nothing, since a robot left to the fallback makes the
-/// caller compute the complete field and ask again (Strategy::fieldDemand).
+/// For every robot i with wanted[i] != 0 that has a target (above; a lone robot has none):
+/// writes a Cover decision toward the first corner of its geodesic path to it (heading, goal
+/// distance to that corner's centre [m], stop_at_goal) and sets wanted[i] = 0. The others keep
+/// wanted[i] and their decision, for the coverage fallback. Reads the owners' distances from
+/// view.field; on a bounded one (complete false) it seeks nothing, since a robot left to the
+/// fallback makes the caller compute the complete field and ask again (Strategy::fieldDemand).
 /// Contract (asserted): view.sensor_range > 0; options within their ranges.
 void seekFrontierDecisions(const TeamView& view, const SeekOptions& options,
                            std::span<std::uint8_t> wanted, std::span<Decision> decisions,
