@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "discoverage/explore/frontier_targets.hpp"
+
 namespace dc {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -176,10 +178,10 @@ void CoordinatedStrategy::decide(const TeamView& view, std::span<Decision> decis
     const int corner = directions_of_[i]
                            ? directions_of_[i]->first_corner[a.target]
                            : firstCornerOf(view.blocking, geo, p, *field_of_[i], a.target);
-    const Vec2 e = directionToCorner(geo, p, corner);
-    assert(squaredNorm(e) > 0.0);
-    // The first corner is a place to reach: stepping past it leaves the path (stop_at_goal).
-    decisions[i] = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner)), true};
+    // Every assigned target has a first segment (computeCosts left out the others).
+    [[maybe_unused]] const bool steered =
+        steerToCorner(geo, p, corner, RobotMode::Explore, decisions[i]);
+    assert(steered);
     needs_coverage_[i] = 0;
   }
   coverageDecisions(view, needs_coverage_, 0.5 * view.speed, decisions, coverage_);

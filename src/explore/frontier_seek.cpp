@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "discoverage/core/direction_field.hpp"
+#include "discoverage/explore/frontier_targets.hpp"
 
 namespace dc {
 
@@ -112,14 +113,10 @@ void seekFrontierDecisions(const TeamView& view, const SeekOptions& options,
       if (compete > 0.0 && !farEnough(view, field, near, compete)) break;
       margin = 2.0 * std::max(margin, geo.resolution);
     }
-    if (target < 0) continue;
-    const int corner = firstCornerOf(view.blocking, geo, p, field, target);
-    if (corner < 0) continue;
-    const Vec2 e = directionToCorner(geo, p, corner);
-    if (squaredNorm(e) == 0.0) continue;  // at the corner's centre: no direction; the fallback
-    decisions[static_cast<std::size_t>(i)] = {RobotMode::Cover, angleOf(e),
-                                              distance(p, geo.cellCentre(corner)), true};
-    wanted[static_cast<std::size_t>(i)] = 0;
+    // At the corner's centre there is no direction: the robot is left to the fallback.
+    if (target >= 0 && steerToCorner(geo, p, firstCornerOf(view.blocking, geo, p, field, target),
+                                     RobotMode::Cover, decisions[static_cast<std::size_t>(i)]))
+      wanted[static_cast<std::size_t>(i)] = 0;
   }
   if (view.times)
     view.times->fallback_s += std::chrono::duration<double>(Clock::now() - t0).count();

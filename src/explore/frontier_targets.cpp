@@ -27,15 +27,19 @@ void frontierTargets(const TeamView& view, int robot, std::vector<FrontierTarget
                   view.directions, view.frontiers.of(robot), out);
 }
 
-bool steerToward(const TeamView& view, int robot, int q, Decision& out) {
-  const GridGeometry& geo = view.geometry;
-  const Vec2 p = view.positions[static_cast<std::size_t>(robot)];
-  const Vec2 e = firstSegmentDirection(geo, p, view.directions, q);
+bool steerToCorner(const GridGeometry& geometry, Vec2 p, int corner, RobotMode mode,
+                   Decision& out) {
+  if (corner < 0) return false;
+  const Vec2 e = directionToCorner(geometry, p, corner);
   if (squaredNorm(e) == 0.0) return false;
-  const int corner = view.directions.first_corner[q];
   // The first corner is a place to reach: stepping past it leaves the path (stop_at_goal).
-  out = {RobotMode::Explore, angleOf(e), distance(p, geo.cellCentre(corner)), true};
+  out = {mode, angleOf(e), distance(p, geometry.cellCentre(corner)), true};
   return true;
+}
+
+bool steerToward(const TeamView& view, int robot, int q, Decision& out) {
+  return steerToCorner(view.geometry, view.positions[static_cast<std::size_t>(robot)],
+                       view.directions.first_corner[q], RobotMode::Explore, out);
 }
 
 }  // namespace dc

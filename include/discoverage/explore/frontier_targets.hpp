@@ -33,6 +33,12 @@ void frontierTargets(const GridGeometry& geometry, Vec2 position, const Geodesic
 /// The same for robot `robot` of a strategy's view (view.frontiers.of(robot)).
 void frontierTargets(const TeamView& view, int robot, std::vector<FrontierTarget>& out);
 
+/// The decision in `mode` that steers from `p` [m] toward the centre of cell `corner`, the first
+/// corner of a geodesic path: heading toward it, goal distance to it [m] and stop_at_goal (an
+/// integrator robot stops at that corner rather than overshoot it and leave the path). False,
+/// `out` untouched, when that centre is p itself or `corner` is -1 (no path).
+bool steerToCorner(const GridGeometry& geometry, Vec2 p, int corner, RobotMode mode, Decision& out);
+
 /// The exploring decision that sends robot `robot` toward frontier cell `q` (reached by the
 /// view's field): heading along e(p, q), goal distance to the centre of the path's first corner
 /// [m] and stop_at_goal (an integrator robot stops at that corner rather than overshoot it), as
